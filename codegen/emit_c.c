@@ -1,0 +1,431 @@
+/* codegen/emit_c.c - the ODE system as readable C: one function for the
+ * right-hand side, one for the output columns, tables of the constants and
+ * states, and main() calling libmgrt.  Every equation carries a comment with
+ * the script line it came from. */
+#include "codegen.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- C identifiers for symbols ---- */
+
+typedef struct Names {
+    const Model *m;
+    Sym **syms;
+    char **ids;
+    int n, cap;
+} Names;
+
+static const char *const taken[] = {
+    "auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else", "enum",
+    "extern", "float", "for", "goto", "if", "inline", "int", "long", "register", "restrict", "return",
+    "short", "signed", "sizeof", "static", "struct", "switch", "typedef", "union", "unsigned", "void",
+    "volatile", "while", "main", "t", "y", "dy", "c", "col", "sin", "cos", "tan", "asin", "acos", "atan",
+    "atan2", "sinh", "cosh", "tanh", "exp", "log", "log10", "fabs", "fmin", "fmax", "floor", "ceil",
+    "round", "trunc", "pow", "sqrt", "mg_sign", "MG_PI", "NAN", "HUGE_VAL", "errno", NULL};
+
+static int id_taken(Names *nm, const char *id)
+{
+    for (int i = 0; taken[i]; i++)
+        if (strcmp(id, taken[i]) == 0)
+            return 1;
+    if (strncmp(id, "mgrt_", 5) == 0 || strncmp(id, "mg_", 3) == 0)
+        return 1;
+    for (int i = 0; i < nm->n; i++)
+        if (strcmp(nm->ids[i], id) == 0)
+            return 1;
+    return 0;
+}
+
+static const char *c_id(Sym *s, void *ctx)
+{
+    Names *nm = ctx;
+    if (s->kind == SYM_PI)
+        return "MG_PI";
+    if (s->kind == SYM_T)
+        return "t";
+    for (int i = 0; i < nm->n; i++)
+        if (nm->syms[i] == s)
+            return nm->ids[i];
+    char buf[512];
+    size_t k = 0;
+    for (const char *p = s->name; *p && k + 3 < sizeof buf; p++) {
+        if (*p == '\'') {
+            if (k == 0 || buf[k - 1] != 'd' || (k >= 2 && buf[k - 2] != '_' && buf[k - 2] != 'd'))
+                buf[k++] = '_';
+            buf[k++] = 'd';
+        } else {
+            buf[k++] = *p;
+        }
+    }
+    buf[k] = 0;
+    char *id = arena_strdup(buf);
+    while (id_taken(nm, id))
+        id = arena_printf("%s_", id);
+    if (nm->n == nm->cap) {
+        nm->cap = nm->cap ? 2 * nm->cap : 32;
+        nm->syms = xrealloc(nm->syms, (size_t)nm->cap * sizeof *nm->syms);
+        nm->ids = xrealloc(nm->ids, (size_t)nm->cap * sizeof *nm->ids);
+    }
+    nm->syms[nm->n] = s;
+    nm->ids[nm->n] = id;
+    nm->n++;
+    return id;
+}
+
+/* ---- which symbols an expression uses (through assigned names) ---- */
+
+typedef struct Uses { Sym **v; int n, cap; int sign; } Uses;
+
+static int uses_has(Uses *u, Sym *s)
+{
+    for (int i = 0; i < u->n; i++)
+        if (u->v[i] == s)
+            return 1;
+    return 0;
+}
+
+static void uses_add(Uses *u, Sym *s)
+{
+    if (uses_has(u, s))
+        return;
+    if (u->n == u->cap) {
+        u->cap = u->cap ? 2 * u->cap : 32;
+        u->v = xrealloc(u->v, (size_t)u->cap * sizeof *u->v);
+    }
+    u->v[u->n++] = s;
+}
+
+static void scan(Uses *u, Ex *e)
+{
+    switch (e->kind) {
+    case EX_NUM: return;
+    case EX_SYM:
+        if (!uses_has(u, e->u.sym)) {
+            uses_add(u, e->u.sym);
+            if (e->u.sym->kind == SYM_NAME && e->u.sym->def)
+                scan(u, e->u.sym->def);
+        }
+        return;
+    case EX_ADD:
+        for (int i = 0; i < e->u.add.n; i++)
+            scan(u, e->u.add.terms[i]);
+        return;
+    case EX_MUL:
+        for (int i = 0; i < e->u.mul.n; i++)
+            scan(u, e->u.mul.bases[i]);
+        return;
+    case EX_POW:
+        scan(u, e->u.pow.base);
+        scan(u, e->u.pow.exp);
+        return;
+    case EX_FN:
+        if (e->u.fn.fn == FN_SIGN)
+            u->sign = 1;
+        for (int i = 0; i < e->u.fn.n; i++)
+            scan(u, e->u.fn.args[i]);
+        return;
+    }
+}
+
+/* ---- emitting ---- */
+
+static void c_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        if (*s == '"' || *s == '\\')
+            fputc('\\', f);
+        fputc(*s, f);
+    }
+    fputc('"', f);
+}
+
+static void c_double(FILE *f, double v)
+{
+    if (isnan(v))
+        fputs("NAN", f);
+    else {
+        char b[64];
+        snprintf(b, sizeof b, "%.17g", v);
+        if (!strpbrk(b, ".eE"))
+            strcat(b, ".0");
+        fputs(b, f);
+    }
+}
+
+/* a comment with the script line: keep it on one line and free of comment ends */
+static void comment(FILE *f, const char *indent, const char *src, int line, const char *text)
+{
+    fprintf(f, "%s/* %s:%d", indent, src, line);
+    if (text) {
+        fputs("  ", f);
+        for (const char *p = text; *p; p++) {
+            if (*p == '*' && p[1] == '/')
+                fputs("* /", f), p++;
+            else if (*p == '\n' || *p == '\r')
+                fputc(' ', f);
+            else
+                fputc(*p, f);
+        }
+    }
+    fputs(" */\n", f);
+}
+
+typedef struct Gen {
+    FILE *f;
+    const Model *m;
+    Names nm;
+    int nsettable;      /* constants with values or missing: c[0 .. nsettable-1] */
+} Gen;
+
+static int const_index(Gen *g, Sym *s)
+{
+    int k = 0;
+    for (int pass = 0; pass < 2; pass++)
+        for (int i = 0; i < g->m->nconst; i++) {
+            const MConst *c = &g->m->consts[i];
+            if ((c->def != NULL) != pass)
+                continue;
+            if (c->sym == s)
+                return k;
+            k++;
+        }
+    return -1;
+}
+
+/* the declarations a function body needs: constants, states, names, in order */
+static void prologue(Gen *g, Uses *u, int with_states)
+{
+    FILE *f = g->f;
+    for (int pass = 0; pass < 2; pass++)
+        for (int i = 0; i < g->m->nconst; i++) {
+            const MConst *c = &g->m->consts[i];
+            if ((c->def != NULL) != pass || !uses_has(u, c->sym))
+                continue;
+            fprintf(f, "    const double %s = c[%d];\n", c_id(c->sym, &g->nm), const_index(g, c->sym));
+        }
+    if (with_states)
+        for (int i = 0; i < g->m->nstate; i++)
+            if (uses_has(u, g->m->states[i].sym))
+                fprintf(f, "    const double %s = y[%d];\n", c_id(g->m->states[i].sym, &g->nm), i);
+    for (int i = 0; i < g->m->nname; i++) {
+        const MName *n = &g->m->names[i];
+        if (!uses_has(u, n->sym))
+            continue;
+        comment(f, "    ", g->m->source, n->line, n->text);
+        fprintf(f, "    const double %s = %s;\n", c_id(n->sym, &g->nm), ex_to_c(n->def, c_id, &g->nm));
+    }
+}
+
+static void emit_rhs(Gen *g)
+{
+    FILE *f = g->f;
+    const Model *m = g->m;
+    Uses u = {0};
+    for (int i = 0; i < m->nstate; i++)
+        scan(&u, m->states[i].rate);
+    fprintf(f, "/* the right-hand side: dy = f(t, y) */\n");
+    fprintf(f, "static int %s_rhs(double t, const double *y, double *dy, const double *c)\n{\n", "model");
+    fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n");
+    prologue(g, &u, 1);
+    for (int i = 0; i < m->nstate; i++) {
+        const MState *s = &m->states[i];
+        if (s->rate_line)
+            comment(f, "    ", m->source, s->rate_line, s->rate_text);
+        fprintf(f, "    dy[%d] = %s;%s", i, ex_to_c(s->rate, c_id, &g->nm), s->rate_line ? "\n" : "");
+        if (!s->rate_line)
+            fprintf(f, "%*s/* %s' */\n", 1, "", s->sym->name);
+    }
+    fprintf(f, "    return 0;\n}\n\n");
+    free(u.v);
+}
+
+static void emit_output(Gen *g)
+{
+    FILE *f = g->f;
+    const Model *m = g->m;
+    Uses u = {0};
+    for (int i = 0; i < m->nlist; i++)
+        for (int j = 0; j < m->lists[i].ncol; j++)
+            scan(&u, m->lists[i].cols[j].expr);
+    fprintf(f, "/* the output columns of every list, in SI units */\n");
+    fprintf(f, "static int %s_output(double t, const double *y, const double *c, double *col)\n{\n", "model");
+    fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n");
+    prologue(g, &u, 1);
+    int k = 0;
+    for (int i = 0; i < m->nlist; i++)
+        for (int j = 0; j < m->lists[i].ncol; j++, k++) {
+            const MColumn *c = &m->lists[i].cols[j];
+            fprintf(f, "    col[%d] = %s;", k, ex_to_c(c->expr, c_id, &g->nm));
+            if (c->line)
+                fprintf(f, "    /* %s:%d  %s */\n", m->source, c->line, c->header);
+            else
+                fprintf(f, "\n");
+        }
+    fprintf(f, "    return 0;\n}\n\n");
+    free(u.v);
+}
+
+static void emit_derive(Gen *g)
+{
+    FILE *f = g->f;
+    const Model *m = g->m;
+    int nderived = 0;
+    for (int i = 0; i < m->nconst; i++)
+        nderived += m->consts[i].def != NULL;
+    if (!nderived)
+        return;
+    Uses u = {0};
+    for (int i = 0; i < m->nconst; i++)
+        if (m->consts[i].def)
+            scan(&u, m->consts[i].def);
+    fprintf(f, "/* constants defined by expressions of the others */\n");
+    fprintf(f, "static int model_derive(double *c)\n{\n");
+    for (int i = 0; i < m->nconst; i++) {
+        const MConst *c = &m->consts[i];
+        if (c->def || !uses_has(&u, c->sym))
+            continue;
+        fprintf(f, "    const double %s = c[%d];\n", c_id(c->sym, &g->nm), const_index(g, c->sym));
+    }
+    for (int i = 0; i < m->nconst; i++) {
+        const MConst *c = &m->consts[i];
+        if (!c->def)
+            continue;
+        comment(f, "    ", m->source, c->line, NULL);
+        const char *id = c_id(c->sym, &g->nm);
+        fprintf(f, "    const double %s = c[%d] = %s;\n", id, const_index(g, c->sym), ex_to_c(c->def, c_id, &g->nm));
+        if (!uses_has(&u, c->sym))
+            fprintf(f, "    (void)%s;\n", id);
+    }
+    fprintf(f, "    return 0;\n}\n\n");
+    free(u.v);
+}
+
+void cg_emit(FILE *f, const Model *m)
+{
+    Gen g = {f, m, {m, NULL, NULL, 0, 0}, 0};
+    Uses all = {0};
+    for (int i = 0; i < m->nstate; i++)
+        scan(&all, m->states[i].rate);
+    for (int i = 0; i < m->nlist; i++)
+        for (int j = 0; j < m->lists[i].ncol; j++)
+            scan(&all, m->lists[i].cols[j].expr);
+    for (int i = 0; i < m->nconst; i++)
+        if (m->consts[i].def)
+            scan(&all, m->consts[i].def);
+
+    fprintf(f, "/* %s.c - generated by mgc from %s; do not edit: change %s and run mgc again.\n", m->name, m->source, m->source);
+    fprintf(f, " *\n * State vector (y[i], SI units):\n");
+    for (int i = 0; i < m->nstate; i++)
+        fprintf(f, " *   y[%d] = %s\n", i, m->states[i].sym->name);
+    fprintf(f, " */\n#include <math.h>\n#include <stddef.h>\n\n#include \"mgrt.h\"\n\n#define MG_PI 3.14159265358979323846\n\n");
+    if (all.sign)
+        fprintf(f, "static double mg_sign(double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; }\n\n");
+
+    /* constants: settable ones first, then those defined by expressions */
+    int nset = 0, nderived = 0;
+    for (int i = 0; i < m->nconst; i++)
+        nset += m->consts[i].def == NULL;
+    nderived = m->nconst - nset;
+    fprintf(f, "/* constants (SI units): the script's values, which --set may replace */\n");
+    fprintf(f, "static const mgrt_var model_consts[] = {\n");
+    for (int i = 0; i < m->nconst; i++) {
+        const MConst *c = &m->consts[i];
+        if (c->def)
+            continue;
+        fprintf(f, "    {");
+        c_string(f, c->sym->name);
+        fprintf(f, ", ");
+        if (c->dim)
+            c_string(f, c->dim);
+        else
+            fputs("NULL", f);
+        fprintf(f, ", ");
+        c_double(f, c->has_value ? c->value : NAN);
+        fprintf(f, "},    /* %s:%d */\n", m->source, c->line);
+    }
+    if (!nset)
+        fprintf(f, "    {NULL, NULL, 0.0}\n");
+    fprintf(f, "};\n\n");
+
+    fprintf(f, "/* initial values of the states (SI units) */\n");
+    fprintf(f, "static const mgrt_var model_states[] = {\n");
+    for (int i = 0; i < m->nstate; i++) {
+        const MState *s = &m->states[i];
+        fprintf(f, "    {");
+        c_string(f, s->sym->name);
+        fprintf(f, ", ");
+        if (s->dim)
+            c_string(f, s->dim);
+        else
+            fputs("NULL", f);
+        fprintf(f, ", ");
+        c_double(f, s->has_value ? s->value : NAN);
+        fprintf(f, "},\n");
+    }
+    if (!m->nstate)
+        fprintf(f, "    {NULL, NULL, 0.0}\n");
+    fprintf(f, "};\n\n");
+
+    emit_derive(&g);
+    emit_rhs(&g);
+    emit_output(&g);
+
+    /* the output lists */
+    int k = 0;
+    for (int i = 0; i < m->nlist; i++) {
+        const MList *l = &m->lists[i];
+        fprintf(f, "static const char *const list%d_names[] = {", i + 1);
+        for (int j = 0; j < l->ncol; j++) {
+            fputs(j ? ", " : "", f);
+            c_string(f, l->cols[j].header);
+        }
+        fprintf(f, "};\nstatic const char *const list%d_units[] = {", i + 1);
+        for (int j = 0; j < l->ncol; j++) {
+            fputs(j ? ", " : "", f);
+            c_string(f, l->cols[j].unit);
+        }
+        fprintf(f, "};\nstatic const double list%d_factors[] = {", i + 1);
+        for (int j = 0; j < l->ncol; j++) {
+            fputs(j ? ", " : "", f);
+            c_double(f, l->cols[j].factor);
+        }
+        fprintf(f, "};\n");
+    }
+    fprintf(f, "static const mgrt_list model_lists[] = {\n");
+    for (int i = 0; i < m->nlist; i++) {
+        fprintf(f, "    {%d, %d, %d, list%d_names, list%d_units, list%d_factors},\n", m->lists[i].ncol, k,
+                m->lists[i].plot, i + 1, i + 1, i + 1);
+        k += m->lists[i].ncol;
+    }
+    fprintf(f, "};\n\n");
+
+    fprintf(f, "static const mgrt_model model = {\n");
+    fprintf(f, "    .name = ");
+    c_string(f, m->name);
+    fprintf(f, ",\n    .source = ");
+    c_string(f, m->source);
+    fprintf(f, ",\n    .nconst = %d,\n    .consts = model_consts,\n", nset);
+    fprintf(f, "    .nderived = %d,\n    .derive = %s,\n", nderived, nderived ? "model_derive" : "NULL");
+    fprintf(f, "    .nstate = %d,\n    .states = model_states,\n", m->nstate);
+    fprintf(f, "    .rhs = model_rhs,\n    .jac = NULL,\n");
+    fprintf(f, "    .ncols = %d,\n    .output = model_output,\n", k);
+    fprintf(f, "    .nlist = %d,\n    .lists = model_lists,\n", m->nlist);
+    fprintf(f, "    .tInitial = ");
+    c_double(f, m->tInitial);
+    fprintf(f, ",\n    .tFinal = ");
+    c_double(f, m->has_tFinal ? m->tFinal : NAN);
+    fprintf(f, ",\n    .tStep = ");
+    c_double(f, m->tStep);
+    fprintf(f, ",\n    .absError = ");
+    c_double(f, m->absError);
+    fprintf(f, ",\n    .relError = ");
+    c_double(f, m->relError);
+    fprintf(f, ",\n};\n\nint main(int argc, char **argv)\n{\n    return mgrt_main(argc, argv, &model);\n}\n");
+    free(all.v);
+    free(g.nm.syms);
+    free(g.nm.ids);
+}

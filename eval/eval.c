@@ -1,0 +1,876 @@
+/* eval/eval.c - runs the statements in order: declarations, assignments,
+ * Solve, Input/Output lists, Save; the symbol table. */
+#include "eval_int.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- symbol table ---- */
+
+Ent *ev_lookup(Eval *ev, const char *name)
+{
+    if (!ev->tabcap)
+        return NULL;
+    for (size_t j = hash_name(name) & (ev->tabcap - 1); ev->tab[j]; j = (j + 1) & (ev->tabcap - 1))
+        if (name_eq(ev->tab[j]->name, name))
+            return ev->tab[j];
+    return NULL;
+}
+
+static void tab_insert(Eval *ev, Ent *e)
+{
+    if (2 * (ev->tabn + 1) > ev->tabcap) {
+        size_t cap = ev->tabcap ? 2 * ev->tabcap : 256;
+        Ent **t = arena_alloc(cap * sizeof *t);
+        for (size_t i = 0; i < ev->tabcap; i++)
+            if (ev->tab[i]) {
+                size_t j = hash_name(ev->tab[i]->name) & (cap - 1);
+                while (t[j])
+                    j = (j + 1) & (cap - 1);
+                t[j] = ev->tab[i];
+            }
+        ev->tab = t;
+        ev->tabcap = cap;
+    }
+    size_t j = hash_name(e->name) & (ev->tabcap - 1);
+    while (ev->tab[j])
+        j = (j + 1) & (ev->tabcap - 1);
+    ev->tab[j] = e;
+    ev->tabn++;
+}
+
+static const char *const reserved[] = {"t", "pi", "System", "Newtonian", NULL};
+
+int ev_reserved(Eval *ev, const char *name, Loc loc)
+{
+    (void)ev;
+    int bad = kw_lookup(name) != KW_NONE;
+    for (int i = 0; reserved[i] && !bad; i++)
+        bad = name_eq(name, reserved[i]);
+    if (bad) {
+        const char *spelt = name;
+        for (int i = 0; reserved[i]; i++)
+            if (name_eq(name, reserved[i]))
+                spelt = reserved[i];
+        if (kw_lookup(name) != KW_NONE)
+            spelt = kw_name(kw_lookup(name));
+        diag_error(loc, "'%s' is a reserved name", spelt);
+        return 1;
+    }
+    return 0;
+}
+
+/* A new entity; reports a clash with an existing one (and returns NULL). */
+Ent *ev_declare(Eval *ev, const char *name, Loc loc, EntKind kind)
+{
+    if (ev_reserved(ev, name, loc))
+        return NULL;
+    Ent *old = ev_lookup(ev, name);
+    if (old) {
+        if (old->kind == E_FAILED) {
+            old->kind = kind;
+            old->loc = loc;
+            return old;
+        }
+        diag_error(loc, "'%s' is already declared (as '%s' at line %d)", name, old->name, old->loc.line);
+        return NULL;
+    }
+    Ent *e = arena_alloc(sizeof *e);
+    e->kind = kind;
+    e->name = arena_strdup(name);
+    e->loc = loc;
+    if (kind != E_FAILED) {
+        SymKind sk = kind == E_CONST ? SYM_CONST : kind == E_NAME ? SYM_NAME : kind == E_SPEC ? SYM_SPEC : SYM_VAR;
+        e->d[0] = sym_new(name, sk, 0, NULL);
+        e->d[0]->user = e;
+    }
+    tab_insert(ev, e);
+    vec_push(&ev->ents, e);
+    return e;
+}
+
+/* mark a name that a failed statement would have defined */
+static void mark_failed(Eval *ev, const char *name, Loc loc)
+{
+    if (!ev_lookup(ev, name)) {
+        Ent *e = ev_declare(ev, name, loc, E_FAILED);
+        (void)e;
+    }
+}
+
+static Sym *deriv_hook(Sym *s)
+{
+    Ent *e = s->user;
+    if (!e || s->order >= MAX_ORDER)
+        return NULL;
+    return ev_deriv_sym(e, s->order + 1);
+}
+
+/* ---- units ---- */
+
+int ev_unit(Eval *ev, AstUnit *u, UnitValue *out)
+{
+    (void)ev;
+    switch (u->kind) {
+    case UN_NAME: {
+        if (unit_lookup(u->name, out))
+            return 1;
+        char msg[256];
+        diag_error(u->loc, "%s", unit_unknown_message(u->name, msg, sizeof msg));
+        return 0;
+    }
+    case UN_ONE:
+        if (strcmp(u->name, "1") != 0) {
+            diag_error(u->loc, "a unit must start with a unit name or 1");
+            return 0;
+        }
+        return unit_parse("1", out, NULL, 0);
+    case UN_MUL:
+    case UN_DIV: {
+        UnitValue a, b;
+        if (!ev_unit(ev, u->a, &a) || !ev_unit(ev, u->b, &b))
+            return 0;
+        *out = u->kind == UN_MUL ? unit_mul(a, b) : unit_div(a, b);
+        return 1;
+    }
+    case UN_POW: {
+        UnitValue a;
+        if (!ev_unit(ev, u->a, &a))
+            return 0;
+        if (u->den <= 0) {
+            diag_error(u->loc, "malformed unit exponent");
+            return 0;
+        }
+        *out = unit_pow(a, u->num, u->den);
+        return 1;
+    }
+    }
+    unreachable();
+}
+
+/* ---- responses ---- */
+
+static const char *marks_name(Ent *e, int k)
+{
+    return ev_deriv_sym(e, k)->name;
+}
+
+static void respond(Eval *ev, const char *name, Ex *value)
+{
+    tr_response(ev, name, ex_to_text(value));
+}
+
+/* ---- declarations ---- */
+
+/* the name and marks of a declaration target: NAME, NAME'', RANGE, RANGE'' */
+typedef struct Target { Ast *name; Ast *range; int marks; } Target;
+
+static int decl_target(Ast *a, Target *t)
+{
+    t->marks = 0;
+    t->range = NULL;
+    if (a->kind == AST_MARK) {
+        t->marks = a->marks;
+        a = a->a;
+    }
+    if (a->kind == AST_RANGE) {
+        t->range = a;
+        a = a->a;
+    }
+    t->name = a;
+    return a->kind == AST_NAME && a->suffix == 0;
+}
+
+/* the names a range declares: q{1:3} -> q1 q2 q3 */
+static int range_names(Ast *r, const char *base, char ***out)
+{
+    if (r->nargs != 2) {
+        diag_error(r->loc, "'two-dimensional range' is not supported by this version of mgc");
+        return -1;
+    }
+    double lo = r->args[0]->num, hi = r->args[1]->num;
+    if (lo != floor(lo) || hi != floor(hi) || lo < 0 || hi < lo) {
+        diag_error(r->loc, "a range needs integer bounds with the first no larger than the second");
+        return -1;
+    }
+    if (hi - lo + 1 > 10000) {
+        diag_error(r->loc, "range too large");
+        return -1;
+    }
+    int n = (int)(hi - lo + 1);
+    char **v = arena_alloc((size_t)n * sizeof *v);
+    for (int i = 0; i < n; i++)
+        v[i] = arena_printf("%s%d", base, (int)lo + i);
+    *out = v;
+    return n;
+}
+
+static void define_deriv(Eval *ev, Ent *e, int k, Ex *value, Stmt *s, int op, Loc loc)
+{
+    if (e->def[k] && op == '=')
+        diag_warning(loc, "'%s' is redefined; use ':=' to redefine on purpose", marks_name(e, k));
+    e->def[k] = value;
+    e->def_line[k] = s->line;
+    e->def_text[k] = ast_source_raw(s->loc);
+    ex_defs_changed();
+    respond(ev, marks_name(e, k), value);
+}
+
+static void declare_constant(Eval *ev, AstItem *it)
+{
+    Target t;
+    if (!decl_target(it->target, &t) || t.marks) {
+        diag_error(it->target->loc, t.marks ? "a constant has no time derivative" : "a constant needs a name");
+        return;
+    }
+    if (t.range) {
+        if (it->value) {
+            diag_error(it->eq_loc, "a range of constants cannot be given a value");
+            return;
+        }
+        char **names;
+        int n = range_names(t.range, t.name->text, &names);
+        for (int i = 0; i < n; i++)
+            ev_declare(ev, names[i], t.name->loc, E_CONST);
+        return;
+    }
+    LowerCtx lc = {0};
+    Ex *v = NULL;
+    if (it->value) {
+        v = ev_lower(ev, it->value, &lc);
+        if (!v) {
+            mark_failed(ev, t.name->text, t.name->loc);
+            return;
+        }
+    }
+    Ent *e = ev_declare(ev, t.name->text, t.name->loc, E_CONST);
+    if (!e || !v)
+        return;
+    if (ev_literal(v)) {
+        double x;
+        ev_numeric(ev, v, &x, NULL);
+        double f = 1;
+        if (it->unit) {
+            UnitValue u;
+            if (!ev_unit(ev, it->unit, &u))
+                return;
+            f = u.factor;
+            e->dim_known = 1;
+            e->dim = u.dim;
+        }
+        if (!isfinite(x)) {
+            diag_error(it->value->loc, "number out of range");
+            return;
+        }
+        e->has_value = 1;
+        e->value = x * f;
+    } else {
+        if (it->unit) {
+            diag_error(it->unit->loc, "a unit may only follow a numeric value");
+            return;
+        }
+        e->cdef = v;
+        respond(ev, e->name, v);
+    }
+}
+
+static void declare_variable(Eval *ev, AstItem *it, EntKind kind, Stmt *s)
+{
+    Target t;
+    if (!decl_target(it->target, &t)) {
+        diag_error(it->target->loc, "a %s needs a name", kind == E_VAR ? "variable" : "specified quantity");
+        return;
+    }
+    if (it->unit) {
+        diag_error(it->unit->loc, "a unit may only follow a numeric value");
+        return;
+    }
+    if (t.marks > MAX_ORDER) {
+        diag_error(t.name->loc, "expression too large");
+        return;
+    }
+    if (t.range) {
+        if (it->value) {
+            diag_error(it->eq_loc, "a range of variables cannot be given a definition");
+            return;
+        }
+        char **names;
+        int n = range_names(t.range, t.name->text, &names);
+        for (int i = 0; i < n; i++) {
+            Ent *e = ev_declare(ev, names[i], t.name->loc, kind);
+            if (e)
+                e->order = t.marks;
+        }
+        return;
+    }
+    Ent *e = ev_declare(ev, t.name->text, t.name->loc, kind);
+    if (!e)
+        return;
+    e->order = t.marks;
+    if (it->value) {
+        LowerCtx lc = {0};
+        Ex *v = ev_lower(ev, it->value, &lc);
+        if (v)
+            define_deriv(ev, e, kind == E_SPEC ? 0 : t.marks, v, s, '=', it->eq_loc);
+    }
+}
+
+static void output_list(Eval *ev, Stmt *s, int plot)
+{
+    int bad = 0;
+    for (int i = 0; i < s->nitems; i++) {
+        AstItem *it = s->items[i];
+        if (it->value) {
+            const char *name = it->target->kind == AST_NAME ? it->target->text : ast_source_text(it->target->loc);
+            diag_error(it->eq_loc, "'=' is not allowed in an Output list; define '%s' in its own statement first", name);
+            if (it->target->kind == AST_NAME)
+                mark_failed(ev, it->target->text, it->target->loc);
+            bad = 1;
+        }
+    }
+    if (bad)
+        return;
+    OutList *o = arena_alloc(sizeof *o);
+    o->stmt = s;
+    o->plot = plot;
+    vec_push(&ev->outlists, o);
+}
+
+static void input_list(Eval *ev, Stmt *s)
+{
+    for (int i = 0; i < s->nitems; i++) {
+        AstItem *it = s->items[i];
+        Ast *t = it->target;
+        Ast *n = t->kind == AST_MARK ? t->a : t;
+        if (n->kind != AST_NAME || n->suffix || !it->value) {
+            diag_error(it->loc, "Input expects name = value");
+            continue;
+        }
+        if (name_eq(n->text, "tFinal")) {
+            ev->saw_tfinal = 1;
+            ev->tfinal_loc = it->loc;
+        }
+        InputItem *in = arena_alloc(sizeof *in);
+        in->item = it;
+        in->stmt = s;
+        vec_push(&ev->inputs, in);
+    }
+}
+
+static int is_kg_m_s(const char *name, const char *want)
+{
+    UnitValue u, w;
+    if (!unit_lookup(name, &u) || !unit_lookup(want, &w))
+        return 0;
+    return u.factor == 1 && udim_eq(u.dim, w.dim);
+}
+
+static void unit_system(Eval *ev, Stmt *s)
+{
+    (void)ev;
+    static const char *const want[3] = {"kg", "m", "s"};
+    int ok = s->nitems == 3;
+    for (int i = 0; ok && i < 3; i++) {
+        Ast *t = s->items[i]->target;
+        ok = t->kind == AST_NAME && !s->items[i]->value && !s->items[i]->unit && is_kg_m_s(t->text, want[i]);
+    }
+    if (!ok)
+        diag_error(s->kw_loc, "only the kg, m, s unit system is supported");
+}
+
+static void keyword_stmt(Eval *ev, Stmt *s)
+{
+    switch (s->kw) {
+    case KW_CONSTANT: case KW_CONSTANTS:
+        for (int i = 0; i < s->nitems; i++)
+            declare_constant(ev, s->items[i]);
+        return;
+    case KW_VARIABLE: case KW_VARIABLES:
+        for (int i = 0; i < s->nitems; i++)
+            declare_variable(ev, s->items[i], E_VAR, s);
+        return;
+    case KW_SPECIFIED:
+        for (int i = 0; i < s->nitems; i++)
+            declare_variable(ev, s->items[i], E_SPEC, s);
+        return;
+    case KW_INPUT:
+        input_list(ev, s);
+        return;
+    case KW_OUTPUT:
+        output_list(ev, s, 0);
+        return;
+    case KW_OUTPUTPLOT:
+        output_list(ev, s, 1);
+        return;
+    case KW_SETUNITSYSTEM: case KW_UNITSYSTEM:
+        unit_system(ev, s);
+        return;
+    case KW_NEWTONIANFRAME: case KW_NEWTONIAN: case KW_RIGIDFRAME: case KW_RIGIDFRAMES:
+    case KW_RIGIDBODY: case KW_RIGIDBODIES: case KW_PARTICLE: case KW_PARTICLES:
+    case KW_POINT: case KW_POINTS:
+        diag_error(s->kw_loc, "'%s' is not supported by this version of mgc", kw_name(s->kw));
+        for (int i = 0; i < s->nitems; i++) {
+            Ast *t = s->items[i]->target;
+            if (t->kind == AST_CALL)
+                mark_failed(ev, t->text, t->name_loc);
+            else if (t->kind == AST_NAME)
+                mark_failed(ev, t->text, t->loc);
+        }
+        return;
+    case KW_ODE: case KW_SAVE: case KW_QUIT: case KW_NONE: case KW_COUNT:
+        break;
+    }
+    unreachable();
+}
+
+/* ---- assignments ---- */
+
+static void assign(Eval *ev, Stmt *s)
+{
+    Ast *lhs = s->lhs;
+    int marks = 0;
+    Ast *n = lhs;
+    if (n->kind == AST_MARK) {
+        marks = n->marks;
+        n = n->a;
+    }
+    if (n->kind != AST_NAME || n->suffix) {
+        const char *what = n->kind == AST_INDEX ? "assignment to an array element"
+                         : n->kind == AST_NAME ? "vector assignment" : NULL;
+        if (what)
+            diag_error(lhs->loc, "'%s' is not supported by this version of mgc", what);
+        else
+            diag_error(lhs->loc, "the left side of '=' must be a name");
+        return;
+    }
+    if (ev_reserved(ev, n->text, n->loc))
+        return;
+    Ent *e = ev_lookup(ev, n->text);
+    LowerCtx lc = {0};
+    Ex *v = ev_lower(ev, s->rhs, &lc);
+    if (!v) {
+        if (!e)
+            mark_failed(ev, n->text, n->loc);
+        return;
+    }
+    if (e && e->kind == E_FAILED)
+        return;
+    if (!e) {
+        if (marks) {
+            diag_error(n->loc, "'%s' is not declared", n->text);
+            return;
+        }
+        e = ev_declare(ev, n->text, n->loc, E_NAME);
+        e->d[0]->def = v;
+        e->def[0] = v;
+        e->def_line[0] = s->line;
+        e->def_text[0] = ast_source_raw(s->loc);
+        respond(ev, e->name, v);
+        return;
+    }
+    switch (e->kind) {
+    case E_NAME:
+        if (marks) {
+            diag_error(lhs->loc, "'%s' is an assigned quantity; its derivatives follow from its definition", e->name);
+            return;
+        }
+        if (s->op == '=')
+            diag_warning(n->loc, "'%s' is redefined; use ':=' to redefine on purpose", e->name);
+        if (ex_depends_on(v, e->d[0])) {
+            diag_error(s->rhs->loc, "'%s' is defined in terms of itself", e->name);
+            return;
+        }
+        e->d[0]->def = v;
+        e->def[0] = v;
+        e->def_line[0] = s->line;
+        e->def_text[0] = ast_source_raw(s->loc);
+        ex_defs_changed();
+        respond(ev, e->name, v);
+        return;
+    case E_CONST:
+        if (marks) {
+            diag_error(lhs->loc, "'%s' is a constant; it has no time derivative", e->name);
+            return;
+        }
+        if ((e->has_value || e->cdef) && s->op == '=')
+            diag_warning(n->loc, "'%s' is a constant with a value; the assignment replaces it", e->name);
+        e->kind = E_NAME;
+        e->d[0]->kind = SYM_NAME;
+        e->d[0]->def = v;
+        e->def[0] = v;
+        e->def_line[0] = s->line;
+        e->def_text[0] = ast_source_raw(s->loc);
+        e->has_value = 0;
+        e->cdef = NULL;
+        ex_defs_changed();
+        respond(ev, e->name, v);
+        return;
+    case E_VAR:
+    case E_SPEC:
+        if (marks > e->order) {
+            char q[MAX_ORDER + 2];
+            int k = marks <= MAX_ORDER ? marks : MAX_ORDER;
+            memset(q, '\'', (size_t)k);
+            q[k] = 0;
+            diag_error(lhs->loc, "'%s%s' is not declared; declare Variable %s%s", e->name, q, e->name, q);
+            return;
+        }
+        define_deriv(ev, e, marks, v, s, s->op, n->loc);
+        return;
+    case E_FAILED:
+        return;
+    }
+}
+
+/* ---- Solve ---- */
+
+typedef struct Unknown { Ent *e; int k; Sym *sym; Loc loc; } Unknown;
+
+static int resolve_unknown(Eval *ev, Ast *a, Unknown *u)
+{
+    int marks = 0;
+    Ast *n = a;
+    if (n->kind == AST_MARK) {
+        marks = n->marks;
+        n = n->a;
+    }
+    if (n->kind != AST_NAME || n->suffix) {
+        diag_error(a->loc, "Solve expects the names of the unknowns");
+        return 0;
+    }
+    Ent *e = ev_lookup(ev, n->text);
+    if (!e) {
+        diag_error(n->loc, "'%s' is not declared", n->text);
+        return 0;
+    }
+    if (e->kind == E_FAILED)
+        return 0;
+    if ((e->kind != E_VAR && e->kind != E_SPEC) || marks > e->order || marks > MAX_ORDER) {
+        diag_error(a->loc, "'%s' cannot be solved for: it is not a variable, a derivative or a specified quantity",
+                   ast_source_text(a->loc));
+        return 0;
+    }
+    u->e = e;
+    u->k = marks;
+    u->sym = ev_deriv_sym(e, marks);
+    u->loc = a->loc;
+    return 1;
+}
+
+typedef struct ZeroSet { Unknown *u; int n; } ZeroSet;
+
+static Ex *zero_unknowns(Sym *s, void *ctx)
+{
+    ZeroSet *z = ctx;
+    for (int i = 0; i < z->n; i++)
+        if (z->u[i].sym == s)
+            return ex_zero;
+    if (s->kind == SYM_NAME && s->def) {
+        for (int i = 0; i < z->n; i++)
+            if (ex_depends_on(s->def, z->u[i].sym))
+                return ex_subst(s->def, zero_unknowns, ctx);
+    }
+    return NULL;
+}
+
+/* eqs: lowered equations (= 0).  Solves symbolically; NULL on error. */
+static Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc where)
+{
+    (void)ev;
+    Ex **A = xmalloc((size_t)(n * n) * sizeof *A);
+    Ex **b = xmalloc((size_t)n * sizeof *b);
+    ZeroSet z = {u, n};
+    for (int i = 0; i < n; i++) {
+        for (int j = 0; j < n; j++) {
+            Ex *a = ex_diff(eqs[i], u[j].sym);
+            for (int k = 0; k < n; k++) {
+                Ex *dd = ex_diff(a, u[k].sym);
+                if (!ex_is_zero(dd) && !expr_is_zero_numeric(dd, 3)) {
+                    if (n == 1)
+                        diag_error(eqloc[i], "the equation is not linear in '%s'", u[k].sym->name);
+                    else
+                        diag_error(eqloc[i], "equation %d is not linear in '%s'", i + 1, u[k].sym->name);
+                    free(A);
+                    free(b);
+                    return NULL;
+                }
+            }
+            A[i * n + j] = ex_subst(a, zero_unknowns, &z);
+        }
+        b[i] = ex_neg(ex_subst(eqs[i], zero_unknowns, &z));
+    }
+    /* Gaussian elimination on structurally non-zero pivots */
+    int *perm = xmalloc((size_t)n * sizeof *perm);
+    for (int i = 0; i < n; i++)
+        perm[i] = i;
+    for (int c = 0; c < n; c++) {
+        int p = -1;
+        for (int r = c; r < n; r++)
+            if (!ex_is_zero(A[r * n + c]) && !expr_is_zero_numeric(A[r * n + c], 2)) {
+                p = r;
+                break;
+            }
+        if (p < 0) {
+            char names[512] = "";
+            for (int j = 0; j < n; j++) {
+                size_t l = strlen(names);
+                snprintf(names + l, sizeof names - l, "%s'%s'", j ? ", " : "", u[j].sym->name);
+            }
+            diag_error(where, "cannot solve for %s: the coefficient matrix is singular", names);
+            free(A);
+            free(b);
+            free(perm);
+            return NULL;
+        }
+        if (p != c) {
+            for (int j = 0; j < n; j++) {
+                Ex *t = A[c * n + j];
+                A[c * n + j] = A[p * n + j];
+                A[p * n + j] = t;
+            }
+            Ex *t = b[c];
+            b[c] = b[p];
+            b[p] = t;
+        }
+        for (int r = c + 1; r < n; r++) {
+            if (ex_is_zero(A[r * n + c]))
+                continue;
+            Ex *f = ex_div(A[r * n + c], A[c * n + c]);
+            for (int j = c; j < n; j++)
+                A[r * n + j] = ex_sub(A[r * n + j], ex_mul(f, A[c * n + j]));
+            b[r] = ex_sub(b[r], ex_mul(f, b[c]));
+        }
+    }
+    Ex **x = arena_alloc((size_t)n * sizeof *x);
+    for (int i = n - 1; i >= 0; i--) {
+        Ex *s = b[i];
+        for (int j = i + 1; j < n; j++)
+            s = ex_sub(s, ex_mul(A[i * n + j], x[j]));
+        x[i] = ex_div(s, A[i * n + i]);
+    }
+    free(A);
+    free(b);
+    free(perm);
+    return x;
+}
+
+static void solve_stmt(Eval *ev, Stmt *s, Ast *call)
+{
+    if (call->nargs < 2) {
+        diag_error(call->name_loc, "Solve expects equations and the unknowns to solve for");
+        return;
+    }
+    Ast *eqa = call->args[0];
+    LowerCtx lc = {0};
+    Ex *eq;
+    if (eqa->kind == AST_EQ) {
+        Ex *l = ev_lower(ev, eqa->a, &lc), *r = ev_lower(ev, eqa->b, &lc);
+        if (!l || !r)
+            return;
+        eq = ex_sub(l, r);
+    } else {
+        eq = ev_lower(ev, eqa, &lc);
+        if (!eq)
+            return;
+    }
+    int n = call->nargs - 1;
+    Unknown *u = arena_alloc((size_t)n * sizeof *u);
+    for (int i = 0; i < n; i++)
+        if (!resolve_unknown(ev, call->args[i + 1], &u[i]))
+            return;
+    if (n != 1) {
+        diag_error(call->name_loc, "1 equation but %d unknowns", n);
+        return;
+    }
+    Ex *eqs[1] = {eq};
+    Loc locs[1] = {eqa->loc};
+    Ex **x = solve_linear(ev, eqs, locs, n, u, call->name_loc);
+    if (!x)
+        return;
+    for (int i = 0; i < n; i++)
+        define_deriv(ev, u[i].e, u[i].k, x[i], s, '=', u[i].loc);
+}
+
+static void expr_stmt(Eval *ev, Stmt *s)
+{
+    Ast *a = s->rhs;
+    if (a->kind == AST_NAME && ev_is_ignored_cmd(a->text)) {
+        diag_warning(a->loc, "'%s' is ignored by mgc", a->text);
+        return;
+    }
+    if (a->kind == AST_CALL) {
+        if (ev_is_ignored_cmd(a->text)) {
+            diag_warning(a->name_loc, "'%s' is ignored by mgc", a->text);
+            return;
+        }
+        if (name_eq(a->text, "Solve")) {
+            solve_stmt(ev, s, a);
+            return;
+        }
+        if (name_eq(a->text, "Echo")) {
+            for (int i = 0; i < a->nargs; i++) {
+                LowerCtx lc = {0};
+                Ex *v = ev_lower(ev, a->args[i], &lc);
+                if (v)
+                    respond(ev, ast_source_text(a->args[i]->loc), v);
+            }
+            return;
+        }
+        static const char *const later[] = {"SolveDt", "Constrain", "SetGeneralizedSpeed", "SetGeneralizedSpeeds",
+                                            "SetGeneralizedCoordinate", "SetGeneralizedCoordinates", NULL};
+        for (int i = 0; later[i]; i++)
+            if (name_eq(a->text, later[i])) {
+                diag_error(a->name_loc, "'%s' is not supported by this version of mgc", later[i]);
+                return;
+            }
+    }
+    LowerCtx lc = {0};
+    Ex *v = ev_lower(ev, a, &lc);
+    if (v)
+        respond(ev, ast_source_text(a->loc), v);
+}
+
+static void save_stmt(Eval *ev, Stmt *s)
+{
+    const char *stem = s->stem;
+    size_t n = stem ? strlen(stem) : 0;
+    int html = n > 5 && name_eq(stem + n - 5, ".html");
+    int all = n > 4 && name_eq(stem + n - 4, ".all");
+    if (!all && !html) {
+        if (n > 4 && name_eq(stem + n - 4, ".txt"))
+            diag_error(s->stem_loc, "'Save NAME.txt' is not supported by this version of mgc");
+        else
+            diag_error(stem ? s->stem_loc : s->kw_loc, "Save expects NAME.all or NAME.html");
+        return;
+    }
+    tr_finish(ev);
+    FILE *f = fopen(stem, "w");
+    if (!f) {
+        diag_error(s->stem_loc, "cannot write '%s'", stem);
+        return;
+    }
+    if (html) {
+        fputs("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>", f);
+        fputs(stem, f);
+        fputs("</title></head><body>\n<pre>\n", f);
+        for (size_t i = 0; i < ev->trn; i++) {
+            char c = ev->tr[i];
+            if (c == '&')
+                fputs("&amp;", f);
+            else if (c == '<')
+                fputs("&lt;", f);
+            else if (c == '>')
+                fputs("&gt;", f);
+            else
+                fputc(c, f);
+        }
+        fputs("</pre>\n</body></html>\n", f);
+    } else {
+        fwrite(ev->tr, 1, ev->trn, f);
+    }
+    fclose(f);
+}
+
+static void exec(Eval *ev, Stmt *s)
+{
+    switch (s->kind) {
+    case ST_KEYWORD: keyword_stmt(ev, s); return;
+    case ST_ASSIGN: assign(ev, s); return;
+    case ST_EXPR: expr_stmt(ev, s); return;
+    case ST_ODE:
+        if (ev->ode) {
+            diag_error(s->kw_loc, "only one ODE statement per file is supported");
+            return;
+        }
+        if (s->nargs) {
+            diag_error(s->kw_loc, "'ODE with equations' is not supported by this version of mgc");
+            return;
+        }
+        ev->ode = s;
+        return;
+    case ST_SAVE: save_stmt(ev, s); return;
+    case ST_QUIT: return;
+    }
+}
+
+/* Every variable of declared order >= 1 has a defined derivative (implicit ODE). */
+static int all_defined(Eval *ev)
+{
+    int any = 0;
+    for (int i = 0; i < ev->ents.n; i++) {
+        Ent *e = ev->ents.v[i];
+        if (e->kind != E_VAR || e->order < 1)
+            continue;
+        int def = 0;
+        for (int k = 0; k <= e->order; k++)
+            def |= e->def[k] != NULL;
+        if (!def)
+            return 0;
+        any = 1;
+    }
+    return any;
+}
+
+static const char *first_undefined(Eval *ev)
+{
+    for (int i = 0; i < ev->ents.n; i++) {
+        Ent *e = ev->ents.v[i];
+        if (e->kind != E_VAR || e->order < 1)
+            continue;
+        int def = 0;
+        for (int k = 0; k <= e->order; k++)
+            def |= e->def[k] != NULL;
+        if (!def)
+            return marks_name(e, e->order);
+    }
+    return NULL;
+}
+
+EvalResult eval_program(Program *prog, const EvalOptions *opt)
+{
+    Eval ev = {0};
+    ev.opt = opt;
+    ev.prog = prog;
+    ex_init();
+    ex_set_deriv_hook(deriv_hook);
+    for (int i = 0; i < prog->nstmts && !diag_too_many(); i++) {
+        Stmt *s = prog->stmts[i];
+        tr_echo_through(&ev, s->line);
+        ev.silent = s->silent;
+        ev.cur = s;
+        if (ev.ode && s->kind != ST_SAVE && s->kind != ST_QUIT) {
+            diag_warning(s->loc, "statement after ODE has no effect on '%s'",
+                         ev.ode->stem ? ev.ode->stem : opt->base);
+            continue;
+        }
+        exec(&ev, s);
+    }
+    tr_echo_through(&ev, prog->quit_line ? prog->quit_line : 1 << 30);
+    tr_finish(&ev);
+    ev.silent = 0;
+
+    EvalResult res = {NULL, 0};
+    Stmt *ode = ev.ode;
+    Stmt implicit = {0};
+    if (!ode && !diag_too_many() && ev.saw_tfinal) {
+        if (all_defined(&ev)) {
+            implicit.kind = ST_ODE;
+            implicit.loc = ev.tfinal_loc;
+            ode = &implicit;
+        } else {
+            const char *u = first_undefined(&ev);
+            diag_warning(ev.tfinal_loc, "no program is written: there is no ODE statement, and no equation defines '%s'",
+                         u ? u : "?");
+        }
+    }
+    if (ode && !diag_too_many())
+        res.model = ev_build_model(&ev, ode, opt->out_name);
+    diag_flush_deferred();
+    if (opt->echo)
+        fwrite(ev.tr, 1, ev.trn, stdout);
+    free(ev.tr);
+    res.errors = diag_error_count();
+    return res;
+}

@@ -1,0 +1,27 @@
+/* eval/eval.h - runs the statements of a parsed script in order
+ * (MotionGenesis is sequential): symbol table, definitions, the echo
+ * transcript, and the model at the ODE statement. */
+#ifndef MGC_EVAL_H
+#define MGC_EVAL_H
+
+#include "ast.h"
+#include "model.h"
+
+typedef enum UnitsMode { UNITS_ERROR, UNITS_WARN, UNITS_OFF } UnitsMode;
+
+typedef struct EvalOptions {
+    const char *path;           /* the script as named on the command line */
+    const char *base;           /* its base name without directory and extension */
+    const char *out_name;       /* -o NAME, or NULL */
+    UnitsMode units;
+    int echo;                   /* print the transcript on stdout */
+} EvalOptions;
+
+typedef struct EvalResult {
+    Model *model;               /* NULL for a derivation (no ODE) */
+    int errors;
+} EvalResult;
+
+EvalResult eval_program(Program *prog, const EvalOptions *opt);
+
+#endif

@@ -1,0 +1,88 @@
+/* eval/eval_int.h - eval's internal data: entities, the symbol table, the
+ * transcript.  Only the files of eval/ include this. */
+#ifndef MGC_EVAL_INT_H
+#define MGC_EVAL_INT_H
+
+#include "eval.h"
+#include "units.h"
+
+typedef enum EntKind {
+    E_CONST, E_VAR, E_SPEC, E_NAME, E_FAILED
+} EntKind;
+
+enum { MAX_ORDER = 16 };
+
+typedef struct Ent {
+    EntKind kind;
+    const char *name;           /* as declared */
+    Loc loc;                    /* declaration */
+    int order;                  /* declared order (VAR, SPEC) */
+    Sym *d[MAX_ORDER + 1];      /* d[k]: symbol of the k-th derivative (created on demand) */
+    Ex *def[MAX_ORDER + 1];     /* definitions (VAR, SPEC): of x^(k); NAME: def[0] */
+    int def_line[MAX_ORDER + 1];
+    const char *def_text[MAX_ORDER + 1];
+    /* constants */
+    int has_value;
+    double value;               /* SI */
+    Ex *cdef;                   /* expression constant */
+    /* dimensions (units issue): known when dim_known */
+    int dim_known;
+    UDim dim;
+    int used;
+} Ent;
+
+typedef struct InputItem { AstItem *item; Stmt *stmt; } InputItem;
+typedef struct OutList { Stmt *stmt; int plot; } OutList;
+
+typedef struct Eval {
+    const EvalOptions *opt;
+    Program *prog;
+    /* symbol table: open addressing on the case-folded name */
+    Ent **tab;
+    size_t tabcap, tabn;
+    PtrVec ents;                /* declaration order */
+    /* Input and Output lists, resolved at the ODE statement */
+    PtrVec inputs;              /* InputItem* */
+    PtrVec outlists;            /* OutList* */
+    Stmt *ode;                  /* the ODE statement, once seen */
+    int after_ode_warned;
+    Loc tfinal_loc;
+    int saw_tfinal;
+    /* transcript */
+    char *tr;
+    size_t trn, trcap;
+    int counter;                /* the (n) counter */
+    int echoed_line;            /* last physical line echoed */
+    int pending_blank;          /* the last echoed line has responses */
+    int silent;                 /* the current statement ends with ';' */
+    Stmt *cur;
+} Eval;
+
+/* symbol table */
+Ent *ev_lookup(Eval *ev, const char *name);
+Ent *ev_declare(Eval *ev, const char *name, Loc loc, EntKind kind);
+int  ev_reserved(Eval *ev, const char *name, Loc loc);
+Sym *ev_deriv_sym(Ent *e, int k);
+
+/* transcript */
+void tr_echo_through(Eval *ev, int line);
+void tr_response(Eval *ev, const char *name, const char *value);
+void tr_finish(Eval *ev);
+void tr_put(Eval *ev, const char *s);
+
+/* lowering */
+typedef struct LowerCtx { int failed; int quiet_unknown; } LowerCtx;
+Ex *ev_lower(Eval *ev, Ast *a, LowerCtx *lc);
+Ex *ev_apply_defs(Eval *ev, Ex *e);
+int ev_numeric(Eval *ev, Ex *e, double *out, const char **missing);
+Ex *ev_subst_one(Ex *e, Sym *s, Ex *v);
+int ev_is_ignored_cmd(const char *name);
+int ev_literal(Ex *e);                  /* only numbers, pi and functions of them */
+
+/* units */
+int ev_unit(Eval *ev, AstUnit *u, UnitValue *out);
+
+/* the ODE statement */
+Model *ev_build_model(Eval *ev, Stmt *ode, const char *name);
+
+#endif

@@ -1,0 +1,496 @@
+/* eval/lower.c - syntax tree to symbolic expressions: names resolved,
+ * definitions substituted (language.md 1.4), built-in functions (section 8),
+ * and the symbolic commands that are expressions (D, Dt, Explicit, ...). */
+#include "eval_int.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* The next derivative of a variable's or specified's symbol (for Dt). */
+Sym *ev_deriv_sym(Ent *e, int k)
+{
+    if (k > MAX_ORDER)
+        k = MAX_ORDER;
+    if (!e->d[k]) {
+        char *name = arena_alloc(strlen(e->name) + (size_t)k + 1);
+        strcpy(name, e->name);
+        memset(name + strlen(e->name), '\'', (size_t)k);
+        Sym *s = sym_new(name, e->kind == E_SPEC ? SYM_SPEC : SYM_VAR, k, e->d[0]);
+        s->user = e;
+        e->d[k] = s;
+        if (k > 0 && e->d[k - 1])
+            e->d[k - 1]->deriv = s;
+    }
+    return e->d[k];
+}
+
+/* substitute every current definition of a derivative (and of dependent
+ * variables and specified quantities), recursively */
+static Ex *defs_map(Sym *s, void *ctx)
+{
+    Eval *ev = ctx;
+    if (s->kind != SYM_VAR && s->kind != SYM_SPEC)
+        return NULL;
+    Ent *e = s->user;
+    if (!e || s->order > MAX_ORDER)
+        return NULL;
+    if (e->def[s->order])
+        return ev_apply_defs(ev, e->def[s->order]);
+    /* a derivative above a defined one: differentiate the definition */
+    for (int k = s->order - 1; k >= 0; k--)
+        if (e->def[k]) {
+            Ex *d = e->def[k];
+            for (int j = k; j < s->order; j++)
+                d = ex_dt(ev_apply_defs(ev, d));
+            return ev_apply_defs(ev, d);
+        }
+    return NULL;
+}
+
+Ex *ev_apply_defs(Eval *ev, Ex *e)
+{
+    return ex_subst(e, defs_map, ev);
+}
+
+/* values of constants with numbers, for constant expressions */
+typedef struct NumCtx { const char *missing; } NumCtx;
+
+static double const_value(Sym *s, void *ctx)
+{
+    NumCtx *nc = ctx;
+    Ent *e = s->user;
+    if (s->kind == SYM_PI)
+        return 3.14159265358979323846;
+    if (s->kind == SYM_CONST && e && e->has_value)
+        return e->value;
+    if (s->kind == SYM_CONST && e && e->cdef)
+        return ex_eval(e->cdef, const_value, ctx);
+    if (!nc->missing)
+        nc->missing = s->name;
+    return NAN;
+}
+
+int ev_numeric(Eval *ev, Ex *e, double *out, const char **missing)
+{
+    (void)ev;
+    NumCtx nc = {NULL};
+    double v = ex_eval(ex_explicit(e), const_value, &nc);
+    if (missing)
+        *missing = nc.missing;
+    if (nc.missing)
+        return 0;
+    *out = v;
+    return 1;
+}
+
+/* is e free of everything but numbers and pi? */
+static int is_literal(Ex *e)
+{
+    switch (e->kind) {
+    case EX_NUM: return 1;
+    case EX_SYM: return e->u.sym->kind == SYM_PI;
+    case EX_ADD:
+        for (int i = 0; i < e->u.add.n; i++)
+            if (!is_literal(e->u.add.terms[i]))
+                return 0;
+        return 1;
+    case EX_MUL:
+        for (int i = 0; i < e->u.mul.n; i++)
+            if (!is_literal(e->u.mul.bases[i]))
+                return 0;
+        return 1;
+    case EX_POW: return is_literal(e->u.pow.base) && is_literal(e->u.pow.exp);
+    case EX_FN:
+        for (int i = 0; i < e->u.fn.n; i++)
+            if (!is_literal(e->u.fn.args[i]))
+                return 0;
+        return 1;
+    }
+    return 0;
+}
+
+static Ex *lower_number(Ast *a)
+{
+    const char *t = a->text;
+    if (!strpbrk(t, ".eE") && strlen(t) <= 18) {
+        long long v = 0;
+        for (const char *p = t; *p; p++)
+            v = v * 10 + (*p - '0');
+        return ex_int(v);
+    }
+    if (!strpbrk(t, ".eE")) {
+        /* an integer literal too long for 64 bits */
+        return NULL;
+    }
+    return ex_float(a->num, t);
+}
+
+static const char *const ignored_cmds[] = {"Help", "Animate", "Plot", "SetWorkingDirectory", "Run", NULL};
+
+/* Commands and functions of language.md that this version does not build. */
+static const char *const known_cmds[] = {
+    "Linearize", "Zee", "FactorLinear", "GetTaylorSeries", "Factorial", "Spline", "randomInteger",
+    "AddTorqueDamper", "AddForceInverseSquare", "AddForceLinearActuator", "SetDt",
+    "GetForceSpringPotentialEnergy", "GetGeneralizedMomentum", "GetInertiaMatrix", NULL};
+
+int ev_is_ignored_cmd(const char *name)
+{
+    for (int i = 0; ignored_cmds[i]; i++)
+        if (name_eq(name, ignored_cmds[i]))
+            return 1;
+    return 0;
+}
+
+static int arity_error(const char *name, int want, int got, Loc loc)
+{
+    diag_error(loc, "%s expects %d argument%s, got %d", name, want, want == 1 ? "" : "s", got);
+    return 0;
+}
+
+typedef struct OneSub { Sym *s; Ex *v; } OneSub;
+static Ex *one_map(Sym *s, void *ctx)
+{
+    OneSub *o = ctx;
+    return s == o->s ? o->v : NULL;
+}
+
+Ex *ev_subst_one(Ex *e, Sym *s, Ex *v)
+{
+    OneSub o = {s, v};
+    return ex_subst(e, one_map, &o);
+}
+
+static Ex *lower_call(Eval *ev, Ast *a, LowerCtx *lc)
+{
+    const char *f = a->text;
+    int n = a->nargs;
+    Ex *args[64];
+    int nlow = n < 64 ? n : 64;
+    /* the symbolic commands that take non-expression arguments */
+    if (name_eq(f, "Evaluate")) {
+        if (n < 1)
+            return arity_error("Evaluate", 1, 0, a->name_loc), lc->failed = 1, NULL;
+        Ex *e = ev_lower(ev, a->args[0], lc);
+        for (int i = 1; i < n && e; i++) {
+            Ast *eq = a->args[i];
+            if (eq->kind != AST_EQ) {
+                diag_error(eq->loc, "Evaluate expects 'name = value' after the expression");
+                lc->failed = 1;
+                return NULL;
+            }
+            Ex *x = ev_lower(ev, eq->a, lc), *v = ev_lower(ev, eq->b, lc);
+            if (!x || !v)
+                return NULL;
+            if (x->kind != EX_SYM) {
+                diag_error(eq->a->loc, "Evaluate can only substitute a name");
+                lc->failed = 1;
+                return NULL;
+            }
+            e = ev_subst_one(ex_explicit(e), x->u.sym, v);
+        }
+        return e;
+    }
+    for (int i = 0; i < nlow; i++) {
+        if (a->args[i]->kind == AST_EQ || a->args[i]->kind == AST_UNIT) {
+            diag_error(a->args[i]->loc, "unexpected '%s' in the arguments of %s",
+                       a->args[i]->kind == AST_EQ ? "=" : "unit", f);
+            lc->failed = 1;
+            return NULL;
+        }
+        args[i] = ev_lower(ev, a->args[i], lc);
+    }
+    if (lc->failed)
+        return NULL;
+    for (int i = 0; i < nlow; i++)
+        if (!args[i])
+            return NULL;
+    int fn = fn_lookup(f);
+    if (fn >= 0) {
+        int want = fn_arity((FnId)fn);
+        if (want == -1 && n < 2) {
+            diag_error(a->name_loc, "%s expects 2 or more arguments, got %d", fn_name((FnId)fn), n);
+            lc->failed = 1;
+            return NULL;
+        }
+        if (want >= 0 && n != want) {
+            arity_error(fn_name((FnId)fn), want, n, a->name_loc);
+            lc->failed = 1;
+            return NULL;
+        }
+        if ((fn == FN_LOG || fn == FN_LOG10) && args[0]->kind == EX_NUM && num_sign(args[0]->u.num) < 0) {
+            diag_error(a->loc, "log of a negative number");
+            lc->failed = 1;
+            return NULL;
+        }
+        return ex_fn((FnId)fn, n, args);
+    }
+    static const struct { const char *name; FnId fn; int deg; } degs[] = {
+        {"sinDegrees", FN_SIN, 1}, {"cosDegrees", FN_COS, 1}, {"tanDegrees", FN_TAN, 1},
+        {"asinDegrees", FN_ASIN, 2}, {"acosDegrees", FN_ACOS, 2}, {"atanDegrees", FN_ATAN, 2},
+        {"atan2Degrees", FN_ATAN2, 2},
+    };
+    for (size_t i = 0; i < sizeof degs / sizeof degs[0]; i++) {
+        if (!name_eq(f, degs[i].name))
+            continue;
+        int want = degs[i].fn == FN_ATAN2 ? 2 : 1;
+        if (n != want) {
+            arity_error(degs[i].name, want, n, a->name_loc);
+            lc->failed = 1;
+            return NULL;
+        }
+        Ex *k = ex_div(ex_sym(sym_pi()), ex_int(180));
+        if (degs[i].deg == 1)
+            return ex_fn1(degs[i].fn, ex_mul(args[0], k));
+        return ex_div(ex_fn(degs[i].fn, n, args), k);
+    }
+    if (name_eq(f, "sqrt") || name_eq(f, "Squared")) {
+        if (n != 1) {
+            arity_error(name_eq(f, "sqrt") ? "sqrt" : "Squared", 1, n, a->name_loc);
+            lc->failed = 1;
+            return NULL;
+        }
+        if (name_eq(f, "sqrt") && args[0]->kind == EX_NUM && num_sign(args[0]->u.num) < 0) {
+            diag_error(a->loc, "sqrt of a negative number");
+            lc->failed = 1;
+            return NULL;
+        }
+        return ex_pow(args[0], name_eq(f, "sqrt") ? ex_rat(1, 2) : ex_int(2));
+    }
+    if (name_eq(f, "Dt")) {
+        if (n != 1) {
+            if (n == 2)
+                diag_error(a->name_loc, "'Dt of a vector' is not supported by this version of mgc");
+            else
+                arity_error("Dt", 1, n, a->name_loc);
+            lc->failed = 1;
+            return NULL;
+        }
+        return ev_apply_defs(ev, ex_dt(args[0]));
+    }
+    if (name_eq(f, "D")) {
+        if (n != 2) {
+            arity_error("D", 2, n, a->name_loc);
+            lc->failed = 1;
+            return NULL;
+        }
+        if (args[1]->kind != EX_SYM) {
+            diag_error(a->args[1]->loc, "D needs a variable, a derivative, a constant or t as its second argument");
+            lc->failed = 1;
+            return NULL;
+        }
+        return ex_diff(args[0], args[1]->u.sym);
+    }
+    if (name_eq(f, "Explicit")) {
+        if (n < 1) {
+            arity_error("Explicit", 1, n, a->name_loc);
+            lc->failed = 1;
+            return NULL;
+        }
+        return ex_explicit(args[0]);
+    }
+    if (name_eq(f, "Expand")) {
+        if (n != 1) {
+            arity_error("Expand", 1, n, a->name_loc);
+            lc->failed = 1;
+            return NULL;
+        }
+        return ex_expand(args[0]);
+    }
+    if (name_eq(f, "Factor") || name_eq(f, "FactorQuadratic")) {
+        if (n < 1) {
+            arity_error(f, 1, n, a->name_loc);
+            lc->failed = 1;
+            return NULL;
+        }
+        return args[0];             /* mathematically equal (language.md 7.9) */
+    }
+    if (name_eq(f, "EvaluateToNumber") || name_eq(f, "EvaluateAtInput")) {
+        if (n != 1) {
+            arity_error(f, 1, n, a->name_loc);
+            lc->failed = 1;
+            return NULL;
+        }
+        double v;
+        const char *missing;
+        if (!ev_numeric(ev, args[0], &v, &missing)) {
+            diag_error(a->args[0]->loc, "'%s' has no value; EvaluateToNumber needs a number", missing);
+            lc->failed = 1;
+            return NULL;
+        }
+        return ex_float(v, NULL);
+    }
+    for (int i = 0; known_cmds[i]; i++)
+        if (name_eq(f, known_cmds[i])) {
+            diag_error(a->name_loc, "'%s' is not supported by this version of mgc", known_cmds[i]);
+            lc->failed = 1;
+            return NULL;
+        }
+    diag_error(a->name_loc, "'%s' is not supported by this version of mgc", f);
+    lc->failed = 1;
+    return NULL;
+}
+
+static Ex *name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc)
+{
+    const char *name = a->text;
+    if (a->suffix) {
+        diag_error(a->loc, "'%s%s' is not supported by this version of mgc", name, a->suffix == 1 ? ">" : ">>");
+        lc->failed = 1;
+        return NULL;
+    }
+    if (name_eq(name, "t"))
+        return marks == 0 ? ex_sym(sym_t()) : marks == 1 ? ex_one : ex_zero;
+    if (name_eq(name, "pi")) {
+        if (marks)
+            return ex_zero;
+        return ex_sym(sym_pi());
+    }
+    Ent *e = ev_lookup(ev, name);
+    if (!e) {
+        if (!lc->quiet_unknown)
+            diag_error(a->loc, "'%s' is not declared", name);
+        lc->failed = 1;
+        return NULL;
+    }
+    if (e->kind == E_FAILED) {
+        lc->failed = 1;
+        return NULL;
+    }
+    e->used = 1;
+    switch (e->kind) {
+    case E_CONST:
+        if (marks) {
+            diag_error(a->loc, "'%s' is a constant; it has no time derivative", e->name);
+            lc->failed = 1;
+            return NULL;
+        }
+        return ex_sym(e->d[0]);
+    case E_NAME: {
+        Ex *v = ex_sym(e->d[0]);
+        for (int k = 0; k < marks; k++)
+            v = ev_apply_defs(ev, ex_dt(v));
+        return v;
+    }
+    case E_VAR:
+    case E_SPEC:
+        if (marks > e->order && e->kind == E_VAR) {
+            char q[MAX_ORDER + 1];
+            int k = marks < MAX_ORDER ? marks : MAX_ORDER;
+            memset(q, '\'', (size_t)k);
+            q[k] = 0;
+            diag_error(a->loc, "'%s%s' is not declared; declare Variable %s%s", e->name, q, e->name, q);
+            lc->failed = 1;
+            return NULL;
+        }
+        if (marks > MAX_ORDER) {
+            diag_error(a->loc, "expression too large");
+            lc->failed = 1;
+            return NULL;
+        }
+        return ev_apply_defs(ev, ex_sym(ev_deriv_sym(e, marks)));
+    case E_FAILED:
+        break;
+    }
+    unreachable();
+}
+
+Ex *ev_lower(Eval *ev, Ast *a, LowerCtx *lc)
+{
+    switch (a->kind) {
+    case AST_NUM: {
+        Ex *e = lower_number(a);
+        if (!e) {
+            diag_error(a->loc, "number too large for exact arithmetic");
+            lc->failed = 1;
+        }
+        return e;
+    }
+    case AST_NAME:
+        return name_value(ev, a, 0, lc);
+    case AST_MARK:
+        if (a->a->kind == AST_NAME)
+            return name_value(ev, a->a, a->marks, lc);
+        {
+            Ex *e = ev_lower(ev, a->a, lc);
+            for (int k = 0; e && k < a->marks; k++)
+                e = ev_apply_defs(ev, ex_dt(e));
+            return e;
+        }
+    case AST_NEG: {
+        Ex *e = ev_lower(ev, a->a, lc);
+        return e ? ex_neg(e) : NULL;
+    }
+    case AST_POS:
+        return ev_lower(ev, a->a, lc);
+    case AST_BIN: {
+        Ex *x = ev_lower(ev, a->a, lc);
+        Ex *y = ev_lower(ev, a->b, lc);
+        if (!x || !y)
+            return NULL;
+        Ex *r = NULL;
+        switch (a->op) {
+        case '+': r = ex_add(x, y); break;
+        case '-': r = ex_sub(x, y); break;
+        case '*': r = ex_mul(x, y); break;
+        case '/':
+            if (ex_is_zero(y)) {
+                diag_error(a->b->loc, "division by zero in a constant expression");
+                lc->failed = 1;
+                return NULL;
+            }
+            r = ex_div(x, y);
+            break;
+        case '^':
+            r = ex_pow(x, y);
+            if (ex_divided_by_zero()) {
+                diag_error(a->loc, "division by zero in a constant expression");
+                lc->failed = 1;
+                return NULL;
+            }
+            break;
+        default: unreachable();
+        }
+        if (ex_overflowed()) {
+            ex_clear_overflow();
+            diag_error(a->loc, "number too large for exact arithmetic");
+            lc->failed = 1;
+            return NULL;
+        }
+        return r;
+    }
+    case AST_CALL:
+        return lower_call(ev, a, lc);
+    case AST_METHOD:
+        diag_error(a->name_loc, "'%s' is not supported by this version of mgc", a->text);
+        lc->failed = 1;
+        return NULL;
+    case AST_INDEX:
+        diag_error(a->loc, "'indexing' is not supported by this version of mgc");
+        lc->failed = 1;
+        return NULL;
+    case AST_RANGE:
+        diag_error(a->loc, "'range outside a declaration' is not supported by this version of mgc");
+        lc->failed = 1;
+        return NULL;
+    case AST_MATRIX: case AST_ROW:
+        diag_error(a->loc, "'matrix' is not supported by this version of mgc");
+        lc->failed = 1;
+        return NULL;
+    case AST_ZEROVEC: case AST_ZERODYAD: case AST_UNITDYAD:
+        diag_error(a->loc, "'vectors' is not supported by this version of mgc");
+        lc->failed = 1;
+        return NULL;
+    case AST_EQ:
+        diag_error(a->name_loc, "'=' is not allowed here");
+        lc->failed = 1;
+        return NULL;
+    case AST_UNIT:
+        diag_error(a->unit->loc, "a unit may only follow a numeric value");
+        lc->failed = 1;
+        return NULL;
+    }
+    unreachable();
+}
+
+int ev_literal(Ex *e) { return is_literal(e); }

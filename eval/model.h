@@ -1,0 +1,64 @@
+/* eval/model.h - what eval hands to codegen: the ODE system as it stands at
+ * the ODE statement, every name resolved, every value in SI. */
+#ifndef MGC_MODEL_H
+#define MGC_MODEL_H
+
+#include "expr.h"
+
+typedef struct MConst {
+    Sym *sym;
+    int has_value;
+    double value;               /* SI */
+    Ex *def;                    /* an expression constant: computed once from the others */
+    const char *dim;            /* SI dimension string, or NULL when unknown */
+    int line;                   /* declaration line */
+} MConst;
+
+typedef struct MState {
+    Sym *sym;                   /* x, x', ... */
+    int has_value;
+    double value;               /* initial value, SI */
+    const char *dim;
+    Ex *rate;                   /* its time derivative, in states, constants, t and names */
+    int rate_line;              /* line of the equation that defines the rate (0: the next state) */
+    const char *rate_text;      /* that statement as written, for the comment in the C */
+} MState;
+
+typedef struct MName {          /* an assigned quantity the program computes */
+    Sym *sym;
+    Ex *def;
+    int line;
+    const char *text;
+} MName;
+
+typedef struct MColumn {
+    Ex *expr;
+    const char *header;         /* column text, blanks removed */
+    const char *unit;           /* unit text for the header, without parentheses */
+    double factor;              /* printed = SI / factor */
+    int line;
+} MColumn;
+
+typedef struct MList {
+    int plot;
+    int ncol;
+    MColumn *cols;
+} MList;
+
+typedef struct Model {
+    const char *name;           /* program stem */
+    const char *source;         /* script base name ("orbit.mg") */
+    int c_only;                 /* ODE() NAME.c: write the C file only */
+    int nconst;
+    MConst *consts;
+    int nstate;
+    MState *states;
+    int nname;
+    MName *names;               /* in dependency order */
+    int nlist;
+    MList *lists;
+    double tInitial, tFinal, tStep, absError, relError;
+    int has_tFinal, has_tStep;
+} Model;
+
+#endif

@@ -1,0 +1,412 @@
+/* eval/ode.c - the ODE statement: resolves Input and Output lists, orders the
+ * state vector (language.md 1.4), and builds the Model for codegen. */
+#include "eval_int.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct Init { Ent *e; int k; double v; } Init;
+
+typedef struct Build {
+    Eval *ev;
+    Model *m;
+    PtrVec inits;           /* Init* */
+    PtrVec names;           /* Ent* of assigned quantities used, dependency order */
+    PtrVec consts;          /* Ent* of constants used */
+} Build;
+
+static int lowest_defined(Ent *e)
+{
+    for (int k = 0; k <= e->order; k++)
+        if (e->def[k])
+            return k;
+    return -1;
+}
+
+static const char *param_names[] = {"tInitial", "tFinal", "tStep", "integStp", "absError", "relError", NULL};
+
+/* ---- Input ---- */
+
+static void input_item(Build *b, InputItem *in)
+{
+    Eval *ev = b->ev;
+    AstItem *it = in->item;
+    Ast *t = it->target;
+    int marks = t->kind == AST_MARK ? t->marks : 0;
+    Ast *n = t->kind == AST_MARK ? t->a : t;
+    LowerCtx lc = {0};
+    Ex *v = ev_lower(ev, it->value, &lc);
+    double x = 0, f = 1;
+    UnitValue u;
+    int has_unit = 0;
+    if (it->unit) {
+        if (!ev_unit(ev, it->unit, &u))
+            return;
+        f = u.factor;
+        has_unit = 1;
+    }
+    int param = -1;
+    for (int i = 0; param_names[i]; i++)
+        if (name_eq(n->text, param_names[i]))
+            param = i;
+    if (v) {
+        const char *missing;
+        if (!ev_numeric(ev, v, &x, &missing)) {
+            diag_error(it->value->loc, "'%s' has no value; an Input value must be a number", missing);
+            return;
+        }
+    }
+    if (param >= 0) {
+        if (marks) {
+            diag_error(t->loc, "'%s' has no time derivative", param_names[param]);
+            return;
+        }
+        if (!v)
+            return;
+        if (param >= 4 && has_unit) {
+            diag_error(it->unit->loc, "'%s' takes no unit", param_names[param]);
+            return;
+        }
+        x *= f;
+        Model *m = b->m;
+        switch (param) {
+        case 0: m->tInitial = x; break;
+        case 1: m->tFinal = x; m->has_tFinal = 1; break;
+        case 2: case 3: m->tStep = x; m->has_tStep = 1; break;
+        case 4: m->absError = x; break;
+        case 5: m->relError = x; break;
+        }
+        return;
+    }
+    Ent *e = ev_lookup(ev, n->text);
+    if (!e) {
+        diag_error(n->loc, "'%s' is not declared", n->text);
+        return;
+    }
+    if (e->kind == E_FAILED || !v)
+        return;
+    e->used = 1;
+    switch (e->kind) {
+    case E_CONST:
+        if (e->cdef) {
+            diag_error(n->loc, "'%s' is defined by an expression; it cannot be given an Input value", e->name);
+            return;
+        }
+        if (marks) {
+            diag_error(t->loc, "'%s' is a constant; it has no time derivative", e->name);
+            return;
+        }
+        e->has_value = 1;
+        e->value = x * f;
+        if (has_unit && !e->dim_known) {
+            e->dim_known = 1;
+            e->dim = u.dim;
+        }
+        return;
+    case E_NAME:
+        diag_error(n->loc, "'%s' is defined by an assignment; it cannot be given an Input value", e->name);
+        return;
+    case E_VAR: case E_SPEC: {
+        int low = lowest_defined(e);
+        if (e->kind == E_SPEC || marks > e->order || (low >= 0 && marks >= low)) {
+            diag_error(t->loc, "'%s' is not a state; it is computed from its equation", ev_deriv_sym(e, marks)->name);
+            return;
+        }
+        for (int i = 0; i < b->inits.n; i++) {
+            Init *old = b->inits.v[i];
+            if (old->e == e && old->k == marks) {
+                old->v = x * f;
+                return;
+            }
+        }
+        Init *in2 = arena_alloc(sizeof *in2);
+        *in2 = (Init){e, marks, x * f};
+        vec_push(&b->inits, in2);
+        if (has_unit && !e->dim_known) {
+            e->dim_known = 1;
+            e->dim = udim_mul(u.dim, udim_pow(udim_base(UD_T), marks, 1));
+        }
+        return;
+    }
+    case E_FAILED:
+        return;
+    }
+}
+
+/* ---- what the program computes: names and constants used ---- */
+
+static void collect(Build *b, Ex *e);
+
+static void use_sym(Build *b, Sym *s)
+{
+    Ent *e = s->user;
+    if (!e)
+        return;
+    if (s->kind == SYM_NAME) {
+        for (int i = 0; i < b->names.n; i++)
+            if (b->names.v[i] == e)
+                return;
+        collect(b, e->def[0]);          /* what it needs comes first */
+        vec_push(&b->names, e);
+    } else if (s->kind == SYM_CONST) {
+        for (int i = 0; i < b->consts.n; i++)
+            if (b->consts.v[i] == e)
+                return;
+        if (e->cdef)
+            collect(b, e->cdef);
+        vec_push(&b->consts, e);
+    }
+}
+
+static void collect(Build *b, Ex *e)
+{
+    switch (e->kind) {
+    case EX_NUM: return;
+    case EX_SYM: use_sym(b, e->u.sym); return;
+    case EX_ADD:
+        for (int i = 0; i < e->u.add.n; i++)
+            collect(b, e->u.add.terms[i]);
+        return;
+    case EX_MUL:
+        for (int i = 0; i < e->u.mul.n; i++)
+            collect(b, e->u.mul.bases[i]);
+        return;
+    case EX_POW:
+        collect(b, e->u.pow.base);
+        collect(b, e->u.pow.exp);
+        return;
+    case EX_FN:
+        for (int i = 0; i < e->u.fn.n; i++)
+            collect(b, e->u.fn.args[i]);
+        return;
+    }
+}
+
+/* ---- Output ---- */
+
+static void add_column(Build *b, MList *l, Ast *target, AstUnit *unit, int line)
+{
+    Eval *ev = b->ev;
+    LowerCtx lc = {0};
+    Ex *v = ev_lower(ev, target, &lc);
+    UnitValue u;
+    double f = 1;
+    const char *utext = NULL;
+    if (unit) {
+        if (!ev_unit(ev, unit, &u))
+            return;
+        f = u.factor;
+        utext = ast_source_text(unit->loc);
+    }
+    if (!v)
+        return;
+    v = ev_apply_defs(ev, v);
+    l->cols = xrealloc(l->cols, (size_t)(l->ncol + 1) * sizeof *l->cols);
+    MColumn *c = &l->cols[l->ncol++];
+    c->expr = v;
+    c->header = ast_source_text(target->loc);
+    c->unit = utext ? utext : "UNITS";
+    c->factor = f;
+    c->line = line;
+    collect(b, v);
+}
+
+static void output_lists(Build *b)
+{
+    Eval *ev = b->ev;
+    Model *m = b->m;
+    for (int i = 0; i < ev->outlists.n; i++) {
+        OutList *o = ev->outlists.v[i];
+        MList l = {o->plot, 0, NULL};
+        for (int j = 0; j < o->stmt->nitems; j++) {
+            AstItem *it = o->stmt->items[j];
+            if (!it->comma_before)
+                diag_warning(it->loc, "missing ',' between output columns");
+            /* `Output x theta`: a name that is not a unit starts a new column */
+            if (it->unit && it->unit->kind == UN_NAME) {
+                UnitValue u;
+                if (!unit_lookup(it->unit->name, &u) && ev_lookup(ev, it->unit->name)) {
+                    diag_warning(it->unit->loc, "missing ',' between output columns");
+                    add_column(b, &l, it->target, NULL, o->stmt->line);
+                    Ast *n = ast_new(AST_NAME, it->unit->loc);
+                    n->text = it->unit->name;
+                    add_column(b, &l, n, NULL, o->stmt->line);
+                    continue;
+                }
+            }
+            add_column(b, &l, it->target, it->unit, o->stmt->line);
+        }
+        m->lists = xrealloc(m->lists, (size_t)(m->nlist + 1) * sizeof *m->lists);
+        m->lists[m->nlist++] = l;
+    }
+}
+
+static int valid_stem(const char *s)
+{
+    if (!*s)
+        return 0;
+    for (; *s; s++)
+        if (!(('a' <= *s && *s <= 'z') || ('A' <= *s && *s <= 'Z') || ('0' <= *s && *s <= '9') ||
+              *s == '_' || *s == '-' || *s == '.'))
+            return 0;
+    return 1;
+}
+
+static const char *program_name(Eval *ev, Stmt *ode, const char *out_name, int *c_only)
+{
+    *c_only = 0;
+    const char *name = ev->opt->base;
+    if (ode->stem) {
+        if (!valid_stem(ode->stem)) {
+            diag_error(ode->stem_loc, "'%s' is not a valid program name (letters, digits, '_', '-' and '.')", ode->stem);
+            return NULL;
+        }
+        char *s = arena_strdup(ode->stem);
+        size_t n = strlen(s);
+        const char *dot = strrchr(s, '.');
+        if (dot && name_eq(dot, ".c")) {
+            *c_only = 1;
+            s[n - 2] = 0;
+        } else if (dot && (name_eq(dot, ".m") || name_eq(dot, ".f") || name_eq(dot, ".for"))) {
+            s[dot - s] = 0;
+            diag_warning(ode->stem_loc, "%s output is not supported yet; building the C program '%s' instead",
+                         name_eq(dot, ".m") ? "MATLAB" : "Fortran", s);
+        }
+        name = s;
+    }
+    if (out_name)
+        name = out_name;
+    return name;
+}
+
+Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
+{
+    Build b = {ev, NULL, {0}, {0}, {0}};
+    Model *m = arena_alloc(sizeof *m);
+    b.m = m;
+    m->absError = 1.0E-8;
+    m->relError = 1.0E-8;
+    m->tInitial = 0;
+    m->name = program_name(ev, ode, out_name, &m->c_only);
+    const char *src = ev->opt->path;
+    const char *slash = strrchr(src, '/');
+    m->source = slash ? slash + 1 : src;
+
+    for (int i = 0; i < ev->inputs.n; i++)
+        input_item(&b, ev->inputs.v[i]);
+
+    /* states: order 0 of every variable first (declaration order), then order 1, ... */
+    int maxorder = 0;
+    for (int i = 0; i < ev->ents.n; i++) {
+        Ent *e = ev->ents.v[i];
+        if (e->kind == E_VAR && e->order > maxorder)
+            maxorder = e->order;
+    }
+    for (int i = 0; i < ev->ents.n; i++) {
+        Ent *e = ev->ents.v[i];
+        if (e->kind == E_VAR && e->order >= 1 && lowest_defined(e) < 0)
+            diag_error(ode->kw_loc.line ? ode->kw_loc : ode->loc,
+                       "no equation defines '%s'; solve for it, or list it in ODE(eqs, ...)",
+                       ev_deriv_sym(e, e->order)->name);
+    }
+    for (int k = 0; k < maxorder; k++) {
+        for (int i = 0; i < ev->ents.n; i++) {
+            Ent *e = ev->ents.v[i];
+            if (e->kind != E_VAR || e->order < 1)
+                continue;
+            int low = lowest_defined(e);
+            if (low <= k)
+                continue;
+            m->states = xrealloc(m->states, (size_t)(m->nstate + 1) * sizeof *m->states);
+            MState *st = &m->states[m->nstate++];
+            memset(st, 0, sizeof *st);
+            st->sym = ev_deriv_sym(e, k);
+            if (k + 1 < low) {
+                st->rate = ex_sym(ev_deriv_sym(e, k + 1));
+            } else {
+                st->rate = ev_apply_defs(ev, e->def[low]);
+                st->rate_line = e->def_line[low];
+                st->rate_text = e->def_text[low];
+            }
+            for (int j = 0; j < b.inits.n; j++) {
+                Init *in = b.inits.v[j];
+                if (in->e == e && in->k == k) {
+                    st->has_value = 1;
+                    st->value = in->v;
+                }
+            }
+            if (!st->has_value)
+                diag_warning(e->loc, "'%s' has no value; the program needs --set %s=VALUE", st->sym->name, st->sym->name);
+            collect(&b, st->rate);
+        }
+    }
+    output_lists(&b);
+    if (!ev->outlists.n) {
+        /* no Output at all: t and every state, in SI units */
+        MList l = {0, 0, NULL};
+        l.cols = xmalloc((size_t)(m->nstate + 1) * sizeof *l.cols);
+        l.cols[l.ncol++] = (MColumn){ex_sym(sym_t()), "t", "s", 1, 0};
+        for (int i = 0; i < m->nstate; i++)
+            l.cols[l.ncol++] = (MColumn){ex_sym(m->states[i].sym), m->states[i].sym->name, "UNITS", 1, 0};
+        m->lists = xmalloc(sizeof *m->lists);
+        m->lists[m->nlist++] = l;
+    }
+    for (int i = 0; i < m->nlist; i++)
+        arena_track(m->lists[i].cols);
+    arena_track(m->lists);
+    arena_track(m->states);
+
+    if (!m->has_tFinal)
+        diag_error(ode->kw_loc.line ? ode->kw_loc : ode->loc, "tFinal is not given; add Input tFinal = ...");
+    else {
+        if (!(m->tFinal > m->tInitial))
+            diag_error(ode->loc, "tFinal must be larger than tInitial");
+        if (!m->has_tStep)
+            m->tStep = (m->tFinal - m->tInitial) / 100;
+        if (!(m->tStep > 0))
+            diag_error(ode->loc, "tStep must be positive");
+    }
+    if (!(m->absError > 0) || !(m->relError >= 0))
+        diag_error(ode->loc, "absError must be positive and relError not negative");
+
+    /* names and constants */
+    m->nname = b.names.n;
+    m->names = arena_alloc((size_t)(b.names.n + 1) * sizeof *m->names);
+    for (int i = 0; i < b.names.n; i++) {
+        Ent *e = b.names.v[i];
+        m->names[i] = (MName){e->d[0], e->def[0], e->def_line[0], e->def_text[0]};
+    }
+    /* constants in declaration order */
+    m->consts = arena_alloc((size_t)(b.consts.n + 1) * sizeof *m->consts);
+    for (int i = 0; i < ev->ents.n; i++) {
+        Ent *e = ev->ents.v[i];
+        int used = 0;
+        for (int j = 0; j < b.consts.n && !used; j++)
+            used = b.consts.v[j] == e;
+        if (!used)
+            continue;
+        MConst *c = &m->consts[m->nconst++];
+        c->sym = e->d[0];
+        c->has_value = e->has_value;
+        c->value = e->value;
+        c->def = e->cdef;
+        c->line = e->loc.line;
+        if (e->dim_known) {
+            char buf[64];
+            c->dim = arena_strdup(udim_str(e->dim, buf, sizeof buf));
+        }
+        if (!e->has_value && !e->cdef)
+            diag_warning(e->loc, "'%s' has no value; the program needs --set %s=VALUE", e->name, e->name);
+    }
+    for (int i = 0; i < m->nstate; i++) {
+        Ent *e = m->states[i].sym->user;
+        if (e->dim_known) {
+            char buf[64];
+            UDim d = udim_div(e->dim, udim_pow(udim_base(UD_T), m->states[i].sym->order, 1));
+            m->states[i].dim = arena_strdup(udim_str(d, buf, sizeof buf));
+        }
+    }
+    return m->name ? m : NULL;
+}

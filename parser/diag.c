@@ -1,0 +1,143 @@
+/* parser/diag.c - see diag.h. */
+#include "diag.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+const Loc loc_none = {0, 0, 0, 0};
+
+static const char *filename = "";
+static const char *source = "";
+static size_t source_len;
+static int nerrors;
+
+enum { MAX_ERRORS = 20 };
+
+void diag_init(const char *name, const char *text, size_t len)
+{
+    filename = name;
+    source = text;
+    source_len = len;
+    nerrors = 0;
+}
+
+const char *diag_filename(void) { return filename; }
+const char *diag_source(void) { return source; }
+int diag_error_count(void) { return nerrors; }
+int diag_too_many(void) { return nerrors >= MAX_ERRORS; }
+
+/* The source line that holds loc, and a caret line under [off, end). */
+static void excerpt(Loc loc)
+{
+    if (loc.line <= 0 || (size_t)loc.off > source_len)
+        return;
+    size_t start = (size_t)loc.off;
+    while (start > 0 && source[start - 1] != '\n')
+        start--;
+    size_t stop = (size_t)loc.off;
+    while (stop < source_len && source[stop] != '\n' && source[stop] != '\r')
+        stop++;
+    fprintf(stderr, "%.*s\n", (int)(stop - start), source + start);
+    for (size_t i = start; i < (size_t)loc.off; i++)
+        fputc(source[i] == '\t' ? '\t' : ' ', stderr);
+    size_t end = loc.end > loc.off ? (size_t)loc.end : (size_t)loc.off + 1;
+    if (end > stop)
+        end = stop > (size_t)loc.off ? stop : (size_t)loc.off + 1;
+    for (size_t i = (size_t)loc.off; i < end; i++)
+        fputc('^', stderr);
+    fputc('\n', stderr);
+}
+
+static void report(Loc loc, const char *kind, const char *fmt, va_list ap)
+{
+    if (loc.line > 0)
+        fprintf(stderr, "%s:%d:%d: %s: ", filename, loc.line, loc.col, kind);
+    else
+        fprintf(stderr, "%s: %s: ", filename, kind);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    excerpt(loc);
+}
+
+void diag_error(Loc loc, const char *fmt, ...)
+{
+    if (nerrors >= MAX_ERRORS)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    report(loc, "error", fmt, ap);
+    va_end(ap);
+    if (++nerrors == MAX_ERRORS)
+        fprintf(stderr, "%s: note: too many errors; stopping after %d\n", filename, MAX_ERRORS);
+}
+
+void diag_warning(Loc loc, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    report(loc, "warning", fmt, ap);
+    va_end(ap);
+}
+
+void diag_note(Loc loc, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    report(loc, "note", fmt, ap);
+    va_end(ap);
+}
+
+typedef struct Deferred { Loc loc; int warn; int seq; char *msg; } Deferred;
+static Deferred *deferred;
+static int ndeferred, capdeferred;
+
+void diag_defer(Loc loc, int warn, const char *fmt, ...)
+{
+    if (ndeferred == capdeferred) {
+        capdeferred = capdeferred ? 2 * capdeferred : 16;
+        deferred = xrealloc(deferred, (size_t)capdeferred * sizeof *deferred);
+    }
+    va_list ap;
+    va_start(ap, fmt);
+    int n = vsnprintf(NULL, 0, fmt, ap);
+    va_end(ap);
+    char *msg = arena_alloc((size_t)n + 1);
+    va_start(ap, fmt);
+    vsnprintf(msg, (size_t)n + 1, fmt, ap);
+    va_end(ap);
+    deferred[ndeferred] = (Deferred){loc, warn, ndeferred, msg};
+    ndeferred++;
+}
+
+static int by_position(const void *a, const void *b)
+{
+    const Deferred *x = a, *y = b;
+    if (x->loc.off != y->loc.off)
+        return x->loc.off < y->loc.off ? -1 : 1;
+    return x->seq - y->seq;
+}
+
+void diag_flush_deferred(void)
+{
+    if (!ndeferred)
+        return;
+    qsort(deferred, (size_t)ndeferred, sizeof *deferred, by_position);
+    int noted = 0;
+    for (int i = 0; i < ndeferred; i++) {
+        Deferred *d = &deferred[i];
+        if (d->warn) {
+            diag_warning(d->loc, "%s", d->msg);
+        } else {
+            diag_error(d->loc, "%s", d->msg);
+            if (!noted) {
+                diag_note(d->loc, "the check can be relaxed with --units=warn");
+                noted = 1;
+            }
+        }
+    }
+    free(deferred);
+    deferred = NULL;
+    ndeferred = capdeferred = 0;
+}

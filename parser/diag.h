@@ -1,0 +1,34 @@
+/* parser/diag.h - diagnostics: `file:line:col: error: message`, then the
+ * source line and a caret line under the offending range (language.md,
+ * "Diagnostics").  One module for every stage. */
+#ifndef MGC_DIAG_H
+#define MGC_DIAG_H
+
+#include "base.h"
+
+typedef struct Loc {
+    int line, col;                  /* 1-based, of the first character */
+    int off;                        /* byte offset of the first character */
+    int end;                        /* byte offset one past the last character */
+} Loc;
+
+extern const Loc loc_none;
+
+void diag_init(const char *filename, const char *text, size_t len);
+const char *diag_filename(void);
+const char *diag_source(void);      /* the whole source text */
+
+void diag_error(Loc loc, const char *fmt, ...) MG_PRINTF(2, 3);
+void diag_warning(Loc loc, const char *fmt, ...) MG_PRINTF(2, 3);
+void diag_note(Loc loc, const char *fmt, ...) MG_PRINTF(2, 3);
+
+/* Dimension diagnostics come after all others, in line order (language.md 9.6):
+ * they are queued here and printed by diag_flush_deferred(). warn != 0 makes
+ * them warnings. */
+void diag_defer(Loc loc, int warn, const char *fmt, ...) MG_PRINTF(3, 4);
+void diag_flush_deferred(void);
+
+int  diag_error_count(void);
+int  diag_too_many(void);           /* mgc stops after 20 errors */
+
+#endif

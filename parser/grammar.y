@@ -1,0 +1,355 @@
+/* parser/grammar.y - the statement and expression grammar of language.md.
+ *
+ * General on purpose: every statement form of the language parses here, and
+ * eval/ gives it meaning (or the "not supported by this version" error).
+ * Actions only call ast_* constructors. */
+%code top {
+#include <stdio.h>
+#include <string.h>
+}
+%code requires {
+#include "ast.h"
+#include "parse_state.h"
+}
+%code provides {
+int mg_yylex(MG_YYSTYPE *yylval, Loc *yylloc, void *scanner);
+}
+%code {
+static void mg_yyerror(Loc *loc, void *scanner, ParseCtx *ctx, const char *msg);
+}
+%code {
+#define YYLLOC_DEFAULT(Cur, Rhs, N)                                     \
+    do {                                                                \
+        if (N) {                                                        \
+            (Cur) = YYRHSLOC(Rhs, 1);                                   \
+            (Cur).end = YYRHSLOC(Rhs, N).end;                           \
+        } else {                                                        \
+            (Cur) = YYRHSLOC(Rhs, 0);                                   \
+            (Cur).off = (Cur).end;                                      \
+        }                                                               \
+    } while (0)
+
+static Stmt *stmt_new(StmtKind kind, Loc loc)
+{
+    Stmt *s = arena_alloc(sizeof *s);
+    s->kind = kind;
+    s->loc = loc;
+    s->line = loc.line;
+    return s;
+}
+
+static void add_stmt(ParseCtx *ctx, Stmt *s, int silent)
+{
+    Program *p = ctx->prog;
+    s->silent = silent;
+    Stmt **v = arena_alloc((size_t)(p->nstmts + 1) * sizeof *v);
+    if (p->nstmts)
+        memcpy(v, p->stmts, (size_t)p->nstmts * sizeof *v);
+    v[p->nstmts++] = s;
+    p->stmts = v;
+}
+
+static void add_item(Stmt *s, AstItem *it, int comma)
+{
+    AstItem **v = arena_alloc((size_t)(s->nitems + 1) * sizeof *v);
+    if (s->nitems)
+        memcpy(v, s->items, (size_t)s->nitems * sizeof *v);
+    it->comma_before = comma;
+    v[s->nitems++] = it;
+    s->items = v;
+}
+
+static AstItem *item_new(Loc loc, Ast *target, Ast *value, Loc eq, AstUnit *unit)
+{
+    AstItem *it = arena_alloc(sizeof *it);
+    it->loc = loc;
+    it->target = target;
+    it->value = value;
+    it->eq_loc = eq;
+    it->unit = unit;
+    return it;
+}
+
+static Ast *name_node(Loc loc, const char *text, int suffix)
+{
+    Ast *a = ast_new(AST_NAME, loc);
+    a->text = text;
+    a->suffix = suffix;
+    return a;
+}
+}
+
+%define api.pure full
+%define api.prefix {mg_yy}
+%define api.location.type {Loc}
+%define parse.error custom
+%locations
+%expect 0
+%lex-param {void *scanner}
+%parse-param {void *scanner} {ParseCtx *ctx}
+
+%union {
+    TokVal tok;
+    Ast *ast;
+    AstItem *item;
+    AstUnit *unit;
+    Stmt *stmt;
+    int num;
+}
+
+%token <tok> NUM "number" NAME "name" VNAME "vector name" DNAME "dyadic name"
+%token <tok> KEYWORD "keyword" KODE "ODE" KSAVE "Save" KQUIT "Quit" QUOTES "'"
+%token ZEROVEC "0>" ZERODYAD "0>>" UNITDYAD "1>>"
+%token EOL "end of line" SEMI ";" ROWSEP "; (row separator)" ASSIGN2 ":=" DOT "." LEXERR "invalid token"
+
+%type <stmt> stmt items items_n items_u
+%type <item> item_n item_u
+%type <ast> expr postfix primary args_opt args arg rows row ranges
+%type <unit> unit uterm uterm1 uatom uatom1
+%type <num> uexp
+
+%left '+' '-'
+%left '*' '/'
+%precedence UMINUS
+%right '^'
+
+%%
+
+file
+    : %empty
+    | file line
+    ;
+
+line
+    : stmt EOL              { add_stmt(ctx, $1, 0); }
+    | stmt SEMI             { add_stmt(ctx, $1, 1); }
+    | KQUIT EOL             { Stmt *s = stmt_new(ST_QUIT, @1); add_stmt(ctx, s, 0); ctx->prog->quit_line = @1.line; YYACCEPT; }
+    | KQUIT SEMI            { Stmt *s = stmt_new(ST_QUIT, @1); add_stmt(ctx, s, 1); ctx->prog->quit_line = @1.line; YYACCEPT; }
+    | EOL
+    | SEMI
+    | error EOL             { yyerrok; }
+    | error SEMI            { yyerrok; }
+    ;
+
+stmt
+    : KEYWORD               { $$ = stmt_new(ST_KEYWORD, @1); $$->kw = $1.kw; $$->kw_loc = @1; }
+    | items                 { $$ = $1; }
+    | KODE '(' args_opt ')'
+                            { $$ = stmt_new(ST_ODE, @$); $$->kw = KW_ODE; $$->kw_loc = @1;
+                              if ($3) { $$->args = $3->args; $$->nargs = $3->nargs; } }
+    | KODE '(' args_opt ')' stem
+                            { $$ = stmt_new(ST_ODE, @$); $$->kw = KW_ODE; $$->kw_loc = @1;
+                              if ($3) { $$->args = $3->args; $$->nargs = $3->nargs; }
+                              $$->stem_loc = @5; $$->stem = arena_strndup(diag_source() + @5.off, (size_t)(@5.end - @5.off)); }
+    | KSAVE stem            { $$ = stmt_new(ST_SAVE, @$); $$->kw = KW_SAVE; $$->kw_loc = @1;
+                              $$->stem_loc = @2; $$->stem = arena_strndup(diag_source() + @2.off, (size_t)(@2.end - @2.off)); }
+    | KSAVE                 { $$ = stmt_new(ST_SAVE, @$); $$->kw = KW_SAVE; $$->kw_loc = @1; }
+    | expr                  { $$ = stmt_new(ST_EXPR, @$); $$->rhs = $1; }
+    | expr '=' expr         { $$ = stmt_new(ST_ASSIGN, @$); $$->lhs = $1; $$->rhs = $3; $$->op = '='; $$->op_loc = @2; }
+    | expr ASSIGN2 expr     { $$ = stmt_new(ST_ASSIGN, @$); $$->lhs = $1; $$->rhs = $3; $$->op = ':'; $$->op_loc = @2; }
+    ;
+
+/* The items of a keyword statement.  After an item with a unit a comma may be
+ * missing (Output lists, language.md 10.2); eval warns about it. */
+items
+    : items_n
+    | items_u
+    ;
+
+items_n
+    : KEYWORD item_n        { $$ = stmt_new(ST_KEYWORD, @$); $$->kw = $1.kw; $$->kw_loc = @1; add_item($$, $2, 1); }
+    | items ',' item_n      { $$ = $1; $$->loc.end = @3.end; add_item($$, $3, 1); }
+    | items_u item_n        { $$ = $1; $$->loc.end = @2.end; add_item($$, $2, 0); }
+    ;
+
+items_u
+    : KEYWORD item_u        { $$ = stmt_new(ST_KEYWORD, @$); $$->kw = $1.kw; $$->kw_loc = @1; add_item($$, $2, 1); }
+    | items ',' item_u      { $$ = $1; $$->loc.end = @3.end; add_item($$, $3, 1); }
+    | items_u item_u        { $$ = $1; $$->loc.end = @2.end; add_item($$, $2, 0); }
+    ;
+
+item_n
+    : expr                  { $$ = item_new(@$, $1, NULL, loc_none, NULL); }
+    | expr '=' expr         { $$ = item_new(@$, $1, $3, @2, NULL); }
+    ;
+
+item_u
+    : expr unit             { $$ = item_new(@$, $1, NULL, loc_none, $2); }
+    | expr '=' expr unit    { $$ = item_new(@$, $1, $3, @2, $4); }
+    ;
+
+unit
+    : uterm1
+    | unit '*' uterm        { $$ = ast_unit(UN_MUL, @$, $1, $3); }
+    | unit '/' uterm        { $$ = ast_unit(UN_DIV, @$, $1, $3); }
+    ;
+
+uterm1
+    : uatom1
+    | uatom1 '^' uexp       { $$ = ast_unit(UN_POW, @$, $1, NULL); $$->num = $3; $$->den = 1; }
+    | uatom1 '^' '(' uexp '/' NUM ')'
+                            { $$ = ast_unit(UN_POW, @$, $1, NULL); $$->num = $4; $$->den = (int)$6.num; }
+    ;
+
+uterm
+    : uatom
+    | uatom '^' uexp        { $$ = ast_unit(UN_POW, @$, $1, NULL); $$->num = $3; $$->den = 1; }
+    | uatom '^' '(' uexp '/' NUM ')'
+                            { $$ = ast_unit(UN_POW, @$, $1, NULL); $$->num = $4; $$->den = (int)$6.num; }
+    ;
+
+uatom1
+    : NAME                  { $$ = ast_unit(UN_NAME, @1, NULL, NULL); $$->name = $1.text; }
+    | NUM                   { $$ = ast_unit(UN_ONE, @1, NULL, NULL); $$->name = $1.text; }
+    ;
+
+uatom
+    : uatom1
+    | '(' unit ')'          { $$ = $2; }
+    ;
+
+uexp
+    : NUM                   { $$ = (int)$1.num; }
+    | '-' NUM               { $$ = -(int)$2.num; }
+    | '(' NUM ')'           { $$ = (int)$2.num; }
+    | '(' '-' NUM ')'       { $$ = -(int)$3.num; }
+    ;
+
+stem
+    : stem_tok
+    | stem stem_tok
+    ;
+
+stem_tok: NAME | NUM | DOT | '-' ;
+
+expr
+    : expr '+' expr         { $$ = ast_bin('+', $1, $3); }
+    | expr '-' expr         { $$ = ast_bin('-', $1, $3); }
+    | expr '*' expr         { $$ = ast_bin('*', $1, $3); }
+    | expr '/' expr         { $$ = ast_bin('/', $1, $3); }
+    | expr '^' expr         { $$ = ast_bin('^', $1, $3); }
+    | '-' expr %prec UMINUS { $$ = ast_un(AST_NEG, @$, $2); }
+    | '+' expr %prec UMINUS { $$ = ast_un(AST_POS, @$, $2); }
+    | postfix
+    ;
+
+postfix
+    : primary
+    | NAME '(' args_opt ')' { $$ = $3 ? $3 : ast_new(AST_CALL, @$); $$->kind = AST_CALL; $$->loc = @$;
+                              $$->text = $1.text; $$->name_loc = @1; }
+    | postfix DOT NAME '(' args_opt ')'
+                            { $$ = $5 ? $5 : ast_new(AST_METHOD, @$); $$->kind = AST_METHOD; $$->loc = @$;
+                              $$->text = $3.text; $$->name_loc = @3; $$->a = $1; }
+    | postfix '[' args ']'  { $$ = $3; $$->kind = AST_INDEX; $$->loc = @$; $$->a = $1; }
+    | postfix QUOTES        { $$ = ast_un(AST_MARK, @$, $1); $$->marks = (int)$2.num; }
+    ;
+
+primary
+    : NUM                   { $$ = ast_new(AST_NUM, @1); $$->text = $1.text; $$->num = $1.num; }
+    | NAME                  { $$ = name_node(@1, $1.text, 0); }
+    | VNAME                 { $$ = name_node(@1, $1.text, 1); }
+    | DNAME                 { $$ = name_node(@1, $1.text, 2); }
+    | ZEROVEC               { $$ = ast_new(AST_ZEROVEC, @1); }
+    | ZERODYAD              { $$ = ast_new(AST_ZERODYAD, @1); }
+    | UNITDYAD              { $$ = ast_new(AST_UNITDYAD, @1); }
+    | '(' expr ')'          { $$ = $2; $$->loc = @$; }
+    | '[' rows ']'          { $$ = $2; $$->loc = @$; }
+    | NAME '{' ranges '}'   { $$ = $3; $$->kind = AST_RANGE; $$->loc = @$; $$->a = name_node(@1, $1.text, 0); }
+    ;
+
+ranges
+    : NUM                   { $$ = ast_new(AST_RANGE, @$); Ast *one = ast_new(AST_NUM, @1); one->text = "1"; one->num = 1;
+                              ast_add_arg($$, one); Ast *n = ast_new(AST_NUM, @1); n->text = $1.text; n->num = $1.num; ast_add_arg($$, n); }
+    | NUM ':' NUM           { $$ = ast_new(AST_RANGE, @$); Ast *a = ast_new(AST_NUM, @1); a->text = $1.text; a->num = $1.num;
+                              Ast *b = ast_new(AST_NUM, @3); b->text = $3.text; b->num = $3.num; ast_add_arg($$, a); ast_add_arg($$, b); }
+    | ranges ',' NUM ':' NUM
+                            { $$ = $1; Ast *a = ast_new(AST_NUM, @3); a->text = $3.text; a->num = $3.num;
+                              Ast *b = ast_new(AST_NUM, @5); b->text = $5.text; b->num = $5.num; ast_add_arg($$, a); ast_add_arg($$, b); }
+    ;
+
+rows
+    : row                   { $$ = ast_new(AST_MATRIX, @$); ast_add_arg($$, $1); }
+    | rows ROWSEP row       { $$ = $1; ast_add_arg($$, $3); }
+    ;
+
+row
+    : expr                  { $$ = ast_new(AST_ROW, @$); ast_add_arg($$, $1); }
+    | row ',' expr          { $$ = $1; $$->loc.end = @3.end; ast_add_arg($$, $3); }
+    ;
+
+args_opt
+    : %empty                { $$ = NULL; }
+    | args
+    ;
+
+args
+    : arg                   { $$ = ast_new(AST_CALL, @$); ast_add_arg($$, $1); }
+    | args ',' arg          { $$ = $1; ast_add_arg($$, $3); }
+    ;
+
+arg
+    : expr
+    | expr unit             { $$ = ast_un(AST_UNIT, @$, $1); $$->unit = $2; }
+    | expr '=' expr         { $$ = ast_bin('=', $1, $3); $$->kind = AST_EQ; $$->op = '='; $$->name_loc = @2; }
+    | expr '=' expr unit    { Ast *v = ast_un(AST_UNIT, loc_span(@3, @4), $3); v->unit = $4;
+                              $$ = ast_bin('=', $1, v); $$->kind = AST_EQ; $$->op = '='; $$->name_loc = @2; }
+    | expr ASSIGN2 expr     { $$ = ast_bin(':', $1, $3); $$->kind = AST_EQ; $$->op = ':'; $$->name_loc = @2; }
+    ;
+
+%%
+
+static void mg_yyerror(Loc *loc, void *scanner, ParseCtx *ctx, const char *msg)
+{
+    (void)scanner;
+    (void)ctx;
+    diag_error(*loc, "%s", strcmp(msg, "memory exhausted") == 0 ? "expression too large" : msg);
+}
+
+/* Is a token with this printed name among the expected ones? */
+static int expects(const yysymbol_kind_t *v, int n, const char *name)
+{
+    for (int i = 0; i < n; i++)
+        if (strcmp(yysymbol_name(v[i]), name) == 0)
+            return 1;
+    return 0;
+}
+
+static int yyreport_syntax_error(const yypcontext_t *yyctx, void *scanner, ParseCtx *ctx)
+{
+    (void)scanner;
+    (void)ctx;
+    yysymbol_kind_t tok = yypcontext_token(yyctx);
+    Loc loc = *yypcontext_location(yyctx);
+    if (tok == YYSYMBOL_LEXERR)
+        return 0;                               /* already reported by the scanner */
+    yysymbol_kind_t exp[64];
+    int n = yypcontext_expected_tokens(yyctx, exp, 64);
+    if (n < 0)
+        n = 0;
+    const char *src = diag_source();
+    int len = loc.end - loc.off;
+    if (len > 40)
+        len = 40;
+    if (tok == YYSYMBOL_EOL || tok == YYSYMBOL_SEMI || tok == YYSYMBOL_YYEOF) {
+        if (expects(exp, n, "')'"))
+            diag_error(loc, "missing ')'");
+        else if (expects(exp, n, "']'"))
+            diag_error(loc, "missing ']'");
+        else if (expects(exp, n, "'}'"))
+            diag_error(loc, "missing '}'");
+        else
+            diag_error(loc, "the statement ends too early; an expression is expected");
+        return 0;
+    }
+    if ((tok == YYSYMBOL_NAME || tok == YYSYMBOL_NUM || tok == YYSYMBOL_VNAME || tok == YYSYMBOL_DNAME)
+        && (expects(exp, n, "'+'") || expects(exp, n, "end of line"))) {
+        diag_error(loc, "expected an operator before '%.*s'", len, src + loc.off);
+        return 0;
+    }
+    if (expects(exp, n, "end of line")) {
+        diag_error(loc, "unexpected '%.*s' after the end of the statement", len, src + loc.off);
+        return 0;
+    }
+    diag_error(loc, "unexpected '%.*s'", len, src + loc.off);
+    return 0;
+}

@@ -1,0 +1,291 @@
+/* runtime/mgrt.c - mgrt_main: the steps of one run of a generated program, in order.
+ *
+ * Options (mgrt_opts.c), --help, the check for missing values and bad integration
+ * parameters, the derived constants, the output files (mgrt_out.c), the integration
+ * (mgrt_cvode.c) and the plots. Also mgrt_fail() and the failure report of 10.5.
+ * mgrt_main returns its exit status and leaves no state behind.
+ */
+#include "mgrt_int.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* {==== mgrt_fail: the only global state, reset by every mgrt_main ==== */
+static char fail_reason[MGRT_REASON_MAX];
+static int fail_pending;
+
+void mgrt_fail(const char *reason)
+{
+    snprintf(fail_reason, sizeof fail_reason, "%s", reason ? reason : "the model failed");
+    fail_pending = 1;
+}
+
+void mgrt_reset_fail(void)
+{
+    fail_reason[0] = '\0';
+    fail_pending = 0;
+}
+
+int mgrt_fail_pending(void) { return fail_pending; }
+const char *mgrt_fail_text(void) { return fail_reason; }
+/* }==== */
+
+void mgrt_errorf(const mgrt_run *r, const char *fmt, ...)
+{
+    va_list ap;
+    fflush(stdout);
+    fprintf(stderr, "%s: error: ", r->name);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+}
+
+/* The two lines of 10.5: `NAME: error at t = ...: reason` and `NAME: state: x = ..., ...`. */
+void mgrt_report_failure(mgrt_run *r, double t, const double *y, const char *reason)
+{
+    const mgrt_model *m = r->model;
+    fflush(stdout);
+    fprintf(stderr, "%s: error at t = %E: %s\n", r->name, t, reason);
+    fprintf(stderr, "%s: state:", r->name);
+    for (int i = 0; i < m->nstate; i++)
+        fprintf(stderr, "%s %s = %E", i ? "," : "", m->states[i].name, y[i]);
+    fputc('\n', stderr);
+}
+
+/* {==== --help ==== */
+static int name_width(const mgrt_var *v, int n, int w)
+{
+    for (int i = 0; i < n; i++) {
+        int len = (int)strlen(v[i].name);
+        if (len > w) w = len;
+    }
+    return w;
+}
+
+static void help_value(int w, const char *name, double value, const char *dim)
+{
+    if (isnan(value))
+        printf("  %-*s  no value: give it with --set %s=VALUE", w, name, name);
+    else
+        printf("  %-*s = %.15g", w, name, value);
+    if (dim == NULL)
+        printf("  (unknown unit)\n");
+    else if (strcmp(dim, "noUnits") == 0)
+        printf("  (noUnits)\n");
+    else
+        printf("  %s\n", dim);
+}
+
+static void print_help(const mgrt_run *r)
+{
+    const mgrt_model *m = r->model;
+    int w = name_width(m->consts, m->nconst, 8);
+    w = name_width(m->states, m->nstate, w);
+
+    printf("usage: %s [options]\n", r->name);
+    printf("Integrates the equations of motion of %s with CVODE and writes %s.1",
+           m->source ? m->source : r->name, r->name);
+    for (int k = 1; k < m->nlist; k++)
+        printf(", %s.%d", r->name, k + 1);
+    printf(".\n\noptions:\n");
+    printf("  -q, --quiet              print nothing on standard output\n");
+    printf("  --no-plot                do not run gnuplot on the plot scripts NAME.k.plt\n");
+    printf("  --set NAME=VALUE [unit]  give a constant, an initial value (x, x') or an integration\n");
+    printf("                           parameter a value (SI without a unit); may be repeated\n");
+    printf("  --out DIR                write every file into DIR, created if missing\n");
+    printf("  --csv                    also write NAME.k.csv for each output list\n");
+    printf("  --method adams|bdf       CVODE's method: adams (default, non-stiff) or bdf (stiff)\n");
+    printf("  --stats                  print CVODE's counters on standard error at the end\n");
+    printf("  --svg                    plots are NAME.k.svg instead of NAME.k.png\n");
+    printf("  --help                   print this summary and exit\n");
+
+    printf("\nconstants (SI):\n");
+    if (m->nconst == 0)
+        printf("  (none)\n");
+    for (int i = 0; i < m->nconst; i++)
+        help_value(w, m->consts[i].name, r->c[i], m->consts[i].dim);
+    printf("\ninitial values (SI):\n");
+    if (m->nstate == 0)
+        printf("  (none)\n");
+    for (int i = 0; i < m->nstate; i++)
+        help_value(w, m->states[i].name, r->y0[i], m->states[i].dim);
+
+    printf("\nintegration parameters (SI):\n");
+    help_value(w, "tInitial", r->tInitial, "s");
+    help_value(w, "tFinal", r->tFinal, "s");
+    if (isnan(r->tStep))
+        printf("  %-*s = (tFinal - tInitial)/100  s\n", w, "tStep");
+    else
+        help_value(w, "tStep", r->tStep, "s");
+    help_value(w, "absError", r->absError, "noUnits");
+    help_value(w, "relError", r->relError, "noUnits");
+}
+/* }==== */
+
+/* `NAME: error: no value for k (unknown unit), phi' (1/s); give each with --set ...`.
+ * Returns 1 when something is missing. */
+static int report_missing(const mgrt_run *r)
+{
+    const mgrt_model *m = r->model;
+    int count = 0;
+    for (int pass = 0; pass < 2; pass++) {
+        int printed = 0;
+        for (int i = 0; i < m->nconst + m->nstate + 1; i++) {
+            const char *name, *dim;
+            double v;
+            if (i < m->nconst) {
+                name = m->consts[i].name; dim = m->consts[i].dim; v = r->c[i];
+            } else if (i < m->nconst + m->nstate) {
+                const mgrt_var *s = &m->states[i - m->nconst];
+                name = s->name; dim = s->dim; v = r->y0[i - m->nconst];
+            } else {
+                name = "tFinal"; dim = "s"; v = r->tFinal;
+            }
+            if (!isnan(v))
+                continue;
+            if (pass == 0) {
+                count++;
+                continue;
+            }
+            fprintf(stderr, "%s%s (%s)", printed++ ? ", " : "", name, dim ? dim : "unknown unit");
+        }
+        if (count == 0)
+            return 0;
+        if (pass == 0) {
+            fflush(stdout);
+            fprintf(stderr, "%s: error: no value for ", r->name);
+        }
+    }
+    fprintf(stderr, "; give each with --set NAME=VALUE [unit]\n");
+    return 1;
+}
+
+/* Defaults of 10.1 for what the model left NAN, then its requirements. 0 or 2. */
+static int check_parameters(mgrt_run *r)
+{
+    if (isnan(r->tInitial)) r->tInitial = 0.0;
+    if (isnan(r->absError)) r->absError = 1.0E-8;
+    if (isnan(r->relError)) r->relError = 1.0E-8;
+    if (!(r->tFinal > r->tInitial)) {
+        mgrt_errorf(r, "tFinal (%g s) must be greater than tInitial (%g s)", r->tFinal, r->tInitial);
+        return 2;
+    }
+    if (isnan(r->tStep))
+        r->tStep = (r->tFinal - r->tInitial) / 100.0;
+    if (!(r->tStep > 0)) {
+        mgrt_errorf(r, "tStep (%g s) must be greater than 0", r->tStep);
+        return 2;
+    }
+    if (!(r->absError > 0)) {
+        mgrt_errorf(r, "absError (%g) must be greater than 0", r->absError);
+        return 2;
+    }
+    if (!(r->relError >= 0)) {
+        mgrt_errorf(r, "relError (%g) must not be negative", r->relError);
+        return 2;
+    }
+    return 0;
+}
+
+/* Fill c[nconst ..] from the settable constants. 0, or 1 after reporting the failure. */
+static int derive_constants(mgrt_run *r)
+{
+    const mgrt_model *m = r->model;
+    if (m->derive == NULL)
+        return 0;
+    mgrt_reset_fail();
+    int rc = m->derive(r->c);
+    if (rc >= 0)
+        return 0;
+    mgrt_report_failure(r, r->tInitial, r->y0,
+                        mgrt_fail_pending() ? mgrt_fail_text() : "the derived constants could not be computed");
+    return 1;
+}
+
+static void *xcalloc(size_t n, size_t size)
+{
+    void *p = calloc(n ? n : 1, size);
+    if (p == NULL) {
+        fprintf(stderr, "mgrt: out of memory\n");
+        abort();
+    }
+    return p;
+}
+
+static void run_init(mgrt_run *r, const mgrt_model *m)
+{
+    memset(r, 0, sizeof *r);
+    r->model = m;
+    r->name = m->name ? m->name : "mgrt";
+    r->method = MGRT_ADAMS;
+    r->c = xcalloc((size_t)(m->nconst + m->nderived), sizeof *r->c);
+    r->y0 = xcalloc((size_t)m->nstate, sizeof *r->y0);
+    r->fail_y = xcalloc((size_t)m->nstate, sizeof *r->fail_y);
+    r->cols = xcalloc((size_t)m->ncols, sizeof *r->cols);
+    r->tab = xcalloc((size_t)m->nlist, sizeof *r->tab);
+    r->csvf = xcalloc((size_t)m->nlist, sizeof *r->csvf);
+    r->tabpath = xcalloc((size_t)m->nlist, sizeof *r->tabpath);
+    for (int i = 0; i < m->nconst; i++)
+        r->c[i] = m->consts[i].value;
+    for (int i = m->nconst; i < m->nconst + m->nderived; i++)
+        r->c[i] = NAN;
+    for (int i = 0; i < m->nstate; i++)
+        r->y0[i] = m->states[i].value;
+    r->tInitial = m->tInitial;
+    r->tFinal = m->tFinal;
+    r->tStep = m->tStep;
+    r->absError = m->absError;
+    r->relError = m->relError;
+}
+
+static void run_free(mgrt_run *r)
+{
+    for (int k = 0; k < r->model->nlist; k++)
+        free(r->tabpath[k]);
+    free(r->tabpath);
+    free(r->tab);
+    free(r->csvf);
+    free(r->cols);
+    free(r->fail_y);
+    free(r->y0);
+    free(r->c);
+}
+
+int mgrt_main(int argc, char **argv, const mgrt_model *model)
+{
+    mgrt_run r;
+    int rc;
+
+    mgrt_reset_fail();
+    run_init(&r, model);
+    rc = mgrt_opts_parse(&r, argc, argv);
+    if (rc == 0 && r.help) {
+        print_help(&r);
+        fflush(stdout);
+        run_free(&r);
+        return 0;
+    }
+    if (rc == 0 && report_missing(&r))
+        rc = 2;
+    if (rc == 0)
+        rc = check_parameters(&r);
+    if (rc == 0)
+        rc = derive_constants(&r);
+    if (rc == 0) {
+        rc = mgrt_out_open(&r);
+        if (rc == 0)
+            rc = mgrt_solve(&r);
+        int crc = mgrt_out_close(&r);
+        if (rc == 0)
+            rc = crc;
+        if (rc == 0)
+            mgrt_out_plots(&r);
+    }
+    fflush(stdout);
+    run_free(&r);
+    mgrt_reset_fail();
+    return rc;
+}

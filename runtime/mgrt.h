@@ -1,0 +1,72 @@
+/* runtime/mgrt.h - libmgrt, the run-time library linked into every program mgc generates.
+ *
+ * A generated NAME.c describes its model with one constant `mgrt_model` and
+ * calls `mgrt_main(argc, argv, &model)` from main(). libmgrt owns everything
+ * else: the command line (language.md 10.5), CVODE (Adams + fixed-point by
+ * default, BDF + Newton + dense on `--method bdf`), the print times, the
+ * NAME.k tables in the exact format of language.md 10.4, the NAME.k.plt
+ * scripts and gnuplot, and the reports of run-time failures.
+ *
+ * All values that cross this interface are SI (radians for angles).
+ */
+#ifndef MGRT_H
+#define MGRT_H
+
+#define MGRT_VERSION "0.1"
+
+/* A named value the user can see and override with --set: a constant, or the
+ * initial value of a state ("theta'"). */
+typedef struct mgrt_var {
+    const char *name;          /* as the user spells it: "G", "r", "theta'" */
+    const char *dim;           /* SI dimension string ("m/s", "noUnits"), or NULL when unknown */
+    double value;              /* SI default; NAN when the script gave none (must come from --set) */
+} mgrt_var;
+
+/* One Output or OutputPlot list: it becomes NAME.k. */
+typedef struct mgrt_list {
+    int ncol;
+    int first;                 /* index of its first column in the array written by `output` */
+    int plot;                  /* 1 for OutputPlot: write NAME.k.plt and run gnuplot */
+    const char *const *names;  /* header line 3: column texts ("t", "x", "r*cos(theta)") */
+    const char *const *units;  /* header line 4, without parentheses ("km", "noUnits", "UNITS") */
+    const double *factors;     /* printed value = SI value / factor */
+} mgrt_list;
+
+/* Called by the model functions when they cannot continue (singular matrix,
+ * ...): records the reason; the function then returns a negative value. */
+void mgrt_fail(const char *reason);
+
+typedef struct mgrt_model {
+    const char *name;          /* program and file stem: "orbit" */
+    const char *source;        /* script base name, for --help: "orbit.mg" */
+
+    int nconst;                /* settable constants */
+    const mgrt_var *consts;
+    int nderived;              /* constants computed from the settable ones (Constant wn = sqrt(k/m)) */
+    /* c has nconst + nderived slots; fill c[nconst ..] from c[0 .. nconst-1].
+     * May be NULL when nderived == 0. Returns 0, or <0 after mgrt_fail(). */
+    int (*derive)(double *c);
+
+    int nstate;                /* the state vector of language.md 1.4, in its order */
+    const mgrt_var *states;    /* names and initial values */
+
+    /* dy = f(t, y); 0 ok, > 0 recoverable (CVODE retries a smaller step), < 0 after mgrt_fail() */
+    int (*rhs)(double t, const double *y, double *dy, const double *c);
+    /* optional dense Jacobian, column-major, jac[i + j*nstate] = d dy_i / d y_j; NULL: none */
+    int (*jac)(double t, const double *y, double *jac, const double *c);
+
+    /* every column of every list, in SI, into cols[0 .. ncols-1] (list k starts at lists[k].first) */
+    int ncols;
+    int (*output)(double t, const double *y, const double *c, double *cols);
+    int nlist;
+    const mgrt_list *lists;
+
+    /* integration parameters, SI; a NAN tFinal means the script gave none */
+    double tInitial, tFinal, tStep, absError, relError;
+} mgrt_model;
+
+/* Run the program: parse argv, integrate, write the files. Returns the exit
+ * status (0 success, 1 integration failure, 2 usage error or missing values). */
+int mgrt_main(int argc, char **argv, const mgrt_model *model);
+
+#endif

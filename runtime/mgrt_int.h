@@ -1,0 +1,72 @@
+/* runtime/mgrt_int.h - libmgrt internals shared by its files (never included by generated code).
+ *
+ * One `mgrt_run` holds everything a single call of mgrt_main() owns: the options, the
+ * values after --set, the open output files and the record of a run-time failure. Nothing
+ * lives in globals except the reason given to mgrt_fail(), which mgrt_main() resets, so a
+ * process may call mgrt_main() several times.
+ *
+ *   mgrt.c        mgrt_main: order of the steps, --help, missing values, failure reports
+ *   mgrt_opts.c   the command line and --set
+ *   mgrt_out.c    NAME.k tables, NAME.k.csv, NAME.k.plt and gnuplot
+ *   mgrt_cvode.c  the CVODE driver and the print-time loop
+ */
+#ifndef MGC_MGRT_INT_H
+#define MGC_MGRT_INT_H
+
+#include <stdio.h>
+
+#include "mgrt.h"
+
+#define MGRT_REASON_MAX 512
+
+enum { MGRT_ADAMS, MGRT_BDF };
+
+typedef struct mgrt_run {
+    const mgrt_model *model;
+    const char *name;           /* model->name, the prefix of every message */
+
+    /* options (mgrt_opts.c) */
+    int quiet, no_plot, csv, svg, stats, help;
+    int method;                 /* MGRT_ADAMS or MGRT_BDF */
+    const char *outdir;         /* --out DIR, or NULL for the current directory */
+
+    /* values, SI, after --set */
+    double *c;                  /* nconst + nderived constants */
+    double *y0;                 /* nstate initial values */
+    double tInitial, tFinal, tStep, absError, relError;
+
+    /* output files (mgrt_out.c) */
+    FILE **tab;                 /* nlist NAME.k tables */
+    FILE **csvf;                /* nlist NAME.k.csv, when --csv */
+    char **tabpath;             /* paths of the tables, for messages */
+    double *cols;               /* ncols values of one print time */
+    int io_failed;              /* a write failed; already reported */
+
+    /* a failure found inside a model callback (mgrt_cvode.c) */
+    int failed;                 /* 1 once fail_t / fail_y / reason hold a failure */
+    double fail_t;
+    double *fail_y;             /* nstate */
+    char reason[MGRT_REASON_MAX];
+} mgrt_run;
+
+/* mgrt.c */
+void mgrt_reset_fail(void);
+int  mgrt_fail_pending(void);              /* 1 if mgrt_fail() was called since the reset */
+const char *mgrt_fail_text(void);
+void mgrt_report_failure(mgrt_run *r, double t, const double *y, const char *reason);
+void mgrt_errorf(const mgrt_run *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* mgrt_opts.c: 0, or 2 after printing the error */
+int  mgrt_opts_parse(mgrt_run *r, int argc, char **argv);
+
+/* mgrt_out.c */
+int  mgrt_out_open(mgrt_run *r);           /* 0, or 2 after printing the error */
+/* Compute and write the row at t: 0 ok, 1 after reporting a failure, 2 after an I/O error. */
+int  mgrt_out_row(mgrt_run *r, double t, const double *y);
+int  mgrt_out_close(mgrt_run *r);          /* 0, or 2 after printing a write error */
+void mgrt_out_plots(mgrt_run *r);          /* runs gnuplot, or prints the note */
+
+/* mgrt_cvode.c: integrate and write every row; 0, 1 (failure reported) or 2 (I/O error) */
+int  mgrt_solve(mgrt_run *r);
+
+#endif

@@ -1,0 +1,234 @@
+/* runtime/mgrt_opts.c - the command line of a generated program (language.md 10.5).
+ *
+ *   -q --quiet  --no-plot  --csv  --svg  --stats  --help
+ *   --out DIR  --method adams|bdf  --set NAME=VALUE [unit]
+ * The options that take a value also accept `--out=DIR`, `--method=bdf`. Every error is
+ * one line `NAME: error: ...` and makes mgrt_main return 2.
+ */
+#include "mgrt_int.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "units.h"
+
+/* What --set can name: a constant, a state's initial value, or an integration parameter. */
+typedef struct Target {
+    const char *name;           /* spelt as the model spells it */
+    const char *dim;            /* SI dimension string, or NULL when unknown */
+    int unitless;               /* 1 for absError / relError: no unit allowed */
+    double *slot;
+} Target;
+
+static int find_target(mgrt_run *r, const char *name, Target *t)
+{
+    const mgrt_model *m = r->model;
+    static const char *const params[] = {"tInitial", "tFinal", "tStep", "integStp", "absError", "relError"};
+    double *slots[] = {&r->tInitial, &r->tFinal, &r->tStep, &r->tStep, &r->absError, &r->relError};
+
+    for (int i = 0; i < m->nconst; i++)
+        if (strcasecmp(name, m->consts[i].name) == 0) {
+            *t = (Target){m->consts[i].name, m->consts[i].dim, 0, &r->c[i]};
+            return 1;
+        }
+    for (int i = 0; i < m->nstate; i++)
+        if (strcasecmp(name, m->states[i].name) == 0) {
+            *t = (Target){m->states[i].name, m->states[i].dim, 0, &r->y0[i]};
+            return 1;
+        }
+    for (int i = 0; i < 6; i++)
+        if (strcasecmp(name, params[i]) == 0) {
+            *t = (Target){params[i], i < 4 ? "s" : "noUnits", i >= 4, slots[i]};
+            return 1;
+        }
+    return 0;
+}
+
+/* Does the unit's dimension match the stored SI dimension string? */
+static int dim_matches(const UnitValue *u, const char *dim)
+{
+    char buf[128];
+    UnitValue d;
+    char err[256];
+    if (strcmp(udim_str(u->dim, buf, sizeof buf), dim) == 0)
+        return 1;
+    /* the same dimension spelt another way ("N" for "kg*m/s^2") */
+    return unit_parse(dim, &d, err, sizeof err) && udim_eq(d.dim, u->dim);
+}
+
+static char *trim(char *s)
+{
+    while (isspace((unsigned char)*s))
+        s++;
+    size_t n = strlen(s);
+    while (n > 0 && isspace((unsigned char)s[n - 1]))
+        s[--n] = '\0';
+    return s;
+}
+
+/* Strip the blanks out of a unit ("N * m" -> "N*m") for messages. */
+static void squeeze(const char *in, char *out, size_t n)
+{
+    size_t k = 0;
+    for (; *in && k + 1 < n; in++)
+        if (!isspace((unsigned char)*in))
+            out[k++] = *in;
+    out[k] = '\0';
+}
+
+/* `--set TEXT [NEXT]`: TEXT is NAME=VALUE[ unit]. *used_next is set when NEXT was the unit. */
+static int apply_set(mgrt_run *r, const char *text, const char *next, int *used_next)
+{
+    char *buf = strdup(text);
+    char *eq = buf ? strchr(buf, '=') : NULL;
+    int rc = 2;
+    Target t;
+    UnitValue u;
+    char err[256], ushown[128];
+
+    *used_next = 0;
+    if (buf == NULL) {
+        mgrt_errorf(r, "out of memory");
+        return 2;
+    }
+    if (eq == NULL) {
+        mgrt_errorf(r, "--set expects NAME=VALUE [unit], not '%s'", text);
+        goto done;
+    }
+    *eq = '\0';
+    char *name = trim(buf);
+    char *value = trim(eq + 1);
+    if (*name == '\0') {
+        mgrt_errorf(r, "--set expects NAME=VALUE [unit], not '%s'", text);
+        goto done;
+    }
+    if (!find_target(r, name, &t)) {
+        mgrt_errorf(r, "--set: '%s' is not a constant, a state or an integration parameter of %s",
+                    name, r->name);
+        goto done;
+    }
+
+    /* the value: a plain number, up to the first blank */
+    char *unit = value + strcspn(value, " \t");
+    if (*unit != '\0') {
+        *unit++ = '\0';
+        unit = trim(unit);
+    }
+    char *end;
+    errno = 0;
+    double v = strtod(value, &end);
+    if (*value == '\0' || *end != '\0' || (errno == ERANGE && fabs(v) == HUGE_VAL) || !isfinite(v)) {
+        if (end != value && *end != '\0' && unit_parse(end, &u, err, sizeof err))
+            mgrt_errorf(r, "--set %s: '%s' is not a number; put a blank before the unit", t.name, value);
+        else
+            mgrt_errorf(r, "--set %s: '%s' is not a number", t.name, value);
+        goto done;
+    }
+
+    /* the unit: in the same argument, or the next argument when that is a unit */
+    if (*unit == '\0' && next != NULL && next[0] != '-' && unit_parse(next, &u, err, sizeof err)) {
+        unit = (char *)next;
+        *used_next = 1;
+    }
+    if (*unit != '\0') {
+        squeeze(unit, ushown, sizeof ushown);
+        if (!unit_parse(unit, &u, err, sizeof err)) {
+            mgrt_errorf(r, "--set %s: %s", t.name, err);
+            goto done;
+        }
+        if (t.unitless) {
+            mgrt_errorf(r, "--set %s: %s takes no unit, not '%s'", t.name, t.name, ushown);
+            goto done;
+        }
+        if (t.dim != NULL && !dim_matches(&u, t.dim)) {
+            mgrt_errorf(r, "--set %s: unit '%s' does not match the dimension of '%s' (%s)",
+                        t.name, ushown, t.name, t.dim);
+            goto done;
+        }
+        v *= u.factor;
+    }
+    *t.slot = v;
+    rc = 0;
+done:
+    free(buf);
+    return rc;
+}
+
+/* `--opt VALUE` or `--opt=VALUE`: returns the value, advancing *i, or NULL (error printed). */
+static const char *opt_value(mgrt_run *r, int argc, char **argv, int *i, const char *opt, const char *what)
+{
+    const char *a = argv[*i];
+    size_t n = strlen(opt);
+    if (a[n] == '=')
+        return a + n + 1;
+    if (*i + 1 < argc) {
+        (*i)++;
+        return argv[*i];
+    }
+    mgrt_errorf(r, "%s needs %s", opt, what);
+    return NULL;
+}
+
+static int is_opt(const char *a, const char *opt)
+{
+    size_t n = strlen(opt);
+    return strncmp(a, opt, n) == 0 && (a[n] == '\0' || a[n] == '=');
+}
+
+int mgrt_opts_parse(mgrt_run *r, int argc, char **argv)
+{
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        const char *v;
+        if (strcmp(a, "-q") == 0 || strcmp(a, "--quiet") == 0) {
+            r->quiet = 1;
+        } else if (strcmp(a, "--no-plot") == 0) {
+            r->no_plot = 1;
+        } else if (strcmp(a, "--csv") == 0) {
+            r->csv = 1;
+        } else if (strcmp(a, "--svg") == 0) {
+            r->svg = 1;
+        } else if (strcmp(a, "--stats") == 0) {
+            r->stats = 1;
+        } else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            r->help = 1;
+        } else if (is_opt(a, "--out")) {
+            if ((v = opt_value(r, argc, argv, &i, "--out", "a directory")) == NULL)
+                return 2;
+            if (*v == '\0') {
+                mgrt_errorf(r, "--out needs a directory");
+                return 2;
+            }
+            r->outdir = v;
+        } else if (is_opt(a, "--method")) {
+            if ((v = opt_value(r, argc, argv, &i, "--method", "adams or bdf")) == NULL)
+                return 2;
+            if (strcasecmp(v, "adams") == 0)
+                r->method = MGRT_ADAMS;
+            else if (strcasecmp(v, "bdf") == 0)
+                r->method = MGRT_BDF;
+            else {
+                mgrt_errorf(r, "--method takes adams or bdf, not '%s'", v);
+                return 2;
+            }
+        } else if (is_opt(a, "--set")) {
+            int used_next;
+            if ((v = opt_value(r, argc, argv, &i, "--set", "NAME=VALUE [unit]")) == NULL)
+                return 2;
+            if (apply_set(r, v, i + 1 < argc ? argv[i + 1] : NULL, &used_next))
+                return 2;
+            i += used_next;
+        } else if (a[0] == '-') {
+            mgrt_errorf(r, "unknown option '%s'; see --help", a);
+            return 2;
+        } else {
+            mgrt_errorf(r, "unexpected argument '%s'; see --help", a);
+            return 2;
+        }
+    }
+    return 0;
+}

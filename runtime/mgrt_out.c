@@ -1,0 +1,522 @@
+/* runtime/mgrt_out.c - the files of a run: NAME.k tables (language.md 10.4), NAME.k.csv,
+ * NAME.k.plt gnuplot scripts (10.2), and running gnuplot at the end.
+ *
+ * Every row is flushed as it is written, so a failure later in the run keeps it.
+ * Standard output repeats lines 3 to 5 of NAME.1 and its rows unless -q.
+ */
+#include "mgrt_int.h"
+
+#include <errno.h>
+#include <stdarg.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#define ROW_FORMAT " %- 14.6E"  /* 10.4, exact */
+#define CSV_FORMAT "%.6E"       /* the same digits as the table */
+#define FIELD 15                /* header slot width of 10.4 */
+
+/* {==== paths ==== */
+static char *str_printf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+static char *str_printf(const char *fmt, ...)
+{
+    /* vfprintf into a memory stream: GCC 12 with -fsanitize=undefined reports a false
+     * "null format string" for vsnprintf with a non-literal format */
+    char *s = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&s, &len);
+    va_list ap;
+    if (f == NULL) {
+        fprintf(stderr, "mgrt: out of memory\n");
+        abort();
+    }
+    va_start(ap, fmt);
+    vfprintf(f, fmt, ap);
+    va_end(ap);
+    if (fclose(f) != 0 || s == NULL) {
+        fprintf(stderr, "mgrt: out of memory\n");
+        abort();
+    }
+    return s;
+}
+
+/* DIR/NAME.k + suffix, or NAME.k + suffix without --out. */
+static char *out_path(const mgrt_run *r, int k, const char *suffix)
+{
+    if (r->outdir)
+        return str_printf("%s/%s.%d%s", r->outdir, r->name, k + 1, suffix);
+    return str_printf("%s.%d%s", r->name, k + 1, suffix);
+}
+
+/* mkdir -p. 0, or -1 with errno set. */
+static int make_dirs(const char *dir)
+{
+    char *p = str_printf("%s", dir);
+    int rc = 0;
+    for (char *s = p + 1; ; s++) {
+        if (*s == '/' || *s == '\0') {
+            char c = *s;
+            *s = '\0';
+            if (mkdir(p, 0777) != 0 && errno != EEXIST) {
+                rc = -1;
+                break;
+            }
+            *s = c;
+            if (c == '\0')
+                break;
+        }
+    }
+    if (rc == 0) {
+        struct stat st;
+        if (stat(p, &st) != 0)
+            rc = -1;
+        else if (!S_ISDIR(st.st_mode)) {
+            errno = ENOTDIR;
+            rc = -1;
+        }
+    }
+    free(p);
+    return rc;
+}
+/* }==== */
+
+/* {==== header lines 3 and 4 of 10.4 ==== */
+/* Put text into line at field start `at`, centred in its 15-character slot. Returns the
+ * index of its last character (at - 1 for an empty text). */
+static size_t place(char *line, size_t at, const char *open, const char *text, const char *close)
+{
+    size_t n = strlen(open) + strlen(text) + strlen(close);
+    size_t pos = at + (n <= FIELD ? (FIELD - n) / 2 : 0);
+    char *p = line + pos;
+    memcpy(p, open, strlen(open));
+    p += strlen(open);
+    memcpy(p, text, strlen(text));
+    p += strlen(text);
+    memcpy(p, close, strlen(close));
+    return pos + n - 1;
+}
+
+/* The two header lines of list l, malloc'ed, without trailing blanks. */
+static void header_lines(const mgrt_list *l, char **line3, char **line4)
+{
+    size_t cap = 2;
+    for (int k = 0; k < l->ncol; k++)
+        cap += FIELD + strlen(l->names[k]) + strlen(l->units[k]) + 4;
+    char *a = malloc(cap), *b = malloc(cap);
+    if (a == NULL || b == NULL) {
+        fprintf(stderr, "mgrt: out of memory\n");
+        abort();
+    }
+    memset(a, ' ', cap);
+    memset(b, ' ', cap);
+    a[0] = b[0] = '%';
+    size_t start = 1, last_a = 0, last_b = 0;
+    for (int k = 0; k < l->ncol; k++) {
+        size_t ea = place(a, start, "", l->names[k], "");
+        size_t eb = place(b, start, "(", l->units[k], ")");
+        if (ea >= start && ea > last_a) last_a = ea;   /* an empty name puts nothing */
+        if (eb > last_b) last_b = eb;
+        size_t e = ea > eb ? ea : eb;
+        size_t nominal = 1 + (size_t)FIELD * (size_t)(k + 1);
+        start = nominal > e + 2 ? nominal : e + 2;
+    }
+    a[last_a + 1] = '\0';
+    b[last_b + 1] = '\0';
+    *line3 = a;
+    *line4 = b;
+}
+/* }==== */
+
+/* {==== CSV ==== */
+static void csv_field(FILE *f, const char *name, const char *unit)
+{
+    int quote = strpbrk(name, ",\"") != NULL || strpbrk(unit, ",\"") != NULL;
+    if (!quote) {
+        fprintf(f, "%s(%s)", name, unit);
+        return;
+    }
+    fputc('"', f);
+    for (const char *s = name; *s; s++) {
+        if (*s == '"') fputc('"', f);
+        fputc(*s, f);
+    }
+    fputc('(', f);
+    for (const char *s = unit; *s; s++) {
+        if (*s == '"') fputc('"', f);
+        fputc(*s, f);
+    }
+    fputs(")\"", f);
+}
+/* }==== */
+
+/* {==== gnuplot scripts ==== */
+/* A gnuplot double-quoted string. */
+static void gp_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        if (*s == '"' || *s == '\\')
+            fputc('\\', f);
+        fputc(*s, f);
+    }
+    fputc('"', f);
+}
+
+static void gp_label(FILE *f, const char *set, const char *name, const char *unit)
+{
+    char *text = str_printf("%s (%s)", name, unit);
+    fprintf(f, "%s ", set);
+    gp_string(f, text);
+    fputc('\n', f);
+    free(text);
+}
+
+/* NAME.k.plt: plots columns 2..n of NAME.k against column 1 (relative names: run it in
+ * the directory of the data). */
+static int write_plot_script(mgrt_run *r, int k)
+{
+    const mgrt_list *l = &r->model->lists[k];
+    char *path = out_path(r, k, ".plt");
+    char *data = str_printf("%s.%d", r->name, k + 1);
+    const char *ext = r->svg ? "svg" : "png";
+    FILE *f = fopen(path, "w");
+    int rc = 0;
+
+    if (f == NULL) {
+        mgrt_errorf(r, "cannot create '%s': %s", path, strerror(errno));
+        free(path);
+        free(data);
+        return 2;
+    }
+    fprintf(f, "# %s.plt - written by %s: plots %s into %s.%s\n", data, r->name, data, data, ext);
+    fprintf(f, "# run it in the directory of %s: gnuplot %s.plt\n", data, data);
+    fprintf(f, "reset\n");
+    if (r->svg)
+        fprintf(f, "set terminal svg noenhanced size 800,600\n");
+    else
+        fprintf(f, "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) "
+                   "{ set terminal pngcairo noenhanced size 800,600 } "
+                   "else { set terminal png noenhanced size 800,600 }\n");
+    fprintf(f, "set output \"%s.%s\"\n", data, ext);
+    fprintf(f, "set datafile commentschars \"%%\"\n");
+    fprintf(f, "set grid\n");
+    if (l->ncol < 2) {
+        /* nothing to plot against column 1: plot it against the row number */
+        fprintf(f, "set xlabel \"row\"\n");
+        gp_label(f, "set ylabel", l->ncol ? l->names[0] : "", l->ncol ? l->units[0] : "");
+        fprintf(f, "unset key\n");
+        fprintf(f, "plot \"%s\" using 0:1 with lines notitle\n", data);
+    } else {
+        gp_label(f, "set xlabel", l->names[0], l->units[0]);
+        if (l->ncol == 2) {
+            gp_label(f, "set ylabel", l->names[1], l->units[1]);
+            fprintf(f, "unset key\n");
+        } else {
+            fprintf(f, "unset ylabel\n");
+            fprintf(f, "set key outside right top\n");
+        }
+        fprintf(f, "plot ");
+        for (int j = 1; j < l->ncol; j++) {
+            if (j > 1)
+                fprintf(f, ", \\\n     ");
+            gp_string(f, j == 1 ? data : "");
+            fprintf(f, " using 1:%d with lines", j + 1);
+            if (l->ncol == 2)
+                fprintf(f, " notitle");
+            else {
+                char *title = str_printf("%s (%s)", l->names[j], l->units[j]);
+                fprintf(f, " title ");
+                gp_string(f, title);
+                free(title);
+            }
+        }
+        fprintf(f, "\n");
+    }
+    if (ferror(f) | fclose(f)) {
+        mgrt_errorf(r, "cannot write '%s': %s", path, strerror(errno));
+        rc = 2;
+    }
+    free(path);
+    free(data);
+    return rc;
+}
+
+/* gnuplot's path on PATH, malloc'ed, or NULL. */
+static char *find_gnuplot(void)
+{
+    const char *path = getenv("PATH");
+    if (path == NULL)
+        path = "/usr/bin:/bin";
+    while (1) {
+        size_t n = strcspn(path, ":");
+        char *cand = n ? str_printf("%.*s/gnuplot", (int)n, path) : str_printf("./gnuplot");
+        if (access(cand, X_OK) == 0) {
+            struct stat st;
+            if (stat(cand, &st) == 0 && S_ISREG(st.st_mode))
+                return cand;
+        }
+        free(cand);
+        if (path[n] == '\0')
+            return NULL;
+        path += n + 1;
+    }
+}
+
+/* Run `gnuplot SCRIPT` in DIR with its output discarded and its standard error captured.
+ * Returns its exit status (or -1), with the last line of its standard error in msg. */
+static int run_gnuplot(const char *gnuplot, const char *dir, const char *script, char *msg, size_t msglen)
+{
+    int fd[2];
+    msg[0] = '\0';
+    if (pipe(fd) != 0) {
+        snprintf(msg, msglen, "%s", strerror(errno));
+        return -1;
+    }
+    fflush(NULL);
+    pid_t pid = fork();
+    if (pid < 0) {
+        snprintf(msg, msglen, "%s", strerror(errno));
+        close(fd[0]);
+        close(fd[1]);
+        return -1;
+    }
+    if (pid == 0) {
+        int devnull = open("/dev/null", O_RDWR);
+        if (devnull >= 0) {
+            dup2(devnull, 0);
+            dup2(devnull, 1);
+        }
+        dup2(fd[1], 2);
+        close(fd[0]);
+        close(fd[1]);
+        if (dir && chdir(dir) != 0)
+            _exit(126);
+        execl(gnuplot, "gnuplot", script, (char *)NULL);
+        _exit(127);
+    }
+    close(fd[1]);
+    /* keep the last non-empty line gnuplot wrote on stderr */
+    char buf[4096], line[512];
+    size_t ln = 0;
+    ssize_t got;
+    while ((got = read(fd[0], buf, sizeof buf)) != 0) {
+        if (got < 0) {
+            if (errno == EINTR)
+                continue;
+            break;
+        }
+        for (ssize_t i = 0; i < got; i++) {
+            if (buf[i] == '\n') {
+                if (ln > 0) {
+                    line[ln] = '\0';
+                    snprintf(msg, msglen, "%s", line);
+                }
+                ln = 0;
+            } else if (ln + 1 < sizeof line) {
+                line[ln++] = buf[i];
+            }
+        }
+    }
+    if (ln > 0) {
+        line[ln] = '\0';
+        snprintf(msg, msglen, "%s", line);
+    }
+    close(fd[0]);
+    int status;
+    while (waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR)
+            return -1;
+    if (WIFEXITED(status))
+        return WEXITSTATUS(status);
+    return -1;
+}
+
+void mgrt_out_plots(mgrt_run *r)
+{
+    const mgrt_model *m = r->model;
+    int nplot = 0;
+    for (int k = 0; k < m->nlist; k++)
+        nplot += m->lists[k].plot != 0;
+    if (nplot == 0 || r->no_plot)
+        return;
+
+    const char *ext = r->svg ? "svg" : "png";
+    char *gnuplot = find_gnuplot();
+    if (gnuplot == NULL) {
+        /* one note that says what to run later */
+        fflush(stdout);
+        fprintf(stderr, "%s: note: gnuplot not found; run '%s%s%sgnuplot", r->name,
+                r->outdir ? "cd " : "", r->outdir ? r->outdir : "", r->outdir ? " && " : "");
+        for (int k = 0; k < m->nlist; k++)
+            if (m->lists[k].plot)
+                fprintf(stderr, " %s.%d.plt", r->name, k + 1);
+        fprintf(stderr, "' to draw");
+        for (int k = 0, i = 0; k < m->nlist; k++)
+            if (m->lists[k].plot) {
+                i++;
+                fprintf(stderr, "%s %s.%d.%s", i == 1 ? "" : i == nplot ? " and" : ",",
+                        r->name, k + 1, ext);
+            }
+        fprintf(stderr, "\n");
+        return;
+    }
+    for (int k = 0; k < m->nlist; k++) {
+        if (!m->lists[k].plot)
+            continue;
+        char *script = str_printf("%s.%d.plt", r->name, k + 1);
+        char msg[512];
+        int st = run_gnuplot(gnuplot, r->outdir, script, msg, sizeof msg);
+        if (st != 0) {
+            fflush(stdout);
+            if (st < 0)
+                fprintf(stderr, "%s: warning: gnuplot did not run on %s%s%s\n", r->name, script,
+                        msg[0] ? ": " : "", msg);
+            else
+                fprintf(stderr, "%s: warning: gnuplot failed on %s (exit status %d)%s%s\n", r->name,
+                        script, st, msg[0] ? ": " : "", msg);
+        }
+        free(script);
+    }
+    free(gnuplot);
+}
+/* }==== */
+
+/* {==== tables ==== */
+int mgrt_out_open(mgrt_run *r)
+{
+    const mgrt_model *m = r->model;
+    if (r->outdir && make_dirs(r->outdir) != 0) {
+        mgrt_errorf(r, "cannot create directory '%s': %s", r->outdir, strerror(errno));
+        return 2;
+    }
+    for (int k = 0; k < m->nlist; k++) {
+        const mgrt_list *l = &m->lists[k];
+        char *line3, *line4;
+        r->tabpath[k] = out_path(r, k, "");
+        r->tab[k] = fopen(r->tabpath[k], "w");
+        if (r->tab[k] == NULL) {
+            mgrt_errorf(r, "cannot create '%s': %s", r->tabpath[k], strerror(errno));
+            return 2;
+        }
+        header_lines(l, &line3, &line4);
+        fprintf(r->tab[k], "%% FILE: %s.%d\n%%\n%s\n%s\n\n", r->name, k + 1, line3, line4);
+        fflush(r->tab[k]);
+        if (k == 0 && !r->quiet)
+            printf("%s\n%s\n\n", line3, line4);
+        free(line3);
+        free(line4);
+
+        if (r->csv) {
+            char *path = out_path(r, k, ".csv");
+            r->csvf[k] = fopen(path, "w");
+            if (r->csvf[k] == NULL) {
+                mgrt_errorf(r, "cannot create '%s': %s", path, strerror(errno));
+                free(path);
+                return 2;
+            }
+            free(path);
+            for (int j = 0; j < l->ncol; j++) {
+                if (j)
+                    fputc(',', r->csvf[k]);
+                csv_field(r->csvf[k], l->names[j], l->units[j]);
+            }
+            fputc('\n', r->csvf[k]);
+            fflush(r->csvf[k]);
+        }
+        if (l->plot && write_plot_script(r, k) != 0)
+            return 2;
+    }
+    return 0;
+}
+
+/* Which list and column an index of cols[] belongs to, for messages. */
+static void column_name(const mgrt_run *r, int i, char *buf, size_t n)
+{
+    const mgrt_model *m = r->model;
+    for (int k = 0; k < m->nlist; k++) {
+        const mgrt_list *l = &m->lists[k];
+        if (i >= l->first && i < l->first + l->ncol) {
+            snprintf(buf, n, "output '%s' (column %d of %s.%d)", l->names[i - l->first],
+                     i - l->first + 1, r->name, k + 1);
+            return;
+        }
+    }
+    snprintf(buf, n, "output value %d", i + 1);
+}
+
+static int write_failed(mgrt_run *r, int k, const char *suffix)
+{
+    int err = errno;
+    char *path = out_path(r, k, suffix);
+    mgrt_errorf(r, "cannot write '%s': %s", path, strerror(err));
+    free(path);
+    r->io_failed = 1;
+    return 2;
+}
+
+int mgrt_out_row(mgrt_run *r, double t, const double *y)
+{
+    const mgrt_model *m = r->model;
+    char reason[MGRT_REASON_MAX];
+
+    mgrt_reset_fail();
+    int rc = m->output ? m->output(t, y, r->c, r->cols) : 0;
+    if (rc != 0) {
+        mgrt_report_failure(r, t, y, mgrt_fail_pending() ? mgrt_fail_text()
+                                                         : "the output quantities could not be computed");
+        return 1;
+    }
+    for (int i = 0; i < m->ncols; i++)
+        if (!isfinite(r->cols[i])) {
+            char col[256];
+            column_name(r, i, col, sizeof col);
+            snprintf(reason, sizeof reason, "%s is not finite (NaN or Inf)", col);
+            mgrt_report_failure(r, t, y, reason);
+            return 1;
+        }
+
+    for (int k = 0; k < m->nlist; k++) {
+        const mgrt_list *l = &m->lists[k];
+        const double *v = r->cols + l->first;
+        FILE *f = r->tab[k];
+        for (int j = 0; j < l->ncol; j++)
+            fprintf(f, ROW_FORMAT, v[j] / l->factors[j]);
+        fputc('\n', f);
+        if (fflush(f) != 0 || ferror(f))
+            return write_failed(r, k, "");
+        if (k == 0 && !r->quiet) {
+            for (int j = 0; j < l->ncol; j++)
+                printf(ROW_FORMAT, v[j] / l->factors[j]);
+            putchar('\n');
+        }
+        if (r->csvf[k]) {
+            for (int j = 0; j < l->ncol; j++)
+                fprintf(r->csvf[k], j ? "," CSV_FORMAT : CSV_FORMAT, v[j] / l->factors[j]);
+            fputc('\n', r->csvf[k]);
+            if (fflush(r->csvf[k]) != 0 || ferror(r->csvf[k]))
+                return write_failed(r, k, ".csv");
+        }
+    }
+    return 0;
+}
+
+int mgrt_out_close(mgrt_run *r)
+{
+    int rc = 0;
+    for (int k = 0; k < r->model->nlist; k++) {
+        if (r->tab[k] && fclose(r->tab[k]) != 0 && !r->io_failed && rc == 0)
+            rc = write_failed(r, k, "");
+        r->tab[k] = NULL;
+        if (r->csvf[k] && fclose(r->csvf[k]) != 0 && !r->io_failed && rc == 0)
+            rc = write_failed(r, k, ".csv");
+        r->csvf[k] = NULL;
+    }
+    return rc;
+}
+/* }==== */

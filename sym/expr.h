@@ -1,0 +1,166 @@
+/* sym/expr.h - the symbolic core: a hash-consed expression DAG.
+ *
+ * Every node is interned: structurally equal expressions are the same pointer.
+ * Nodes are immutable and carry a creation id (monotonic, so the order of
+ * terms never depends on addresses and output is reproducible).  Sums and
+ * products are canonical, as in SymEngine/GiNaC: a numeric coefficient plus
+ * (term, coefficient) or (base, exponent) pairs sorted by node id, like terms
+ * and powers merged, numbers folded, zeros and ones absorbed.
+ *
+ * Numbers are exact rationals (64-bit numerator and denominator; an overflow is
+ * reported, never rounded silently: see ex_overflowed) or floats, which keep
+ * the text they were written with.
+ */
+#ifndef MGC_EXPR_H
+#define MGC_EXPR_H
+
+#include <stdint.h>
+#include <stdio.h>
+
+#include "base.h"
+
+typedef enum ExKind {
+#define EX_KIND(k) EX_##k,
+#include "expr_kinds.h"
+#undef EX_KIND
+} ExKind;
+
+typedef enum FnId {
+#define FN(id, name, cname, arity) FN_##id,
+#include "fn_list.h"
+#undef FN
+    FN_COUNT
+} FnId;
+
+typedef struct Num {
+    int flt;                    /* 0: rational p/q (q > 0, reduced); 1: float f */
+    int64_t p, q;
+    double f;
+    const char *text;           /* a float as written in the script, or NULL */
+} Num;
+
+typedef enum SymKind {
+    SYM_T,                      /* time */
+    SYM_PI,
+    SYM_CONST,                  /* a constant (value given in the program) */
+    SYM_VAR,                    /* a variable or one of its derivatives (order) */
+    SYM_SPEC,                   /* a specified quantity or one of its derivatives */
+    SYM_NAME                    /* an assigned quantity: stands for its definition */
+} SymKind;
+
+typedef struct Ex Ex;
+
+typedef struct Sym {
+    const char *name;           /* printed name: "theta", "theta'", "KePe" */
+    SymKind kind;
+    int order;                  /* derivative order (VAR, SPEC) */
+    struct Sym *base;           /* the order-0 symbol (itself for order 0) */
+    struct Sym *deriv;          /* the next derivative, once created */
+    Ex *def;                    /* SYM_NAME: the definition */
+    Ex *node;                   /* the interned node for this symbol */
+    int id;
+    void *user;                 /* eval's data */
+} Sym;
+
+struct Ex {
+    ExKind kind;
+    int id;
+    uint64_t hash;
+    union {
+        Num num;
+        Sym *sym;
+        struct { Num coef; int n; Ex **terms; Num *coefs; } add;
+        struct { Num coef; int n; Ex **bases; Num *exps; } mul;
+        struct { Ex *base, *exp; } pow;
+        struct { FnId fn; int n; Ex **args; } fn;
+    } u;
+};
+
+/* numbers */
+Num  num_int(int64_t v);
+Num  num_rat(int64_t p, int64_t q);          /* q != 0 */
+Num  num_flt(double f);
+int  num_is_zero(Num a);
+int  num_is_one(Num a);
+int  num_is_int(Num a);
+int  num_sign(Num a);
+int  num_eq(Num a, Num b);
+double num_val(Num a);
+Num  num_add(Num a, Num b);
+Num  num_mul(Num a, Num b);
+Num  num_neg(Num a);
+Num  num_inv(Num a);                         /* a != 0 */
+int  num_pow(Num a, Num e, Num *out);        /* 1 if a^e is an exact number or a float */
+
+/* Exact arithmetic that would overflow 64 bits sets this flag (and continues
+ * in floating point); eval reports "number too large for exact arithmetic". */
+int  ex_overflowed(void);
+void ex_clear_overflow(void);
+
+/* construction (all results interned) */
+Ex  *ex_num(Num n);
+Ex  *ex_int(int64_t v);
+Ex  *ex_rat(int64_t p, int64_t q);
+Ex  *ex_float(double f, const char *text);
+Ex  *ex_sym(Sym *s);
+Sym *sym_new(const char *name, SymKind kind, int order, Sym *base);
+Sym *sym_t(void);
+Sym *sym_pi(void);
+Ex  *ex_add(Ex *a, Ex *b);
+Ex  *ex_sub(Ex *a, Ex *b);
+Ex  *ex_mul(Ex *a, Ex *b);
+Ex  *ex_div(Ex *a, Ex *b);
+Ex  *ex_neg(Ex *a);
+Ex  *ex_pow(Ex *a, Ex *b);
+Ex  *ex_powi(Ex *a, int64_t k);
+Ex  *ex_fn(FnId fn, int n, Ex **args);
+Ex  *ex_fn1(FnId fn, Ex *a);
+Ex  *ex_addv(int n, Ex **terms);             /* sum of n terms */
+
+extern Ex *ex_zero, *ex_one;
+void ex_init(void);
+
+int  ex_is_num(const Ex *e);
+int  ex_is_zero(const Ex *e);
+int  ex_is_one(const Ex *e);
+int  ex_is_int(const Ex *e, int64_t *v);     /* an exact integer? */
+int  ex_depends_on(Ex *e, Sym *s);           /* through assigned names too */
+int  ex_node_count(void);                    /* nodes created so far */
+const char *fn_name(FnId fn);
+const char *fn_cname(FnId fn);
+int  fn_arity(FnId fn);
+int  fn_lookup(const char *name);            /* -1 if not a node function */
+double fn_apply(FnId fn, int n, const double *x);
+/* A division by zero happened in exact arithmetic since the last call (which clears it). */
+int  ex_divided_by_zero(void);
+
+/* calculus */
+typedef Sym *(*SymDerivFn)(Sym *s);          /* the next time derivative of a VAR/SPEC symbol */
+void ex_set_deriv_hook(SymDerivFn f);
+Ex  *ex_diff(Ex *e, Sym *x);                 /* partial derivative, memoised per (node, x) */
+Ex  *ex_dt(Ex *e);                           /* total time derivative */
+void ex_defs_changed(void);                  /* invalidates memos that looked through definitions */
+
+/* substitution: map returns the replacement of a symbol, or NULL to keep it */
+typedef Ex *(*SubstFn)(Sym *s, void *ctx);
+Ex  *ex_subst(Ex *e, SubstFn map, void *ctx);
+Ex  *ex_explicit(Ex *e);                     /* every assigned name replaced by its definition */
+Ex  *ex_expand(Ex *e);
+
+/* numeric evaluation: value of each symbol from the callback (NAN if unknown) */
+typedef double (*SymValueFn)(Sym *s, void *ctx);
+double ex_eval(Ex *e, SymValueFn val, void *ctx);
+/* Is e zero? Evaluated at `trials` random points (symbols get values in [0.5, 1.5]). */
+int  expr_is_zero_numeric(Ex *e, int trials);
+
+/* linear in x: e = a*x + b with a, b free of x; returns 0 if not linear */
+int  ex_linear(Ex *e, Sym *x, Ex **a, Ex **b);
+
+/* printing */
+char *ex_to_text(Ex *e);                     /* MotionGenesis notation (arena string) */
+/* C notation; name gives the C identifier of each symbol */
+typedef const char *(*SymCNameFn)(Sym *s, void *ctx);
+char *ex_to_c(Ex *e, SymCNameFn name, void *ctx);
+char *num_to_text(Num n);
+
+#endif

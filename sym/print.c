@@ -1,0 +1,389 @@
+/* sym/print.c - expressions as MotionGenesis text (transcript, language.md
+ * 11.1) and as C. */
+#include "expr.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct Buf { char *s; size_t n, cap; } Buf;
+
+static void put(Buf *b, const char *s)
+{
+    size_t k = strlen(s);
+    if (b->n + k + 1 > b->cap) {
+        b->cap = (b->n + k + 1) * 2;
+        b->s = xrealloc(b->s, b->cap);
+    }
+    memcpy(b->s + b->n, s, k + 1);
+    b->n += k;
+}
+
+static char *finish(Buf *b)
+{
+    char *r = arena_strdup(b->s ? b->s : "");
+    free(b->s);
+    return r;
+}
+
+typedef struct Printer {
+    Buf b;
+    int c;                      /* 0: MotionGenesis text, 1: C */
+    SymCNameFn cname;
+    void *ctx;
+} Printer;
+
+enum { P_ADD = 1, P_MUL = 2, P_POW = 3, P_ATOM = 4 };
+
+/* up to 7 significant digits; E exponent when |v| >= 1E7 or < 1E-4 */
+static void put_double_text(Buf *b, double v)
+{
+    char t[64];
+    snprintf(t, sizeof t, "%.7G", v);
+    put(b, t);
+}
+
+static void put_double_c(Buf *b, double v)
+{
+    char t[64];
+    if (isinf(v)) {
+        put(b, v > 0 ? "HUGE_VAL" : "(-HUGE_VAL)");
+        return;
+    }
+    if (isnan(v)) {
+        put(b, "NAN");
+        return;
+    }
+    snprintf(t, sizeof t, "%.17g", v);
+    if (!strpbrk(t, ".eEn"))
+        strcat(t, ".0");
+    put(b, t);
+}
+
+char *num_to_text(Num n)
+{
+    Buf b = {0};
+    char t[64];
+    if (n.flt) {
+        if (n.text)
+            put(&b, n.text);
+        else
+            put_double_text(&b, n.f);
+    } else if (n.q == 1) {
+        snprintf(t, sizeof t, "%lld", (long long)n.p);
+        put(&b, t);
+    } else {
+        snprintf(t, sizeof t, "%lld/%lld", (long long)n.p, (long long)n.q);
+        put(&b, t);
+    }
+    return finish(&b);
+}
+
+/* a non-negative number; `alone` in C means it is not multiplied by a double */
+static void put_num(Printer *p, Num n, int alone)
+{
+    char t[80];
+    if (n.flt) {
+        if (n.text)
+            put(&p->b, n.text);
+        else if (p->c)
+            put_double_c(&p->b, n.f);
+        else
+            put_double_text(&p->b, n.f);
+        return;
+    }
+    if (n.q == 1)
+        snprintf(t, sizeof t, p->c && alone ? "%lld.0" : "%lld", (long long)n.p);
+    else
+        snprintf(t, sizeof t, p->c ? "%lld.0/%lld" : "%lld/%lld", (long long)n.p, (long long)n.q);
+    put(&p->b, t);
+}
+
+static void print(Printer *p, Ex *e, int prec, int top);
+
+static int num_prec(Num n)
+{
+    if (num_sign(n) < 0)
+        return P_ADD;
+    if (!n.flt && n.q != 1)
+        return P_MUL;
+    return P_ATOM;
+}
+
+static void print_num(Printer *p, Num n, int prec)
+{
+    int np = num_prec(n);
+    int paren = np < prec || (p->c && np == P_MUL && prec >= P_MUL);
+    if (paren)
+        put(&p->b, "(");
+    if (num_sign(n) < 0) {
+        put(&p->b, "-");
+        n = num_neg(n);
+    }
+    put_num(p, n, 1);
+    if (paren)
+        put(&p->b, ")");
+}
+
+/* base^k for a rational k > 0 */
+static void print_power(Printer *p, Ex *base, Num k)
+{
+    if (num_is_one(k)) {
+        print(p, base, P_MUL + 1, 0);
+        return;
+    }
+    if (!k.flt && k.p == 1 && k.q == 2) {
+        put(&p->b, "sqrt(");
+        print(p, base, 0, 0);
+        put(&p->b, ")");
+        return;
+    }
+    if (p->c) {
+        if (num_is_int(k) && k.p <= 3) {
+            for (int64_t i = 0; i < k.p; i++) {
+                if (i)
+                    put(&p->b, "*");
+                print(p, base, P_POW, 0);
+            }
+            return;
+        }
+        put(&p->b, "pow(");
+        print(p, base, 0, 0);
+        put(&p->b, ", ");
+        if (k.flt || k.q != 1) {
+            char t[64];
+            if (k.flt)
+                snprintf(t, sizeof t, "%.17g", k.f);
+            else
+                snprintf(t, sizeof t, "%lld.0/%lld", (long long)k.p, (long long)k.q);
+            put(&p->b, t);
+        } else {
+            put_num(p, k, 1);
+        }
+        put(&p->b, ")");
+        return;
+    }
+    print(p, base, P_POW + 1, 0);
+    put(&p->b, "^");
+    if (k.flt || k.q != 1) {
+        put(&p->b, "(");
+        put_num(p, k, 0);
+        put(&p->b, ")");
+    } else {
+        put_num(p, k, 0);
+    }
+}
+
+/* |coef| * factors (the sign is printed by the caller) */
+static void print_mul_abs(Printer *p, Ex *e, int prec)
+{
+    Num c = e->u.mul.coef;
+    if (num_sign(c) < 0)
+        c = num_neg(c);
+    int nnum = 0, nden = 0;
+    for (int i = 0; i < e->u.mul.n; i++) {
+        if (num_sign(e->u.mul.exps[i]) > 0)
+            nnum++;
+        else
+            nden++;
+    }
+    Num cn = c, cd = num_int(1);
+    if (!c.flt && c.q != 1) {
+        cn = num_int(c.p);
+        cd = num_int(c.q);
+    }
+    int has_cd = !num_is_one(cd);
+    int paren = prec > P_MUL;
+    if (paren)
+        put(&p->b, "(");
+    int first = 1;
+    if (!num_is_one(cn) || cn.flt || nnum == 0) {
+        put_num(p, cn, nnum == 0 && !p->c);
+        first = 0;
+    }
+    for (int i = 0; i < e->u.mul.n; i++) {
+        if (num_sign(e->u.mul.exps[i]) <= 0)
+            continue;
+        if (!first)
+            put(&p->b, "*");
+        first = 0;
+        print_power(p, e->u.mul.bases[i], e->u.mul.exps[i]);
+    }
+    if (nden + has_cd > 0) {
+        put(&p->b, "/");
+        int many = nden + has_cd > 1 || (nden == 1 && has_cd == 0 && 0);
+        /* one denominator factor with a power needs no parentheses in text (x/r^2), but in C x*x does */
+        if (!many && nden == 1 && p->c) {
+            for (int i = 0; i < e->u.mul.n; i++) {
+                Num k = e->u.mul.exps[i];
+                if (num_sign(k) < 0 && !(num_is_int(k) && k.p == -1) && num_is_int(k) && k.p >= -3)
+                    many = 1;
+            }
+        }
+        if (many)
+            put(&p->b, "(");
+        int f = 1;
+        if (has_cd) {
+            put_num(p, cd, 0);
+            f = 0;
+        }
+        for (int i = 0; i < e->u.mul.n; i++) {
+            Num k = e->u.mul.exps[i];
+            if (num_sign(k) > 0)
+                continue;
+            if (!f)
+                put(&p->b, "*");
+            f = 0;
+            print_power(p, e->u.mul.bases[i], num_neg(k));
+        }
+        if (many)
+            put(&p->b, ")");
+    }
+    if (paren)
+        put(&p->b, ")");
+}
+
+static void print_term(Printer *p, Num c, Ex *t, int first, int top)
+{
+    int neg = num_sign(c) < 0;
+    const char *plus = top && !p->c ? " + " : p->c ? " + " : "+";
+    const char *minus = top && !p->c ? " - " : p->c ? " - " : "-";
+    if (first)
+        put(&p->b, neg ? "-" : "");
+    else
+        put(&p->b, neg ? minus : plus);
+    if (neg)
+        c = num_neg(c);
+    if (num_is_one(c) && !c.flt) {
+        if (t->kind == EX_MUL)
+            print_mul_abs(p, t, P_MUL);
+        else
+            print(p, t, P_MUL, 0);
+    } else {
+        /* c*t as a product: build it so that rational coefficients print as p*t/q */
+        Ex *m = ex_mul(ex_num(c), t);
+        if (m->kind == EX_MUL)
+            print_mul_abs(p, m, P_MUL);
+        else
+            print(p, m, P_MUL, 0);
+    }
+}
+
+static void print(Printer *p, Ex *e, int prec, int top)
+{
+    switch (e->kind) {
+    case EX_NUM:
+        print_num(p, e->u.num, prec);
+        return;
+    case EX_SYM:
+        if (p->c)
+            put(&p->b, p->cname(e->u.sym, p->ctx));
+        else
+            put(&p->b, e->u.sym->name);
+        return;
+    case EX_ADD: {
+        int paren = prec > P_ADD;
+        if (paren)
+            put(&p->b, "(");
+        for (int i = 0; i < e->u.add.n; i++)
+            print_term(p, e->u.add.coefs[i], e->u.add.terms[i], i == 0, top && !paren);
+        Num c = e->u.add.coef;
+        if (!num_is_zero(c)) {
+            int neg = num_sign(c) < 0;
+            put(&p->b, top && !paren && !p->c ? (neg ? " - " : " + ") : p->c ? (neg ? " - " : " + ") : (neg ? "-" : "+"));
+            put_num(p, neg ? num_neg(c) : c, 1);
+        }
+        if (paren)
+            put(&p->b, ")");
+        return;
+    }
+    case EX_MUL: {
+        int neg = num_sign(e->u.mul.coef) < 0;
+        if (neg) {
+            int paren = prec > P_ADD;
+            if (paren)
+                put(&p->b, "(");
+            put(&p->b, "-");
+            print_mul_abs(p, e, P_MUL);
+            if (paren)
+                put(&p->b, ")");
+            return;
+        }
+        if (num_is_one(e->u.mul.coef) && e->u.mul.n == 1 && num_sign(e->u.mul.exps[0]) > 0) {
+            int paren = prec > P_POW && !(p->c && 0);
+            Num k = e->u.mul.exps[0];
+            int fn_like = !k.flt && k.p == 1 && k.q == 2;
+            int cmul = p->c && num_is_int(k) && k.p <= 3;
+            if (fn_like || (p->c && !cmul))
+                paren = 0;
+            if (cmul)
+                paren = prec > P_MUL;
+            if (paren)
+                put(&p->b, "(");
+            print_power(p, e->u.mul.bases[0], k);
+            if (paren)
+                put(&p->b, ")");
+            return;
+        }
+        print_mul_abs(p, e, prec);
+        return;
+    }
+    case EX_POW:
+        if (p->c) {
+            put(&p->b, "pow(");
+            print(p, e->u.pow.base, 0, 0);
+            put(&p->b, ", ");
+            print(p, e->u.pow.exp, 0, 0);
+            put(&p->b, ")");
+        } else {
+            if (prec > P_POW)
+                put(&p->b, "(");
+            print(p, e->u.pow.base, P_POW + 1, 0);
+            put(&p->b, "^");
+            print(p, e->u.pow.exp, P_POW + 1, 0);
+            if (prec > P_POW)
+                put(&p->b, ")");
+        }
+        return;
+    case EX_FN:
+        put(&p->b, p->c ? fn_cname(e->u.fn.fn) : fn_name(e->u.fn.fn));
+        put(&p->b, "(");
+        if (p->c && (e->u.fn.fn == FN_MIN || e->u.fn.fn == FN_MAX) && e->u.fn.n > 2) {
+            /* fmin takes two arguments: nest */
+            for (int i = 0; i < e->u.fn.n - 1; i++) {
+                print(p, e->u.fn.args[i], 0, 0);
+                put(&p->b, ", ");
+                if (i < e->u.fn.n - 2) {
+                    put(&p->b, fn_cname(e->u.fn.fn));
+                    put(&p->b, "(");
+                }
+            }
+            print(p, e->u.fn.args[e->u.fn.n - 1], 0, 0);
+            for (int i = 0; i < e->u.fn.n - 2; i++)
+                put(&p->b, ")");
+        } else {
+            for (int i = 0; i < e->u.fn.n; i++) {
+                if (i)
+                    put(&p->b, p->c ? ", " : ",");
+                print(p, e->u.fn.args[i], 0, 0);
+            }
+        }
+        put(&p->b, ")");
+        return;
+    }
+    unreachable();
+}
+
+char *ex_to_text(Ex *e)
+{
+    Printer p = {{0}, 0, NULL, NULL};
+    print(&p, e, 0, 1);
+    return finish(&p.b);
+}
+
+char *ex_to_c(Ex *e, SymCNameFn name, void *ctx)
+{
+    Printer p = {{0}, 1, name, ctx};
+    print(&p, e, 0, 1);
+    return finish(&p.b);
+}
