@@ -72,6 +72,12 @@ Ent *ev_declare(Eval *ev, const char *name, Loc loc, EntKind kind)
         if (old->kind == E_FAILED) {
             old->kind = kind;
             old->loc = loc;
+            if (kind != E_FAILED && !old->d[0]) {       /* a failed name declared now needs its symbol */
+                SymKind sk = kind == E_CONST ? SYM_CONST : kind == E_NAME ? SYM_NAME : kind == E_SPEC ? SYM_SPEC : SYM_VAR;
+                old->name = arena_strdup(name);
+                old->d[0] = sym_new(name, sk, 0, NULL);
+                old->d[0]->user = old;
+            }
             return old;
         }
         diag_error(loc, "'%s' is already declared (as '%s' at line %d)", name, old->name, old->loc.line);
@@ -209,6 +215,13 @@ static int range_names(Ast *r, const char *base, char ***out)
 
 static void define_deriv(Eval *ev, Ent *e, int k, Ex *value, Stmt *s, int op, Loc loc)
 {
+    /* x^(k) may not depend on x^(j), j >= k: they are found from its definition */
+    for (int j = k; j <= MAX_ORDER; j++)
+        if (e->d[j] && ex_depends_on(value, e->d[j])) {
+            diag_error(s->kind == ST_ASSIGN ? s->rhs->loc : loc, "'%s' is defined in terms of itself",
+                       marks_name(e, k));
+            return;
+        }
     if (e->def[k] && op == '=')
         diag_warning(loc, "'%s' is redefined; use ':=' to redefine on purpose", marks_name(e, k));
     e->def[k] = value;
@@ -313,7 +326,7 @@ static void declare_variable(Eval *ev, AstItem *it, EntKind kind, Stmt *s)
         LowerCtx lc = {0};
         Ex *v = ev_lower(ev, it->value, &lc);
         if (v)
-            define_deriv(ev, e, kind == E_SPEC ? 0 : t.marks, v, s, '=', it->eq_loc);
+            define_deriv(ev, e, kind == E_SPEC ? 0 : t.marks, v, s, '=', it->value->loc);
     }
 }
 
@@ -410,14 +423,10 @@ static void keyword_stmt(Eval *ev, Stmt *s)
     case KW_NEWTONIANFRAME: case KW_NEWTONIAN: case KW_RIGIDFRAME: case KW_RIGIDFRAMES:
     case KW_RIGIDBODY: case KW_RIGIDBODIES: case KW_PARTICLE: case KW_PARTICLES:
     case KW_POINT: case KW_POINTS:
-        diag_error(s->kw_loc, "'%s' is not supported by this version of mgc", kw_name(s->kw));
-        for (int i = 0; i < s->nitems; i++) {
-            Ast *t = s->items[i]->target;
-            if (t->kind == AST_CALL)
-                mark_failed(ev, t->text, t->name_loc);
-            else if (t->kind == AST_NAME)
-                mark_failed(ev, t->text, t->loc);
-        }
+        if (s->nitems == 0)
+            ev_declare_mech(ev, s->kw, NULL);
+        for (int i = 0; i < s->nitems; i++)
+            ev_declare_mech(ev, s->kw, s->items[i]);
         return;
     case KW_ODE: case KW_SAVE: case KW_QUIT: case KW_NONE: case KW_COUNT:
         break;
@@ -427,23 +436,154 @@ static void keyword_stmt(Eval *ev, Stmt *s)
 
 /* ---- assignments ---- */
 
+static void assign_array(Eval *ev, Stmt *s, Ast *n, Val *v)
+{
+    Ent *e = ev_lookup(ev, n->text);
+    if (e && e->kind != E_ARRAY && e->kind != E_FAILED) {
+        diag_error(n->loc, "'%s' is already declared (as '%s' at line %d)", n->text, e->name, e->loc.line);
+        return;
+    }
+    if (e && e->kind == E_ARRAY && s->op == '=')
+        diag_warning(n->loc, "'%s' is redefined; use ':=' to redefine on purpose", e->name);
+    if (!e || e->kind == E_FAILED) {
+        if (ev_reserved(ev, n->text, n->loc))
+            return;
+        e = ev_declare(ev, n->text, n->loc, E_ARRAY);
+        if (!e)
+            return;
+    }
+    e->kind = E_ARRAY;
+    e->val = v;
+    e->def_line[0] = s->line;
+    for (int i = 0; i < v->rows; i++)
+        ev_respond(ev, arena_printf("%s[%d]", e->name, i + 1), v->el[i]);
+}
+
+static void assign_element(Eval *ev, Stmt *s, Ast *lhs)
+{
+    Ast *n = lhs->a;
+    if (n->kind != AST_NAME || n->suffix || lhs->nargs != 1) {
+        diag_error(lhs->loc, "'assignment to this element' is not supported by this version of mgc");
+        return;
+    }
+    LowerCtx lc = {0};
+    Ex *ix = ev_lower(ev, lhs->args[0], &lc);
+    int64_t i;
+    if (!ix)
+        return;
+    if (!ex_is_int(ix, &i) || i < 1 || i > 10000) {
+        diag_error(lhs->args[0]->loc, "an index must be a positive integer");
+        return;
+    }
+    Val *v = ev_value(ev, s->rhs, &lc);
+    Ent *e = ev_lookup(ev, n->text);
+    if (!v) {
+        if (!e)
+            mark_failed(ev, n->text, n->loc);
+        return;
+    }
+    if (e && e->kind == E_FAILED)
+        return;
+    if (v->kind != V_SCALAR && v->kind != V_VECTOR) {
+        diag_error(s->rhs->loc, "an array element is a scalar or a vector, not %s", val_kind_name(v->kind));
+        return;
+    }
+    if (!e) {
+        if (ev_reserved(ev, n->text, n->loc))
+            return;
+        e = ev_declare(ev, n->text, n->loc, E_ARRAY);
+        if (!e)
+            return;
+        e->val = arena_alloc(sizeof *e->val);
+        e->val->kind = V_ARRAY;
+    }
+    if (e->kind != E_ARRAY) {
+        diag_error(n->loc, "'%s' is already declared (as '%s' at line %d)", n->text, e->name, e->loc.line);
+        return;
+    }
+    if (i > e->val->rows) {
+        Val **el = arena_alloc((size_t)(i + 1) * sizeof *el);
+        if (e->val->rows)
+            memcpy(el, e->val->el, (size_t)e->val->rows * sizeof *el);
+        e->val->el = el;
+        e->val->rows = (int)i;
+    } else if (e->val->el[i - 1] && s->op == '=')
+        diag_warning(n->loc, "'%s[%d]' is redefined; use ':=' to redefine on purpose", e->name, (int)i);
+    e->val->el[i - 1] = v;
+    ev_respond(ev, arena_printf("%s[%d]", e->name, (int)i), v);
+}
+
 static void assign(Eval *ev, Stmt *s)
 {
     Ast *lhs = s->lhs;
+    if (lhs->kind == AST_INDEX) {
+        assign_element(ev, s, lhs);
+        return;
+    }
+    if (lhs->kind == AST_NAME && lhs->suffix) {
+        int handled = 0;
+        ev_assign_mech(ev, s, lhs, &handled);
+        return;
+    }
     int marks = 0;
     Ast *n = lhs;
     if (n->kind == AST_MARK) {
         marks = n->marks;
         n = n->a;
     }
-    if (n->kind != AST_NAME || n->suffix) {
-        const char *what = n->kind == AST_INDEX ? "assignment to an array element"
-                         : n->kind == AST_NAME ? "vector assignment" : NULL;
-        if (what)
-            diag_error(lhs->loc, "'%s' is not supported by this version of mgc", what);
-        else
-            diag_error(lhs->loc, "the left side of '=' must be a name");
+    if (n->kind != AST_NAME) {
+        diag_error(lhs->loc, "the left side of '=' must be a name");
         return;
+    }
+    if (!marks && mech && strchr(n->text, '_')) {
+        int handled = 0;
+        ev_assign_mech(ev, s, lhs, &handled);
+        if (handled)
+            return;
+    }
+    if (!marks) {
+        Ent *old = ev_lookup(ev, n->text);
+        if (!old || old->kind == E_ARRAY || old->kind == E_FAILED) {
+            LowerCtx lc = {0};
+            Val *v = ev_value(ev, s->rhs, &lc);
+            if (!v) {
+                if (!old)
+                    mark_failed(ev, n->text, n->loc);
+                return;
+            }
+            if (v->kind == V_ARRAY || (v->kind == V_MATRIX && v->cols == 1)) {
+                if (v->kind == V_MATRIX) {
+                    v->kind = V_ARRAY;
+                    v->cols = 0;
+                }
+                assign_array(ev, s, n, v);
+                return;
+            }
+            if (v->kind != V_SCALAR) {
+                diag_error(s->op_loc, "cannot assign %s to the scalar name '%s'%s", val_kind_name(v->kind), n->text,
+                           v->kind == V_VECTOR ? arena_printf("; write '%s>'", n->text) : "");
+                if (!old)
+                    mark_failed(ev, n->text, n->loc);
+                return;
+            }
+            if (old && old->kind == E_FAILED)
+                return;
+            if (old) {
+                diag_error(n->loc, "'%s' is already declared (as '%s' at line %d)", n->text, old->name, old->loc.line);
+                return;
+            }
+            if (ev_reserved(ev, n->text, n->loc))
+                return;
+            Ent *e = ev_declare(ev, n->text, n->loc, E_NAME);
+            if (!e)
+                return;
+            e->d[0]->def = v->s;
+            e->def[0] = v->s;
+            e->def_line[0] = s->line;
+            e->def_text[0] = ast_source_raw(s->loc);
+            respond(ev, e->name, v->s);
+            return;
+        }
     }
     if (ev_reserved(ev, n->text, n->loc))
         return;
@@ -494,6 +634,10 @@ static void assign(Eval *ev, Stmt *s)
             diag_error(lhs->loc, "'%s' is a constant; it has no time derivative", e->name);
             return;
         }
+        if (ex_depends_on(v, e->d[0])) {
+            diag_error(s->rhs->loc, "'%s' is defined in terms of itself", e->name);
+            return;
+        }
         if ((e->has_value || e->cdef) && s->op == '=')
             diag_warning(n->loc, "'%s' is a constant with a value; the assignment replaces it", e->name);
         e->kind = E_NAME;
@@ -518,6 +662,9 @@ static void assign(Eval *ev, Stmt *s)
             return;
         }
         define_deriv(ev, e, marks, v, s, s->op, n->loc);
+        return;
+    case E_FRAME: case E_POINT: case E_ARRAY: case E_VEC: case E_DYAD:
+        diag_error(n->loc, "'%s' is already declared (as '%s' at line %d)", n->text, e->name, e->loc.line);
         return;
     case E_FAILED:
         return;
@@ -656,41 +803,89 @@ static Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc 
     return x;
 }
 
-static void solve_stmt(Eval *ev, Stmt *s, Ast *call)
+/* the equations of Solve's first argument, each meaning "= 0" */
+static int equations(Eval *ev, Ast *eqa, PtrVec *eqs, PtrVec *locs)
+{
+    LowerCtx lc = {0};
+    Val *l, *r = NULL;
+    if (eqa->kind == AST_EQ) {
+        l = ev_value(ev, eqa->a, &lc);
+        r = ev_value(ev, eqa->b, &lc);
+        if (!l || !r)
+            return 0;
+    } else if (!(l = ev_value(ev, eqa, &lc)))
+        return 0;
+    int n = l->kind == V_SCALAR ? 1 : l->kind == V_ARRAY ? l->rows : l->kind == V_MATRIX ? l->rows * l->cols : -1;
+    if (n < 0) {
+        diag_error(eqa->loc, "Solve expects scalar equations, not %s", val_kind_name(l->kind));
+        return 0;
+    }
+    for (int i = 0; i < n; i++) {
+        Val *li = l->kind == V_SCALAR ? l : l->el[i];
+        Ex *e;
+        if (!li || li->kind != V_SCALAR) {
+            diag_error(eqa->loc, "Solve expects scalar equations");
+            return 0;
+        }
+        e = li->s;
+        if (r) {
+            Val *ri = r->kind == V_SCALAR ? r : (r->kind == V_ARRAY || r->kind == V_MATRIX) && i < r->rows * (r->cols ? r->cols : 1) ? r->el[i] : NULL;
+            if (!ri || ri->kind != V_SCALAR) {
+                diag_error(eqa->loc, "the two sides of the equations do not match");
+                return 0;
+            }
+            e = ex_sub(e, ri->s);
+        }
+        vec_push(eqs, e);
+        Loc *lp = arena_alloc(sizeof *lp);
+        *lp = eqa->loc;
+        vec_push(locs, lp);
+    }
+    return 1;
+}
+
+/* Solve (dt = 0) and SolveDt (dt = 1) */
+static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
 {
     if (call->nargs < 2) {
-        diag_error(call->name_loc, "Solve expects equations and the unknowns to solve for");
+        diag_error(call->name_loc, "%s expects equations and the unknowns to solve for", dt ? "SolveDt" : "Solve");
         return;
     }
-    Ast *eqa = call->args[0];
-    LowerCtx lc = {0};
-    Ex *eq;
-    if (eqa->kind == AST_EQ) {
-        Ex *l = ev_lower(ev, eqa->a, &lc), *r = ev_lower(ev, eqa->b, &lc);
-        if (!l || !r)
-            return;
-        eq = ex_sub(l, r);
-    } else {
-        eq = ev_lower(ev, eqa, &lc);
-        if (!eq)
-            return;
-    }
+    PtrVec eqs = {0}, locs = {0};
+    if (!equations(ev, call->args[0], &eqs, &locs))
+        return;
     int n = call->nargs - 1;
     Unknown *u = arena_alloc((size_t)n * sizeof *u);
     for (int i = 0; i < n; i++)
         if (!resolve_unknown(ev, call->args[i + 1], &u[i]))
             return;
-    if (n != 1) {
-        diag_error(call->name_loc, "1 equation but %d unknowns", n);
+    if (eqs.n != n) {
+        diag_error(call->name_loc, "%d equation%s but %d unknown%s", eqs.n, eqs.n == 1 ? "" : "s", n, n == 1 ? "" : "s");
         return;
     }
-    Ex *eqs[1] = {eq};
-    Loc locs[1] = {eqa->loc};
-    Ex **x = solve_linear(ev, eqs, locs, n, u, call->name_loc);
+    Loc *lv = arena_alloc((size_t)n * sizeof *lv);
+    for (int i = 0; i < n; i++) {
+        lv[i] = *(Loc *)locs.v[i];
+        eqs.v[i] = ev_apply_defs(ev, eqs.v[i]);
+    }
+    Ex **x = solve_linear(ev, (Ex **)eqs.v, lv, n, u, call->name_loc);
     if (!x)
         return;
-    for (int i = 0; i < n; i++)
-        define_deriv(ev, u[i].e, u[i].k, x[i], s, '=', u[i].loc);
+    for (int i = 0; i < n; i++) {
+        Ent *e = u[i].e;
+        define_deriv(ev, e, u[i].k, x[i], s, '=', u[i].loc);
+    }
+    if (!dt)
+        return;
+    /* SolveDt: the derivatives of each unknown up to its declared order */
+    for (int i = 0; i < n; i++) {
+        Ent *e = u[i].e;
+        for (int k = u[i].k + 1; k <= e->order; k++) {
+            e->def[k] = NULL;
+            Ex *d = ev_apply_defs(ev, ex_dt(ev_apply_defs(ev, e->def[k - 1])));
+            define_deriv(ev, e, k, d, s, ':', u[i].loc);
+        }
+    }
 }
 
 static void expr_stmt(Eval *ev, Stmt *s)
@@ -705,8 +900,24 @@ static void expr_stmt(Eval *ev, Stmt *s)
             diag_warning(a->name_loc, "'%s' is ignored by mgc", a->text);
             return;
         }
-        if (name_eq(a->text, "Solve")) {
-            solve_stmt(ev, s, a);
+        if (name_eq(a->text, "Solve") || name_eq(a->text, "SolveDt")) {
+            solve_stmt(ev, s, a, name_eq(a->text, "SolveDt"));
+            return;
+        }
+        if (name_eq(a->text, "Constrain")) {
+            /* Constrain( Dependent[u2, u3] ): SolveDt( Dependent, u2, u3 ) */
+            if (a->nargs != 1 || a->args[0]->kind != AST_INDEX) {
+                diag_error(a->name_loc, "Constrain expects Name[unknowns]");
+                return;
+            }
+            Ast *ix = a->args[0];
+            Ast *call = ast_new(AST_CALL, a->loc);
+            call->text = "SolveDt";
+            call->name_loc = a->name_loc;
+            ast_add_arg(call, ix->a);
+            for (int i = 0; i < ix->nargs; i++)
+                ast_add_arg(call, ix->args[i]);
+            solve_stmt(ev, s, call, 1);
             return;
         }
         if (name_eq(a->text, "Echo")) {
@@ -718,18 +929,18 @@ static void expr_stmt(Eval *ev, Stmt *s)
             }
             return;
         }
-        static const char *const later[] = {"SolveDt", "Constrain", "SetGeneralizedSpeed", "SetGeneralizedSpeeds",
-                                            "SetGeneralizedCoordinate", "SetGeneralizedCoordinates", NULL};
-        for (int i = 0; later[i]; i++)
-            if (name_eq(a->text, later[i])) {
-                diag_error(a->name_loc, "'%s' is not supported by this version of mgc", later[i]);
-                return;
-            }
+        if (name_eq(a->text, "SetGeneralizedSpeed") || name_eq(a->text, "SetGeneralizedSpeeds") ||
+            name_eq(a->text, "SetGeneralizedCoordinate") || name_eq(a->text, "SetGeneralizedCoordinates")) {
+            LowerCtx lc = {0};
+            int handled;
+            ev_mech_call(ev, a, &lc, 1, &handled);
+            return;
+        }
     }
     LowerCtx lc = {0};
-    Ex *v = ev_lower(ev, a, &lc);
-    if (v)
-        respond(ev, ast_source_text(a->loc), v);
+    Val *v = a->kind == AST_METHOD ? ev_method(ev, a, &lc, 1) : ev_value(ev, a, &lc);
+    if (v && !lc.failed)
+        ev_respond(ev, ast_source_text(a->loc), v);
 }
 
 static void save_stmt(Eval *ev, Stmt *s)

@@ -4,11 +4,33 @@
 #define MGC_EVAL_INT_H
 
 #include "eval.h"
+#include "mech.h"
 #include "units.h"
 
 typedef enum EntKind {
-    E_CONST, E_VAR, E_SPEC, E_NAME, E_FAILED
+    E_CONST, E_VAR, E_SPEC, E_NAME, E_FAILED,
+    E_FRAME,                    /* NewtonianFrame, RigidFrame, RigidBody (frame) */
+    E_POINT,                    /* Point, Particle, No, Bo, Bcm */
+    E_ARRAY,                    /* Dyn[1] = ..., Kane = System.GetDynamicsKane() */
+    E_VEC,                      /* an assigned vector H> = ... */
+    E_DYAD                      /* an assigned dyadic I>> = ... */
 } EntKind;
+
+typedef enum VKind { V_SCALAR, V_VECTOR, V_DYADIC, V_MATRIX, V_ARRAY, V_FRAME, V_POINT, V_SET } VKind;
+
+/* the value of an expression: a scalar, a vector, ..., or an object */
+typedef struct Val {
+    VKind kind;
+    Ex *s;
+    Vec *v;
+    Dyad *d;
+    int rows, cols;             /* MATRIX: rows x cols scalars in el; ARRAY: rows elements */
+    struct Val **el;
+    Frame *f;
+    Point *p;
+    ObjSet *set;
+    struct Ent *ent;            /* the named object, for messages */
+} Val;
 
 enum { MAX_ORDER = 16 };
 
@@ -29,6 +51,12 @@ typedef struct Ent {
     int dim_known;
     UDim dim;
     int used;
+    /* mechanics */
+    Frame *frame;
+    Point *point;
+    int particle, body;
+    Val *val;                   /* E_ARRAY (el may hold NULL for unassigned), E_VEC, E_DYAD */
+    int created;                /* a name a declaration created (No, Bcm): reserved */
 } Ent;
 
 typedef struct InputItem { AstItem *item; Stmt *stmt; } InputItem;
@@ -56,6 +84,10 @@ typedef struct Eval {
     int pending_blank;          /* the last echoed line has responses */
     int silent;                 /* the current statement ends with ';' */
     Stmt *cur;
+    /* generalized speeds and coordinates */
+    PtrVec speeds;              /* Sym* */
+    PtrVec coords;              /* Ent* */
+    int speeds_set, coords_set;
 } Eval;
 
 /* symbol table */
@@ -71,13 +103,30 @@ void tr_finish(Eval *ev);
 void tr_put(Eval *ev, const char *s);
 
 /* lowering */
-typedef struct LowerCtx { int failed; int quiet_unknown; } LowerCtx;
+typedef struct LowerCtx { int failed; int quiet_unknown; int depth, too_deep; } LowerCtx;
 Ex *ev_lower(Eval *ev, Ast *a, LowerCtx *lc);
 Ex *ev_apply_defs(Eval *ev, Ex *e);
 int ev_numeric(Eval *ev, Ex *e, double *out, const char **missing);
 Ex *ev_subst_one(Ex *e, Sym *s, Ex *v);
 int ev_is_ignored_cmd(const char *name);
 int ev_literal(Ex *e);                  /* only numbers, pi and functions of them */
+
+Ex *ev_lower_number(Ast *a);
+Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc);
+Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc);
+
+/* values */
+Val *ev_value(Eval *ev, Ast *a, LowerCtx *lc);
+Val *val_scalar(Ex *s);
+Val *val_vector(Vec *v);
+const char *val_kind_name(VKind k);
+char *val_text(Val *v);
+Val *ev_method(Eval *ev, Ast *a, LowerCtx *lc, int stmt);
+Val *ev_mech_call(Eval *ev, Ast *a, LowerCtx *lc, int stmt, int *handled);
+void ev_respond(Eval *ev, const char *name, Val *v);
+int  ev_assign_mech(Eval *ev, Stmt *s, Ast *lhs, int *handled);
+Ent *ev_declare_mech(Eval *ev, Keyword kw, AstItem *it);
+int  ev_solve_values(Eval *ev, Stmt *s, Ast *call, int dt);
 
 /* units */
 int ev_unit(Eval *ev, AstUnit *u, UnitValue *out);

@@ -110,7 +110,7 @@ static int is_literal(Ex *e)
     return 0;
 }
 
-static Ex *lower_number(Ast *a)
+Ex *ev_lower_number(Ast *a)
 {
     const char *t = a->text;
     if (!strpbrk(t, ".eE") && strlen(t) <= 18) {
@@ -161,7 +161,7 @@ Ex *ev_subst_one(Ex *e, Sym *s, Ex *v)
     return ex_subst(e, one_map, &o);
 }
 
-static Ex *lower_call(Eval *ev, Ast *a, LowerCtx *lc)
+Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
 {
     const char *f = a->text;
     int n = a->nargs;
@@ -331,14 +331,9 @@ static Ex *lower_call(Eval *ev, Ast *a, LowerCtx *lc)
     return NULL;
 }
 
-static Ex *name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc)
+Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc)
 {
     const char *name = a->text;
-    if (a->suffix) {
-        diag_error(a->loc, "'%s%s' is not supported by this version of mgc", name, a->suffix == 1 ? ">" : ">>");
-        lc->failed = 1;
-        return NULL;
-    }
     if (name_eq(name, "t"))
         return marks == 0 ? ex_sym(sym_t()) : marks == 1 ? ex_one : ex_zero;
     if (name_eq(name, "pi")) {
@@ -389,108 +384,30 @@ static Ex *name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc)
             return NULL;
         }
         return ev_apply_defs(ev, ex_sym(ev_deriv_sym(e, marks)));
+    case E_FRAME: case E_POINT: case E_ARRAY: case E_VEC: case E_DYAD:
+        diag_error(a->loc, "'%s' is %s; a scalar is expected here", e->name,
+                   e->kind == E_FRAME ? "a frame" : e->kind == E_POINT ? (e->particle ? "a particle" : "a point")
+                   : e->kind == E_ARRAY ? "an array" : e->kind == E_VEC ? "a vector" : "a dyadic");
+        lc->failed = 1;
+        return NULL;
     case E_FAILED:
         break;
     }
     unreachable();
 }
 
+/* a scalar-valued expression */
 Ex *ev_lower(Eval *ev, Ast *a, LowerCtx *lc)
 {
-    switch (a->kind) {
-    case AST_NUM: {
-        Ex *e = lower_number(a);
-        if (!e) {
-            diag_error(a->loc, "number too large for exact arithmetic");
-            lc->failed = 1;
-        }
-        return e;
-    }
-    case AST_NAME:
-        return name_value(ev, a, 0, lc);
-    case AST_MARK:
-        if (a->a->kind == AST_NAME)
-            return name_value(ev, a->a, a->marks, lc);
-        {
-            Ex *e = ev_lower(ev, a->a, lc);
-            for (int k = 0; e && k < a->marks; k++)
-                e = ev_apply_defs(ev, ex_dt(e));
-            return e;
-        }
-    case AST_NEG: {
-        Ex *e = ev_lower(ev, a->a, lc);
-        return e ? ex_neg(e) : NULL;
-    }
-    case AST_POS:
-        return ev_lower(ev, a->a, lc);
-    case AST_BIN: {
-        Ex *x = ev_lower(ev, a->a, lc);
-        Ex *y = ev_lower(ev, a->b, lc);
-        if (!x || !y)
-            return NULL;
-        Ex *r = NULL;
-        switch (a->op) {
-        case '+': r = ex_add(x, y); break;
-        case '-': r = ex_sub(x, y); break;
-        case '*': r = ex_mul(x, y); break;
-        case '/':
-            if (ex_is_zero(y)) {
-                diag_error(a->b->loc, "division by zero in a constant expression");
-                lc->failed = 1;
-                return NULL;
-            }
-            r = ex_div(x, y);
-            break;
-        case '^':
-            r = ex_pow(x, y);
-            if (ex_divided_by_zero()) {
-                diag_error(a->loc, "division by zero in a constant expression");
-                lc->failed = 1;
-                return NULL;
-            }
-            break;
-        default: unreachable();
-        }
-        if (ex_overflowed()) {
-            ex_clear_overflow();
-            diag_error(a->loc, "number too large for exact arithmetic");
-            lc->failed = 1;
-            return NULL;
-        }
-        return r;
-    }
-    case AST_CALL:
-        return lower_call(ev, a, lc);
-    case AST_METHOD:
-        diag_error(a->name_loc, "'%s' is not supported by this version of mgc", a->text);
-        lc->failed = 1;
+    Val *v = ev_value(ev, a, lc);
+    if (!v)
         return NULL;
-    case AST_INDEX:
-        diag_error(a->loc, "'indexing' is not supported by this version of mgc");
-        lc->failed = 1;
-        return NULL;
-    case AST_RANGE:
-        diag_error(a->loc, "'range outside a declaration' is not supported by this version of mgc");
-        lc->failed = 1;
-        return NULL;
-    case AST_MATRIX: case AST_ROW:
-        diag_error(a->loc, "'matrix' is not supported by this version of mgc");
-        lc->failed = 1;
-        return NULL;
-    case AST_ZEROVEC: case AST_ZERODYAD: case AST_UNITDYAD:
-        diag_error(a->loc, "'vectors' is not supported by this version of mgc");
-        lc->failed = 1;
-        return NULL;
-    case AST_EQ:
-        diag_error(a->name_loc, "'=' is not allowed here");
-        lc->failed = 1;
-        return NULL;
-    case AST_UNIT:
-        diag_error(a->unit->loc, "a unit may only follow a numeric value");
+    if (v->kind != V_SCALAR) {
+        diag_error(a->loc, "a scalar is expected here, not %s", val_kind_name(v->kind));
         lc->failed = 1;
         return NULL;
     }
-    unreachable();
+    return v->s;
 }
 
 int ev_literal(Ex *e) { return is_literal(e); }

@@ -130,6 +130,9 @@ static void input_item(Build *b, InputItem *in)
         }
         return;
     }
+    case E_FRAME: case E_POINT: case E_ARRAY: case E_VEC: case E_DYAD:
+        diag_error(n->loc, "'%s' is not a constant or a state; it cannot be given an Input value", e->name);
+        return;
     case E_FAILED:
         return;
     }

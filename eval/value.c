@@ -1,0 +1,675 @@
+/* eval/value.c - values of expressions beyond scalars: vectors, dyadics,
+ * matrices, arrays, frames, points and sets of objects; kinematic names
+ * (p_O_P>, v_P_N>, w_B_A>, B_A, Force_P>); vector functions. */
+#include "eval_int.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+Val *val_scalar(Ex *s)
+{
+    Val *v = arena_alloc(sizeof *v);
+    v->kind = V_SCALAR;
+    v->s = s;
+    return v;
+}
+
+Val *val_vector(Vec *x)
+{
+    Val *v = arena_alloc(sizeof *v);
+    v->kind = V_VECTOR;
+    v->v = x;
+    return v;
+}
+
+static Val *val_dyad(Dyad *d)
+{
+    Val *v = arena_alloc(sizeof *v);
+    v->kind = V_DYADIC;
+    v->d = d;
+    return v;
+}
+
+static Val *val_matrix(int rows, int cols)
+{
+    Val *v = arena_alloc(sizeof *v);
+    v->kind = V_MATRIX;
+    v->rows = rows;
+    v->cols = cols;
+    v->el = arena_alloc((size_t)(rows * cols + 1) * sizeof *v->el);
+    return v;
+}
+
+static Val *val_array(int n)
+{
+    Val *v = arena_alloc(sizeof *v);
+    v->kind = V_ARRAY;
+    v->rows = n;
+    v->el = arena_alloc((size_t)(n + 1) * sizeof *v->el);
+    return v;
+}
+
+const char *val_kind_name(VKind k)
+{
+    switch (k) {
+    case V_SCALAR: return "a scalar";
+    case V_VECTOR: return "a vector";
+    case V_DYADIC: return "a dyadic";
+    case V_MATRIX: return "a matrix";
+    case V_ARRAY: return "an array";
+    case V_FRAME: return "a frame";
+    case V_POINT: return "a point";
+    case V_SET: return "a set of objects";
+    }
+    return "a value";
+}
+
+char *val_text(Val *v)
+{
+    switch (v->kind) {
+    case V_SCALAR: return ex_to_text(v->s);
+    case V_VECTOR: return vec_to_text(v->v);
+    case V_DYADIC: return dyad_to_text(v->d);
+    case V_MATRIX: {
+        char *out = "[";
+        for (int i = 0; i < v->rows; i++)
+            for (int j = 0; j < v->cols; j++) {
+                Val *e = v->el[i * v->cols + j];
+                out = arena_printf("%s%s%s", out, j ? ", " : i ? ";  " : "", e ? val_text(e) : "?");
+            }
+        return arena_printf("%s]", out);
+    }
+    case V_ARRAY: {
+        char *out = "[";
+        for (int i = 0; i < v->rows; i++)
+            out = arena_printf("%s%s%s", out, i ? ";  " : "", v->el[i] ? val_text(v->el[i]) : "?");
+        return arena_printf("%s]", out);
+    }
+    case V_FRAME: return (char *)v->f->name;
+    case V_POINT: return (char *)v->p->name;
+    case V_SET: return "System";
+    }
+    return "?";
+}
+
+void ev_respond(Eval *ev, const char *name, Val *v)
+{
+    tr_response(ev, name, val_text(v));
+}
+
+/* the current definitions applied to a stored value */
+static Val *val_apply(Eval *ev, Val *v)
+{
+    if (v->kind == V_SCALAR)
+        return val_scalar(ev_apply_defs(ev, v->s));
+    if (v->kind == V_VECTOR)
+        return val_vector(vec_apply(v->v));
+    return v;
+}
+
+/* ---- objects by name ---- */
+
+static Ent *object(Eval *ev, const char *name)
+{
+    Ent *e = ev_lookup(ev, name);
+    return e && (e->kind == E_FRAME || e->kind == E_POINT) ? e : NULL;
+}
+
+static Frame *frame_named(Eval *ev, const char *name)
+{
+    Ent *e = object(ev, name);
+    return e && e->kind == E_FRAME ? e->frame : NULL;
+}
+
+static int need_newtonian(Ast *a, LowerCtx *lc)
+{
+    if (!mech || !mech->N) {
+        diag_error(a->loc, "no NewtonianFrame has been declared");
+        lc->failed = 1;
+        return 0;
+    }
+    return 1;
+}
+
+static Val *mech_error(Loc loc, LowerCtx *lc)
+{
+    diag_error(loc, "%s", mech->err);
+    lc->failed = 1;
+    return NULL;
+}
+
+/* split "X_Y" into two declared objects; returns the number of ways */
+static int split2(Eval *ev, const char *s, Ent **x, Ent **y)
+{
+    int ways = 0;
+    for (const char *u = strchr(s, '_'); u; u = strchr(u + 1, '_')) {
+        char *a = arena_strndup(s, (size_t)(u - s));
+        Ent *ea = object(ev, a), *eb = object(ev, u + 1);
+        if (ea && eb) {
+            *x = ea;
+            *y = eb;
+            ways++;
+        }
+    }
+    return ways;
+}
+
+/* p_, v_, a_, w_, alf_, Force_, Torque_ names; kind: 1 vector.  Returns 1 when the
+ * name is a kinematic name (then *out is its value, or NULL after an error). */
+static int kinematic_name(Eval *ev, Ast *a, Val **out, LowerCtx *lc)
+{
+    const char *s = a->text;
+    const char *u = strchr(s, '_');
+    if (!u || !mech)
+        return 0;
+    char *prefix = arena_strndup(s, (size_t)(u - s));
+    const char *rest = u + 1;
+    Ent *x = NULL, *y = NULL;
+    Vec *v = NULL;
+    int ok = 1;
+    if (name_eq(prefix, "Force") || name_eq(prefix, "Torque")) {
+        int torque = name_eq(prefix, "Torque");
+        Ent *one = object(ev, rest);
+        if (one) {
+            if (torque ? one->kind != E_FRAME : one->kind != E_POINT)
+                return 0;
+            v = torque ? frame_torque(one->frame, NULL) : point_force(one->point, NULL);
+        } else if (split2(ev, rest, &x, &y) == 1) {
+            if (torque ? (x->kind != E_FRAME || y->kind != E_FRAME) : (x->kind != E_POINT || y->kind != E_POINT))
+                return 0;
+            v = torque ? frame_torque(x->frame, y->frame) : point_force(x->point, y->point);
+        } else
+            return 0;
+        *out = val_vector(v);
+        return 1;
+    }
+    int ways = split2(ev, rest, &x, &y);
+    if (ways == 0)
+        return 0;
+    if (ways > 1) {
+        diag_error(a->loc, "'%s>' is ambiguous: the underscores in its object names can be split in more than one way", s);
+        lc->failed = 1;
+        *out = NULL;
+        return 1;
+    }
+    if (name_eq(prefix, "p") && x->kind == E_POINT && y->kind == E_POINT)
+        ok = point_position(y->point, x->point, &v);
+    else if (name_eq(prefix, "v") && x->kind == E_POINT && y->kind == E_FRAME)
+        ok = point_velocity(x->point, y->frame, &v);
+    else if (name_eq(prefix, "a") && x->kind == E_POINT && y->kind == E_FRAME)
+        ok = point_acceleration(x->point, y->frame, &v);
+    else if (name_eq(prefix, "w") && x->kind == E_FRAME && y->kind == E_FRAME)
+        ok = frame_w(x->frame, y->frame, &v);
+    else if (name_eq(prefix, "alf") && x->kind == E_FRAME && y->kind == E_FRAME)
+        ok = frame_alf(x->frame, y->frame, &v);
+    else
+        return 0;
+    if (!ok) {
+        *out = mech_error(a->loc, lc);
+        return 1;
+    }
+    *out = val_vector(v);
+    return 1;
+}
+
+static Val *rotation_matrix(Frame *b, Frame *a, Loc loc, LowerCtx *lc)
+{
+    Ex *R[3][3];
+    if (!frame_rotation(b, a, R))
+        return mech_error(loc, lc);
+    Val *m = val_matrix(3, 3);
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            m->el[i * 3 + j] = val_scalar(R[i][j]);
+    return m;
+}
+
+static Val *vector_name(Eval *ev, Ast *a, LowerCtx *lc)
+{
+    const char *s = a->text;
+    Ent *e = ev_lookup(ev, arena_printf("%s>", s));
+    if (e && e->kind == E_VEC)
+        return val_apply(ev, e->val);
+    if (e && e->kind == E_FAILED) {
+        lc->failed = 1;
+        return NULL;
+    }
+    size_t n = strlen(s);
+    if (n >= 2) {
+        char ax = s[n - 1];
+        int i = ax == 'x' || ax == 'X' ? 0 : ax == 'y' || ax == 'Y' ? 1 : ax == 'z' || ax == 'Z' ? 2 : -1;
+        if (i >= 0) {
+            Frame *f = frame_named(ev, arena_strndup(s, n - 1));
+            if (f)
+                return val_vector(vec_unit(f, i));
+        }
+    }
+    Val *v;
+    if (kinematic_name(ev, a, &v, lc))
+        return v;
+    diag_error(a->loc, "'%s>' is not declared", s);
+    lc->failed = 1;
+    return NULL;
+}
+
+static Val *scalar_or_object(Eval *ev, Ast *a, LowerCtx *lc)
+{
+    const char *s = a->text;
+    if (name_eq(s, "System")) {
+        if (!need_newtonian(a, lc))
+            return NULL;
+        Val *v = arena_alloc(sizeof *v);
+        v->kind = V_SET;
+        v->set = system_all();
+        return v;
+    }
+    if (name_eq(s, "Newtonian") && mech && mech->N) {
+        Val *v = arena_alloc(sizeof *v);
+        v->kind = V_FRAME;
+        v->f = mech->N;
+        return v;
+    }
+    Ent *e = ev_lookup(ev, s);
+    if (e && e->kind == E_FRAME) {
+        Val *v = arena_alloc(sizeof *v);
+        v->kind = V_FRAME;
+        v->f = e->frame;
+        v->ent = e;
+        return v;
+    }
+    if (e && e->kind == E_POINT) {
+        Val *v = arena_alloc(sizeof *v);
+        v->kind = V_POINT;
+        v->p = e->point;
+        v->ent = e;
+        return v;
+    }
+    if (e && e->kind == E_ARRAY) {
+        for (int i = 0; i < e->val->rows; i++)
+            if (!e->val->el[i]) {
+                diag_error(a->loc, "'%s[%d]' was never assigned", e->name, i + 1);
+                lc->failed = 1;
+                return NULL;
+            }
+        Val *v = val_array(e->val->rows);
+        for (int i = 0; i < e->val->rows; i++)
+            v->el[i] = val_apply(ev, e->val->el[i]);
+        return v;
+    }
+    if (!e && mech && strchr(s, '_')) {
+        Ent *x, *y;
+        if (split2(ev, s, &x, &y) == 1 && x->kind == E_FRAME && y->kind == E_FRAME)
+            return rotation_matrix(x->frame, y->frame, a->loc, lc);
+    }
+    Ex *x = ev_name_value(ev, a, 0, lc);
+    return x ? val_scalar(x) : NULL;
+}
+
+/* ---- arithmetic ---- */
+
+static Val *binary(Eval *ev, Ast *a, Val *x, Val *y, LowerCtx *lc)
+{
+    (void)ev;
+    int op = a->op;
+    VKind k = x->kind, l = y->kind;
+    if (k == V_SCALAR && l == V_SCALAR) {
+        Ex *r;
+        switch (op) {
+        case '+': r = ex_add(x->s, y->s); break;
+        case '-': r = ex_sub(x->s, y->s); break;
+        case '*': r = ex_mul(x->s, y->s); break;
+        case '/':
+            if (ex_is_zero(y->s)) {
+                diag_error(a->b->loc, "division by zero in a constant expression");
+                lc->failed = 1;
+                return NULL;
+            }
+            r = ex_div(x->s, y->s);
+            break;
+        case '^':
+            r = ex_pow(x->s, y->s);
+            if (ex_divided_by_zero()) {
+                diag_error(a->loc, "division by zero in a constant expression");
+                lc->failed = 1;
+                return NULL;
+            }
+            break;
+        default: unreachable();
+        }
+        if (ex_overflowed()) {
+            ex_clear_overflow();
+            diag_error(a->loc, "number too large for exact arithmetic");
+            lc->failed = 1;
+            return NULL;
+        }
+        return val_scalar(r);
+    }
+    if (op == '+' || op == '-') {
+        if (k == V_VECTOR && l == V_VECTOR)
+            return val_vector(op == '+' ? vec_add(x->v, y->v) : vec_sub(x->v, y->v));
+        if (k == V_DYADIC && l == V_DYADIC)
+            return val_dyad(dyad_add(x->d, op == '+' ? y->d : dyad_scale(y->d, ex_int(-1))));
+        if ((k == V_ARRAY || k == V_MATRIX) && k == l) {
+            if (x->rows != y->rows || x->cols != y->cols) {
+                diag_error(a->loc, "arrays of length %d and %d cannot be %s", x->rows, y->rows, op == '+' ? "added" : "subtracted");
+                lc->failed = 1;
+                return NULL;
+            }
+            Val *r = k == V_ARRAY ? val_array(x->rows) : val_matrix(x->rows, x->cols);
+            int n = k == V_ARRAY ? x->rows : x->rows * x->cols;
+            for (int i = 0; i < n; i++) {
+                Ast sub = *a;
+                r->el[i] = binary(ev, &sub, x->el[i], y->el[i], lc);
+                if (!r->el[i])
+                    return NULL;
+            }
+            return r;
+        }
+        diag_error(a->loc, "cannot %s %s and %s", op == '+' ? "add" : "subtract", val_kind_name(k), val_kind_name(l));
+        lc->failed = 1;
+        return NULL;
+    }
+    if (op == '*') {
+        if (k == V_SCALAR && l == V_VECTOR)
+            return val_vector(vec_scale(y->v, x->s));
+        if (k == V_VECTOR && l == V_SCALAR)
+            return val_vector(vec_scale(x->v, y->s));
+        if (k == V_SCALAR && l == V_DYADIC)
+            return val_dyad(dyad_scale(y->d, x->s));
+        if (k == V_DYADIC && l == V_SCALAR)
+            return val_dyad(dyad_scale(x->d, y->s));
+        if (k == V_VECTOR && l == V_VECTOR)
+            return val_dyad(dyad_outer(x->v, y->v));
+        if ((k == V_SCALAR && (l == V_ARRAY || l == V_MATRIX)) || ((k == V_ARRAY || k == V_MATRIX) && l == V_SCALAR)) {
+            Val *arr = k == V_SCALAR ? y : x, *sc = k == V_SCALAR ? x : y;
+            Val *r = arr->kind == V_ARRAY ? val_array(arr->rows) : val_matrix(arr->rows, arr->cols);
+            int n = arr->kind == V_ARRAY ? arr->rows : arr->rows * arr->cols;
+            for (int i = 0; i < n; i++) {
+                r->el[i] = binary(ev, a, arr->el[i], sc, lc);
+                if (!r->el[i])
+                    return NULL;
+            }
+            return r;
+        }
+    }
+    if (op == '/' && l == V_SCALAR) {
+        if (ex_is_zero(y->s)) {
+            diag_error(a->b->loc, "division by zero in a constant expression");
+            lc->failed = 1;
+            return NULL;
+        }
+        if (k == V_VECTOR)
+            return val_vector(vec_scale(x->v, ex_powi(y->s, -1)));
+        if (k == V_DYADIC)
+            return val_dyad(dyad_scale(x->d, ex_powi(y->s, -1)));
+    }
+    if (op == '^') {
+        diag_error(a->loc, "'^' takes scalars only; use Dot(v>, v>) for the square of a vector");
+        lc->failed = 1;
+        return NULL;
+    }
+    diag_error(a->loc, "cannot %s %s by %s", op == '/' ? "divide" : "multiply", val_kind_name(k), val_kind_name(l));
+    lc->failed = 1;
+    return NULL;
+}
+
+/* ---- indexing and matrices ---- */
+
+static int index_value(Eval *ev, Ast *a, int *out, LowerCtx *lc)
+{
+    Ex *e = ev_lower(ev, a, lc);
+    int64_t v;
+    if (!e)
+        return 0;
+    if (!ex_is_int(e, &v) || v < 1) {
+        diag_error(a->loc, "an index must be a positive integer");
+        lc->failed = 1;
+        return 0;
+    }
+    *out = (int)v;
+    return 1;
+}
+
+static Val *index_expr(Eval *ev, Ast *a, LowerCtx *lc)
+{
+    Ast *b = a->a;
+    if (b->kind == AST_NAME && !b->suffix) {
+        Ent *e = ev_lookup(ev, b->text);
+        if (e && e->kind == E_FAILED) {
+            lc->failed = 1;
+            return NULL;
+        }
+        if (e && e->kind == E_ARRAY) {
+            int i;
+            if (a->nargs != 1 || !index_value(ev, a->args[0], &i, lc)) {
+                if (a->nargs != 1) {
+                    diag_error(a->loc, "an array takes one index");
+                    lc->failed = 1;
+                }
+                return NULL;
+            }
+            if (i > e->val->rows || !e->val->el[i - 1]) {
+                diag_error(a->loc, "'%s[%d]' was never assigned", e->name, i);
+                lc->failed = 1;
+                return NULL;
+            }
+            return val_apply(ev, e->val->el[i - 1]);
+        }
+    }
+    Val *m = ev_value(ev, b, lc);
+    if (!m)
+        return NULL;
+    if (m->kind == V_ARRAY && a->nargs == 1) {
+        int i;
+        if (!index_value(ev, a->args[0], &i, lc))
+            return NULL;
+        if (i > m->rows) {
+            diag_error(a->loc, "index %d is past the end of an array of length %d", i, m->rows);
+            lc->failed = 1;
+            return NULL;
+        }
+        return m->el[i - 1];
+    }
+    if (m->kind == V_MATRIX && (a->nargs == 2 || a->nargs == 1)) {
+        int i, j = 1;
+        if (!index_value(ev, a->args[0], &i, lc) || (a->nargs == 2 && !index_value(ev, a->args[1], &j, lc)))
+            return NULL;
+        if (a->nargs == 1 && m->cols == 1) {
+            j = 1;
+        } else if (a->nargs == 1 && m->rows == 1) {
+            j = i;
+            i = 1;
+        }
+        if (i > m->rows || j > m->cols) {
+            diag_error(a->loc, "index [%d,%d] is past the end of a %dx%d matrix", i, j, m->rows, m->cols);
+            lc->failed = 1;
+            return NULL;
+        }
+        return m->el[(i - 1) * m->cols + (j - 1)];
+    }
+    diag_error(a->loc, "%s cannot be indexed", val_kind_name(m->kind));
+    lc->failed = 1;
+    return NULL;
+}
+
+static Val *matrix_literal(Eval *ev, Ast *a, LowerCtx *lc)
+{
+    int rows = a->nargs;
+    int cols = a->args[0]->nargs;
+    /* a column of arrays/columns is stacked: [Dyn; Extra] */
+    int stacked = 0;
+    PtrVec flat = {0};
+    for (int i = 0; i < rows; i++) {
+        Ast *row = a->args[i];
+        if (row->nargs != cols) {
+            diag_error(row->loc, "row %d of the matrix has %d elements, row 1 has %d", i + 1, row->nargs, cols);
+            lc->failed = 1;
+            return NULL;
+        }
+        for (int j = 0; j < cols; j++) {
+            Val *v = ev_value(ev, row->args[j], lc);
+            if (!v)
+                return NULL;
+            if (v->kind == V_ARRAY && cols == 1) {
+                stacked = 1;
+                for (int k = 0; k < v->rows; k++)
+                    vec_push(&flat, v->el[k]);
+            } else if (v->kind == V_MATRIX && v->cols == 1 && cols == 1) {
+                stacked = 1;
+                for (int k = 0; k < v->rows; k++)
+                    vec_push(&flat, v->el[k]);
+            } else
+                vec_push(&flat, v);
+        }
+    }
+    if (stacked) {
+        Val *r = val_array(flat.n);
+        for (int i = 0; i < flat.n; i++)
+            r->el[i] = flat.v[i];
+        return r;
+    }
+    Val *m = val_matrix(rows, cols);
+    for (int i = 0; i < flat.n; i++)
+        m->el[i] = flat.v[i];
+    return m;
+}
+
+/* ---- the entry point ---- */
+
+static Val *value_node(Eval *ev, Ast *a, LowerCtx *lc);
+
+/* language.md 0.12: an expression nested more than 10000 levels deep (a long
+ * left-associative sum is nested too) is too large; one report per expression */
+enum { MAX_DEPTH = 10000 };
+static int depth;
+
+Val *ev_value(Eval *ev, Ast *a, LowerCtx *lc)
+{
+    if (depth >= MAX_DEPTH) {
+        if (!lc->failed)
+            diag_error(a->loc, "expression too large");
+        lc->failed = 1;
+        return NULL;
+    }
+    depth++;
+    Val *v = value_node(ev, a, lc);
+    depth--;
+    return v;
+}
+
+static Val *value_node(Eval *ev, Ast *a, LowerCtx *lc)
+{
+    switch (a->kind) {
+    case AST_NUM: {
+        Ex *e = ev_lower_number(a);
+        if (!e) {
+            diag_error(a->loc, "number too large for exact arithmetic");
+            lc->failed = 1;
+            return NULL;
+        }
+        return val_scalar(e);
+    }
+    case AST_NAME:
+        if (a->suffix == 1)
+            return vector_name(ev, a, lc);
+        if (a->suffix == 2) {
+            Ent *e = ev_lookup(ev, arena_printf("%s>>", a->text));
+            if (e && e->kind == E_DYAD)
+                return e->val;
+            if (mech && a->text) {
+                /* I_B_Bcm>>: the inertia dyadic of a body about its mass centre */
+                Ent *x, *y;
+                if (strncmp(a->text, "I_", 2) == 0 && split2(ev, a->text + 2, &x, &y) == 1 && x->kind == E_FRAME &&
+                    y->kind == E_POINT && x->frame->body) {
+                    if (!x->frame->inertia) {
+                        diag_error(a->loc, "'%s' has no inertia; use %s.SetInertia(...) first", x->name, x->name);
+                        lc->failed = 1;
+                        return NULL;
+                    }
+                    return val_dyad(x->frame->inertia);
+                }
+            }
+            diag_error(a->loc, "'%s>>' is not declared", a->text);
+            lc->failed = 1;
+            return NULL;
+        }
+        return scalar_or_object(ev, a, lc);
+    case AST_MARK:
+        if (a->a->kind == AST_NAME && !a->a->suffix) {
+            Ex *e = ev_name_value(ev, a->a, a->marks, lc);
+            return e ? val_scalar(e) : NULL;
+        }
+        {
+            Val *v = ev_value(ev, a->a, lc);
+            if (!v)
+                return NULL;
+            if (v->kind != V_SCALAR) {
+                diag_error(a->loc, "Dt of a vector needs a frame: Dt(v>, N)");
+                lc->failed = 1;
+                return NULL;
+            }
+            Ex *e = v->s;
+            for (int k = 0; k < a->marks; k++)
+                e = ev_apply_defs(ev, ex_dt(e));
+            return val_scalar(e);
+        }
+    case AST_NEG: {
+        Val *v = ev_value(ev, a->a, lc);
+        if (!v)
+            return NULL;
+        Ast m = *a;
+        m.op = '*';
+        m.kind = AST_BIN;
+        return binary(ev, &m, val_scalar(ex_int(-1)), v, lc);
+    }
+    case AST_POS:
+        return ev_value(ev, a->a, lc);
+    case AST_BIN: {
+        Val *x = ev_value(ev, a->a, lc);
+        Val *y = ev_value(ev, a->b, lc);
+        if (!x || !y)
+            return NULL;
+        return binary(ev, a, x, y, lc);
+    }
+    case AST_CALL: {
+        int handled = 0;
+        Val *v = ev_mech_call(ev, a, lc, 0, &handled);
+        if (handled)
+            return v;
+        Ex *e = ev_lower_call(ev, a, lc);
+        return e ? val_scalar(e) : NULL;
+    }
+    case AST_METHOD:
+        return ev_method(ev, a, lc, 0);
+    case AST_INDEX:
+        return index_expr(ev, a, lc);
+    case AST_MATRIX:
+        return matrix_literal(ev, a, lc);
+    case AST_ZEROVEC:
+        return val_vector(vec_zero());
+    case AST_ZERODYAD:
+        return val_dyad(dyad_zero());
+    case AST_UNITDYAD:
+        if (!need_newtonian(a, lc))
+            return NULL;
+        return val_dyad(dyad_unit());
+    case AST_RANGE:
+        diag_error(a->loc, "'range outside a declaration' is not supported by this version of mgc");
+        lc->failed = 1;
+        return NULL;
+    case AST_ROW:
+        break;
+    case AST_EQ:
+        diag_error(a->name_loc, "'=' is not allowed here");
+        lc->failed = 1;
+        return NULL;
+    case AST_UNIT:
+        diag_error(a->unit->loc, "a unit may only follow a numeric value");
+        lc->failed = 1;
+        return NULL;
+    }
+    diag_error(a->loc, "unexpected expression");
+    lc->failed = 1;
+    return NULL;
+}

@@ -1,0 +1,695 @@
+/* mech/dyn.c - point kinematics, forces and torques, the quantities of a set
+ * of particles and bodies (language.md 7.8), GetDynamics, and Kane's and
+ * Lagrange's methods (7.1-7.3). */
+#include "mech.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static Ex *apply(Ex *e) { return mech->apply ? mech->apply(e, mech->apply_ctx) : e; }
+
+/* ---- positions, velocities, accelerations ---- */
+
+static int fixed_in_newtonian(Point *p)
+{
+    return p->fixed_in && p->fixed_in->newtonian;
+}
+
+/* p's position from the root of its chain of `from` links */
+static Point *chain_root(Point *p, Vec **pos)
+{
+    Vec *s = vec_zero();
+    int guard = 0;
+    while (p->from && guard++ < 100000) {
+        s = vec_add(s, p->pos);
+        p = p->from;
+    }
+    *pos = s;
+    return p;
+}
+
+int point_position(Point *p, Point *o, Vec **out)
+{
+    if (p == o) {
+        *out = vec_zero();
+        return 1;
+    }
+    Vec *pp, *po;
+    Point *rp = chain_root(p, &pp), *ro = chain_root(o, &po);
+    if (rp != ro)
+        return mech_fail("position of '%s' from '%s' is not known", p->name, o->name);
+    *out = vec_apply(vec_sub(pp, po));
+    return 1;
+}
+
+int point_velocity(Point *p, Frame *f, Vec **out)
+{
+    if (!f->newtonian) {
+        /* v_P_A = v_P_N - v_Ao_N - w_A_N x p_Ao_P */
+        Vec *vp, *vo, *w, *r, *c;
+        if (!f->origin || !point_velocity(p, mech->N, &vp) || !point_velocity(f->origin, mech->N, &vo) ||
+            !frame_w(f, mech->N, &w) || !point_position(p, f->origin, &r) || !vec_cross(w, r, &c))
+            return 0;
+        *out = vec_sub(vec_sub(vp, vo), c);
+        return 1;
+    }
+    if (p->v) {
+        *out = vec_apply(p->v);
+        return 1;
+    }
+    if (fixed_in_newtonian(p)) {
+        *out = vec_zero();
+        return 1;
+    }
+    if (p->from) {
+        Vec *vo, *d;
+        if (!point_velocity(p->from, f, &vo) || !vec_dt(vec_apply(p->pos), f, &d))
+            return 0;
+        *out = vec_apply(vec_add(vo, d));
+        return 1;
+    }
+    /* a point fixed in a frame whose origin moves: two-point formula */
+    if (p->fixed_in && p->fixed_in->origin && p->fixed_in->origin != p) {
+        Vec *vo, *r, *w, *c;
+        Point *o = p->fixed_in->origin;
+        if (point_position(p, o, &r) && point_velocity(o, f, &vo) && frame_w(p->fixed_in, f, &w) && vec_cross(w, r, &c)) {
+            *out = vec_apply(vec_add(vo, c));
+            return 1;
+        }
+    }
+    return mech_fail("velocity of '%s' in '%s' is not known; use %s.Translate(...) or %s.SetVelocity(...)", p->name,
+                     f->name, p->name, p->name);
+}
+
+int point_acceleration(Point *p, Frame *f, Vec **out)
+{
+    if (!f->newtonian)
+        return mech_fail("'acceleration in a frame other than the Newtonian one' is not supported by this version of mgc");
+    if (p->a) {
+        *out = vec_apply(p->a);
+        return 1;
+    }
+    if (fixed_in_newtonian(p) && !p->v) {
+        *out = vec_zero();
+        return 1;
+    }
+    Vec *v;
+    if (!point_velocity(p, f, &v) || !vec_dt(v, f, out))
+        return 0;
+    *out = vec_apply(*out);
+    return 1;
+}
+
+/* ---- forces and torques ---- */
+
+static Force *force_rec(Point *on, Point *from)
+{
+    for (int i = 0; i < mech->forces.n; i++) {
+        Force *f = mech->forces.v[i];
+        if (f->on == on && f->from == from)
+            return f;
+    }
+    Force *f = arena_alloc(sizeof *f);
+    f->on = on;
+    f->from = from;
+    f->F = vec_zero();
+    vec_push(&mech->forces, f);
+    return f;
+}
+
+void add_force(Point *on, Point *from, Vec *F)
+{
+    Force *f = force_rec(on, from);
+    f->F = vec_add(f->F, F);
+}
+
+Vec *point_force(Point *p, Point *from)
+{
+    return vec_apply(force_rec(p, from)->F);
+}
+
+static Torque *torque_rec(Frame *on, Frame *from)
+{
+    for (int i = 0; i < mech->torques.n; i++) {
+        Torque *t = mech->torques.v[i];
+        if (t->on == on && t->from == from)
+            return t;
+    }
+    Torque *t = arena_alloc(sizeof *t);
+    t->on = on;
+    t->from = from;
+    t->T = vec_zero();
+    vec_push(&mech->torques, t);
+    return t;
+}
+
+void add_torque(Frame *on, Frame *from, Vec *T)
+{
+    Torque *t = torque_rec(on, from);
+    t->T = vec_add(t->T, T);
+}
+
+Vec *frame_torque(Frame *b, Frame *from) { return vec_apply(torque_rec(b, from)->T); }
+
+/* ---- sets of objects ---- */
+
+ObjSet *system_all(void)
+{
+    ObjSet *s = arena_alloc(sizeof *s);
+    s->all = 1;
+    s->v = arena_alloc((size_t)(mech->points.n + mech->frames.n + 1) * sizeof *s->v);
+    for (int i = 0; i < mech->points.n; i++) {
+        Point *p = mech->points.v[i];
+        if (p->particle)
+            s->v[s->n++] = (MObj){p, NULL};
+    }
+    for (int i = 0; i < mech->frames.n; i++) {
+        Frame *f = mech->frames.v[i];
+        if (f->body)
+            s->v[s->n++] = (MObj){NULL, f};
+    }
+    return s;
+}
+
+static const char *obj_name(MObj *o) { return o->p ? o->p->name : o->b->name; }
+
+static int obj_mass(MObj *o, Ex **m)
+{
+    Ex *x = o->p ? o->p->mass : o->b->mass;
+    if (!x)
+        return mech_fail("'%s' has no mass; use %s.SetMass(...) first", obj_name(o), obj_name(o));
+    *m = apply(x);
+    return 1;
+}
+
+/* the mass centre point of an object */
+static Point *obj_point(MObj *o) { return o->p ? o->p : o->b->cm; }
+
+static int obj_inertia(MObj *o, Dyad **I)
+{
+    if (!o->b->inertia) {
+        *I = dyad_zero();
+        return 1;
+    }
+    *I = o->b->inertia;
+    return 1;
+}
+
+int set_mass(ObjSet *s, Ex **out)
+{
+    Ex *m = ex_zero;
+    for (int i = 0; i < s->n; i++) {
+        Ex *x;
+        if (!obj_mass(&s->v[i], &x))
+            return 0;
+        m = ex_add(m, x);
+    }
+    *out = m;
+    return 1;
+}
+
+int set_kinetic_energy(ObjSet *s, Ex **out)
+{
+    Ex *K = ex_zero;
+    for (int i = 0; i < s->n; i++) {
+        MObj *o = &s->v[i];
+        Ex *m, *vv;
+        Vec *v;
+        if (!obj_mass(o, &m) || !point_velocity(obj_point(o), mech->N, &v) || !vec_dot(v, v, &vv))
+            return 0;
+        K = ex_add(K, ex_mul(ex_rat(1, 2), ex_mul(m, vv)));
+        if (o->b) {
+            Dyad *I;
+            Vec *w, *Iw;
+            Ex *wIw;
+            if (!obj_inertia(o, &I) || !frame_w(o->b, mech->N, &w) || !dyad_dot_vec(I, w, &Iw) || !vec_dot(w, Iw, &wIw))
+                return 0;
+            K = ex_add(K, ex_mul(ex_rat(1, 2), wIw));
+        }
+    }
+    *out = K;
+    return 1;
+}
+
+int set_linear_momentum(ObjSet *s, Vec **out)
+{
+    Vec *L = vec_zero();
+    for (int i = 0; i < s->n; i++) {
+        Ex *m;
+        Vec *v;
+        if (!obj_mass(&s->v[i], &m) || !point_velocity(obj_point(&s->v[i]), mech->N, &v))
+            return 0;
+        L = vec_add(L, vec_scale(v, m));
+    }
+    *out = L;
+    return 1;
+}
+
+int set_angular_momentum(ObjSet *s, Point *o, Vec **out)
+{
+    Vec *H = vec_zero();
+    for (int i = 0; i < s->n; i++) {
+        MObj *ob = &s->v[i];
+        Ex *m;
+        Vec *v, *r, *c;
+        if (!obj_mass(ob, &m) || !point_velocity(obj_point(ob), mech->N, &v) ||
+            !point_position(obj_point(ob), o, &r) || !vec_cross(r, vec_scale(v, m), &c))
+            return 0;
+        H = vec_add(H, c);
+        if (ob->b) {
+            Dyad *I;
+            Vec *w, *Iw;
+            if (!obj_inertia(ob, &I) || !frame_w(ob->b, mech->N, &w) || !dyad_dot_vec(I, w, &Iw))
+                return 0;
+            H = vec_add(H, Iw);
+        }
+    }
+    *out = H;
+    return 1;
+}
+
+int set_cm_position(ObjSet *s, Point *o, Vec **out)
+{
+    Vec *r = vec_zero();
+    Ex *M = ex_zero;
+    for (int i = 0; i < s->n; i++) {
+        Ex *m;
+        Vec *p;
+        if (!obj_mass(&s->v[i], &m) || !point_position(obj_point(&s->v[i]), o, &p))
+            return 0;
+        r = vec_add(r, vec_scale(p, m));
+        M = ex_add(M, m);
+    }
+    if (ex_is_zero(M))
+        return mech_fail("the mass centre of a set with no mass is not defined");
+    *out = vec_scale(r, ex_powi(M, -1));
+    return 1;
+}
+
+int set_gravity_potential(ObjSet *s, Vec *g, Point *o, Ex **out)
+{
+    Ex *U = ex_zero;
+    for (int i = 0; i < s->n; i++) {
+        Ex *m, *d;
+        Vec *p;
+        if (!obj_mass(&s->v[i], &m) || !point_position(obj_point(&s->v[i]), o, &p) || !vec_dot(g, p, &d))
+            return 0;
+        U = ex_sub(U, ex_mul(m, d));
+    }
+    *out = U;
+    return 1;
+}
+
+/* does the set hold the point (a particle, or a point fixed in a body of the set)? */
+static int holds_point(ObjSet *s, Point *p)
+{
+    if (!p)
+        return 0;
+    for (int i = 0; i < s->n; i++) {
+        if (s->v[i].p == p)
+            return 1;
+        if (s->v[i].b && (p->fixed_in == s->v[i].b || p->body == s->v[i].b))
+            return 1;
+    }
+    return 0;
+}
+
+static int holds_frame(ObjSet *s, Frame *f)
+{
+    for (int i = 0; f && i < s->n; i++)
+        if (s->v[i].b == f)
+            return 1;
+    return 0;
+}
+
+/* every applied force on the set: each force record contributes F on `on`
+ * and -F on `from`; pairs inside the set cancel when `cancel` */
+typedef int (*ForceFn)(Point *at, Vec *F, void *ctx);
+typedef int (*TorqueFn)(Frame *on, Vec *T, void *ctx);
+
+static int each_force(ObjSet *s, int cancel, ForceFn ff, TorqueFn tf, void *ctx)
+{
+    for (int i = 0; i < mech->forces.n; i++) {
+        Force *f = mech->forces.v[i];
+        if (vec_is_zero(f->F))
+            continue;
+        Vec *F = vec_apply(f->F);
+        int on = holds_point(s, f->on), from = f->from && holds_point(s, f->from);
+        if (cancel && on && from)
+            continue;
+        if (on && !ff(f->on, F, ctx))
+            return 0;
+        if (from && !ff(f->from, vec_scale(F, ex_int(-1)), ctx))
+            return 0;
+    }
+    for (int i = 0; i < mech->torques.n; i++) {
+        Torque *t = mech->torques.v[i];
+        if (vec_is_zero(t->T))
+            continue;
+        Vec *T = vec_apply(t->T);
+        int on = holds_frame(s, t->on) || s->all, from = t->from && (holds_frame(s, t->from) || (s->all && !t->from->newtonian));
+        if (cancel && on && from)
+            continue;
+        if (on && !tf(t->on, T, ctx))
+            return 0;
+        if (from && !tf(t->from, vec_scale(T, ex_int(-1)), ctx))
+            return 0;
+    }
+    return 1;
+}
+
+typedef struct Acc { Vec *v; Ex *s; Point *o; Sym *u; } Acc;
+
+static int sum_force(Point *at, Vec *F, void *ctx)
+{
+    (void)at;
+    Acc *a = ctx;
+    a->v = vec_add(a->v, F);
+    return 1;
+}
+static int skip_torque(Frame *on, Vec *T, void *ctx)
+{
+    (void)on;
+    (void)T;
+    (void)ctx;
+    return 1;
+}
+
+int set_resultant_force(ObjSet *s, Vec **out)
+{
+    Acc a = {vec_zero(), NULL, NULL, NULL};
+    if (!each_force(s, 1, sum_force, skip_torque, &a))
+        return 0;
+    *out = a.v;
+    return 1;
+}
+
+static int moment_force(Point *at, Vec *F, void *ctx)
+{
+    Acc *a = ctx;
+    if (at == a->o)
+        return 1;
+    Vec *r, *c;
+    if (!point_position(at, a->o, &r) || !vec_cross(r, F, &c))
+        return 0;
+    a->v = vec_add(a->v, c);
+    return 1;
+}
+static int moment_torque(Frame *on, Vec *T, void *ctx)
+{
+    (void)on;
+    Acc *a = ctx;
+    a->v = vec_add(a->v, T);
+    return 1;
+}
+
+int set_resultant_moment(ObjSet *s, Point *o, Vec **out)
+{
+    Acc a = {vec_zero(), NULL, o, NULL};
+    if (!each_force(s, 1, moment_force, moment_torque, &a))
+        return 0;
+    *out = a.v;
+    return 1;
+}
+
+static int power_force(Point *at, Vec *F, void *ctx)
+{
+    Acc *a = ctx;
+    Vec *v;
+    Ex *d;
+    if (!point_velocity(at, mech->N, &v) || !vec_dot(F, v, &d))
+        return 0;
+    a->s = ex_add(a->s, d);
+    return 1;
+}
+static int power_torque(Frame *on, Vec *T, void *ctx)
+{
+    Acc *a = ctx;
+    Vec *w;
+    Ex *d;
+    if (!frame_w(on, mech->N, &w) || !vec_dot(T, w, &d))
+        return 0;
+    a->s = ex_add(a->s, d);
+    return 1;
+}
+
+int set_power(ObjSet *s, Ex **out)
+{
+    Acc a = {NULL, ex_zero, NULL, NULL};
+    if (!each_force(s, 1, power_force, power_torque, &a))
+        return 0;
+    *out = a.s;
+    return 1;
+}
+
+int set_dynamics(ObjSet *s, Vec **out)
+{
+    Vec *D = vec_zero();
+    for (int i = 0; i < s->n; i++) {
+        Ex *m;
+        Vec *acc;
+        if (!obj_mass(&s->v[i], &m) || !point_acceleration(obj_point(&s->v[i]), mech->N, &acc))
+            return 0;
+        D = vec_add(D, vec_scale(acc, m));
+    }
+    Vec *F;
+    if (!set_resultant_force(s, &F))
+        return 0;
+    *out = vec_sub(D, F);
+    return 1;
+}
+
+/* I.alf + w x I.w of a body */
+static int euler_terms(Frame *b, Vec **out)
+{
+    Dyad *I = b->inertia ? b->inertia : dyad_zero();
+    Vec *w, *alf, *Ia, *Iw, *c;
+    if (!frame_w(b, mech->N, &w) || !frame_alf(b, mech->N, &alf) || !dyad_dot_vec(I, alf, &Ia) ||
+        !dyad_dot_vec(I, w, &Iw) || !vec_cross(w, Iw, &c))
+        return 0;
+    *out = vec_add(Ia, c);
+    return 1;
+}
+
+int set_dynamics_moment(ObjSet *s, Point *o, Vec **out)
+{
+    Vec *D = vec_zero();
+    for (int i = 0; i < s->n; i++) {
+        MObj *ob = &s->v[i];
+        Point *cm = obj_point(ob);
+        if (cm != o) {
+            Ex *m;
+            Vec *acc, *r, *c;
+            if (!obj_mass(ob, &m) || !point_acceleration(cm, mech->N, &acc) || !point_position(cm, o, &r) ||
+                !vec_cross(r, vec_scale(acc, m), &c))
+                return 0;
+            D = vec_add(D, c);
+        }
+        if (ob->b) {
+            Vec *e;
+            if (!euler_terms(ob->b, &e))
+                return 0;
+            D = vec_add(D, e);
+        }
+    }
+    Vec *M;
+    if (!set_resultant_moment(s, o, &M))
+        return 0;
+    *out = vec_sub(D, M);
+    return 1;
+}
+
+/* ---- Kane's method ---- */
+
+/* every derivative of a variable in v must be a speed (or defined) */
+static int check_speeds(Ex *e, int nu, Sym **u, Sym **bad)
+{
+    switch (e->kind) {
+    case EX_NUM: return 1;
+    case EX_SYM: {
+        Sym *s = e->u.sym;
+        if (s->kind == SYM_NAME && s->def)
+            return check_speeds(s->def, nu, u, bad);
+        if (s->kind != SYM_VAR || s->order < 1)
+            return 1;
+        for (int i = 0; i < nu; i++)
+            if (u[i] == s)
+                return 1;
+        /* a derivative of a speed's base above the speed is fine (accelerations) */
+        *bad = s;
+        return 0;
+    }
+    case EX_ADD:
+        for (int i = 0; i < e->u.add.n; i++)
+            if (!check_speeds(e->u.add.terms[i], nu, u, bad))
+                return 0;
+        return 1;
+    case EX_MUL:
+        for (int i = 0; i < e->u.mul.n; i++)
+            if (!check_speeds(e->u.mul.bases[i], nu, u, bad))
+                return 0;
+        return 1;
+    case EX_POW: return check_speeds(e->u.pow.base, nu, u, bad) && check_speeds(e->u.pow.exp, nu, u, bad);
+    case EX_FN:
+        for (int i = 0; i < e->u.fn.n; i++)
+            if (!check_speeds(e->u.fn.args[i], nu, u, bad))
+                return 0;
+        return 1;
+    }
+    return 1;
+}
+
+static int velocity_in_speeds(Point *p, Vec *v, int nu, Sym **u)
+{
+    for (int i = 0; i < v->n; i++) {
+        Sym *bad;
+        if (!check_speeds(v->t[i].c, nu, u, &bad))
+            return mech_fail("velocity of '%s' in '%s' contains '%s', which is neither a generalized speed nor defined; "
+                             "add %s = u1 or SetGeneralizedSpeed(%s)", p->name, mech->N->name, bad->name, bad->name, bad->name);
+    }
+    return 1;
+}
+
+typedef struct KaneCtx { int nu; Sym **u; Ex **F; } KaneCtx;
+
+static int kane_force(Point *at, Vec *F, void *ctx)
+{
+    KaneCtx *k = ctx;
+    Vec *v;
+    if (!point_velocity(at, mech->N, &v))
+        return 0;
+    for (int r = 0; r < k->nu; r++) {
+        Ex *d;
+        if (!vec_dot(F, vec_diff(v, k->u[r]), &d))
+            return 0;
+        k->F[r] = ex_add(k->F[r], d);
+    }
+    return 1;
+}
+
+static int kane_torque(Frame *on, Vec *T, void *ctx)
+{
+    KaneCtx *k = ctx;
+    Vec *w;
+    if (!frame_w(on, mech->N, &w))
+        return 0;
+    for (int r = 0; r < k->nu; r++) {
+        Ex *d;
+        if (!vec_dot(T, vec_diff(w, k->u[r]), &d))
+            return 0;
+        k->F[r] = ex_add(k->F[r], d);
+    }
+    return 1;
+}
+
+int kane_dynamics(int nu, Sym **u, Ex ***out)
+{
+    ObjSet *s = system_all();
+    Ex **K = arena_alloc((size_t)nu * sizeof *K);
+    Ex **F = arena_alloc((size_t)nu * sizeof *F);
+    for (int r = 0; r < nu; r++)
+        K[r] = F[r] = ex_zero;
+    for (int i = 0; i < s->n; i++) {
+        MObj *o = &s->v[i];
+        Point *cm = obj_point(o);
+        Ex *m;
+        Vec *v, *acc;
+        if (!obj_mass(o, &m) || !point_velocity(cm, mech->N, &v) || !velocity_in_speeds(cm, v, nu, u) ||
+            !point_acceleration(cm, mech->N, &acc))
+            return 0;
+        Vec *ma = vec_scale(acc, m);
+        for (int r = 0; r < nu; r++) {
+            Ex *d;
+            if (!vec_dot(ma, vec_diff(v, u[r]), &d))
+                return 0;
+            K[r] = ex_add(K[r], d);
+        }
+        if (o->b) {
+            Vec *w, *e;
+            if (!frame_w(o->b, mech->N, &w) || !euler_terms(o->b, &e))
+                return 0;
+            for (int r = 0; r < nu; r++) {
+                Ex *d;
+                if (!vec_dot(e, vec_diff(w, u[r]), &d))
+                    return 0;
+                K[r] = ex_add(K[r], d);
+            }
+        }
+    }
+    /* the applied forces, each action and reaction on both of its objects (no cancelling:
+     * a pair contributes through the difference of the partial velocities) */
+    ObjSet everything = *s;
+    everything.all = 1;
+    KaneCtx kc = {nu, u, F};
+    for (int i = 0; i < mech->forces.n; i++) {
+        Force *f = mech->forces.v[i];
+        if (vec_is_zero(f->F))
+            continue;
+        Vec *FF = vec_apply(f->F);
+        if (!kane_force(f->on, FF, &kc))
+            return 0;
+        if (f->from && !kane_force(f->from, vec_scale(FF, ex_int(-1)), &kc)) {
+            /* a reaction on a point whose velocity is unknown and that has no mass: it cannot move with u */
+            return 0;
+        }
+    }
+    for (int i = 0; i < mech->torques.n; i++) {
+        Torque *t = mech->torques.v[i];
+        if (vec_is_zero(t->T))
+            continue;
+        Vec *T = vec_apply(t->T);
+        if (!kane_torque(t->on, T, &kc))
+            return 0;
+        if (t->from && !kane_torque(t->from, vec_scale(T, ex_int(-1)), &kc))
+            return 0;
+    }
+    (void)everything;
+    Ex **res = arena_alloc((size_t)nu * sizeof *res);
+    for (int r = 0; r < nu; r++)
+        res[r] = apply(ex_sub(K[r], F[r]));
+    *out = res;
+    return 1;
+}
+
+/* ---- Lagrange's method ---- */
+
+int lagrange_dynamics(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out)
+{
+    ObjSet *s = system_all();
+    Ex *K;
+    if (!set_kinetic_energy(s, &K))
+        return 0;
+    K = ex_explicit(apply(K));
+    Ex **Q = arena_alloc((size_t)nq * sizeof *Q);
+    for (int j = 0; j < nq; j++)
+        Q[j] = ex_zero;
+    KaneCtx kc = {nq, qd, Q};
+    for (int i = 0; i < mech->forces.n; i++) {
+        Force *f = mech->forces.v[i];
+        if (vec_is_zero(f->F))
+            continue;
+        Vec *FF = vec_apply(f->F);
+        if (!kane_force(f->on, FF, &kc))
+            return 0;
+        if (f->from && !kane_force(f->from, vec_scale(FF, ex_int(-1)), &kc))
+            return 0;
+    }
+    for (int i = 0; i < mech->torques.n; i++) {
+        Torque *t = mech->torques.v[i];
+        if (vec_is_zero(t->T))
+            continue;
+        Vec *T = vec_apply(t->T);
+        if (!kane_torque(t->on, T, &kc) || (t->from && !kane_torque(t->from, vec_scale(T, ex_int(-1)), &kc)))
+            return 0;
+    }
+    Ex **res = arena_alloc((size_t)nq * sizeof *res);
+    for (int j = 0; j < nq; j++) {
+        Ex *p = ex_diff(K, qd[j]);
+        Ex *e = ex_sub(apply(ex_dt(p)), ex_diff(K, q[j]));
+        if (U)
+            e = ex_add(e, ex_diff(U, q[j]));
+        res[j] = apply(ex_sub(e, Q[j]));
+    }
+    *out = res;
+    return 1;
+}

@@ -1,0 +1,141 @@
+/* mech/mech.h - frames, rotation matrices, vectors and dyadics, points,
+ * particles and bodies, forces and torques, and the dynamics of language.md
+ * sections 1-7: GetDynamics, Kane's and Lagrange's methods.
+ *
+ * Vectors are sums of coef * unit vector of any frame; dyadics sums of
+ * coef * unit vector * unit vector.  Coefficients are sym/ expressions.
+ * All objects live in the compilation's arena.  Errors are returned as
+ * messages (mech_error()) for eval to report at the right place. */
+#ifndef MGC_MECH_H
+#define MGC_MECH_H
+
+#include "expr.h"
+
+typedef struct Frame Frame;
+typedef struct Point Point;
+
+typedef struct VTerm { Frame *f; int i; Ex *c; } VTerm;            /* c * f_i> */
+typedef struct Vec { int n; VTerm *t; } Vec;
+typedef struct DTerm { Frame *f; int i; Frame *g; int j; Ex *c; } DTerm;  /* c * f_i> g_j> */
+typedef struct Dyad { int n; DTerm *t; } Dyad;
+
+struct Frame {
+    const char *name;
+    int id;
+    int newtonian;
+    int body;                   /* a rigid body (has mass and inertia) */
+    Frame *fixed_in;            /* RigidFrame A(B): declared fixed in B */
+    Frame *parent;              /* orientation tree */
+    Ex *R[3][3];                /* this_parent[i][j] = this_i . parent_j (when parent != NULL) */
+    int oriented;
+    int orient_line;
+    Vec *w;                     /* w_this_parent>, NULL if unknown */
+    Vec *alf;                   /* alf_this_parent>, NULL: derived as Dt(w, parent) */
+    Point *origin, *cm;
+    Ex *mass;
+    Dyad *inertia;              /* about cm */
+    int declared_line;
+    void *user;
+};
+
+struct Point {
+    const char *name;
+    int id;
+    Frame *fixed_in;            /* Point P(B), Bo, Bcm, No */
+    int particle;
+    Ex *mass;
+    Point *from;                /* p_from_this> = pos */
+    Vec *pos;
+    Vec *v;                     /* v_this_N> when set */
+    Vec *a;                     /* a_this_N> when set */
+    Frame *body;                /* the body whose Bcm/Bo this is */
+    void *user;
+};
+
+typedef struct Force { Point *on, *from; Vec *F; } Force;      /* from == NULL: external */
+typedef struct Torque { Frame *on, *from; Vec *T; } Torque;
+
+typedef struct Mech {
+    Frame *N;
+    PtrVec frames, points, forces, torques;
+    int next_id;
+    Ex *(*apply)(Ex *e, void *ctx);     /* the current definitions (eval's ev_apply_defs) */
+    void *apply_ctx;
+    char err[512];                      /* the last error message */
+} Mech;
+
+extern Mech *mech;
+
+void mech_init(Ex *(*apply)(Ex *, void *), void *ctx);
+int  mech_fail(const char *fmt, ...) MG_PRINTF(1, 2);     /* sets mech->err, returns 0 */
+
+Frame *frame_new(const char *name, int newtonian, int body);
+Point *point_new(const char *name, Frame *fixed_in, int particle);
+
+/* vectors */
+Vec *vec_zero(void);
+Vec *vec_unit(Frame *f, int i);
+Vec *vec_add(Vec *a, Vec *b);
+Vec *vec_sub(Vec *a, Vec *b);
+Vec *vec_scale(Vec *a, Ex *s);
+Vec *vec_map(Vec *a, Ex *(*f)(Ex *, void *), void *ctx);   /* f on every coefficient */
+Vec *vec_apply(Vec *a);                                    /* the current definitions */
+int  vec_is_zero(Vec *a);
+int  vec_dot(Vec *a, Vec *b, Ex **out);
+int  vec_cross(Vec *a, Vec *b, Vec **out);
+int  vec_express(Vec *a, Frame *f, Vec **out);
+int  vec_dt(Vec *a, Frame *f, Vec **out);                  /* time derivative in f */
+Vec *vec_diff(Vec *a, Sym *x);                             /* partial derivative of the measures */
+int  vec_magnitude(Vec *a, Ex **out);
+char *vec_to_text(Vec *a);
+
+/* dyadics */
+Dyad *dyad_zero(void);
+Dyad *dyad_unit(void);                                     /* 1>> in N's basis */
+Dyad *dyad_outer(Vec *a, Vec *b);
+Dyad *dyad_add(Dyad *a, Dyad *b);
+Dyad *dyad_scale(Dyad *a, Ex *s);
+int  dyad_dot_vec(Dyad *d, Vec *v, Vec **out);             /* d . v */
+int  vec_dot_dyad(Vec *v, Dyad *d, Vec **out);             /* v . d */
+int  dyad_express(Dyad *d, Frame *f, Dyad **out);
+char *dyad_to_text(Dyad *d);
+
+/* rotations */
+int  frame_rotation(Frame *b, Frame *a, Ex *out[3][3]);    /* b_a */
+int  frame_orient(Frame *b, Frame *a, Ex *R[3][3], Vec *w);
+int  frame_w(Frame *b, Frame *a, Vec **out);               /* w_b_a> */
+int  frame_alf(Frame *b, Frame *a, Vec **out);             /* alf_b_a> */
+int  simple_rotation(Frame *b, Frame *a, int axis, Ex *q, int line);  /* axis 0..2, q may be negated by caller */
+int  sequence_rotation(Frame *b, Frame *a, int body, const int axes[3], int n, Ex **q, int with_w, int line);
+
+/* points */
+int  point_position(Point *p, Point *o, Vec **out);        /* p_o_p> */
+int  point_velocity(Point *p, Frame *f, Vec **out);        /* v_p_f> */
+int  point_acceleration(Point *p, Frame *f, Vec **out);    /* a_p_f> */
+Vec *point_force(Point *p, Point *from);                   /* resultant on p (from: NULL external, else the pair) */
+void add_force(Point *on, Point *from, Vec *F);
+void add_torque(Frame *on, Frame *from, Vec *T);
+Vec *frame_torque(Frame *b, Frame *from);
+
+/* objects with mass: particles (Point) and bodies (Frame) */
+typedef struct MObj { Point *p; Frame *b; } MObj;
+typedef struct ObjSet { int n; MObj *v; int all; } ObjSet;     /* all: System */
+
+int  set_mass(ObjSet *s, Ex **out);
+int  set_kinetic_energy(ObjSet *s, Ex **out);
+int  set_linear_momentum(ObjSet *s, Vec **out);
+int  set_angular_momentum(ObjSet *s, Point *o, Vec **out);
+int  set_cm_position(ObjSet *s, Point *o, Vec **out);
+int  set_gravity_potential(ObjSet *s, Vec *g, Point *o, Ex **out);
+int  set_power(ObjSet *s, Ex **out);
+int  set_dynamics(ObjSet *s, Vec **out);                   /* inertia minus applied */
+int  set_dynamics_moment(ObjSet *s, Point *o, Vec **out);
+int  set_resultant_force(ObjSet *s, Vec **out);
+int  set_resultant_moment(ObjSet *s, Point *o, Vec **out);
+ObjSet *system_all(void);
+
+/* Kane's and Lagrange's methods: nu speeds, nq coordinates (with their derivative syms) */
+int  kane_dynamics(int nu, Sym **u, Ex ***out);
+int  lagrange_dynamics(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out);
+
+#endif
