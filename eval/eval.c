@@ -722,6 +722,22 @@ static Ex *zero_unknowns(Sym *s, void *ctx)
     return NULL;
 }
 
+/* num/den, with a monomial denominator divided into each term of a sum:
+ * (m*r*w^2 - G*M*m/r^2)/m gives r*w^2 - G*M/r^2 */
+static Ex *over(Ex *num, Ex *den)
+{
+    if (num->kind != EX_ADD || den->kind == EX_ADD)
+        return ex_div(num, den);
+    int n = num->u.add.n;
+    Ex **t = xmalloc((size_t)(n + 1) * sizeof *t);
+    for (int i = 0; i < n; i++)
+        t[i] = ex_div(ex_mul(ex_num(num->u.add.coefs[i]), num->u.add.terms[i]), den);
+    t[n] = ex_div(ex_num(num->u.add.coef), den);
+    Ex *r = ex_addv(n + 1, t);
+    free(t);
+    return r;
+}
+
 /* eqs: lowered equations (= 0).  Solves symbolically; NULL on error. */
 static Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc where)
 {
@@ -795,7 +811,7 @@ static Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc 
         Ex *s = b[i];
         for (int j = i + 1; j < n; j++)
             s = ex_sub(s, ex_mul(A[i * n + j], x[j]));
-        x[i] = ex_div(s, A[i * n + i]);
+        x[i] = over(s, A[i * n + i]);
     }
     free(A);
     free(b);
@@ -1046,6 +1062,7 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     ev.prog = prog;
     ex_init();
     ex_set_deriv_hook(deriv_hook);
+    mech = NULL;                /* a new model: mech_init on first use */
     for (int i = 0; i < prog->nstmts && !diag_too_many(); i++) {
         Stmt *s = prog->stmts[i];
         tr_echo_through(&ev, s->line);
