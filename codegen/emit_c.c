@@ -196,7 +196,8 @@ static int const_index(Gen *g, Sym *s)
     return -1;
 }
 
-/* the declarations a function body needs: constants, states, names, in order */
+/* the declarations a function body needs: constants, states, the unknowns of
+ * ODE(eqs, ...) (solved first), then the assigned names, in order */
 static void prologue(Gen *g, Uses *u, int with_states)
 {
     FILE *f = g->f;
@@ -211,6 +212,16 @@ static void prologue(Gen *g, Uses *u, int with_states)
         for (int i = 0; i < g->m->nstate; i++)
             if (uses_has(u, g->m->states[i].sym))
                 fprintf(f, "    const double %s = y[%d];\n", c_id(g->m->states[i].sym, &g->nm), i);
+    int need = 0;
+    for (int i = 0; i < g->m->nimp; i++)
+        need |= uses_has(u, g->m->imp_x[i]);
+    if (with_states && need) {
+        fprintf(f, "    double x[%d];\n", g->m->nimp);
+        fprintf(f, "    if (model_solve(t, y, c, x) < 0)\n        return -1;\n");
+        for (int i = 0; i < g->m->nimp; i++)
+            if (uses_has(u, g->m->imp_x[i]))
+                fprintf(f, "    const double %s = x[%d];\n", c_id(g->m->imp_x[i], &g->nm), i);
+    }
     for (int i = 0; i < g->m->nname; i++) {
         const MName *n = &g->m->names[i];
         if (!uses_has(u, n->sym))
@@ -218,6 +229,82 @@ static void prologue(Gen *g, Uses *u, int with_states)
         comment(f, "    ", g->m->source, n->line, n->text);
         fprintf(f, "    const double %s = %s;\n", c_id(n->sym, &g->nm), ex_to_c(n->def, c_id, &g->nm));
     }
+}
+
+/* ODE(eqs, unknowns): the coefficient matrix and right-hand side, solved by LU */
+static void emit_solve(Gen *g)
+{
+    FILE *f = g->f;
+    const Model *m = g->m;
+    int n = m->nimp;
+    if (!n)
+        return;
+    Uses u = {0};
+    for (int i = 0; i < n * n; i++)
+        scan(&u, m->imp_A[i]);
+    for (int i = 0; i < n; i++)
+        scan(&u, m->imp_b[i]);
+    comment(f, "", m->source, m->imp_line, m->imp_text);
+    fprintf(f, "/* the unknowns x of A x = b:");
+    for (int i = 0; i < n; i++)
+        fprintf(f, " x[%d] = %s", i, m->imp_x[i]->name);
+    fprintf(f, " */\nstatic int model_solve(double t, const double *y, const double *c, double *x)\n{\n");
+    fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n");
+    prologue(g, &u, 1);
+    fprintf(f, "    double A[%d], b[%d];\n", n * n, n);
+    for (int i = 0; i < n * n; i++)
+        fprintf(f, "    A[%d] = %s;\n", i, ex_to_c(m->imp_A[i], c_id, &g->nm));
+    for (int i = 0; i < n; i++)
+        fprintf(f, "    b[%d] = %s;\n", i, ex_to_c(m->imp_b[i], c_id, &g->nm));
+    fprintf(f, "    if (mgrt_lu_solve(%d, A, b) != 0) {\n", n);
+    fprintf(f, "        mgrt_fail(\"singular coefficient matrix in ODE equations\");\n        return -1;\n    }\n");
+    fprintf(f, "    for (int i = 0; i < %d; i++)\n        x[i] = b[i];\n    return 0;\n}\n\n", n);
+    free(u.v);
+}
+
+/* symbols read straight from c[] and y[] (for the Input values computed at start) */
+typedef struct Direct { Gen *g; } Direct;
+static const char *direct_id(Sym *s, void *ctx)
+{
+    Gen *g = ((Direct *)ctx)->g;
+    if (s->kind == SYM_PI)
+        return "MG_PI";
+    if (s->kind == SYM_T)
+        return "t";
+    int k = const_index(g, s);
+    if (k >= 0)
+        return arena_printf("c[%d]", k);
+    for (int i = 0; i < g->m->nstate; i++)
+        if (g->m->states[i].sym == s)
+            return arena_printf("y[%d]", i);
+    return c_id(s, &g->nm);
+}
+
+static int emit_initial(Gen *g)
+{
+    FILE *f = g->f;
+    const Model *m = g->m;
+    int any = 0;
+    for (int i = 0; i < m->nconst; i++)
+        any |= m->consts[i].init != NULL;
+    for (int i = 0; i < m->nstate; i++)
+        any |= m->states[i].init != NULL;
+    if (!any)
+        return 0;
+    Direct d = {g};
+    fprintf(f, "/* Input values given as EvaluateToNumber(...): computed at start */\n");
+    fprintf(f, "static int model_initial(double *c, double *y)\n{\n    const double t = ");
+    c_double(f, m->tInitial);
+    fprintf(f, ";\n    (void)t;\n    (void)c;\n    (void)y;\n");
+    for (int i = 0; i < m->nconst; i++)
+        if (m->consts[i].init)
+            fprintf(f, "    c[%d] = %s;    /* %s */\n", const_index(g, m->consts[i].sym), ex_to_c(m->consts[i].init, direct_id, &d),
+                    m->consts[i].sym->name);
+    for (int i = 0; i < m->nstate; i++)
+        if (m->states[i].init)
+            fprintf(f, "    y[%d] = %s;    /* %s */\n", i, ex_to_c(m->states[i].init, direct_id, &d), m->states[i].sym->name);
+    fprintf(f, "    return 0;\n}\n\n");
+    return 1;
 }
 
 static void emit_rhs(Gen *g)
@@ -371,6 +458,8 @@ void cg_emit(FILE *f, const Model *m)
     fprintf(f, "};\n\n");
 
     emit_derive(&g);
+    int has_initial = emit_initial(&g);
+    emit_solve(&g);
     emit_rhs(&g);
     emit_output(&g);
 
@@ -424,6 +513,7 @@ void cg_emit(FILE *f, const Model *m)
     c_double(f, m->absError);
     fprintf(f, ",\n    .relError = ");
     c_double(f, m->relError);
+    fprintf(f, ",\n    .initial = %s", has_initial ? "model_initial" : "NULL");
     fprintf(f, ",\n};\n\nint main(int argc, char **argv)\n{\n    return mgrt_main(argc, argv, &model);\n}\n");
     free(all.v);
     free(g.nm.syms);

@@ -85,6 +85,7 @@ Ent *ev_declare(Eval *ev, const char *name, Loc loc, EntKind kind)
     }
     Ent *e = arena_alloc(sizeof *e);
     e->kind = kind;
+    e->imp_order = -1;
     e->name = arena_strdup(name);
     e->loc = loc;
     if (kind != E_FAILED) {
@@ -145,7 +146,7 @@ int ev_unit(Eval *ev, AstUnit *u, UnitValue *out)
         UnitValue a;
         if (!ev_unit(ev, u->a, &a))
             return 0;
-        if (u->den <= 0) {
+        if (u->den <= 0 || u->den > 1000 || u->num < -1000 || u->num > 1000) {
             diag_error(u->loc, "malformed unit exponent");
             return 0;
         }
@@ -860,6 +861,62 @@ static int equations(Eval *ev, Ast *eqa, PtrVec *eqs, PtrVec *locs)
     return 1;
 }
 
+int ev_implicit_system(Eval *ev, Stmt *ode, Sym ***xo, Ex ***Ao, Ex ***bo)
+{
+    PtrVec eqs = {0}, locs = {0};
+    if (!equations(ev, ode->args[0], &eqs, &locs))
+        return -1;
+    int n = ode->nargs - 1;
+    if (n < 1) {
+        diag_error(ode->kw_loc, "ODE(eqs, ...) needs the unknowns to solve for");
+        return -1;
+    }
+    Unknown *u = arena_alloc((size_t)n * sizeof *u);
+    for (int i = 0; i < n; i++) {
+        if (!resolve_unknown(ev, ode->args[i + 1], &u[i]))
+            return -1;
+        Ent *e = u[i].e;
+        if (e->def[u[i].k]) {
+            diag_error(u[i].loc, "'%s' is already defined; ODE(eqs, ...) solves for undefined unknowns", u[i].sym->name);
+            return -1;
+        }
+        if (e->kind == E_VAR && u[i].k != e->order) {
+            diag_error(u[i].loc, "'%s' is not the highest derivative of '%s'", u[i].sym->name, e->name);
+            return -1;
+        }
+    }
+    if (eqs.n != n) {
+        diag_error(ode->kw_loc, "%d equation%s but %d unknown%s", eqs.n, eqs.n == 1 ? "" : "s", n, n == 1 ? "" : "s");
+        return -1;
+    }
+    Ex **A = arena_alloc((size_t)(n * n) * sizeof *A), **b = arena_alloc((size_t)n * sizeof *b);
+    Sym **x = arena_alloc((size_t)n * sizeof *x);
+    ZeroSet z = {u, n};
+    for (int i = 0; i < n; i++) {
+        Ex *eq = ev_apply_defs(ev, eqs.v[i]);
+        for (int j = 0; j < n; j++) {
+            Ex *a = ex_diff(eq, u[j].sym);
+            for (int k = 0; k < n; k++) {
+                Ex *dd = ex_diff(a, u[k].sym);
+                if (!ex_is_zero(dd) && !expr_is_zero_numeric(dd, 3)) {
+                    diag_error(*(Loc *)locs.v[i], "equation %d is not linear in '%s'", i + 1, u[k].sym->name);
+                    return -1;
+                }
+            }
+            A[i * n + j] = ex_subst(a, zero_unknowns, &z);
+        }
+        b[i] = ex_neg(ex_subst(eq, zero_unknowns, &z));
+    }
+    for (int i = 0; i < n; i++) {
+        x[i] = u[i].sym;
+        u[i].e->imp_order = u[i].k;
+    }
+    *xo = x;
+    *Ao = A;
+    *bo = b;
+    return n;
+}
+
 /* Solve (dt = 0) and SolveDt (dt = 1) */
 static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
 {
@@ -1009,10 +1066,6 @@ static void exec(Eval *ev, Stmt *s)
     case ST_ODE:
         if (ev->ode) {
             diag_error(s->kw_loc, "only one ODE statement per file is supported");
-            return;
-        }
-        if (s->nargs) {
-            diag_error(s->kw_loc, "'ODE with equations' is not supported by this version of mgc");
             return;
         }
         ev->ode = s;

@@ -47,6 +47,7 @@ typedef struct Ent {
     int has_value;
     double value;               /* SI */
     Ex *cdef;                   /* expression constant */
+    Ex *init;                   /* Input k = EvaluateToNumber(expr) */
     /* dimensions (units issue): known when dim_known */
     int dim_known;
     UDim dim;
@@ -57,6 +58,7 @@ typedef struct Ent {
     int particle, body;
     Val *val;                   /* E_ARRAY (el may hold NULL for unassigned), E_VEC, E_DYAD */
     int created;                /* a name a declaration created (No, Bcm): reserved */
+    int imp_order;              /* the derivative that ODE(eqs, ...) solves for, or -1 */
 } Ent;
 
 typedef struct InputItem { AstItem *item; Stmt *stmt; } InputItem;
@@ -130,6 +132,9 @@ int  ev_solve_values(Eval *ev, Stmt *s, Ast *call, int dt);
 
 /* units */
 int ev_unit(Eval *ev, AstUnit *u, UnitValue *out);
+
+/* ODE(eqs, unknowns): the linear system A x = b; returns its size, or -1 */
+int ev_implicit_system(Eval *ev, Stmt *ode, Sym ***x, Ex ***A, Ex ***b);
 
 /* the ODE statement */
 Model *ev_build_model(Eval *ev, Stmt *ode, const char *name);

@@ -12,6 +12,7 @@ typedef struct MConst {
     Ex *def;                    /* an expression constant: computed once from the others */
     const char *dim;            /* SI dimension string, or NULL when unknown */
     int line;                   /* declaration line */
+    Ex *init;                   /* Input k = EvaluateToNumber(expr): computed at start */
 } MConst;
 
 typedef struct MState {
@@ -22,6 +23,7 @@ typedef struct MState {
     Ex *rate;                   /* its time derivative, in states, constants, t and names */
     int rate_line;              /* line of the equation that defines the rate (0: the next state) */
     const char *rate_text;      /* that statement as written, for the comment in the C */
+    Ex *init;                   /* Input x = EvaluateToNumber(expr): computed at start */
 } MState;
 
 typedef struct MName {          /* an assigned quantity the program computes */
@@ -59,6 +61,13 @@ typedef struct Model {
     MList *lists;
     double tInitial, tFinal, tStep, absError, relError;
     int has_tFinal, has_tStep;
+    /* ODE(eqs, unknowns): A x = b, solved numerically at every evaluation */
+    int nimp;
+    Sym **imp_x;                /* the unknowns (highest derivatives, algebraic variables) */
+    Ex **imp_A;                 /* nimp x nimp, row-major */
+    Ex **imp_b;
+    int imp_line;
+    const char *imp_text;
 } Model;
 
 #endif

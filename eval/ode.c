@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct Init { Ent *e; int k; double v; } Init;
+typedef struct Init { Ent *e; int k; double v; Ex *init; } Init;
 
 typedef struct Build {
     Eval *ev;
@@ -20,10 +20,12 @@ typedef struct Build {
 static int lowest_defined(Ent *e)
 {
     for (int k = 0; k <= e->order; k++)
-        if (e->def[k])
+        if (e->def[k] || e->imp_order == k)
             return k;
     return -1;
 }
+
+static void collect(Build *b, Ex *e);
 
 static const char *param_names[] = {"tInitial", "tFinal", "tStep", "integStp", "absError", "relError", NULL};
 
@@ -37,7 +39,21 @@ static void input_item(Build *b, InputItem *in)
     int marks = t->kind == AST_MARK ? t->marks : 0;
     Ast *n = t->kind == AST_MARK ? t->a : t;
     LowerCtx lc = {0};
-    Ex *v = ev_lower(ev, it->value, &lc);
+    Ex *init = NULL;
+    if (it->value->kind == AST_CALL && it->value->nargs == 1 &&
+        (name_eq(it->value->text, "EvaluateToNumber") || name_eq(it->value->text, "EvaluateAtInput"))) {
+        /* computed when the program starts, from the constants and initial values */
+        init = ev_lower(ev, it->value->args[0], &lc);
+        if (!init)
+            return;
+        init = ev_apply_defs(ev, ex_explicit(init));
+        if (it->unit) {
+            diag_error(it->unit->loc, "an EvaluateToNumber value takes no unit: the result is in SI units");
+            return;
+        }
+        collect(b, init);
+    }
+    Ex *v = init ? ex_zero : ev_lower(ev, it->value, &lc);
     double x = 0, f = 1;
     UnitValue u;
     int has_unit = 0;
@@ -100,6 +116,11 @@ static void input_item(Build *b, InputItem *in)
         }
         e->has_value = 1;
         e->value = x * f;
+        e->init = init;
+        if (init && ex_depends_on(init, e->d[0])) {
+            diag_error(it->value->loc, "the Input value of '%s' depends on itself", e->name);
+            return;
+        }
         if (has_unit && !e->dim_known) {
             e->dim_known = 1;
             e->dim = u.dim;
@@ -114,15 +135,20 @@ static void input_item(Build *b, InputItem *in)
             diag_error(t->loc, "'%s' is not a state; it is computed from its equation", ev_deriv_sym(e, marks)->name);
             return;
         }
+        if (init && ex_depends_on(init, ev_deriv_sym(e, marks))) {
+            diag_error(it->value->loc, "the Input value of '%s' depends on itself", ev_deriv_sym(e, marks)->name);
+            return;
+        }
         for (int i = 0; i < b->inits.n; i++) {
             Init *old = b->inits.v[i];
             if (old->e == e && old->k == marks) {
                 old->v = x * f;
+                old->init = init;
                 return;
             }
         }
         Init *in2 = arena_alloc(sizeof *in2);
-        *in2 = (Init){e, marks, x * f};
+        *in2 = (Init){e, marks, x * f, init};
         vec_push(&b->inits, in2);
         if (has_unit && !e->dim_known) {
             e->dim_known = 1;
@@ -139,8 +165,6 @@ static void input_item(Build *b, InputItem *in)
 }
 
 /* ---- what the program computes: names and constants used ---- */
-
-static void collect(Build *b, Ex *e);
 
 static void use_sym(Build *b, Sym *s)
 {
@@ -297,6 +321,18 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
     const char *slash = strrchr(src, '/');
     m->source = slash ? slash + 1 : src;
 
+    if (ode->nargs) {
+        int n = ev_implicit_system(ev, ode, &m->imp_x, &m->imp_A, &m->imp_b);
+        if (n < 0)
+            return NULL;
+        m->nimp = n;
+        m->imp_line = ode->line;
+        m->imp_text = ast_source_raw(ode->loc);
+        for (int i = 0; i < n * n; i++)
+            collect(&b, m->imp_A[i]);
+        for (int i = 0; i < n; i++)
+            collect(&b, m->imp_b[i]);
+    }
     for (int i = 0; i < ev->inputs.n; i++)
         input_item(&b, ev->inputs.v[i]);
 
@@ -328,6 +364,8 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
             st->sym = ev_deriv_sym(e, k);
             if (k + 1 < low) {
                 st->rate = ex_sym(ev_deriv_sym(e, k + 1));
+            } else if (e->imp_order == low) {
+                st->rate = ex_sym(ev_deriv_sym(e, low));          /* solved at every step */
             } else {
                 st->rate = ev_apply_defs(ev, e->def[low]);
                 st->rate_line = e->def_line[low];
@@ -338,6 +376,7 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
                 if (in->e == e && in->k == k) {
                     st->has_value = 1;
                     st->value = in->v;
+                    st->init = in->init;
                 }
             }
             if (!st->has_value)
@@ -395,6 +434,7 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
         c->has_value = e->has_value;
         c->value = e->value;
         c->def = e->cdef;
+        c->init = e->init;
         c->line = e->loc.line;
         if (e->dim_known) {
             char buf[64];

@@ -112,6 +112,7 @@ static const mgrt_model model = {
     .tStep = 720.0,
     .absError = 9.9999999999999995e-08,
     .relError = 1e-08,
+    .initial = NULL,
 };
 
 int main(int argc, char **argv)

@@ -190,16 +190,31 @@ static int check_parameters(mgrt_run *r)
     return 0;
 }
 
+/* Input values computed at start (EvaluateToNumber). 0, or 1 after reporting. */
+static int initial_values(mgrt_run *r)
+{
+    const mgrt_model *m = r->model;
+    if (m->initial == NULL)
+        return 0;
+    mgrt_reset_fail();
+    int rc = m->initial(r->c, r->y0);
+    if (rc >= 0)
+        return 0;
+    mgrt_report_failure(r, r->tInitial, r->y0,
+                        mgrt_fail_pending() ? mgrt_fail_text() : "the Input values could not be computed");
+    return 1;
+}
+
 /* Fill c[nconst ..] from the settable constants. 0, or 1 after reporting the failure. */
 static int derive_constants(mgrt_run *r)
 {
     const mgrt_model *m = r->model;
     if (m->derive == NULL)
-        return 0;
+        return initial_values(r);
     mgrt_reset_fail();
     int rc = m->derive(r->c);
     if (rc >= 0)
-        return 0;
+        return initial_values(r);
     mgrt_report_failure(r, r->tInitial, r->y0,
                         mgrt_fail_pending() ? mgrt_fail_text() : "the derived constants could not be computed");
     return 1;

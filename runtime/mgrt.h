@@ -63,7 +63,17 @@ typedef struct mgrt_model {
 
     /* integration parameters, SI; a NAN tFinal means the script gave none */
     double tInitial, tFinal, tStep, absError, relError;
+
+    /* Input values given as EvaluateToNumber(expr) (language.md 7.7): computed
+     * when the program starts, after --set and derive, from the constants and
+     * the other initial values.  May be NULL.  Returns 0, or <0 after mgrt_fail(). */
+    int (*initial)(double *c, double *y);
 } mgrt_model;
+
+/* Solve A x = b in place (b becomes x) by LU decomposition with partial
+ * pivoting; A is n x n, row-major, and is overwritten.  Returns 0, or -1 when
+ * the matrix is singular (a pivot below 1e-14 times the largest entry). */
+int mgrt_lu_solve(int n, double *A, double *b);
 
 /* Run the program: parse argv, integrate, write the files. Returns the exit
  * status (0 success, 1 integration failure, 2 usage error or missing values). */
