@@ -177,8 +177,7 @@ int main(int argc, char **argv)
             printf("mgc %s\n", MGC_VERSION);
             return 0;
         } else if (a[0] == '-' && a[1]) {
-            fprintf(stderr, "mgc: error: unknown option '%s'\n", a);
-            usage(stderr);
+            fprintf(stderr, "mgc: error: unknown option '%s'; see mgc --help\n", a);
             return 2;
         } else if (file) {
             fprintf(stderr, "mgc: error: more than one input file ('%s' and '%s')\n", file, a);
@@ -224,8 +223,11 @@ int main(int argc, char **argv)
         status = 1;
     else if (r.model) {
         status = write_c(r.model);
-        if (!status && !no_build && !r.model->c_only)
+        if (!status && !no_build && !r.model->c_only) {
             status = build(r.model->name);
+            if (status)                     /* no .c file and no program after an error */
+                unlink(arena_printf("%s.c", r.model->name));
+        }
     }
     arena_free_all();
     return status;

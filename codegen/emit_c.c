@@ -4,6 +4,8 @@
  * the script line it came from. */
 #include "codegen.h"
 
+#include "cse.h"
+
 #include <ctype.h>
 #include <math.h>
 #include <stdlib.h>
@@ -196,9 +198,23 @@ static int const_index(Gen *g, Sym *s)
     return -1;
 }
 
+/* the common subexpressions of a function that prints the assigned names it
+ * uses (in order) and then the n roots */
+static Cse *plan(Gen *g, Uses *u, int n, Ex **roots)
+{
+    Cse *cs = cse_new(c_id, &g->nm);
+    for (int i = 0; i < g->m->nname; i++)
+        if (uses_has(u, g->m->names[i].sym))
+            cse_use(cs, g->m->names[i].def);
+    for (int i = 0; i < n; i++)
+        cse_use(cs, roots[i]);
+    return cs;
+}
+
 /* the declarations a function body needs: constants, states, the unknowns of
- * ODE(eqs, ...) (solved first), then the assigned names, in order */
-static void prologue(Gen *g, Uses *u, int with_states)
+ * ODE(eqs, ...) (solved first), then the assigned names, in order, each after
+ * the common subexpressions it is the first to need */
+static void prologue(Gen *g, Uses *u, int with_states, Cse *cs)
 {
     FILE *f = g->f;
     for (int pass = 0; pass < 2; pass++)
@@ -216,18 +232,20 @@ static void prologue(Gen *g, Uses *u, int with_states)
     for (int i = 0; i < g->m->nimp; i++)
         need |= uses_has(u, g->m->imp_x[i]);
     if (with_states && need) {
-        fprintf(f, "    double x[%d];\n", g->m->nimp);
-        fprintf(f, "    if (model_solve(t, y, c, x) < 0)\n        return -1;\n");
+        fprintf(f, "    double mg_x[%d];\n", g->m->nimp);
+        fprintf(f, "    if (model_solve(t, y, c, mg_x) < 0)\n        return -1;\n");
         for (int i = 0; i < g->m->nimp; i++)
             if (uses_has(u, g->m->imp_x[i]))
-                fprintf(f, "    const double %s = x[%d];\n", c_id(g->m->imp_x[i], &g->nm), i);
+                fprintf(f, "    const double %s = mg_x[%d];\n", c_id(g->m->imp_x[i], &g->nm), i);
     }
     for (int i = 0; i < g->m->nname; i++) {
         const MName *n = &g->m->names[i];
         if (!uses_has(u, n->sym))
             continue;
+        const char *id = c_id(n->sym, &g->nm);
+        const char *text = cse_def(cs, f, "    ", n->def, id);
         comment(f, "    ", g->m->source, n->line, n->text);
-        fprintf(f, "    const double %s = %s;\n", c_id(n->sym, &g->nm), ex_to_c(n->def, c_id, &g->nm));
+        fprintf(f, "    const double %s = %s;\n", id, text);
     }
 }
 
@@ -248,17 +266,27 @@ static void emit_solve(Gen *g)
     fprintf(f, "/* the unknowns x of A x = b:");
     for (int i = 0; i < n; i++)
         fprintf(f, " x[%d] = %s", i, m->imp_x[i]->name);
-    fprintf(f, " */\nstatic int model_solve(double t, const double *y, const double *c, double *x)\n{\n");
+    fprintf(f, " */\nstatic int model_solve(double t, const double *y, const double *c, double *mg_x)\n{\n");
     fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n");
-    prologue(g, &u, 1);
-    fprintf(f, "    double A[%d], b[%d];\n", n * n, n);
-    for (int i = 0; i < n * n; i++)
-        fprintf(f, "    A[%d] = %s;\n", i, ex_to_c(m->imp_A[i], c_id, &g->nm));
-    for (int i = 0; i < n; i++)
-        fprintf(f, "    b[%d] = %s;\n", i, ex_to_c(m->imp_b[i], c_id, &g->nm));
-    fprintf(f, "    if (mgrt_lu_solve(%d, A, b) != 0) {\n", n);
+    Ex **roots = xmalloc((size_t)(n * n + n) * sizeof *roots);
+    memcpy(roots, m->imp_A, (size_t)(n * n) * sizeof *roots);
+    memcpy(roots + n * n, m->imp_b, (size_t)n * sizeof *roots);
+    Cse *cs = plan(g, &u, n * n + n, roots);
+    prologue(g, &u, 1, cs);
+    fprintf(f, "    double mg_A[%d], mg_b[%d];\n", n * n, n);
+    for (int i = 0; i < n * n; i++) {
+        const char *text = cse_expr(cs, f, "    ", m->imp_A[i]);
+        fprintf(f, "    mg_A[%d] = %s;\n", i, text);
+    }
+    for (int i = 0; i < n; i++) {
+        const char *text = cse_expr(cs, f, "    ", m->imp_b[i]);
+        fprintf(f, "    mg_b[%d] = %s;\n", i, text);
+    }
+    fprintf(f, "    if (mgrt_lu_solve(%d, mg_A, mg_b) != 0) {\n", n);
     fprintf(f, "        mgrt_fail(\"singular coefficient matrix in ODE equations\");\n        return -1;\n    }\n");
-    fprintf(f, "    for (int i = 0; i < %d; i++)\n        x[i] = b[i];\n    return 0;\n}\n\n", n);
+    fprintf(f, "    for (int i = 0; i < %d; i++)\n        mg_x[i] = mg_b[i];\n    return 0;\n}\n\n", n);
+    cse_free(cs);
+    free(roots);
     free(u.v);
 }
 
@@ -317,16 +345,23 @@ static void emit_rhs(Gen *g)
     fprintf(f, "/* the right-hand side: dy = f(t, y) */\n");
     fprintf(f, "static int %s_rhs(double t, const double *y, double *dy, const double *c)\n{\n", "model");
     fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n");
-    prologue(g, &u, 1);
+    Ex **roots = xmalloc((size_t)(m->nstate + 1) * sizeof *roots);
+    for (int i = 0; i < m->nstate; i++)
+        roots[i] = m->states[i].rate;
+    Cse *cs = plan(g, &u, m->nstate, roots);
+    prologue(g, &u, 1, cs);
     for (int i = 0; i < m->nstate; i++) {
         const MState *s = &m->states[i];
+        const char *text = cse_expr(cs, f, "    ", s->rate);
         if (s->rate_line)
             comment(f, "    ", m->source, s->rate_line, s->rate_text);
-        fprintf(f, "    dy[%d] = %s;%s", i, ex_to_c(s->rate, c_id, &g->nm), s->rate_line ? "\n" : "");
+        fprintf(f, "    dy[%d] = %s;%s", i, text, s->rate_line ? "\n" : "");
         if (!s->rate_line)
             fprintf(f, "%*s/* %s' */\n", 1, "", s->sym->name);
     }
     fprintf(f, "    return 0;\n}\n\n");
+    cse_free(cs);
+    free(roots);
     free(u.v);
 }
 
@@ -341,18 +376,30 @@ static void emit_output(Gen *g)
     fprintf(f, "/* the output columns of every list, in SI units */\n");
     fprintf(f, "static int %s_output(double t, const double *y, const double *c, double *col)\n{\n", "model");
     fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n");
-    prologue(g, &u, 1);
+    int ncols = 0;
+    for (int i = 0; i < m->nlist; i++)
+        ncols += m->lists[i].ncol;
+    Ex **roots = xmalloc((size_t)(ncols + 1) * sizeof *roots);
     int k = 0;
+    for (int i = 0; i < m->nlist; i++)
+        for (int j = 0; j < m->lists[i].ncol; j++)
+            roots[k++] = m->lists[i].cols[j].expr;
+    Cse *cs = plan(g, &u, ncols, roots);
+    prologue(g, &u, 1, cs);
+    k = 0;
     for (int i = 0; i < m->nlist; i++)
         for (int j = 0; j < m->lists[i].ncol; j++, k++) {
             const MColumn *c = &m->lists[i].cols[j];
-            fprintf(f, "    col[%d] = %s;", k, ex_to_c(c->expr, c_id, &g->nm));
+            const char *text = cse_expr(cs, f, "    ", c->expr);
+            fprintf(f, "    col[%d] = %s;", k, text);
             if (c->line)
                 fprintf(f, "    /* %s:%d  %s */\n", m->source, c->line, c->header);
             else
                 fprintf(f, "\n");
         }
     fprintf(f, "    return 0;\n}\n\n");
+    cse_free(cs);
+    free(roots);
     free(u.v);
 }
 

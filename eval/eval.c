@@ -80,7 +80,10 @@ Ent *ev_declare(Eval *ev, const char *name, Loc loc, EntKind kind)
             }
             return old;
         }
-        diag_error(loc, "'%s' is already declared (as '%s' at line %d)", name, old->name, old->loc.line);
+        if (old->created)
+            diag_error(loc, "'%s' is a reserved name", old->name);
+        else
+            diag_error(loc, "'%s' is already declared (as '%s' at line %d)", name, old->name, old->loc.line);
         return NULL;
     }
     Ent *e = arena_alloc(sizeof *e);
@@ -236,7 +239,10 @@ static void declare_constant(Eval *ev, AstItem *it)
 {
     Target t;
     if (!decl_target(it->target, &t) || t.marks) {
-        diag_error(it->target->loc, t.marks ? "a constant has no time derivative" : "a constant needs a name");
+        if (t.marks && t.name->kind == AST_NAME)
+            diag_error(it->target->loc, "'%s' is a constant; it has no time derivative", t.name->text);
+        else
+            diag_error(it->target->loc, t.marks ? "a constant has no time derivative" : "a constant needs a name");
         return;
     }
     if (t.range) {
@@ -662,6 +668,7 @@ static void assign(Eval *ev, Stmt *s)
             diag_error(lhs->loc, "'%s%s' is not declared; declare Variable %s%s", e->name, q, e->name, q);
             return;
         }
+        dims_def(s->op_loc, e, marks, val_scalar(v));
         define_deriv(ev, e, marks, v, s, s->op, n->loc);
         return;
     case E_FRAME: case E_POINT: case E_ARRAY: case E_VEC: case E_DYAD:
@@ -752,10 +759,7 @@ static Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc 
             for (int k = 0; k < n; k++) {
                 Ex *dd = ex_diff(a, u[k].sym);
                 if (!ex_is_zero(dd) && !expr_is_zero_numeric(dd, 3)) {
-                    if (n == 1)
-                        diag_error(eqloc[i], "the equation is not linear in '%s'", u[k].sym->name);
-                    else
-                        diag_error(eqloc[i], "equation %d is not linear in '%s'", i + 1, u[k].sym->name);
+                    diag_error(eqloc[i], "equation %d is not linear in '%s'", i + 1, u[k].sym->name);
                     free(A);
                     free(b);
                     return NULL;
@@ -830,6 +834,8 @@ static int equations(Eval *ev, Ast *eqa, PtrVec *eqs, PtrVec *locs)
         r = ev_value(ev, eqa->b, &lc);
         if (!l || !r)
             return 0;
+        if (l->kind == V_SCALAR && r->kind == V_SCALAR)
+            dims_eq(eqa->name_loc, l, r);
     } else if (!(l = ev_value(ev, eqa, &lc)))
         return 0;
     int n = l->kind == V_SCALAR ? 1 : l->kind == V_ARRAY ? l->rows : l->kind == V_MATRIX ? l->rows * l->cols : -1;
@@ -1115,12 +1121,17 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     ev.prog = prog;
     ex_init();
     ex_set_deriv_hook(deriv_hook);
+    dims_reset(opt->units);
     mech = NULL;                /* a new model: mech_init on first use */
     for (int i = 0; i < prog->nstmts && !diag_too_many(); i++) {
         Stmt *s = prog->stmts[i];
         tr_echo_through(&ev, s->line);
         ev.silent = s->silent;
         ev.cur = s;
+        if (ev.ode && s->kind == ST_ODE) {
+            diag_error(s->kw_loc, "only one ODE statement per file is supported");
+            continue;
+        }
         if (ev.ode && s->kind != ST_SAVE && s->kind != ST_QUIT) {
             diag_warning(s->loc, "statement after ODE has no effect on '%s'",
                          ev.ode->stem ? ev.ode->stem : opt->base);
@@ -1148,6 +1159,9 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     }
     if (ode && !diag_too_many())
         res.model = ev_build_model(&ev, ode, opt->out_name);
+    if (!res.model)
+        ev_input_dims(&ev);
+    dims_check(&ev);
     diag_flush_deferred();
     if (opt->echo)
         fwrite(ev.tr, 1, ev.trn, stdout);

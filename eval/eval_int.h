@@ -136,7 +136,22 @@ int ev_unit(Eval *ev, AstUnit *u, UnitValue *out);
 /* ODE(eqs, unknowns): the linear system A x = b; returns its size, or -1 */
 int ev_implicit_system(Eval *ev, Stmt *ode, Sym ***x, Ex ***A, Ex ***b);
 
+/* dimensions (dims.c) */
+void dims_reset(UnitsMode m);
+void dims_sum(Ast *node, Val *l, Val *r);
+void dims_def(Loc loc, Ent *e, int k, Val *v);
+void dims_eq(Loc loc, Val *l, Val *r);
+void dims_kind(Loc loc, Val *v, UDim want, const char *what);
+void dims_unit(Loc loc, Val *v, UDim want, const char *unit, const char *name);
+void dims_angle(Loc loc, Val *v, const char *text);
+void dims_same(Loc loc, const char *fn, Val *a, const char *ta, Val *b, const char *tb);
+void dims_pow(Loc loc, Val *base, Val *exp, const char *text);
+void dims_check(Eval *ev);
+UDim dims_of(int mass, int length, int time);
+const char *dims_header(Val *v);
+
 /* the ODE statement */
+void ev_input_dims(Eval *ev);
 Model *ev_build_model(Eval *ev, Stmt *ode, const char *name);
 
 #endif

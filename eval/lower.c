@@ -198,7 +198,13 @@ Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
             lc->failed = 1;
             return NULL;
         }
-        args[i] = ev_lower(ev, a->args[i], lc);
+        Val *v = ev_value(ev, a->args[i], lc);
+        args[i] = NULL;
+        if (v && v->kind != V_SCALAR) {
+            diag_error(a->args[i]->loc, "%s expects a scalar, got %s", f, val_kind_name(v->kind));
+            lc->failed = 1;
+        } else if (v)
+            args[i] = v->s;
     }
     if (lc->failed)
         return NULL;
@@ -217,6 +223,19 @@ Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
             arity_error(fn_name((FnId)fn), want, n, a->name_loc);
             lc->failed = 1;
             return NULL;
+        }
+        switch ((FnId)fn) {
+        case FN_SIN: case FN_COS: case FN_TAN: case FN_ASIN: case FN_ACOS: case FN_ATAN: case FN_SINH: case FN_COSH:
+        case FN_TANH: case FN_EXP: case FN_LOG: case FN_LOG10:
+            dims_kind(a->args[0]->loc, val_scalar(args[0]), udim_none(), arena_printf("the argument of %s", fn_name((FnId)fn)));
+            break;
+        case FN_ATAN2: case FN_MIN: case FN_MAX:
+            for (int i = 1; i < n; i++)
+                dims_same(a->args[i]->loc, fn_name((FnId)fn), val_scalar(args[0]), ast_source_text(a->args[0]->loc),
+                          val_scalar(args[i]), ast_source_text(a->args[i]->loc));
+            break;
+        case FN_ABS: case FN_SIGN: case FN_FLOOR: case FN_CEIL: case FN_ROUND: case FN_INT: case FN_COUNT:
+            break;
         }
         if ((fn == FN_LOG || fn == FN_LOG10) && args[0]->kind == EX_NUM && num_sign(args[0]->u.num) < 0) {
             diag_error(a->loc, "log of a negative number");
@@ -240,6 +259,8 @@ Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
             return NULL;
         }
         Ex *k = ex_div(ex_sym(sym_pi()), ex_int(180));
+        if (degs[i].deg == 1 || degs[i].fn != FN_ATAN2)
+            dims_kind(a->args[0]->loc, val_scalar(args[0]), udim_none(), arena_printf("the argument of %s", degs[i].name));
         if (degs[i].deg == 1)
             return ex_fn1(degs[i].fn, ex_mul(args[0], k));
         return ex_div(ex_fn(degs[i].fn, n, args), k);
@@ -326,7 +347,7 @@ Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
             lc->failed = 1;
             return NULL;
         }
-    diag_error(a->name_loc, "'%s' is not supported by this version of mgc", f);
+    diag_error(a->name_loc, "'%s' is not declared", f);
     lc->failed = 1;
     return NULL;
 }

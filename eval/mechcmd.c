@@ -348,6 +348,7 @@ static int set_mass_cmd(Eval *ev, Val *r, Ast *call, LowerCtx *lc)
         return 0;
     if (m->kind == EX_NUM && num_sign(m->u.num) < 0)
         diag_warning(call->args[0]->loc, "the mass is negative");
+    dims_kind(call->args[0]->loc, val_scalar(m), dims_of(1, 0, 0), "a mass");
     if (r->kind == V_POINT)
         r->p->mass = m;
     else
@@ -563,6 +564,7 @@ static int rotate_cmd(Eval *ev, Frame *b, Ast *call, const char *m, LowerCtx *lc
         Ex *q = arg_scalar(ev, call->args[1], call->text, lc);
         if (!a || !q || !check_orient(b, a, call, lc))
             return 0;
+        dims_angle(call->args[1]->loc, val_scalar(q), ast_source_text(call->args[1]->loc));
         if (neg)
             q = ex_neg(q);
         simple_rotation(b, a, axis, q, call->loc.line);
@@ -596,9 +598,11 @@ static int rotate_cmd(Eval *ev, Frame *b, Ast *call, const char *m, LowerCtx *lc
             return 0;
         }
         Ex *q[3];
-        for (int i = 0; i < n; i++)
+        for (int i = 0; i < n; i++) {
             if (!(q[i] = arg_scalar(ev, call->args[2 + i], call->text, lc)))
                 return 0;
+            dims_angle(call->args[2 + i]->loc, val_scalar(q[i]), ast_source_text(call->args[2 + i]->loc));
+        }
         if (!check_orient(b, a, call, lc))
             return 0;
         sequence_rotation(b, a, body, axes, n, q, !matrix_only, call->loc.line);
@@ -652,6 +656,7 @@ static int translate_cmd(Eval *ev, Point *p, Ast *call, const char *m, LowerCtx 
     Vec *r = arg_vec(ev, call->args[1], call->text, lc);
     if (!o || !r)
         return 0;
+    dims_kind(call->args[1]->loc, val_vector(r), dims_of(0, 1, 0), "a position");
     if (o == p) {
         diag_error(call->args[0]->loc, "a point's position from itself is 0>");
         lc->failed = 1;
@@ -789,6 +794,7 @@ static int add_force_cmd(Eval *ev, Val *r, Ast *call, LowerCtx *lc)
     Vec *F = arg_vec(ev, call->args[call->nargs - 1], "AddForce", lc);
     if (!F)
         return 0;
+    dims_kind(call->args[call->nargs - 1]->loc, val_vector(F), dims_of(1, 1, -2), "a force");
     add_force(p, o, F);
     respond_vec(ev, o ? arena_printf("Force_%s_%s>", p->name, o->name) : arena_printf("Force_%s>", p->name), point_force(p, o));
     return 1;
@@ -885,6 +891,7 @@ static int add_torque_cmd(Eval *ev, Val *r, Ast *call, LowerCtx *lc)
     Vec *T = arg_vec(ev, call->args[call->nargs - 1], "AddTorque", lc);
     if (!T)
         return 0;
+    dims_kind(call->args[call->nargs - 1]->loc, val_vector(T), dims_of(1, 2, -2), "a torque");
     add_torque(r->f, a, T);
     respond_vec(ev, a ? arena_printf("Torque_%s_%s>", r->f->name, a->name) : arena_printf("Torque_%s>", r->f->name),
                 frame_torque(r->f, a));
@@ -1194,6 +1201,7 @@ static Val *lagrange_cmd(Eval *ev, Ast *call, LowerCtx *lc)
         }
         if (!(U = ev_lower(ev, a, lc)))
             return NULL;
+        dims_kind(a->loc, val_scalar(U), dims_of(1, 2, -2), "the potential energy");
     }
     PtrVec q = {0};
     default_coords(ev, &q);

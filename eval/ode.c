@@ -150,9 +150,17 @@ static void input_item(Build *b, InputItem *in)
         Init *in2 = arena_alloc(sizeof *in2);
         *in2 = (Init){e, marks, x * f, init};
         vec_push(&b->inits, in2);
-        if (has_unit && !e->dim_known) {
-            e->dim_known = 1;
-            e->dim = udim_mul(u.dim, udim_pow(udim_base(UD_T), marks, 1));
+        if (has_unit) {
+            UDim d = udim_mul(u.dim, udim_pow(udim_base(UD_T), marks, 1));
+            if (!e->dim_known) {
+                e->dim_known = 1;
+                e->dim = d;
+            } else if (!udim_eq(d, e->dim) && ev->opt->units != UNITS_OFF) {
+                char buf[64];
+                UDim have = udim_div(e->dim, udim_pow(udim_base(UD_T), marks, 1));
+                diag_defer(it->unit->loc, ev->opt->units == UNITS_WARN, "unit '%s' does not match the dimension of '%s' (%s)",
+                           ast_source_text(it->unit->loc), ev_deriv_sym(e, marks)->name, udim_str(have, buf, sizeof buf));
+            }
         }
         return;
     }
@@ -234,7 +242,9 @@ static void add_column(Build *b, MList *l, Ast *target, AstUnit *unit, int line)
     MColumn *c = &l->cols[l->ncol++];
     c->expr = v;
     c->header = ast_source_text(target->loc);
-    c->unit = utext ? utext : "UNITS";
+    c->unit = utext ? utext : dims_header(val_scalar(v));
+    if (unit)
+        dims_unit(unit->loc, val_scalar(v), u.dim, utext, c->header);
     c->factor = f;
     c->line = line;
     collect(b, v);
@@ -297,9 +307,9 @@ static const char *program_name(Eval *ev, Stmt *ode, const char *out_name, int *
             *c_only = 1;
             s[n - 2] = 0;
         } else if (dot && (name_eq(dot, ".m") || name_eq(dot, ".f") || name_eq(dot, ".for"))) {
+            const char *lang = name_eq(dot, ".m") ? "MATLAB" : "Fortran";
             s[dot - s] = 0;
-            diag_warning(ode->stem_loc, "%s output is not supported yet; building the C program '%s' instead",
-                         name_eq(dot, ".m") ? "MATLAB" : "Fortran", s);
+            diag_warning(ode->stem_loc, "%s output is not supported yet; building the C program '%s' instead", lang, s);
         }
         name = s;
     }
@@ -391,7 +401,8 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
         l.cols = xmalloc((size_t)(m->nstate + 1) * sizeof *l.cols);
         l.cols[l.ncol++] = (MColumn){ex_sym(sym_t()), "t", "s", 1, 0};
         for (int i = 0; i < m->nstate; i++)
-            l.cols[l.ncol++] = (MColumn){ex_sym(m->states[i].sym), m->states[i].sym->name, "UNITS", 1, 0};
+            l.cols[l.ncol++] = (MColumn){ex_sym(m->states[i].sym), m->states[i].sym->name,
+                                         dims_header(val_scalar(ex_sym(m->states[i].sym))), 1, 0};
         m->lists = xmalloc(sizeof *m->lists);
         m->lists[m->nlist++] = l;
     }
@@ -412,6 +423,28 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
     }
     if (!(m->absError > 0) || !(m->relError >= 0))
         diag_error(ode->loc, "absError must be positive and relError not negative");
+
+    /* a specified quantity the program needs must be defined */
+    for (int i = 0; i < ev->ents.n; i++) {
+        Ent *e = ev->ents.v[i];
+        if (e->kind != E_SPEC || e->def[0])
+            continue;
+        int used = 0;
+        for (int k = 0; k <= MAX_ORDER && !used; k++)
+            if (e->d[k]) {
+                for (int j = 0; j < m->nstate && !used; j++)
+                    used = ex_depends_on(m->states[j].rate, e->d[k]);
+                for (int l = 0; l < m->nlist && !used; l++)
+                    for (int j = 0; j < m->lists[l].ncol && !used; j++)
+                        used = ex_depends_on(m->lists[l].cols[j].expr, e->d[k]);
+                for (int j = 0; j < m->nimp * m->nimp && !used; j++)
+                    used = ex_depends_on(m->imp_A[j], e->d[k]);
+                for (int j = 0; j < m->nimp && !used; j++)
+                    used = ex_depends_on(m->imp_b[j], e->d[k]);
+            }
+        if (used)
+            diag_error(ode->kw_loc.line ? ode->kw_loc : ode->loc, "specified '%s' is never defined", e->name);
+    }
 
     /* names and constants */
     m->nname = b.names.n;
@@ -452,4 +485,26 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
         }
     }
     return m->name ? m : NULL;
+}
+
+/* Without an ODE statement the Input units still give the variables their
+ * dimensions (language.md 9.6: the checks happen after the whole file). */
+void ev_input_dims(Eval *ev)
+{
+    for (int i = 0; i < ev->inputs.n; i++) {
+        AstItem *it = ((InputItem *)ev->inputs.v[i])->item;
+        Ast *t = it->target;
+        int marks = t->kind == AST_MARK ? t->marks : 0;
+        Ast *n = t->kind == AST_MARK ? t->a : t;
+        UnitValue u;
+        if (!it->unit || n->kind != AST_NAME)
+            continue;
+        Ent *e = ev_lookup(ev, n->text);
+        if (!e || (e->kind != E_VAR && e->kind != E_CONST) || e->dim_known || marks > MAX_ORDER)
+            continue;
+        if (!unit_parse(ast_source_raw(it->unit->loc), &u, NULL, 0))
+            continue;
+        e->dim_known = 1;
+        e->dim = udim_mul(u.dim, udim_pow(udim_base(UD_T), marks, 1));
+    }
 }

@@ -328,6 +328,7 @@ static Val *binary(Eval *ev, Ast *a, Val *x, Val *y, LowerCtx *lc)
             r = ex_div(x->s, y->s);
             break;
         case '^':
+            dims_pow(a->loc, x, y, ast_source_text(a->loc));
             r = ex_pow(x->s, y->s);
             if (ex_divided_by_zero()) {
                 diag_error(a->loc, "division by zero in a constant expression");
@@ -630,6 +631,8 @@ static Val *value_node(Eval *ev, Ast *a, LowerCtx *lc)
         Val *y = ev_value(ev, a->b, lc);
         if (!x || !y)
             return NULL;
+        if (a->op == '+' || a->op == '-')
+            dims_sum(a, x, y);
         return binary(ev, a, x, y, lc);
     }
     case AST_CALL: {

@@ -123,7 +123,7 @@ Program *parse_file(const char *filename, const char *text, size_t len)
     (void)filename;
     ParseCtx ctx = {0};
     ctx.prog = arena_alloc(sizeof *ctx.prog);
-    struct LexState st = {1, 1, 0, 1, 0};
+    struct LexState st = {1, 1, 0, 1, 0, 0};
     yyscan_t scanner;
     mg_yylex_init_extra(&st, &scanner);
     YY_BUFFER_STATE buf = mg_yy_scan_bytes(text, (int)len, scanner);

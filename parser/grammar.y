@@ -18,6 +18,8 @@ int mg_yylex(MG_YYSTYPE *yylval, Loc *yylloc, void *scanner);
 static void mg_yyerror(Loc *loc, void *scanner, ParseCtx *ctx, const char *msg);
 }
 %code {
+#define YYMAXDEPTH 100000
+#define YYINITDEPTH 1000
 #define YYLLOC_DEFAULT(Cur, Rhs, N)                                     \
     do {                                                                \
         if (N) {                                                        \
@@ -68,6 +70,15 @@ static AstItem *item_new(Loc loc, Ast *target, Ast *value, Loc eq, AstUnit *unit
     it->eq_loc = eq;
     it->unit = unit;
     return it;
+}
+
+/* A unit exponent or denominator as an int: an integer of magnitude at most UEXP_MAX, as the
+ * units parser allows; anything else (2.5, 1E300) is UEXP_BAD, which eval reports as a
+ * malformed exponent. (A plain (int) cast of a double out of range is undefined.) */
+enum { UEXP_MAX = 1000, UEXP_BAD = 1 << 20 };
+static int uexp_int(double v)
+{
+    return v >= -UEXP_MAX && v <= UEXP_MAX && v == (double)(int)v ? (int)v : UEXP_BAD;
 }
 
 static Ast *name_node(Loc loc, const char *text, int suffix)
@@ -188,14 +199,14 @@ uterm1
     : uatom1
     | uatom1 '^' uexp       { $$ = ast_unit(UN_POW, @$, $1, NULL); $$->num = $3; $$->den = 1; }
     | uatom1 '^' '(' uexp '/' NUM ')'
-                            { $$ = ast_unit(UN_POW, @$, $1, NULL); $$->num = $4; $$->den = (int)$6.num; }
+                            { $$ = ast_unit(UN_POW, @$, $1, NULL); $$->num = $4; $$->den = uexp_int($6.num); }
     ;
 
 uterm
     : uatom
     | uatom '^' uexp        { $$ = ast_unit(UN_POW, @$, $1, NULL); $$->num = $3; $$->den = 1; }
     | uatom '^' '(' uexp '/' NUM ')'
-                            { $$ = ast_unit(UN_POW, @$, $1, NULL); $$->num = $4; $$->den = (int)$6.num; }
+                            { $$ = ast_unit(UN_POW, @$, $1, NULL); $$->num = $4; $$->den = uexp_int($6.num); }
     ;
 
 uatom1
@@ -209,10 +220,10 @@ uatom
     ;
 
 uexp
-    : NUM                   { $$ = (int)$1.num; }
-    | '-' NUM               { $$ = -(int)$2.num; }
-    | '(' NUM ')'           { $$ = (int)$2.num; }
-    | '(' '-' NUM ')'       { $$ = -(int)$3.num; }
+    : NUM                   { $$ = uexp_int($1.num); }
+    | '-' NUM               { $$ = -uexp_int($2.num); }
+    | '(' NUM ')'           { $$ = uexp_int($2.num); }
+    | '(' '-' NUM ')'       { $$ = -uexp_int($3.num); }
     ;
 
 stem

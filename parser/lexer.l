@@ -40,8 +40,10 @@ static int tok(struct LexState *st, int t)
         st->brackets++;
     else if (t == ']' && st->brackets > 0)
         st->brackets--;
-    else if (t == EOL)
+    else if (t == EOL) {
         st->brackets = 0;
+        st->parens = 0;
+    }
     return t;
 }
 
@@ -51,13 +53,14 @@ static void newline(struct LexState *st)
     st->col = 1;
 }
 
-static int valid_utf8(const unsigned char *s, size_t n)
+/* the offset of the first byte that is not valid UTF-8, or -1 */
+static long bad_utf8(const unsigned char *s, size_t n)
 {
     for (size_t i = 0; i < n;) {
         unsigned c = s[i];
         size_t k;
         if (c == 0)
-            return 0;
+            return (long)i;
         if (c < 0x80) {
             i++;
             continue;
@@ -69,13 +72,24 @@ static int valid_utf8(const unsigned char *s, size_t n)
         else if (c >= 0xF0 && c <= 0xF4)
             k = 3;
         else
-            return 0;
+            return (long)i;
         for (size_t j = 1; j <= k; j++)
             if (i + j >= n || (s[i + j] & 0xC0) != 0x80)
-                return 0;
+                return (long)i;
         i += k + 1;
     }
-    return 1;
+    return -1;
+}
+
+static void check_utf8(const char *text, size_t n, Loc loc)
+{
+    long bad = bad_utf8((const unsigned char *)text, n);
+    if (bad >= 0) {
+        loc.off += (int)bad;
+        loc.col += (int)bad;
+        loc.end = loc.off + 1;
+        diag_error(loc, "invalid character");
+    }
 }
 %}
 
@@ -89,12 +103,10 @@ NUMBER  ({D}+(\.{D}*)?{EXP}?|\.{D}+{EXP}?)
 
 [ \t\r]+                    { }
 "%"[^\n]*                   {
-                                if (!valid_utf8((const unsigned char *)yytext, yyleng))
-                                    diag_error(*yylloc, "invalid character");
+                                check_utf8(yytext, yyleng, *yylloc);
                             }
 "&"[ \t\r]*("%"[^\n]*)?\n   {
-                                if (!valid_utf8((const unsigned char *)yytext, yyleng))
-                                    diag_error(*yylloc, "invalid character");
+                                check_utf8(yytext, yyleng, *yylloc);
                                 newline(yyextra);
                             }
 "&"                         { diag_error(*yylloc, "'&' is only allowed at the end of a line"); return tok(yyextra, LEXERR); }
@@ -134,7 +146,16 @@ NUMBER  ({D}+(\.{D}*)?{EXP}?|\.{D}+{EXP}?)
 "'"+                        { yylval->tok.num = (double)yyleng; return tok(yyextra, QUOTES); }
 ">"+                        { diag_error(*yylloc, "'>' must follow a name directly (vector suffix)"); return tok(yyextra, LEXERR); }
 "."/{L}                     { return tok(yyextra, DOT); }
-[-+*/^()\[\]{},=:]          { return tok(yyextra, yytext[0]); }
+"("                         {
+                                if (++yyextra->parens > 10000) {
+                                    if (yyextra->parens == 10001)
+                                        diag_error(*yylloc, "expression too large");
+                                    return tok(yyextra, LEXERR);
+                                }
+                                return tok(yyextra, '(');
+                            }
+")"                         { if (yyextra->parens > 0) yyextra->parens--; return tok(yyextra, ')'); }
+[-+*/^\[\]{},=:]            { return tok(yyextra, yytext[0]); }
 .                           {
                                 unsigned char c = (unsigned char)yytext[0];
                                 if (c >= 0x80 || c < 0x20)

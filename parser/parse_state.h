@@ -8,6 +8,7 @@ struct LexState {
     int line, col, off;
     int at_start;                   /* next name is at the start of a statement */
     int brackets;                   /* depth of '[' (';' separates rows inside) */
+    int parens;                     /* depth of '(' (language.md 0.12: at most 10000) */
 };
 
 typedef struct TokVal {

@@ -15,7 +15,7 @@ for v in HQz HPz; do
     echo "12.3: $v = $val"
     awk -v x="$val" 'BEGIN { exit !(x + 48 < 1e-9 && x + 48 > -1e-9) }' || { echo "FAIL: $v is $val, not -48"; fail=1; }
 done
-printf '%s\n' "$out" | grep -q -- "-> ([0-9]*) HP> = -48\*m\*Nz>" || { echo "FAIL: HP> is not -48*m*Nz>"; fail=1; }
+printf '%s\n' "$out" | grep -q -- "-> ([0-9]*) HP> = -m\*R\*speed\*Nz>" || { echo "FAIL: HP> is not -48*m*Nz>"; fail=1; }
 out=$("$MGC" --echo particle_12_2.mg) || { echo "FAIL: 12.2 exit status"; fail=1; }
 for v in K1 L1 KS LS K L; do
     printf '%s\n' "$out" | grep -q -- "-> ([0-9]*) $v>* = " || { echo "FAIL: 12.2 has no response for $v"; fail=1; }

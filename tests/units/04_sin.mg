@@ -1,0 +1,3 @@
+Constant L = 2 m
+Variable x''
+y = sin(L)

@@ -1,0 +1,3 @@
+Constant L = 2 m
+Variable q''
+z = L^q
