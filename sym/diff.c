@@ -234,7 +234,8 @@ typedef struct Rewriter {
     Map memo;
     SubstFn map;
     void *ctx;
-    int expand;
+    int expand;                 /* multiply products of sums out */
+    int explicit;               /* replace assigned names by their (rewritten) definitions */
 } Rewriter;
 
 static Ex *expand_mul(Ex *a, Ex *b);
@@ -250,24 +251,38 @@ static Ex *rewrite(Rewriter *w, Ex *e)
         break;
     case EX_SYM:
         r = w->map ? w->map(e->u.sym, w->ctx) : NULL;
+        if (!r && w->explicit && e->u.sym->kind == SYM_NAME && e->u.sym->def)
+            r = rewrite(w, e->u.sym->def);      /* one memo for every name: shared names are done once */
         if (!r)
             r = e;
         break;
     case EX_ADD: {
         int n = e->u.add.n;
         Ex **v = xmalloc((size_t)(n + 1) * sizeof *v);
-        for (int i = 0; i < n; i++)
-            v[i] = ex_mul(ex_num(e->u.add.coefs[i]), rewrite(w, e->u.add.terms[i]));
-        v[n] = ex_num(e->u.add.coef);
-        r = ex_addv(n + 1, v);
+        Num *c = xmalloc((size_t)(n + 1) * sizeof *c);
+        for (int i = 0; i < n; i++) {
+            v[i] = rewrite(w, e->u.add.terms[i]);
+            c[i] = e->u.add.coefs[i];
+        }
+        v[n] = ex_one;
+        c[n] = e->u.add.coef;
+        r = ex_lincomb(n + 1, v, c);
         free(v);
+        free(c);
         break;
     }
     case EX_MUL:
-        r = ex_num(e->u.mul.coef);
-        for (int i = 0; i < e->u.mul.n; i++) {
-            Ex *f = ex_pow(rewrite(w, e->u.mul.bases[i]), ex_num(e->u.mul.exps[i]));
-            r = w->expand ? expand_mul(r, f) : ex_mul(r, f);
+        if (w->expand) {
+            r = ex_num(e->u.mul.coef);
+            for (int i = 0; i < e->u.mul.n; i++)
+                r = expand_mul(r, ex_pow(rewrite(w, e->u.mul.bases[i]), ex_num(e->u.mul.exps[i])));
+        } else {
+            int n = e->u.mul.n;
+            Ex **v = xmalloc((size_t)n * sizeof *v);
+            for (int i = 0; i < n; i++)
+                v[i] = rewrite(w, e->u.mul.bases[i]);
+            r = ex_monomial(e->u.mul.coef, n, v, e->u.mul.exps);
+            free(v);
         }
         break;
     case EX_POW:
@@ -289,19 +304,36 @@ static Ex *rewrite(Rewriter *w, Ex *e)
 
 Ex *ex_subst(Ex *e, SubstFn map, void *ctx)
 {
-    Rewriter w = {{0}, map, ctx, 0};
+    Rewriter w = {{0}, map, ctx, 0, 0};
     Ex *r = rewrite(&w, e);
     map_free(&w.memo);
     return r;
 }
 
-static Ex *explicit_map(Sym *s, void *ctx)
+typedef struct SubstN { int n; Sym **syms; Ex **vals; } SubstN;
+
+static Ex *subst_n_map(Sym *s, void *ctx)
 {
-    (void)ctx;
-    return s->kind == SYM_NAME && s->def ? ex_explicit(s->def) : NULL;
+    SubstN *m = ctx;
+    for (int i = 0; i < m->n; i++)
+        if (m->syms[i] == s)
+            return m->vals[i];
+    return NULL;
 }
 
-Ex *ex_explicit(Ex *e) { return ex_subst(e, explicit_map, NULL); }
+Ex *ex_subst_n(Ex *e, int n, Sym **syms, Ex **vals)
+{
+    SubstN m = {n, syms, vals};
+    return ex_subst(e, subst_n_map, &m);
+}
+
+Ex *ex_explicit(Ex *e)
+{
+    Rewriter w = {{0}, NULL, NULL, 0, 1};
+    Ex *r = rewrite(&w, e);
+    map_free(&w.memo);
+    return r;
+}
 
 /* a*b with sums distributed; integer powers of sums are multiplied out */
 static Ex *expand_mul(Ex *a, Ex *b)
@@ -333,15 +365,89 @@ static Ex *expand_mul(Ex *a, Ex *b)
 
 Ex *ex_expand(Ex *e)
 {
-    Rewriter w = {{0}, NULL, NULL, 1};
+    Rewriter w = {{0}, NULL, NULL, 1, 0};
     Ex *r = rewrite(&w, e);
     map_free(&w.memo);
     return r;
 }
 
-int ex_depends_on(Ex *e, Sym *s)
+/* structural: s occurs in e (through definitions); memoised like derivatives,
+ * under the key (node id, -symbol id) */
+static int depends(Ex *e, Sym *s)
 {
-    return !ex_is_zero(ex_diff(e, s));
+    switch (e->kind) {
+    case EX_NUM:
+        return 0;
+    case EX_SYM:
+        if (e->u.sym == s)
+            return 1;
+        return e->u.sym->kind == SYM_NAME && e->u.sym->def ? depends(e->u.sym->def, s) : 0;
+    case EX_ADD: case EX_MUL: case EX_POW: case EX_FN:
+        break;
+    }
+    Ex *m = memo_get(e->id, -s->id);
+    if (m)
+        return m == ex_one;
+    int r = 0;
+    switch (e->kind) {
+    case EX_ADD:
+        for (int i = 0; i < e->u.add.n && !r; i++)
+            r = depends(e->u.add.terms[i], s);
+        break;
+    case EX_MUL:
+        for (int i = 0; i < e->u.mul.n && !r; i++)
+            r = depends(e->u.mul.bases[i], s);
+        break;
+    case EX_POW:
+        r = depends(e->u.pow.base, s) || depends(e->u.pow.exp, s);
+        break;
+    case EX_FN:
+        for (int i = 0; i < e->u.fn.n && !r; i++)
+            r = depends(e->u.fn.args[i], s);
+        break;
+    case EX_NUM: case EX_SYM:
+        break;
+    }
+    memo_put(e->id, -s->id, r ? ex_one : ex_zero);
+    return r;
+}
+
+int ex_depends_on(Ex *e, Sym *s) { return depends(e, s); }
+
+size_t ex_dag_size(int n, Ex **roots)
+{
+    size_t cap = 256, top = 0, count = 0;
+    unsigned char *seen = xcalloc((size_t)ex_node_count() + 2, 1);
+    Ex **stack = xmalloc(cap * sizeof *stack);
+    for (int r = 0; r < n; r++) {
+        stack[top++] = roots[r];
+        while (top > 0) {
+            Ex *e = stack[--top];
+            if (seen[e->id])
+                continue;
+            seen[e->id] = 1;
+            count++;
+            int k = 0;
+            Ex **kids = NULL, *pw[2];
+            switch (e->kind) {
+            case EX_ADD: k = e->u.add.n; kids = e->u.add.terms; break;
+            case EX_MUL: k = e->u.mul.n; kids = e->u.mul.bases; break;
+            case EX_FN: k = e->u.fn.n; kids = e->u.fn.args; break;
+            case EX_POW: k = 2; pw[0] = e->u.pow.base; pw[1] = e->u.pow.exp; kids = pw; break;
+            case EX_NUM: case EX_SYM: break;
+            }
+            if (top + (size_t)k > cap) {
+                cap = 2 * (top + (size_t)k);
+                stack = xrealloc(stack, cap * sizeof *stack);
+            }
+            for (int i = 0; i < k; i++)
+                if (!seen[kids[i]->id])
+                    stack[top++] = kids[i];
+        }
+    }
+    free(seen);
+    free(stack);
+    return count;
 }
 
 /* ---- numeric evaluation ---- */
@@ -393,11 +499,12 @@ static double eval_rec(Evaluator *ev, Ex *e)
         v = pow(eval_rec(ev, e->u.pow.base), eval_rec(ev, e->u.pow.exp));
         break;
     case EX_FN: {
-        double x[64];
-        int n = e->u.fn.n < 64 ? e->u.fn.n : 64;
+        int n = e->u.fn.n;
+        double *x = xmalloc((size_t)n * sizeof *x);
         for (int i = 0; i < n; i++)
             x[i] = eval_rec(ev, e->u.fn.args[i]);
         v = fn_apply(e->u.fn.fn, n, x);
+        free(x);
         break;
     }
     }
@@ -429,15 +536,127 @@ static double random_value(Sym *s, void *ctx)
     return 0.5 + (double)(h >> 11) / 9007199254740992.0;
 }
 
-/* the size of e's terms, for a relative zero test */
-static double magnitude(Ex *e, void *ctx)
+/* Evaluation with an error scale: m(e) >= |e| estimates the rounding error of
+ * e's value in units of the machine epsilon, propagated through every node
+ * (sums add the scales of their terms, products their relative errors,
+ * functions scale by their slope).  A value well below its scale is zero. */
+typedef struct Scaled { Map memo; double *v, *m; int n, cap; int trial; } Scaled;
+
+static double slope(FnId fn, double a, double f)
 {
-    if (e->kind != EX_ADD)
-        return fabs(ex_eval(e, random_value, ctx));
-    double m = fabs(num_val(e->u.add.coef));
-    for (int i = 0; i < e->u.add.n; i++)
-        m += fabs(num_val(e->u.add.coefs[i]) * ex_eval(e->u.add.terms[i], random_value, ctx));
-    return m;
+    switch (fn) {
+    case FN_SIN: return cos(a);
+    case FN_COS: return sin(a);
+    case FN_TAN: return 1 + f * f;
+    case FN_ASIN: case FN_ACOS: return 1 / sqrt(fabs(1 - a * a));
+    case FN_ATAN: return 1 / (1 + a * a);
+    case FN_SINH: return cosh(a);
+    case FN_COSH: return sinh(a);
+    case FN_TANH: return 1 - f * f;
+    case FN_EXP: return f;
+    case FN_LOG: return 1 / a;
+    case FN_LOG10: return 1 / (a * 2.302585092994046);
+    case FN_ABS: return 1;
+    case FN_SIGN: case FN_FLOOR: case FN_CEIL: case FN_ROUND: case FN_INT:
+    case FN_ATAN2: case FN_MIN: case FN_MAX: case FN_COUNT:
+        break;
+    }
+    return 0;
+}
+
+static double scaled_rec(Scaled *sc, Ex *e, double *mag)
+{
+    if (e->kind == EX_NUM) {
+        double v = num_val(e->u.num);
+        *mag = fabs(v);
+        return v;
+    }
+    Ex *slot = map_get(&sc->memo, e->id);
+    if (slot) {
+        int i = (int)(intptr_t)slot - 1;
+        *mag = sc->m[i];
+        return sc->v[i];
+    }
+    double v = 0, m = 0, mi;
+    switch (e->kind) {
+    case EX_NUM:
+        break;
+    case EX_SYM:
+        if (e->u.sym->kind == SYM_PI)
+            v = 3.14159265358979323846;
+        else if (e->u.sym->kind == SYM_NAME && e->u.sym->def)
+            v = scaled_rec(sc, e->u.sym->def, &m);
+        else
+            v = random_value(e->u.sym, (void *)(intptr_t)sc->trial);
+        if (m < fabs(v))
+            m = fabs(v);
+        break;
+    case EX_ADD:
+        v = num_val(e->u.add.coef);
+        m = fabs(v);
+        for (int i = 0; i < e->u.add.n; i++) {
+            double c = num_val(e->u.add.coefs[i]);
+            v += c * scaled_rec(sc, e->u.add.terms[i], &mi);
+            m += fabs(c) * mi;
+        }
+        break;
+    case EX_MUL: {
+        double rel = 1, big = fabs(num_val(e->u.mul.coef));
+        v = num_val(e->u.mul.coef);
+        for (int i = 0; i < e->u.mul.n; i++) {
+            double b = scaled_rec(sc, e->u.mul.bases[i], &mi), k = num_val(e->u.mul.exps[i]);
+            v *= pow(b, k);
+            if (k > 0)
+                big *= pow(mi, k);              /* the scale of b is at least |b| */
+            else {
+                big *= pow(fabs(b), k);
+                rel += -k * (b != 0 ? mi / fabs(b) : INFINITY);
+            }
+            rel += fabs(k);
+        }
+        m = big * rel;
+        break;
+    }
+    case EX_POW: {
+        double mb, my;
+        double b = scaled_rec(sc, e->u.pow.base, &mb), y = scaled_rec(sc, e->u.pow.exp, &my);
+        v = pow(b, y);
+        m = fabs(v) * (1 + fabs(y) * (b != 0 ? mb / fabs(b) : INFINITY) + fabs(log(fabs(b))) * my);
+        break;
+    }
+    case EX_FN: {
+        int n = e->u.fn.n;
+        double *x = xmalloc((size_t)n * 2 * sizeof *x), *xm = x + n;
+        for (int i = 0; i < n; i++)
+            x[i] = scaled_rec(sc, e->u.fn.args[i], &xm[i]);
+        v = fn_apply(e->u.fn.fn, n, x);
+        m = fabs(v);
+        if (e->u.fn.fn == FN_ATAN2) {
+            double r2 = x[0] * x[0] + x[1] * x[1];
+            m += (fabs(x[1]) * xm[0] + fabs(x[0]) * xm[1]) / r2;
+        } else if (e->u.fn.fn == FN_MIN || e->u.fn.fn == FN_MAX) {
+            for (int i = 0; i < n; i++)
+                m = fmax(m, xm[i]);
+        } else if (n == 1) {
+            m += fabs(slope(e->u.fn.fn, x[0], v)) * xm[0];
+        }
+        free(x);
+        break;
+    }
+    }
+    if (!(m >= fabs(v)))
+        m = isnan(m) ? INFINITY : fabs(v);
+    if (sc->n == sc->cap) {
+        sc->cap = sc->cap ? 2 * sc->cap : 256;
+        sc->v = xrealloc(sc->v, (size_t)sc->cap * sizeof *sc->v);
+        sc->m = xrealloc(sc->m, (size_t)sc->cap * sizeof *sc->m);
+    }
+    sc->v[sc->n] = v;
+    sc->m[sc->n] = m;
+    sc->n++;
+    map_put(&sc->memo, e->id, (Ex *)(intptr_t)sc->n);
+    *mag = m;
+    return v;
 }
 
 int expr_is_zero_numeric(Ex *e, int trials)
@@ -446,14 +665,16 @@ int expr_is_zero_numeric(Ex *e, int trials)
         return 1;
     if (e->kind == EX_NUM)
         return 0;
-    for (int k = 1; k <= trials; k++) {
-        void *ctx = (void *)(intptr_t)k;
-        double v = ex_eval(e, random_value, ctx);
-        double m = magnitude(e, ctx);
-        if (!isfinite(v) || fabs(v) > 1e-9 * (m > 1e-300 ? m : 1))
-            return 0;
+    int zero = 1;
+    for (int k = 1; k <= trials && zero; k++) {
+        Scaled sc = {{0}, NULL, NULL, 0, 0, k};
+        double m, v = scaled_rec(&sc, e, &m);
+        zero = isfinite(v) && fabs(v) <= 1e-9 * m;
+        map_free(&sc.memo);
+        free(sc.v);
+        free(sc.m);
     }
-    return 1;
+    return zero;
 }
 
 /* ---- linearity ---- */
@@ -471,11 +692,18 @@ static Ex *zero_map(Sym *s, void *ctx)
 int ex_linear(Ex *e, Sym *x, Ex **a, Ex **b)
 {
     Ex *d = ex_diff(e, x);
-    Ex *dd = ex_diff(d, x);
-    if (!ex_is_zero(dd) && !expr_is_zero_numeric(dd, 3))
-        return 0;
+    if (depends(d, x)) {
+        Ex *dd = ex_diff(d, x);
+        if (!ex_is_zero(dd) && !expr_is_zero_numeric(dd, 3))
+            return 0;
+    }
     zero_sym = x;
-    *a = ex_subst(ex_diff(e, x), zero_map, NULL);
-    *b = ex_subst(e, zero_map, NULL);
+    Ex *ra = ex_subst(d, zero_map, NULL), *rb = ex_subst(e, zero_map, NULL);
+    /* sign(x)*x and floor(x) have vanishing second derivatives but are not linear */
+    Ex *rest = ex_sub(e, ex_add(ex_mul(ra, ex_sym(x)), rb));
+    if (!ex_is_zero(rest) && !expr_is_zero_numeric(rest, 3))
+        return 0;
+    *a = ra;
+    *b = rb;
     return 1;
 }

@@ -1,10 +1,44 @@
 /* sym/expr.c - interning and the canonical constructors of sums, products,
- * powers and functions.  See expr.h. */
+ * powers and functions.  See expr.h.
+ *
+ * Representation.  Every node lives in one open-addressing intern table keyed
+ * by (kind, child ids, number bits); a constructor builds a temporary node on
+ * the stack, and intern() returns the existing equal node or copies it into the
+ * arena with the next creation id.  Pointer equality is structural equality.
+ *
+ * Invariants of the canonical form (checked node by node in -DMGC_DEBUG builds
+ * by ex_check_node, sym/expr_check.h):
+ *   ADD  coef + sum coefs[i]*terms[i]; n >= 1, and n >= 2 when coef is 0; terms
+ *        sorted by strictly increasing id (so like terms are merged); no term is
+ *        a number or a sum; a product term has the exact coefficient 1; no
+ *        coefficient is 0; a zero constant is the exact 0.
+ *   MUL  coef * prod bases[i]^exps[i]; n >= 1; bases sorted by strictly
+ *        increasing id; exponents non-zero and never integral floats; coef is
+ *        non-zero; not a lone base^1 with coefficient exactly 1; not c*(sum)^1
+ *        alone (numbers distribute over sums).  A numeric base is an exact
+ *        number with an exponent strictly between 0 and 1, and a positive base is
+ *        an integer (2^(3/2) is 2*2^(1/2), (1/2)^(1/2) is 2^(-1/2)...).  A
+ *        product base has a non-integer exponent that does not combine (no sign
+ *        is assumed: (x^2)^(1/2), (x*y)^(1/2) and (-x)^(1/2) stay as they are).
+ *        A sum as a base is primitive: exact coefficients with gcd 1 (their
+ *        content goes to the coefficient: (x/2 + 3/2)*y is (x + 3)*y/2), and
+ *        its first coefficient is positive when the exponent is an integer.
+ *   POW  base^exp with a non-numeric exponent; the base is not 1.
+ *   FN   odd functions of a negative argument are folded (sin(-x) = -sin(x)),
+ *        even ones too (cos(-x) = cos(x)); min and max have sorted, distinct
+ *        arguments; functions of exact numbers fold only when the result is
+ *        exact (sin(0), cos(pi/3), floor(7/2)).
+ * Floats keep the text they were written with, for printing (a number node's
+ * identity includes that text; coefficients compare by value); 1.0*x is a
+ * product with the float coefficient 1.0 and stays one.
+ */
 #include "expr.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "expr_check.h"
 
 Ex *ex_zero, *ex_one;
 
@@ -26,7 +60,7 @@ static uint64_t num_hash(Num n)
 {
     if (n.flt) {
         uint64_t bits;
-        double f = n.f == 0 ? 0.0 : n.f;      /* -0 and 0 are one number */
+        double f = n.f == 0 ? 0.0 : isnan(n.f) ? NAN : n.f;   /* -0 and 0 are one number, and all nans */
         memcpy(&bits, &f, sizeof bits);
         return mix(0xf1, bits);
     }
@@ -37,7 +71,8 @@ static uint64_t node_hash(const Ex *e)
 {
     uint64_t h = mix(0x51ed270b27a1d3f5ull, (uint64_t)e->kind);
     switch (e->kind) {
-    case EX_NUM: return mix(h, num_hash(e->u.num));
+    case EX_NUM:        /* a float as written is its own node: 2.0 and 2. print as typed */
+        return mix(mix(h, num_hash(e->u.num)), e->u.num.text ? hash_bytes(e->u.num.text, strlen(e->u.num.text), 7) : 0);
     case EX_SYM: return mix(h, (uint64_t)e->u.sym->id);
     case EX_ADD:
         h = mix(h, num_hash(e->u.add.coef));
@@ -64,7 +99,10 @@ static int node_eq(const Ex *a, const Ex *b)
     if (a->kind != b->kind)
         return 0;
     switch (a->kind) {
-    case EX_NUM: return num_eq(a->u.num, b->u.num);
+    case EX_NUM:
+        if (!num_eq(a->u.num, b->u.num) || !a->u.num.text != !b->u.num.text)
+            return 0;
+        return !a->u.num.text || strcmp(a->u.num.text, b->u.num.text) == 0;
     case EX_SYM: return a->u.sym == b->u.sym;
     case EX_ADD:
         if (a->u.add.n != b->u.add.n || !num_eq(a->u.add.coef, b->u.add.coef))
@@ -109,6 +147,19 @@ static void grow(void)
     table_cap = cap;
 }
 
+int ex_is_interned(const Ex *e)
+{
+    if (!table_cap)
+        return 0;
+    uint64_t h = node_hash(e);
+    if (h != e->hash)
+        return 0;
+    for (size_t j = h & (table_cap - 1); table[j]; j = (j + 1) & (table_cap - 1))
+        if (table[j] == e)
+            return 1;
+    return 0;
+}
+
 /* Return the interned node equal to *tmp, copying it (and its arrays) if new. */
 static Ex *intern(Ex *tmp)
 {
@@ -150,6 +201,10 @@ static Ex *intern(Ex *tmp)
     e->id = next_id++;
     table[j] = e;
     table_n++;
+#ifdef MGC_DEBUG
+    if (!ex_check_node(e, stderr))
+        unreachable();
+#endif
     return e;
 }
 
@@ -206,6 +261,9 @@ void ex_init(void)
     the_pi = sym_new("pi", SYM_PI, 0, NULL);
 }
 
+static int divzero;
+int ex_divided_by_zero(void) { int d = divzero; divzero = 0; return d; }
+
 int ex_is_num(const Ex *e) { return e->kind == EX_NUM; }
 int ex_is_zero(const Ex *e) { return e->kind == EX_NUM && num_is_zero(e->u.num); }
 int ex_is_one(const Ex *e) { return e->kind == EX_NUM && num_is_one(e->u.num); }
@@ -219,7 +277,18 @@ int ex_is_int(const Ex *e, int64_t *v)
     return 1;
 }
 
-/* ---- sums ---- */
+/* the exact 1 (a float 1.0 is a number as written, not the unit) */
+static int exact_one(Num a) { return !a.flt && a.p == 1 && a.q == 1; }
+
+/* an integral float exponent is the exact integer: x^2.0 is x^2 */
+static Num norm_exp(Num k)
+{
+    if (k.flt && isfinite(k.f) && k.f == floor(k.f) && fabs(k.f) < 9007199254740992.0)
+        return num_int((int64_t)k.f);
+    return k;
+}
+
+/* ---- accumulators of (term, coefficient) or (base, exponent) pairs ---- */
 
 typedef struct Pair { Ex *e; Num c; } Pair;
 typedef struct Acc { Num coef; int n, cap; Pair *v; } Acc;
@@ -239,10 +308,34 @@ static int by_id(const void *x, const void *y)
     return (a->e->id > b->e->id) - (a->e->id < b->e->id);
 }
 
+/* sort by id, merge equal nodes by adding their numbers, drop zeros */
+static void acc_merge(Acc *a)
+{
+    int sorted = 1;
+    for (int i = 1; i < a->n && sorted; i++)
+        sorted = a->v[i - 1].e->id < a->v[i].e->id;
+    if (!sorted)
+        qsort(a->v, (size_t)a->n, sizeof *a->v, by_id);
+    int k = 0;
+    for (int i = 0; i < a->n; i++) {
+        if (k > 0 && a->v[k - 1].e == a->v[i].e)
+            a->v[k - 1].c = num_add(a->v[k - 1].c, a->v[i].c);
+        else
+            a->v[k++] = a->v[i];
+    }
+    int m = 0;
+    for (int i = 0; i < k; i++)
+        if (!num_is_zero(a->v[i].c))
+            a->v[m++] = a->v[i];
+    a->n = m;
+}
+
+/* {==== sums ==== */
+
 /* the product without its numeric coefficient */
 static Ex *mul_rest(Ex *m)
 {
-    if (m->u.mul.n == 1 && num_is_one(m->u.mul.exps[0]))
+    if (m->u.mul.n == 1 && exact_one(m->u.mul.exps[0]))
         return m->u.mul.bases[0];
     Ex tmp = {.kind = EX_MUL};
     tmp.u.mul.coef = num_int(1);
@@ -264,7 +357,7 @@ static void add_term(Acc *a, Ex *e, Num c)
             acc_push(a, e->u.add.terms[i], num_mul(c, e->u.add.coefs[i]));
         return;
     case EX_MUL:
-        if (!num_is_one(e->u.mul.coef)) {
+        if (!exact_one(e->u.mul.coef)) {
             acc_push(a, mul_rest(e), num_mul(c, e->u.mul.coef));
             return;
         }
@@ -277,62 +370,100 @@ static void add_term(Acc *a, Ex *e, Num c)
 
 static Ex *scale(Ex *e, Num c);
 
-/* sort, merge like terms, drop zeros */
-static void acc_merge(Acc *a)
+/* The exponent of base b in the product term t (a product with coefficient 1,
+ * or a lone factor), or 0 if b is not a factor. */
+static Num exp_of(Ex *t, Ex *b)
 {
-    qsort(a->v, (size_t)a->n, sizeof *a->v, by_id);
-    int k = 0;
-    for (int i = 0; i < a->n; i++) {
-        if (k > 0 && a->v[k - 1].e == a->v[i].e)
-            a->v[k - 1].c = num_add(a->v[k - 1].c, a->v[i].c);
-        else
-            a->v[k++] = a->v[i];
-    }
-    int m = 0;
-    for (int i = 0; i < k; i++)
-        if (!num_is_zero(a->v[i].c))
-            a->v[m++] = a->v[i];
-    a->n = m;
+    if (t == b)
+        return num_int(1);
+    if (t->kind == EX_MUL)
+        for (int i = 0; i < t->u.mul.n; i++)
+            if (t->u.mul.bases[i] == b)
+                return t->u.mul.exps[i];
+    return num_int(0);
 }
 
-/* If term is rest*f(arg)^2 (f = sin or cos), return rest and set *arg. */
-static Ex *split_square(Ex *term, FnId f, Ex **arg)
+static int nfactors(Ex *t) { return t->kind == EX_MUL ? t->u.mul.n : 1; }
+static Ex *factor_at(Ex *t, int i) { return t->kind == EX_MUL ? t->u.mul.bases[i] : t; }
+static Num exp_at(Ex *t, int i) { return t->kind == EX_MUL ? t->u.mul.exps[i] : num_int(1); }
+
+/* Is tj = ti * cos(a)^2 / sin(a)^2 exactly?  (Both are terms of one sum, so
+ * they have the coefficient 1; s and c are the nodes sin(a) and cos(a).) */
+static int pyth_partner(Ex *ti, Ex *tj, Ex *s, Ex *c)
 {
-    if (term->kind != EX_MUL)
-        return NULL;
-    for (int i = 0; i < term->u.mul.n; i++) {
-        Ex *b = term->u.mul.bases[i];
-        if (b->kind == EX_FN && b->u.fn.fn == f && num_is_int(term->u.mul.exps[i]) && term->u.mul.exps[i].p == 2) {
-            *arg = b->u.fn.args[0];
-            return ex_div(term, ex_powi(b, 2));
-        }
+    Num si = exp_of(ti, s), ci = exp_of(ti, c), sj = exp_of(tj, s), cj = exp_of(tj, c);
+    if (!num_eq(sj, num_add(si, num_int(-2))) || !num_eq(cj, num_add(ci, num_int(2))))
+        return 0;
+    /* every other factor the same, with the same exponent (both lists sorted by id) */
+    int i = 0, j = 0, ni = nfactors(ti), nj = nfactors(tj);
+    for (;;) {
+        while (i < ni && (factor_at(ti, i) == s || factor_at(ti, i) == c))
+            i++;
+        while (j < nj && (factor_at(tj, j) == s || factor_at(tj, j) == c))
+            j++;
+        if (i == ni || j == nj)
+            return i == ni && j == nj;
+        if (factor_at(ti, i) != factor_at(tj, j) || !num_eq(exp_at(ti, i), exp_at(tj, j)))
+            return 0;
+        i++;
+        j++;
     }
-    return NULL;
 }
 
-/* c*R*sin(a)^2 + c*R*cos(a)^2 -> c*R, wherever the pair appears in the sum */
+/* k*R*sin(a)^2 + k*R*cos(a)^2 -> k*R, wherever the pair appears in the sum
+ * (R may contain further powers of sin(a) and cos(a)).  Cheap when there is
+ * nothing to do: no node is built until a pair is found. */
+static int has_square(Ex *t, FnId fn)
+{
+    for (int f = 0; f < nfactors(t); f++) {
+        Ex *b = factor_at(t, f);
+        Num k = exp_at(t, f);
+        if (b->kind == EX_FN && b->u.fn.fn == fn && num_is_int(k) && k.p >= 2)
+            return 1;
+    }
+    return 0;
+}
+
 static int collapse_pythagoras(Acc *a)
 {
+    int nsin = 0, ncos = 0;
+    for (int i = 0; i < a->n && !(nsin && ncos); i++) {
+        nsin += has_square(a->v[i].e, FN_SIN);
+        ncos += has_square(a->v[i].e, FN_COS);
+    }
+    if (!nsin || !ncos)
+        return 0;
     for (int i = 0; i < a->n; i++) {
-        Ex *arg;
-        Ex *rest = split_square(a->v[i].e, FN_SIN, &arg);
-        if (!rest)
-            continue;
-        Ex *partner = ex_mul(rest, ex_powi(ex_fn1(FN_COS, arg), 2));
-        Num want = a->v[i].c;
-        if (partner->kind == EX_MUL && !num_is_one(partner->u.mul.coef)) {
-            want = num_mul(want, num_inv(partner->u.mul.coef));
-            partner = mul_rest(partner);
-        }
-        for (int j = 0; j < a->n; j++) {
-            if (j == i || a->v[j].e != partner || !num_eq(a->v[j].c, want))
+        Ex *ti = a->v[i].e;
+        for (int f = 0; f < nfactors(ti); f++) {
+            Ex *s = factor_at(ti, f);
+            Num k = exp_at(ti, f);
+            if (s->kind != EX_FN || s->u.fn.fn != FN_SIN || !num_is_int(k) || k.p < 2)
                 continue;
-            Num c = a->v[i].c;
-            int hi = i > j ? i : j, lo = i > j ? j : i;
-            a->v[hi] = a->v[--a->n];
-            a->v[lo] = a->v[--a->n];
-            add_term(a, rest, c);
-            return 1;
+            Ex *c = NULL;
+            for (int j = 0; j < a->n && !c; j++) {
+                if (j == i || !num_eq(a->v[j].c, a->v[i].c))
+                    continue;
+                Ex *tj = a->v[j].e;
+                /* find cos(a) among tj's factors without building it */
+                for (int g = 0; g < nfactors(tj); g++) {
+                    Ex *cj = factor_at(tj, g);
+                    if (cj->kind == EX_FN && cj->u.fn.fn == FN_COS && cj->u.fn.args[0] == s->u.fn.args[0]) {
+                        if (pyth_partner(ti, tj, s, cj))
+                            c = cj;
+                        break;
+                    }
+                }
+                if (c) {
+                    Num coef = a->v[i].c;
+                    Ex *rest = ex_div(ti, ex_powi(s, 2));
+                    int hi = i > j ? i : j, lo = i > j ? j : i;
+                    a->v[hi] = a->v[--a->n];
+                    a->v[lo] = a->v[--a->n];
+                    add_term(a, rest, coef);
+                    return 1;
+                }
+            }
         }
     }
     return 0;
@@ -344,6 +475,8 @@ static Ex *acc_build(Acc *a)
     while (collapse_pythagoras(a))
         acc_merge(a);
     Ex *r;
+    if (a->n > 0 && num_is_zero(a->coef))
+        a->coef = num_int(0);                   /* x + 0.0 is x */
     if (a->n == 0)
         r = ex_num(a->coef);
     else if (a->n == 1 && num_is_zero(a->coef))
@@ -386,12 +519,22 @@ Ex *ex_add(Ex *x, Ex *y)
 
 Ex *ex_sub(Ex *x, Ex *y) { return ex_add(x, ex_neg(y)); }
 
-/* ---- products ---- */
+Ex *ex_lincomb(int n, Ex **terms, const Num *coefs)
+{
+    Acc a = {num_int(0), 0, 0, NULL};
+    for (int i = 0; i < n; i++)
+        add_term(&a, terms[i], coefs[i]);
+    return acc_build(&a);
+}
 
-static void mul_factor(Acc *a, Ex *e, Num k);
+/* }==== */
 
-/* (b^k) raised to the power p combines to b^(k*p) when p is an integer or
- * -1 < k <= 1 (no sign is assumed: (x^2)^(1/2) stays as it is) */
+/* {==== products ==== */
+
+static int mul_factor(Acc *a, Ex *e, Num k);
+
+/* (b^k)^p combines to b^(k*p) when p is an integer or -1 < k <= 1: true on the
+ * principal branch whatever the sign of b, so (x^2)^(1/2) stays as it is */
 static int combines(Num k, Num p)
 {
     if (num_is_int(p))
@@ -400,62 +543,163 @@ static int combines(Num k, Num p)
     return v > -1 && v <= 1;
 }
 
-static void mul_factor(Acc *a, Ex *e, Num k)
+/* b^k for a number b (the node e): folded into the coefficient when exact,
+ * otherwise normalized (see the file comment).  Returns 1 unless it pushed
+ * (e, k) unchanged. */
+static int num_factor(Acc *a, Ex *e, Num k)
+{
+    Num b = e->u.num, r;
+    if (num_is_zero(b) && num_sign(k) < 0) {
+        divzero = 1;
+        a->coef = num_mul(a->coef, num_flt(INFINITY));
+        return 1;
+    }
+    if (num_pow(b, k, &r)) {
+        a->coef = num_mul(a->coef, r);
+        return 1;
+    }
+    if (b.flt || k.flt) {
+        acc_push(a, e, k);                      /* (-2.0)^0.5: kept as written */
+        return 0;
+    }
+    /* exact b, exact k = P/Q with Q > 1 */
+    if (b.p > 0 && b.q != 1) {                  /* (p/q)^k = p^k * q^-k */
+        if (b.p != 1)
+            num_factor(a, ex_int(b.p), k);
+        num_factor(a, ex_int(b.q), num_neg(k));
+        return 1;
+    }
+    Num n = num_round(k, 'f');
+    if (!num_is_zero(n)) {                      /* b^(n+f) = b^n * b^f, 0 < f < 1 */
+        Num bn;
+        if (num_pow(b, n, &bn))
+            a->coef = num_mul(a->coef, bn);
+        acc_push(a, e, num_add(k, num_neg(n)));
+        return 1;
+    }
+    acc_push(a, e, k);
+    return 0;
+}
+
+/* m^k for a product m */
+static int mul_pow_factor(Acc *a, Ex *m, Num k)
+{
+    if (num_is_int(k)) {                        /* (c*prod b^e)^k = c^k * prod b^(e*k) */
+        Num rc;
+        if (!num_pow(m->u.mul.coef, k, &rc))
+            rc = num_flt(pow(num_val(m->u.mul.coef), num_val(k)));
+        a->coef = num_mul(a->coef, rc);
+        for (int i = 0; i < m->u.mul.n; i++)
+            acc_push(a, m->u.mul.bases[i], num_mul(m->u.mul.exps[i], k));
+        return 1;
+    }
+    int changed = 0;
+    Ex *rest = m;
+    Num c = m->u.mul.coef;
+    if (!exact_one(c) && num_sign(c) > 0) {    /* (c*X)^k = c^k * X^k for c > 0 */
+        num_factor(a, ex_num(c), k);
+        rest = mul_rest(m);
+        changed = 1;
+        if (rest->kind != EX_MUL) {
+            mul_factor(a, rest, k);
+            return 1;
+        }
+    }
+    if (exact_one(rest->u.mul.coef) && rest->u.mul.n == 1 && combines(rest->u.mul.exps[0], k)) {
+        acc_push(a, rest->u.mul.bases[0], num_mul(rest->u.mul.exps[0], k));
+        return 1;
+    }
+    acc_push(a, rest, k);
+    return changed;
+}
+
+/* The content of a sum with exact coefficients: g > 0 with every coefficient a
+ * multiple of it and gcd 1 left (x/2 + 3/2: 1/2), negated when the first
+ * coefficient is negative and `sign` is asked for; 1 when there is a float. */
+static Num content(Ex *s, int sign)
+{
+    Num g = s->u.add.coefs[0];
+    if (g.flt || s->u.add.coef.flt)
+        return num_int(1);
+    g = num_sign(g) < 0 ? num_neg(g) : g;
+    for (int i = 1; i < s->u.add.n; i++) {
+        Num c = s->u.add.coefs[i];
+        if (c.flt)
+            return num_int(1);
+        g = num_gcd(g, num_sign(c) < 0 ? num_neg(c) : c);
+    }
+    if (!num_is_zero(s->u.add.coef)) {
+        Num c = s->u.add.coef;
+        g = num_gcd(g, num_sign(c) < 0 ? num_neg(c) : c);
+    }
+    return sign && num_sign(s->u.add.coefs[0]) < 0 ? num_neg(g) : g;
+}
+
+/* s^k for a sum s: a sum that is a factor is primitive (content 1, and a
+ * positive first coefficient under an integer power), the content going to the
+ * coefficient, so that (x + 3/2)*(2*x + 3)^-1 is 1/2 and e/e is 1 */
+static int add_factor(Acc *a, Ex *s, Num k)
+{
+    Num g = content(s, num_is_int(k));
+    if (exact_one(g)) {
+        acc_push(a, s, k);
+        return 0;
+    }
+    Ex *p = scale(s, num_inv(g));
+    num_factor(a, ex_num(g), k);
+    acc_push(a, p, k);
+    return 1;
+}
+
+/* push e^k, normalized; 1 unless (e, k) went in unchanged */
+static int mul_factor(Acc *a, Ex *e, Num k)
 {
     switch (e->kind) {
-    case EX_NUM: {
-        Num r;
-        if (num_pow(e->u.num, k, &r)) {
-            a->coef = num_mul(a->coef, r);
-            return;
-        }
-        break;                              /* an irrational power of a number: keep it */
-    }
-    case EX_MUL: {
-        int all = 1;
-        for (int i = 0; i < e->u.mul.n && all; i++)
-            all = combines(e->u.mul.exps[i], k);
-        Num rc;
-        if (all && num_is_int(k) && num_pow(e->u.mul.coef, k, &rc)) {
-            a->coef = num_mul(a->coef, rc);
-            for (int i = 0; i < e->u.mul.n; i++)
-                acc_push(a, e->u.mul.bases[i], num_mul(e->u.mul.exps[i], k));
-            return;
-        }
-        if (all && num_is_one(e->u.mul.coef)) {
-            for (int i = 0; i < e->u.mul.n; i++)
-                acc_push(a, e->u.mul.bases[i], num_mul(e->u.mul.exps[i], k));
-            return;
-        }
-        break;
-    }
-    case EX_SYM: case EX_ADD: case EX_POW: case EX_FN:
+    case EX_NUM: return num_factor(a, e, k);
+    case EX_MUL: return mul_pow_factor(a, e, k);
+    case EX_ADD: return add_factor(a, e, k);
+    case EX_SYM: case EX_POW: case EX_FN:
         break;
     }
     acc_push(a, e, k);
+    return 0;
 }
 
 static Ex *mul_build(Acc *a)
 {
-    acc_merge(a);
-    /* numeric bases with merged exponents may now be exact (2^(1/2)*2^(1/2)) */
-    int k = 0;
-    for (int i = 0; i < a->n; i++) {
-        Num r;
-        if (a->v[i].e->kind == EX_NUM && num_pow(a->v[i].e->u.num, a->v[i].c, &r))
-            a->coef = num_mul(a->coef, r);
-        else
-            a->v[k++] = a->v[i];
+    for (;;) {
+        acc_merge(a);
+        int need = 0;
+        for (int i = 0; i < a->n; i++) {
+            a->v[i].c = norm_exp(a->v[i].c);
+            need |= a->v[i].e->kind == EX_NUM || a->v[i].e->kind == EX_MUL;
+        }
+        if (!need)
+            break;
+        /* merged exponents may let numeric and product bases simplify:
+         * 2^(1/2)*2^(1/2) = 2, (x*y)^(1/2)*(x*y)^(1/2)*z = x*y*z */
+        Acc b = {a->coef, 0, 0, NULL};
+        int changed = 0;
+        for (int i = 0; i < a->n; i++) {
+            Ex *e = a->v[i].e;
+            if (e->kind == EX_NUM || e->kind == EX_MUL)
+                changed |= mul_factor(&b, e, a->v[i].c);
+            else
+                acc_push(&b, e, a->v[i].c);
+        }
+        free(a->v);
+        *a = b;
+        if (!changed)
+            break;
     }
-    a->n = k;
     Ex *r;
-    if (num_is_zero(a->coef) && !a->coef.flt)
-        r = ex_zero;
+    if (num_is_zero(a->coef))
+        r = a->coef.flt ? ex_num(num_flt(0.0)) : ex_zero;      /* 0*x = 0 */
     else if (a->n == 0)
         r = ex_num(a->coef);
-    else if (a->n == 1 && num_is_one(a->v[0].c) && num_is_one(a->coef) && !a->coef.flt)
+    else if (a->n == 1 && exact_one(a->v[0].c) && exact_one(a->coef))
         r = a->v[0].e;
-    else if (a->n == 1 && num_is_one(a->v[0].c) && a->v[0].e->kind == EX_ADD) {
+    else if (a->n == 1 && exact_one(a->v[0].c) && a->v[0].e->kind == EX_ADD) {
         r = scale(a->v[0].e, a->coef);      /* numbers distribute over a sum */
     } else {
         Ex tmp = {.kind = EX_MUL};
@@ -478,7 +722,7 @@ static Ex *mul_build(Acc *a)
 /* c*e, canonical */
 static Ex *scale(Ex *e, Num c)
 {
-    if (num_is_one(c) && !c.flt)
+    if (exact_one(c))
         return e;
     if (e->kind == EX_ADD) {
         Acc a = {num_int(0), 0, 0, NULL};
@@ -506,20 +750,42 @@ Ex *ex_mul(Ex *x, Ex *y)
     return mul_build(&a);
 }
 
-Ex *ex_neg(Ex *x) { return scale(x, num_int(-1)); }
+Ex *ex_mulv(int n, Ex **factors)
+{
+    Acc a = {num_int(1), 0, 0, NULL};
+    for (int i = 0; i < n; i++)
+        mul_factor(&a, factors[i], num_int(1));
+    return mul_build(&a);
+}
 
-static int divzero;
-int ex_divided_by_zero(void) { int d = divzero; divzero = 0; return d; }
+Ex *ex_monomial(Num coef, int n, Ex **bases, const Num *exps)
+{
+    Acc a = {coef, 0, 0, NULL};
+    for (int i = 0; i < n; i++) {
+        Num k = norm_exp(exps[i]);
+        if (num_is_zero(k))
+            continue;
+        if (ex_is_zero(bases[i]) && num_sign(k) < 0) {
+            divzero = 1;
+            free(a.v);
+            return ex_float(INFINITY, NULL);
+        }
+        mul_factor(&a, bases[i], k);
+    }
+    return mul_build(&a);
+}
+
+Ex *ex_neg(Ex *x) { return scale(x, num_int(-1)); }
 
 Ex *ex_powi(Ex *x, int64_t k) { return ex_pow(x, ex_int(k)); }
 
 Ex *ex_pow(Ex *x, Ex *y)
 {
     if (y->kind == EX_NUM) {
-        Num k = y->u.num;
+        Num k = norm_exp(y->u.num);
         if (num_is_zero(k))
-            return k.flt ? ex_float(1.0, NULL) : ex_one;
-        if (num_is_one(k) && !k.flt)
+            return ex_one;                  /* x^0 = 1, 0^0 = 1 as in C's pow */
+        if (exact_one(k))
             return x;
         if (x->kind == EX_NUM && num_is_zero(x->u.num) && num_sign(k) < 0) {
             divzero = 1;
@@ -529,7 +795,7 @@ Ex *ex_pow(Ex *x, Ex *y)
         mul_factor(&a, x, k);
         return mul_build(&a);
     }
-    if (ex_is_one(x))
+    if (ex_is_one(x) && !x->u.num.flt)
         return x;
     Ex tmp = {.kind = EX_POW};
     tmp.u.pow.base = x;
@@ -546,7 +812,9 @@ Ex *ex_div(Ex *x, Ex *y)
     return ex_mul(x, ex_powi(y, -1));
 }
 
-/* ---- functions ---- */
+/* }==== */
+
+/* {==== functions ==== */
 
 static const char *const fn_names[] = {
 #define FN(id, name, cname, arity) name,
@@ -617,72 +885,159 @@ static int negative(Ex *e)
     unreachable();
 }
 
-Ex *ex_fn(FnId fn, int n, Ex **args)
+/* If e is r*pi with r an exact rational (pi itself: r = 1), set *r. */
+static int pi_multiple(Ex *e, Num *r)
 {
-    int allnum = 1, anyflt = 0;
+    if (e->kind == EX_SYM && e->u.sym->kind == SYM_PI) {
+        *r = num_int(1);
+        return 1;
+    }
+    if (e->kind == EX_MUL && e->u.mul.n == 1 && !e->u.mul.coef.flt && exact_one(e->u.mul.exps[0])
+        && e->u.mul.bases[0]->kind == EX_SYM && e->u.mul.bases[0]->u.sym->kind == SYM_PI) {
+        *r = e->u.mul.coef;
+        return 1;
+    }
+    return 0;
+}
+
+/* sin, cos or tan at r*pi, exactly, when r is a multiple of 1/6 or 1/4; else NULL */
+static Ex *trig_at_pi(FnId fn, Num r)
+{
+    if (r.flt || 24 % r.q != 0)
+        return NULL;
+    int64_t k = (r.p % (2 * r.q)) * (24 / r.q);      /* the angle is k*pi/24, 0 <= k < 48 */
+    if (k < 0)
+        k += 48;
+    if (fn == FN_TAN) {
+        Ex *s = trig_at_pi(FN_SIN, num_rat(k, 24)), *c = trig_at_pi(FN_COS, num_rat(k, 24));
+        return s && c && !ex_is_zero(c) ? ex_div(s, c) : NULL;
+    }
+    if (fn == FN_COS)
+        k = (k + 12) % 48;                  /* cos(x) = sin(x + pi/2) */
+    int neg = k >= 24;                      /* sin(x + pi) = -sin(x) */
+    if (neg)
+        k -= 24;
+    if (k > 12)
+        k = 24 - k;                         /* sin(pi - x) = sin(x) */
+    Ex *v;
+    switch (k) {
+    case 0: v = ex_zero; break;
+    case 4: v = ex_rat(1, 2); break;                                            /* pi/6 */
+    case 6: v = ex_div(ex_pow(ex_int(2), ex_rat(1, 2)), ex_int(2)); break;      /* pi/4 */
+    case 8: v = ex_div(ex_pow(ex_int(3), ex_rat(1, 2)), ex_int(2)); break;      /* pi/3 */
+    case 12: v = ex_one; break;
+    default: return NULL;
+    }
+    return neg ? ex_neg(v) : v;
+}
+
+static int by_node_id(const void *x, const void *y)
+{
+    const Ex *a = *(Ex *const *)x, *b = *(Ex *const *)y;
+    return (a->id > b->id) - (a->id < b->id);
+}
+
+static Ex *fn_numeric(FnId fn, int n, Ex **args)
+{
+    int anyflt = 0;
     for (int i = 0; i < n; i++) {
         if (args[i]->kind != EX_NUM)
-            allnum = 0;
-        else if (args[i]->u.num.flt)
-            anyflt = 1;
+            return NULL;
+        anyflt |= args[i]->u.num.flt;
     }
-    if (allnum) {
-        double x[16];
-        int m = n < 16 ? n : 16;
-        for (int i = 0; i < m; i++)
-            x[i] = num_val(args[i]->u.num);
-        double v = fn_apply(fn, m, x);
-        int exact = 0;
-        switch (fn) {
-        case FN_ABS: case FN_SIGN: case FN_MIN: case FN_MAX:
-        case FN_FLOOR: case FN_CEIL: case FN_ROUND: case FN_INT:
-            exact = 1;
-            break;
-        case FN_SIN: case FN_TAN: case FN_ASIN: case FN_ATAN: case FN_SINH: case FN_TANH:
-            exact = x[0] == 0;
-            break;
-        case FN_COS: case FN_COSH: case FN_EXP:
-            exact = x[0] == 0;
-            break;
-        case FN_LOG: case FN_LOG10:
-            exact = x[0] == 1;
-            break;
-        case FN_ACOS: case FN_ATAN2: case FN_COUNT:
-            break;
+    double *x = xmalloc((size_t)n * sizeof *x);
+    for (int i = 0; i < n; i++)
+        x[i] = num_val(args[i]->u.num);
+    double v = fn_apply(fn, n, x);
+    int finite_in = 1;
+    for (int i = 0; i < n; i++)
+        finite_in &= isfinite(x[i]) != 0;
+    double x0 = x[0];
+    free(x);
+    if (anyflt)                             /* a float argument: a float, unless it is not a number */
+        return isfinite(v) || !finite_in ? ex_float(v, NULL) : NULL;
+    Num a = args[0]->u.num;
+    switch (fn) {
+    case FN_ABS: return num_sign(a) < 0 ? ex_neg(args[0]) : args[0];
+    case FN_SIGN: return ex_int(num_sign(a));
+    case FN_FLOOR: return ex_num(num_round(a, 'f'));
+    case FN_CEIL: return ex_num(num_round(a, 'c'));
+    case FN_ROUND: return ex_num(num_round(a, 'r'));
+    case FN_INT: return ex_num(num_round(a, 't'));
+    case FN_MIN: case FN_MAX: {
+        Ex *best = args[0];
+        for (int i = 1; i < n; i++) {
+            int c = num_cmp(args[i]->u.num, best->u.num);
+            if (fn == FN_MIN ? c < 0 : c > 0)
+                best = args[i];
         }
-        if (anyflt)
-            return ex_float(v, NULL);
-        if (exact) {
-            if (fn == FN_ABS)
-                return num_sign(args[0]->u.num) < 0 ? ex_neg(args[0]) : args[0];
-            if (fn == FN_MIN || fn == FN_MAX) {
-                Ex *best = args[0];
-                for (int i = 1; i < n; i++)
-                    if ((fn == FN_MIN) == (num_val(args[i]->u.num) < num_val(best->u.num)))
-                        best = args[i];
-                return best;
-            }
-            if (v == floor(v) && fabs(v) < 9e15)
-                return ex_int((int64_t)v);
-        }
+        return best;
     }
+    case FN_SIN: case FN_TAN: case FN_ASIN: case FN_ATAN: case FN_SINH: case FN_TANH:
+        return x0 == 0 ? ex_zero : NULL;
+    case FN_COS: case FN_COSH: case FN_EXP:
+        return x0 == 0 ? ex_one : NULL;
+    case FN_LOG: case FN_LOG10:
+        return x0 == 1 ? ex_zero : NULL;
+    case FN_ACOS:
+        return x0 == 1 ? ex_zero : NULL;
+    case FN_ATAN2:
+        return num_is_zero(a) && num_sign(args[1]->u.num) > 0 ? ex_zero : NULL;
+    case FN_COUNT:
+        break;
+    }
+    unreachable();
+}
+
+Ex *ex_fn(FnId fn, int n, Ex **args)
+{
+    Ex *r = fn_numeric(fn, n, args);
+    if (r)
+        return r;
+    Num k;
+    if ((fn == FN_SIN || fn == FN_COS || fn == FN_TAN) && n == 1 && pi_multiple(args[0], &k)
+        && (r = trig_at_pi(fn, k)))
+        return r;
     if (n == 1 && negative(args[0])) {
         Ex *m = ex_neg(args[0]);
         switch (fn) {
         case FN_SIN: case FN_TAN: case FN_ASIN: case FN_ATAN: case FN_SINH: case FN_TANH:
+        case FN_SIGN: case FN_ROUND: case FN_INT:
             return ex_neg(ex_fn1(fn, m));
         case FN_COS: case FN_COSH: case FN_ABS:
             return ex_fn1(fn, m);
-        case FN_ACOS: case FN_ATAN2: case FN_EXP: case FN_LOG: case FN_LOG10: case FN_SIGN:
-        case FN_MIN: case FN_MAX: case FN_FLOOR: case FN_CEIL: case FN_ROUND: case FN_INT: case FN_COUNT:
+        case FN_ACOS: case FN_ATAN2: case FN_EXP: case FN_LOG: case FN_LOG10:
+        case FN_MIN: case FN_MAX: case FN_FLOOR: case FN_CEIL: case FN_COUNT:
             break;
         }
+    }
+    Ex **v = args;
+    if ((fn == FN_MIN || fn == FN_MAX) && n > 1) {
+        /* commutative and idempotent: sorted by id, duplicates dropped */
+        v = xmalloc((size_t)n * sizeof *v);
+        memcpy(v, args, (size_t)n * sizeof *v);
+        qsort(v, (size_t)n, sizeof *v, by_node_id);
+        int m = 1;
+        for (int i = 1; i < n; i++)
+            if (v[i] != v[m - 1])
+                v[m++] = v[i];
+        if (m == 1) {
+            r = v[0];
+            free(v);
+            return r;
+        }
+        n = m;
     }
     Ex tmp = {.kind = EX_FN};
     tmp.u.fn.fn = fn;
     tmp.u.fn.n = n;
-    tmp.u.fn.args = args;
-    return intern(&tmp);
+    tmp.u.fn.args = v;
+    r = intern(&tmp);
+    if (v != args)
+        free(v);
+    return r;
 }
 
 Ex *ex_fn1(FnId fn, Ex *a) { return ex_fn(fn, 1, &a); }
+
+/* }==== */

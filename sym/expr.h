@@ -9,7 +9,9 @@
  *
  * Numbers are exact rationals (64-bit numerator and denominator; an overflow is
  * reported, never rounded silently: see ex_overflowed) or floats, which keep
- * the text they were written with.
+ * the text they were written with.  The invariants of the canonical form are
+ * listed at the top of sym/expr.c and checked by ex_check_canonical
+ * (sym/expr_check.h, -DMGC_DEBUG builds only).
  */
 #ifndef MGC_EXPR_H
 #define MGC_EXPR_H
@@ -90,7 +92,10 @@ Num  num_add(Num a, Num b);
 Num  num_mul(Num a, Num b);
 Num  num_neg(Num a);
 Num  num_inv(Num a);                         /* a != 0 */
-int  num_pow(Num a, Num e, Num *out);        /* 1 if a^e is an exact number or a float */
+int  num_pow(Num a, Num e, Num *out);        /* 1 if a^e is an exact number or a finite float */
+Num  num_round(Num a, int how);              /* how: 'f' floor, 'c' ceil, 'r' round, 't' trunc; exact */
+int  num_cmp(Num a, Num b);                  /* -1, 0, 1; exact for rationals */
+Num  num_gcd(Num a, Num b);                  /* gcd(p1,p2)/lcm(q1,q2) of rationals (> 0); 1 for floats */
 
 /* Exact arithmetic that would overflow 64 bits sets this flag (and continues
  * in floating point); eval reports "number too large for exact arithmetic". */
@@ -116,6 +121,9 @@ Ex  *ex_powi(Ex *a, int64_t k);
 Ex  *ex_fn(FnId fn, int n, Ex **args);
 Ex  *ex_fn1(FnId fn, Ex *a);
 Ex  *ex_addv(int n, Ex **terms);             /* sum of n terms */
+Ex  *ex_mulv(int n, Ex **factors);           /* product of n factors */
+Ex  *ex_lincomb(int n, Ex **terms, const Num *coefs);               /* sum of coefs[i]*terms[i] */
+Ex  *ex_monomial(Num coef, int n, Ex **bases, const Num *exps);     /* coef * prod bases[i]^exps[i] */
 
 extern Ex *ex_zero, *ex_one;
 void ex_init(void);
@@ -124,8 +132,10 @@ int  ex_is_num(const Ex *e);
 int  ex_is_zero(const Ex *e);
 int  ex_is_one(const Ex *e);
 int  ex_is_int(const Ex *e, int64_t *v);     /* an exact integer? */
-int  ex_depends_on(Ex *e, Sym *s);           /* through assigned names too */
+int  ex_depends_on(Ex *e, Sym *s);           /* s occurs in e, through assigned names too */
 int  ex_node_count(void);                    /* nodes created so far */
+int  ex_is_interned(const Ex *e);            /* e is the node the intern table holds */
+size_t ex_dag_size(int n, Ex **roots);       /* distinct nodes reachable from the roots */
 const char *fn_name(FnId fn);
 const char *fn_cname(FnId fn);
 int  fn_arity(FnId fn);
@@ -144,13 +154,20 @@ void ex_defs_changed(void);                  /* invalidates memos that looked th
 /* substitution: map returns the replacement of a symbol, or NULL to keep it */
 typedef Ex *(*SubstFn)(Sym *s, void *ctx);
 Ex  *ex_subst(Ex *e, SubstFn map, void *ctx);
+Ex  *ex_subst_n(Ex *e, int n, Sym **syms, Ex **vals);   /* syms[i] -> vals[i], simultaneously */
 Ex  *ex_explicit(Ex *e);                     /* every assigned name replaced by its definition */
-Ex  *ex_expand(Ex *e);
+Ex  *ex_expand(Ex *e);                       /* products of sums and integer powers (<= 16) of sums multiplied out */
+
+/* simplification commands (language.md 7.9): results are equal to e */
+Ex  *ex_factor(Ex *e);                       /* every sum: common numeric and symbolic factors pulled out */
+Ex  *ex_collect(Ex *e, int n, Sym **vars);   /* terms grouped by monomials in vars, each group's factor factored */
 
 /* numeric evaluation: value of each symbol from the callback (NAN if unknown) */
 typedef double (*SymValueFn)(Sym *s, void *ctx);
 double ex_eval(Ex *e, SymValueFn val, void *ctx);
-/* Is e zero? Evaluated at `trials` random points (symbols get values in [0.5, 1.5]). */
+/* Is e zero? Evaluated at `trials` random points (symbols get values in [0.5, 1.5]),
+ * with a rounding-error estimate carried through every node: |e| must stay below
+ * 1e-9 of the error scale of its parts at each point. */
 int  expr_is_zero_numeric(Ex *e, int trials);
 
 /* linear in x: e = a*x + b with a, b free of x; returns 0 if not linear */
@@ -161,6 +178,10 @@ char *ex_to_text(Ex *e);                     /* MotionGenesis notation (arena st
 /* C notation; name gives the C identifier of each symbol */
 typedef const char *(*SymCNameFn)(Sym *s, void *ctx);
 char *ex_to_c(Ex *e, SymCNameFn name, void *ctx);
+/* C notation where node_name may name whole subexpressions (common subexpressions):
+ * it returns the C identifier to print for a node, or NULL to print the node. */
+typedef const char *(*ExCNameFn)(Ex *e, void *ctx);
+char *ex_to_c_named(Ex *e, SymCNameFn name, ExCNameFn node_name, void *ctx);
 char *num_to_text(Num n);
 
 #endif

@@ -1,4 +1,10 @@
-/* sym/num.c - exact rationals (64-bit, overflow detected) and floats. */
+/* sym/num.c - exact rationals (64-bit, overflow detected) and floats.
+ *
+ * Overflow policy: exact results are kept in 64-bit numerators and
+ * denominators, computed through 128-bit intermediates.  A result that does not
+ * fit sets the overflow flag (ex_overflowed) and continues as a float, so the
+ * caller can report "number too large for exact arithmetic"; digits are never
+ * dropped silently. */
 #include "expr.h"
 
 #include <math.h>
@@ -31,6 +37,8 @@ Num num_flt(double f)
 /* p/q from 128-bit parts: reduced, or a float with the overflow flag set */
 static Num rat128(__int128 p, __int128 q)
 {
+    if (q == 0)                         /* only from num_inv(0): callers test for zero first */
+        return num_flt(p > 0 ? INFINITY : p < 0 ? -INFINITY : NAN);
     if (q < 0) {
         p = -p;
         q = -q;
@@ -128,9 +136,9 @@ static int iroot(int64_t v, int64_t k, int64_t *out)
 int num_pow(Num a, Num e, Num *out)
 {
     if (a.flt || e.flt) {
-        double v = pow(num_val(a), num_val(e));
-        if (!a.flt && !e.flt)
-            return 0;
+        double x = num_val(a), y = num_val(e), v = pow(x, y);
+        if (!isfinite(v) && isfinite(x) && isfinite(y))
+            return 0;                   /* (-2.0)^0.5, 0.0^-1: kept as written, not folded to nan */
         *out = num_flt(v);
         return 1;
     }
@@ -167,4 +175,50 @@ int num_pow(Num a, Num e, Num *out)
     if (!iroot(a.p, e.q, &rp) || !iroot(a.q, e.q, &rq))
         return 0;
     return num_pow(num_rat(rp, rq), num_int(e.p), out);
+}
+
+/* exact floor, ceil, round (half away from zero) and trunc of a rational */
+Num num_round(Num a, int how)
+{
+    if (a.flt) {
+        double v = how == 'f' ? floor(a.f) : how == 'c' ? ceil(a.f) : how == 'r' ? round(a.f) : trunc(a.f);
+        return num_flt(v);
+    }
+    if (a.q == 1)
+        return a;
+    int64_t t = a.p / a.q, r = a.p % a.q;          /* truncated toward zero; r has p's sign */
+    switch (how) {
+    case 'f': return num_int(r < 0 ? t - 1 : t);
+    case 'c': return num_int(r > 0 ? t + 1 : t);
+    case 'r': {
+        /* |r|/q >= 1/2 rounds away from zero */
+        __int128 twice = (__int128)(r < 0 ? -r : r) * 2;
+        if (twice >= a.q)
+            return num_int(a.p < 0 ? t - 1 : t + 1);
+        return num_int(t);
+    }
+    default: return num_int(t);
+    }
+}
+
+int num_cmp(Num a, Num b)
+{
+    if (!a.flt && !b.flt) {
+        __int128 l = (__int128)a.p * b.q, r = (__int128)b.p * a.q;
+        return (l > r) - (l < r);
+    }
+    double x = num_val(a), y = num_val(b);
+    return (x > y) - (x < y);
+}
+
+/* gcd of two positive rationals: gcd(numerators)/lcm(denominators) */
+Num num_gcd(Num a, Num b)
+{
+    if (a.flt || b.flt)
+        return num_int(1);
+    int64_t gp = gcd64(a.p, b.p), gq = gcd64(a.q, b.q);
+    __int128 l = (__int128)(a.q / gq) * b.q;
+    if (!gp || l > INT64_MAX)
+        return num_int(1);              /* no common factor worth taking, and no overflow flag */
+    return rat128(gp, l);
 }

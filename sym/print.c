@@ -30,8 +30,18 @@ typedef struct Printer {
     Buf b;
     int c;                      /* 0: MotionGenesis text, 1: C */
     SymCNameFn cname;
+    ExCNameFn node_name;        /* C: identifiers of common subexpressions, or NULL */
+    Ex *root;                   /* the node being printed, never replaced by its own name */
     void *ctx;
 } Printer;
+
+/* the identifier that stands for e, if any */
+static const char *named(Printer *p, Ex *e)
+{
+    if (!p->node_name || e == p->root || e->kind == EX_NUM || e->kind == EX_SYM)
+        return NULL;
+    return p->node_name(e, p->ctx);
+}
 
 enum { P_ADD = 1, P_MUL = 2, P_POW = 3, P_ATOM = 4 };
 
@@ -174,15 +184,12 @@ static void print_power(Printer *p, Ex *base, Num k)
     }
 }
 
-/* |coef| * factors (the sign is printed by the caller) */
-static void print_mul_abs(Printer *p, Ex *e, int prec)
+/* c * prod bases[i]^exps[i] for c >= 0 (the sign is printed by the caller) */
+static void print_prod(Printer *p, Num c, int n, Ex **bases, const Num *exps, int prec)
 {
-    Num c = e->u.mul.coef;
-    if (num_sign(c) < 0)
-        c = num_neg(c);
     int nnum = 0, nden = 0;
-    for (int i = 0; i < e->u.mul.n; i++) {
-        if (num_sign(e->u.mul.exps[i]) > 0)
+    for (int i = 0; i < n; i++) {
+        if (num_sign(exps[i]) > 0)
             nnum++;
         else
             nden++;
@@ -197,25 +204,25 @@ static void print_mul_abs(Printer *p, Ex *e, int prec)
     if (paren)
         put(&p->b, "(");
     int first = 1;
-    if (!num_is_one(cn) || cn.flt || nnum == 0) {
+    if (!num_is_one(cn) || (cn.flt && cn.text) || nnum == 0) {        /* 1.0*x as written */
         put_num(p, cn, nnum == 0 && !p->c);
         first = 0;
     }
-    for (int i = 0; i < e->u.mul.n; i++) {
-        if (num_sign(e->u.mul.exps[i]) <= 0)
+    for (int i = 0; i < n; i++) {
+        if (num_sign(exps[i]) <= 0)
             continue;
         if (!first)
             put(&p->b, "*");
         first = 0;
-        print_power(p, e->u.mul.bases[i], e->u.mul.exps[i]);
+        print_power(p, bases[i], exps[i]);
     }
     if (nden + has_cd > 0) {
         put(&p->b, "/");
         int many = nden + has_cd > 1 || (nden == 1 && has_cd == 0 && 0);
         /* one denominator factor with a power needs no parentheses in text (x/r^2), but in C x*x does */
         if (!many && nden == 1 && p->c) {
-            for (int i = 0; i < e->u.mul.n; i++) {
-                Num k = e->u.mul.exps[i];
+            for (int i = 0; i < n; i++) {
+                Num k = exps[i];
                 if (num_sign(k) < 0 && !(num_is_int(k) && k.p == -1) && num_is_int(k) && k.p >= -3)
                     many = 1;
             }
@@ -227,20 +234,29 @@ static void print_mul_abs(Printer *p, Ex *e, int prec)
             put_num(p, cd, 0);
             f = 0;
         }
-        for (int i = 0; i < e->u.mul.n; i++) {
-            Num k = e->u.mul.exps[i];
+        for (int i = 0; i < n; i++) {
+            Num k = exps[i];
             if (num_sign(k) > 0)
                 continue;
             if (!f)
                 put(&p->b, "*");
             f = 0;
-            print_power(p, e->u.mul.bases[i], num_neg(k));
+            print_power(p, bases[i], num_neg(k));
         }
         if (many)
             put(&p->b, ")");
     }
     if (paren)
         put(&p->b, ")");
+}
+
+/* |coef| * factors of a product */
+static void print_mul_abs(Printer *p, Ex *e, int prec)
+{
+    Num c = e->u.mul.coef;
+    if (num_sign(c) < 0)
+        c = num_neg(c);
+    print_prod(p, c, e->u.mul.n, e->u.mul.bases, e->u.mul.exps, prec);
 }
 
 static void print_term(Printer *p, Num c, Ex *t, int first, int top)
@@ -254,23 +270,22 @@ static void print_term(Printer *p, Num c, Ex *t, int first, int top)
         put(&p->b, neg ? minus : plus);
     if (neg)
         c = num_neg(c);
-    if (num_is_one(c) && !c.flt) {
-        if (t->kind == EX_MUL)
-            print_mul_abs(p, t, P_MUL);
-        else
-            print(p, t, P_MUL, 0);
-    } else {
-        /* c*t as a product: build it so that rational coefficients print as p*t/q */
-        Ex *m = ex_mul(ex_num(c), t);
-        if (m->kind == EX_MUL)
-            print_mul_abs(p, m, P_MUL);
-        else
-            print(p, m, P_MUL, 0);
-    }
+    /* c*t as one product, so that rational coefficients print as p*t/q
+     * (a term of a sum is a product with coefficient 1, or a lone factor) */
+    Num one = num_int(1);
+    if (t->kind == EX_MUL && !named(p, t))
+        print_prod(p, c, t->u.mul.n, t->u.mul.bases, t->u.mul.exps, P_MUL);
+    else
+        print_prod(p, c, 1, &t, &one, P_MUL);
 }
 
 static void print(Printer *p, Ex *e, int prec, int top)
 {
+    const char *nm = named(p, e);
+    if (nm) {
+        put(&p->b, nm);
+        return;
+    }
     switch (e->kind) {
     case EX_NUM:
         print_num(p, e->u.num, prec);
@@ -376,14 +391,21 @@ static void print(Printer *p, Ex *e, int prec, int top)
 
 char *ex_to_text(Ex *e)
 {
-    Printer p = {{0}, 0, NULL, NULL};
+    Printer p = {{0}, 0, NULL, NULL, NULL, NULL};
     print(&p, e, 0, 1);
     return finish(&p.b);
 }
 
 char *ex_to_c(Ex *e, SymCNameFn name, void *ctx)
 {
-    Printer p = {{0}, 1, name, ctx};
+    Printer p = {{0}, 1, name, NULL, NULL, ctx};
+    print(&p, e, 0, 1);
+    return finish(&p.b);
+}
+
+char *ex_to_c_named(Ex *e, SymCNameFn name, ExCNameFn node_name, void *ctx)
+{
+    Printer p = {{0}, 1, name, node_name, e, ctx};
     print(&p, e, 0, 1);
     return finish(&p.b);
 }

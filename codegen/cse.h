@@ -1,0 +1,30 @@
+/* codegen/cse.h - common-subexpression elimination for the emitted C: the
+ * nodes that several expressions of one function share (or that one of them
+ * prints twice, as b*b) are emitted once, as `const double mg_zN = ...;`
+ * locals in dependency order, and the expressions are printed in terms of them.
+ *
+ * Use: cse_use() every expression the function will print; then, in the
+ * order they are printed, cse_def() for each named
+ * local (an assigned name) and cse_expr() for each other expression.  Both
+ * write the locals the expression needs first and return its C text.  Output
+ * depends only on the expressions and the order of the calls (node ids and
+ * first use, never addresses), so it is reproducible. */
+#ifndef MGC_CSE_H
+#define MGC_CSE_H
+
+#include <stdio.h>
+
+#include "expr.h"
+
+typedef struct Cse Cse;
+
+Cse *cse_new(SymCNameFn sym_name, void *ctx);
+void cse_use(Cse *c, Ex *e);
+/* e's text, after writing (indented) the locals it needs that are not written yet */
+const char *cse_expr(Cse *c, FILE *f, const char *indent, Ex *e);
+/* the same for the definition of the local `id`, which stands for e afterwards */
+const char *cse_def(Cse *c, FILE *f, const char *indent, Ex *e, const char *id);
+int  cse_nlocals(const Cse *c);             /* mg_z locals written so far */
+void cse_free(Cse *c);
+
+#endif
