@@ -746,6 +746,21 @@ static Ex *over(Ex *num, Ex *den)
     return r;
 }
 
+/* the determinant of an n x n matrix, n <= 3, by cofactors */
+static Ex *det3(Ex **M, int n)
+{
+    if (n == 1)
+        return M[0];
+    if (n == 2)
+        return ex_sub(ex_mul(M[0], M[3]), ex_mul(M[1], M[2]));
+    Ex *t[6] = {
+        ex_mul(M[0], ex_sub(ex_mul(M[4], M[8]), ex_mul(M[5], M[7]))),
+        ex_neg(ex_mul(M[1], ex_sub(ex_mul(M[3], M[8]), ex_mul(M[5], M[6])))),
+        ex_mul(M[2], ex_sub(ex_mul(M[3], M[7]), ex_mul(M[4], M[6]))),
+    };
+    return ex_addv(3, t);
+}
+
 /* eqs: lowered equations (= 0).  Solves symbolically; NULL on error. */
 static Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc where)
 {
@@ -768,6 +783,24 @@ static Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc 
             A[i * n + j] = ex_subst(a, zero_unknowns, &z);
         }
         b[i] = ex_neg(ex_subst(eqs[i], zero_unknowns, &z));
+    }
+    if (n <= 3) {
+        /* Cramer's rule with expanded determinants: small systems (kinematical equations,
+         * planar mechanisms) come out in closed form, with sin^2+cos^2 collapsed */
+        Ex *d = ex_expand(det3(A, n));
+        if (!ex_is_zero(d) && !expr_is_zero_numeric(d, 2)) {
+            Ex **x = arena_alloc((size_t)n * sizeof *x);
+            for (int j = 0; j < n; j++) {
+                Ex *M[9];
+                for (int r = 0; r < n; r++)
+                    for (int c = 0; c < n; c++)
+                        M[r * n + c] = c == j ? b[r] : A[r * n + c];
+                x[j] = over(ex_expand(det3(M, n)), d);
+            }
+            free(A);
+            free(b);
+            return x;
+        }
     }
     /* Gaussian elimination on structurally non-zero pivots */
     int *perm = xmalloc((size_t)n * sizeof *perm);
@@ -921,6 +954,21 @@ int ev_implicit_system(Eval *ev, Stmt *ode, Sym ***xo, Ex ***Ao, Ex ***bo)
     *Ao = A;
     *bo = b;
     return n;
+}
+
+/* Solve eqs = 0 for the unknowns (ASTs of their names) and define them */
+int ev_solve_exprs(Eval *ev, Stmt *s, Ex **eqs, Loc *locs, int n, Ast **unknowns, Loc where)
+{
+    Unknown *u = arena_alloc((size_t)n * sizeof *u);
+    for (int i = 0; i < n; i++)
+        if (!resolve_unknown(ev, unknowns[i], &u[i]))
+            return 0;
+    Ex **x = solve_linear(ev, eqs, locs, n, u, where);
+    if (!x)
+        return 0;
+    for (int i = 0; i < n; i++)
+        define_deriv(ev, u[i].e, u[i].k, x[i], s, '=', u[i].loc);
+    return 1;
 }
 
 /* Solve (dt = 0) and SolveDt (dt = 1) */

@@ -128,7 +128,7 @@ Val *ev_mech_call(Eval *ev, Ast *a, LowerCtx *lc, int stmt, int *handled);
 void ev_respond(Eval *ev, const char *name, Val *v);
 int  ev_assign_mech(Eval *ev, Stmt *s, Ast *lhs, int *handled);
 Ent *ev_declare_mech(Eval *ev, Keyword kw, AstItem *it);
-int  ev_solve_values(Eval *ev, Stmt *s, Ast *call, int dt);
+int  ev_solve_exprs(Eval *ev, Stmt *s, Ex **eqs, Loc *locs, int n, Ast **unknowns, Loc where);
 
 /* units */
 int ev_unit(Eval *ev, AstUnit *u, UnitValue *out);

@@ -511,6 +511,15 @@ static void respond_rotation(Eval *ev, Frame *b, Frame *a, int seq)
         respond_vec(ev, arena_printf("alf_%s_%s>", b->name, mech->N->name), alf);
 }
 
+static void respond_rotation(Eval *ev, Frame *b, Frame *a, int seq);
+static void respond_rotation_matrix_only(Eval *ev, Frame *b, Frame *a, int seq)
+{
+    Vec *w = b->w;
+    b->w = NULL;
+    respond_rotation(ev, b, a, seq);
+    b->w = w;
+}
+
 static int check_orient(Frame *b, Frame *a, Ast *call, LowerCtx *lc)
 {
     if (b->newtonian) {
@@ -612,6 +621,67 @@ static int rotate_cmd(Eval *ev, Frame *b, Ast *call, const char *m, LowerCtx *lc
         return 1;
     }
     return -1;
+}
+
+/* B.SetRotationMatrixODE( A, BodyXYZ, q1, q2, q3 ): B_A, and q1', q2', q3' from the
+ * angular velocity set before (language.md 3.2) */
+static int rotation_ode_cmd(Eval *ev, Frame *b, Ast *call, LowerCtx *lc)
+{
+    if (call->nargs < 3) {
+        diag_error(call->name_loc, "SetRotationMatrixODE expects a frame, a rotation sequence and its angles");
+        lc->failed = 1;
+        return 0;
+    }
+    Frame *a = arg_frame(ev, call->args[0], lc);
+    if (!a)
+        return 0;
+    if (!b->w || (b->parent && b->parent != a)) {
+        diag_error(call->name_loc, "angular velocity of '%s' in '%s' is not set; use SetAngularVelocity first", b->name, a->name);
+        lc->failed = 1;
+        return 0;
+    }
+    Ast *sq = call->args[1];
+    int body, axes[3], n = 0;
+    if (sq->kind == AST_NAME)
+        n = parse_sequence(sq->text, &body, axes);
+    if (!n || call->nargs != 2 + n) {
+        diag_error(sq->loc, n ? "%s with %s expects %d angles" : "'%s' is not a rotation sequence", n ? call->text : ast_source_text(sq->loc),
+                   sq->text, n);
+        lc->failed = 1;
+        return 0;
+    }
+    Ex *q[3];
+    Ast *qd[3];
+    for (int i = 0; i < n; i++) {
+        if (!(q[i] = arg_scalar(ev, call->args[2 + i], call->text, lc)))
+            return 0;
+        if (call->args[2 + i]->kind != AST_NAME) {
+            diag_error(call->args[2 + i]->loc, "SetRotationMatrixODE needs the names of the angles");
+            lc->failed = 1;
+            return 0;
+        }
+        qd[i] = ast_un(AST_MARK, call->args[2 + i]->loc, call->args[2 + i]);
+        qd[i]->marks = 1;
+    }
+    Vec *given = b->w;
+    b->parent = NULL;
+    b->oriented = 0;
+    if (!check_orient(b, a, call, lc))
+        return 0;
+    sequence_rotation(b, a, body, axes, n, q, 1, call->loc.line);
+    Vec *seq = b->w;
+    b->w = given;
+    b->alf = NULL;
+    respond_rotation_matrix_only(ev, b, a, n > 1);
+    /* Dot(w_given, Bi>) = Dot(w of the sequence, Bi>), i = x, y, z */
+    Ex *eqs[3];
+    Loc locs[3];
+    for (int i = 0; i < 3; i++) {
+        if (!vec_dot(vec_sub(given, seq), vec_unit(b, i), &eqs[i]))
+            return fail_at(call->name_loc, lc) != NULL;
+        locs[i] = call->name_loc;
+    }
+    return ev_solve_exprs(ev, ev->cur, eqs, locs, n == 3 ? 3 : n, qd, call->name_loc);
 }
 
 /* ---- kinematics of points ---- */
@@ -767,8 +837,21 @@ static Point *force_point(Val *r)
     return r->kind == V_POINT ? r->p : r->f->cm;
 }
 
+/* force_point needs a point or a frame: `k.AddForce(...)` on a scalar is an error, not a crash */
+static int force_receiver(Val *r, Ast *call, LowerCtx *lc)
+{
+    if (r->kind == V_POINT || r->kind == V_FRAME)
+        return 1;
+    diag_error(call->a->loc, "'%s' is %s; %s needs a point, a particle or a rigid body", val_name(r, call->a),
+               object_desc(r), call->text);
+    lc->failed = 1;
+    return 0;
+}
+
 static int add_force_cmd(Eval *ev, Val *r, Ast *call, LowerCtx *lc)
 {
+    if (!force_receiver(r, call, lc))
+        return 0;
     if (r->kind == V_FRAME && !r->f->body) {
         diag_error(call->a->loc, "'%s' is a frame; apply a torque, or a force at one of its points", r->f->name);
         lc->failed = 1;
@@ -802,6 +885,8 @@ static int add_force_cmd(Eval *ev, Val *r, Ast *call, LowerCtx *lc)
 
 static int spring_damper_cmd(Eval *ev, Val *r, Ast *call, int damper, LowerCtx *lc)
 {
+    if (!force_receiver(r, call, lc))
+        return 0;
     if (!nargs_is(call, 2, damper ? 2 : 3, damper ? "a point and a damping constant" : "a point, a stiffness and an optional natural length", lc))
         return 0;
     if (r->kind == V_FRAME && !r->f->body) {
@@ -1495,8 +1580,7 @@ Val *ev_method(Eval *ev, Ast *a, LowerCtx *lc, int stmt)
         Frame *b = r->f;
         if (strncasecmp(m, "Rotate", 6) == 0 || strncasecmp(m, "SetRotationMatrix", 17) == 0) {
             if (strncasecmp(m, "SetRotationMatrixODE", 20) == 0) {
-                diag_error(a->name_loc, "'SetRotationMatrixODE' is not supported by this version of mgc");
-                lc->failed = 1;
+                rotation_ode_cmd(ev, b, a, lc);
                 return NULL;
             }
             int k = rotate_cmd(ev, b, a, m, lc);

@@ -97,5 +97,6 @@ int main(void)
     compare("orbit", "orbit_lagrange");
     compare("quake_fma", "quake_kane");
     compare("quake_fma", "quake_lagrange");
+    compare("double_pendulum_kane", "double_pendulum_lagrange");
     return fails != 0;
 }
