@@ -324,13 +324,36 @@ static int emit_initial(Gen *g)
     fprintf(f, "static int model_initial(double *c, double *y)\n{\n    const double t = ");
     c_double(f, m->tInitial);
     fprintf(f, ";\n    (void)t;\n    (void)c;\n    (void)y;\n");
-    for (int i = 0; i < m->nconst; i++)
-        if (m->consts[i].init)
-            fprintf(f, "    c[%d] = %s;    /* %s */\n", const_index(g, m->consts[i].sym), ex_to_c(m->consts[i].init, direct_id, &d),
-                    m->consts[i].sym->name);
-    for (int i = 0; i < m->nstate; i++)
-        if (m->states[i].init)
-            fprintf(f, "    y[%d] = %s;    /* %s */\n", i, ex_to_c(m->states[i].init, direct_id, &d), m->states[i].sym->name);
+    /* in dependency order: an Input value is computed once those it uses are */
+    int nc = m->nconst, ns = m->nstate;
+    char *done = xcalloc((size_t)(nc + ns + 1), 1);
+    for (int pass = 0; pass <= nc + ns; pass++) {
+        int progress = 0;
+        for (int k = 0; k < nc + ns; k++) {
+            Ex *e = k < nc ? m->consts[k].init : m->states[k - nc].init;
+            if (!e || done[k])
+                continue;
+            int ready = 1;
+            for (int j = 0; j < nc + ns && ready; j++) {
+                Ex *o = j < nc ? m->consts[j].init : m->states[j - nc].init;
+                Sym *sj = j < nc ? m->consts[j].sym : m->states[j - nc].sym;
+                if (j != k && o && !done[j] && pass < nc + ns && ex_depends_on(e, sj))
+                    ready = 0;
+            }
+            if (!ready)
+                continue;
+            if (k < nc)
+                fprintf(f, "    c[%d] = %s;    /* %s */\n", const_index(g, m->consts[k].sym), ex_to_c(e, direct_id, &d),
+                        m->consts[k].sym->name);
+            else
+                fprintf(f, "    y[%d] = %s;    /* %s */\n", k - nc, ex_to_c(e, direct_id, &d), m->states[k - nc].sym->name);
+            done[k] = 1;
+            progress = 1;
+        }
+        if (!progress)
+            break;
+    }
+    free(done);
     fprintf(f, "    return 0;\n}\n\n");
     return 1;
 }
