@@ -22,12 +22,14 @@
 
 static void usage(FILE *f)
 {
-    fputs("usage: mgc [--echo] [--units=error|warn|off] [--no-build] [-o NAME] FILE\n"
+    fputs("usage: mgc [--echo] [--check] [--units=error|warn|off] [--no-build] [-o NAME] FILE\n"
           "  Reads a MotionGenesis script FILE (.mg or .txt), writes NAME.c for its ODE\n"
           "  statement and builds ./NAME with CVODE.\n"
           "  --echo          print the transcript of the script's responses\n"
           "  --units=MODE    dimension mismatches are errors (default), warnings, or not checked\n"
           "  --no-build      write NAME.c only\n"
+          "  --check         derive the equations also by the other methods (Kane, Lagrange) and\n"
+          "                  print their largest relative difference; writes no files\n"
           "  -o NAME         name of the program (instead of the ODE statement's or the file's)\n"
           "  --help, --version\n", f);
 }
@@ -154,12 +156,17 @@ static int write_c(const Model *m)
 int main(int argc, char **argv)
 {
     EvalOptions opt = {0};
-    int no_build = 0;
+    int no_build = 0, check_only = 0;
     const char *file = NULL;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (strcmp(a, "--echo") == 0)
             opt.echo = 1;
+        else if (strcmp(a, "--check") == 0) {
+            opt.check = 1;
+            no_build = 1;
+            check_only = 1;
+        }
         else if (strcmp(a, "--no-build") == 0)
             no_build = 1;
         else if (strcmp(a, "--units=error") == 0)
@@ -221,7 +228,7 @@ int main(int argc, char **argv)
     int status = 0;
     if (r.errors)
         status = 1;
-    else if (r.model) {
+    else if (r.model && !check_only) {
         status = write_c(r.model);
         if (!status && !no_build && !r.model->c_only) {
             status = build(r.model->name);

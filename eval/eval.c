@@ -998,6 +998,12 @@ static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
     Ex **x = solve_linear(ev, (Ex **)eqs.v, lv, n, u, call->name_loc);
     if (!x)
         return;
+    if (ev->opt->check && !dt) {
+        Sym **qdd = arena_alloc((size_t)n * sizeof *qdd);
+        for (int i = 0; i < n; i++)
+            qdd[i] = u[i].sym;
+        ev_check_solve(ev, qdd, x, n, call->name_loc);
+    }
     for (int i = 0; i < n; i++) {
         Ent *e = u[i].e;
         define_deriv(ev, e, u[i].k, x[i], s, '=', u[i].loc);
@@ -1207,6 +1213,8 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     }
     if (ode && !diag_too_many())
         res.model = ev_build_model(&ev, ode, opt->out_name);
+    if (opt->check)
+        ev_check_finish(&ev);
     if (!res.model)
         ev_input_dims(&ev);
     dims_check(&ev);

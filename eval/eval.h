@@ -15,6 +15,7 @@ typedef struct EvalOptions {
     const char *out_name;       /* -o NAME, or NULL */
     UnitsMode units;
     int echo;                   /* print the transcript on stdout */
+    int check;                  /* compare each Solve with Kane's and Lagrange's methods */
 } EvalOptions;
 
 typedef struct EvalResult {

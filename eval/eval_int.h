@@ -90,6 +90,7 @@ typedef struct Eval {
     PtrVec speeds;              /* Sym* */
     PtrVec coords;              /* Ent* */
     int speeds_set, coords_set;
+    Ex *potential;              /* the last SystemPotential given to GetDynamicsLagrange */
 } Eval;
 
 /* symbol table */
@@ -152,6 +153,10 @@ const char *dims_header(Val *v);
 
 /* the ODE statement */
 void ev_input_dims(Eval *ev);
+
+/* mgc --check (check.c) */
+void ev_check_solve(Eval *ev, Sym **qdd, Ex **sol, int n, Loc where);
+void ev_check_finish(Eval *ev);
 Model *ev_build_model(Eval *ev, Stmt *ode, const char *name);
 
 #endif

@@ -1286,6 +1286,7 @@ static Val *lagrange_cmd(Eval *ev, Ast *call, LowerCtx *lc)
         }
         if (!(U = ev_lower(ev, a, lc)))
             return NULL;
+        ev->potential = U;
         dims_kind(a->loc, val_scalar(U), dims_of(1, 2, -2), "the potential energy");
     }
     PtrVec q = {0};
