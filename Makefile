@@ -26,10 +26,14 @@ all: mgc $(B)/libmgrt.a
 deps:
 	@sh tools/deps.sh $(DEPS)
 
-$(B)/grammar.c $(B)/grammar.h: parser/grammar.y
+$(B)/grammar.h: $(B)/grammar.c
+	@test -f $@ || { rm -f $<; $(MAKE) $<; }
+$(B)/lexer.h: $(B)/lexer.c
+	@test -f $@ || { rm -f $<; $(MAKE) $<; }
+$(B)/grammar.c: parser/grammar.y
 	@mkdir -p $(B)
 	bison -Wall -Werror --defines=$(B)/grammar.h -o $(B)/grammar.c $<
-$(B)/lexer.c $(B)/lexer.h: parser/lexer.l
+$(B)/lexer.c: parser/lexer.l
 	@mkdir -p $(B)
 	flex --header-file=$(B)/lexer.h -o $(B)/lexer.c $<
 $(B)/lexer.o: $(B)/lexer.c $(B)/grammar.h
@@ -62,6 +66,9 @@ install: all
 	install -m 755 mgc $(DESTDIR)$(PREFIX)/bin/mgc
 	install -m 644 $(B)/libmgrt.a $(DESTDIR)$(PREFIX)/lib/libmgrt.a
 	install -m 644 runtime/mgrt.h $(DESTDIR)$(PREFIX)/include/mgrt.h
+	install -d $(DESTDIR)$(PREFIX)/share/man/man1 $(DESTDIR)$(PREFIX)/share/man/man7
+	install -m 644 docs/man/mgc.1 $(DESTDIR)$(PREFIX)/share/man/man1/mgc.1
+	install -m 644 docs/man/mgc-run.7 $(DESTDIR)$(PREFIX)/share/man/man7/mgc-run.7
 
 clean:
 	rm -rf $(B) mgc
@@ -82,3 +89,72 @@ GOLDEN = orbit
 generated: mgc
 	@for g in $(GOLDEN); do (cd generated && ../mgc --no-build ../inputs/$$g.mg) || exit 1; done
 .PHONY: generated
+
+# ---- checking tools (issue 7): sanitizers, valgrind, fuzzing ----------------------------
+#   make asan       mgc, libmgrt and the unit tests built with ASan+UBSan into build-asan/,
+#                   then the whole test suite run with them (tests/run.sh of a mirror tree
+#                   build-asan/, whose mgc and build/ are the sanitized ones); the programs
+#                   mgc generates are compiled with the same sanitizers (CC is a wrapper)
+#   make valgrind   mgc on inputs/*.mg and tests/errors/*.mg, and two generated programs,
+#                   under valgrind --leak-check=full
+#   make fuzz       libFuzzer (clang) over parse, evaluate and generate, for FUZZ_SECONDS
+#                   (default 60); corpus in build-fuzz/corpus, crashes in build-fuzz/artifacts
+SAN_FLAGS  = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+SAN_ENV    = ASAN_OPTIONS=exitcode=86:detect_leaks=1:detect_stack_use_after_return=1 \
+             UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=87
+ASAN_TOP   = build-asan
+asan: deps
+	@mkdir -p $(ASAN_TOP)
+	@$(MAKE) --no-print-directory B=$(ASAN_TOP)/build CFLAGS="-O1 -g $(SAN_FLAGS)" \
+	    $(ASAN_TOP)/mgc $(ASAN_TOP)/build/libmgrt.a unit-tests
+	@cd $(ASAN_TOP) && for f in ../*; do n=$${f#../}; case $$n in build*|mgc|fuzz-*) ;; *) ln -sfn "$$f" "$$n";; esac; done
+	@printf '#!/bin/sh\nexec %s %s "$$@"\n' "$(CC)" "$(SAN_FLAGS)" >$(ASAN_TOP)/cc && chmod +x $(ASAN_TOP)/cc
+	@echo "asan: the test suite with mgc, libmgrt and the generated programs under ASan+UBSan"
+	@# sanitized frames are about 4 times larger: 10000 levels of expression (language.md 0.12)
+	@# need more than the default 8 MB of stack, as they need 2.5 MB without sanitizers
+	@ulimit -s 65536 2>/dev/null; $(SAN_ENV) CC="$(CURDIR)/$(ASAN_TOP)/cc" sh $(ASAN_TOP)/tests/run.sh
+$(ASAN_TOP)/mgc: $(MGC_OBJ)
+	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) -lgmp -lm
+
+VALGRIND   = valgrind -q --leak-check=full --errors-for-leak-kinds=definite,possible
+valgrind: all
+	@sh tools/deps.sh valgrind
+	@sh tests/fuzz/valgrind.sh "$(VALGRIND)"
+
+FUZZ_SECONDS ?= 60
+FUZZ_B     = build-fuzz
+FUZZ_FLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+FUZZ_OBJ   = $(filter-out $(B)/main.o $(B)/sym/expr.o $(B)/sym/diff.o $(B)/sym/num.o $(B)/mech/vec.o,$(MGC_OBJ)) \
+             $(patsubst %.c,$(B)/%.o,$(wildcard tests/fuzz/*.c))
+fuzz:
+	@sh tools/deps.sh clang libclang-rt-14-dev
+	@$(MAKE) --no-print-directory B=$(FUZZ_B) CC=clang \
+	    CFLAGS="-O1 -g -fsanitize=fuzzer-no-link $(FUZZ_FLAGS)" $(FUZZ_B)/fuzz_mgc
+	@sh tests/fuzz/run.sh $(FUZZ_B) $(FUZZ_SECONDS)
+$(FUZZ_B)/fuzz_mgc: $(FUZZ_OBJ)
+	$(CC) $(CFLAGS) -fsanitize=fuzzer -o $@ $(FUZZ_OBJ) -lgmp -lm
+-include $(wildcard $(B)/tests/fuzz/*.d)
+.PHONY: fuzz
+
+# ---- the symbolic core (issue 3) ----------------------------------------------------------
+#   make bench-sym   builds and runs bench/sym_bench.c: nodes created, peak memory and time
+#                    for differentiating generated expressions of 1e4 and 1e5 nodes
+#                    (one run's figures: bench/README.md); not a timed test
+#   make sym-debug   the symbolic core, codegen/cse.c and their unit tests built with
+#                    -DMGC_DEBUG into build/debug/ (every node checked for canonical form
+#                    as it is interned), then run
+SYM_LIB    = $(patsubst %.c,$(B)/%.o,$(wildcard sym/*.c base/*.c) codegen/cse.c)
+SYM_TESTS  = test_sym test_sym_property test_cse
+$(B)/symtests/%: tests/unit/%.c $(SYM_LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(WARN) $(INC) -o $@ $< $(SYM_LIB) -lm
+$(B)/bench/sym_bench: bench/sym_bench.c $(SYM_LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(WARN) $(INC) -o $@ $< $(SYM_LIB) -lm
+bench-sym: $(B)/bench/sym_bench
+	$(B)/bench/sym_bench
+sym-debug:
+	@$(MAKE) --no-print-directory B=$(B)/debug CFLAGS="-O1 -g -DMGC_DEBUG" \
+	    $(patsubst %,$(B)/debug/symtests/%,$(SYM_TESTS))
+	@mkdir -p $(B)/debug/run && cd $(B)/debug/run && for t in $(SYM_TESTS); do ../symtests/$$t || exit 1; done
+.PHONY: bench-sym sym-debug
