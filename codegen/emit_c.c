@@ -380,7 +380,7 @@ static void emit_rhs(Gen *g)
             comment(f, "    ", m->source, s->rate_line, s->rate_text);
         fprintf(f, "    dy[%d] = %s;%s", i, text, s->rate_line ? "\n" : "");
         if (!s->rate_line)
-            fprintf(f, "%*s/* %s' */\n", 1, "", s->sym->name);
+            fprintf(f, "    /* %s:%d  %s' */\n", m->source, s->decl_line, s->sym->name);
     }
     fprintf(f, "    return 0;\n}\n\n");
     cse_free(cs);

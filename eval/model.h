@@ -24,6 +24,7 @@ typedef struct MState {
     int rate_line;              /* line of the equation that defines the rate (0: the next state) */
     const char *rate_text;      /* that statement as written, for the comment in the C */
     Ex *init;                   /* Input x = EvaluateToNumber(expr): computed at start */
+    int decl_line;              /* the variable's declaration */
 } MState;
 
 typedef struct MName {          /* an assigned quantity the program computes */

@@ -372,6 +372,7 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
             MState *st = &m->states[m->nstate++];
             memset(st, 0, sizeof *st);
             st->sym = ev_deriv_sym(e, k);
+            st->decl_line = e->loc.line;
             if (k + 1 < low) {
                 st->rate = ex_sym(ev_deriv_sym(e, k + 1));
             } else if (e->imp_order == low) {

@@ -39,8 +39,8 @@ static int model_rhs(double t, const double *y, double *dy, const double *c)
     const double r = y[0];
     const double r_d = y[2];
     const double theta_d = y[3];
-    dy[0] = r_d; /* r' */
-    dy[1] = theta_d; /* theta' */
+    dy[0] = r_d;    /* orbit.mg:2  r' */
+    dy[1] = theta_d;    /* orbit.mg:2  theta' */
     /* orbit.mg:3  r'' = r * theta'^2 - G * mE / r^2 */
     dy[2] = r*theta_d*theta_d - G*mE/(r*r);
     /* orbit.mg:4  theta'' = -2 * theta' * r' / r */
