@@ -28,6 +28,8 @@ static void usage(FILE *f)
           "  --echo          print the transcript of the script's responses\n"
           "  --units=MODE    dimension mismatches are errors (default), warnings, or not checked\n"
           "  --no-build      write NAME.c only\n"
+          "  --no-main       write NAME.c without main() and NAME.h, its C interface, to embed\n"
+          "                  the model in another program (implies --no-build)\n"
           "  --check         derive the equations also by the other methods (Kane, Lagrange) and\n"
           "                  print their largest relative difference; writes no files\n"
           "  -o NAME         name of the program (instead of the ODE statement's or the file's)\n"
@@ -135,16 +137,19 @@ static int build(const char *name)
     return 0;
 }
 
-static int write_c(const Model *m)
+static int write_file(const Model *m, const char *ext, int no_main)
 {
-    char *path = arena_printf("%s.c", m->name);
+    char *path = arena_printf("%s.%s", m->name, ext);
     char *tmp = arena_printf("%s.tmp%ld", path, (long)getpid());
     FILE *f = fopen(tmp, "w");
     if (!f) {
         fprintf(stderr, "mgc: error: cannot write '%s': %s\n", path, strerror(errno));
         return 2;
     }
-    cg_emit(f, m);
+    if (ext[0] == 'h')
+        cg_emit_header(f, m);
+    else
+        cg_emit(f, m, no_main);
     if (fclose(f) != 0 || rename(tmp, path) != 0) {
         fprintf(stderr, "mgc: error: cannot write '%s': %s\n", path, strerror(errno));
         unlink(tmp);
@@ -156,7 +161,7 @@ static int write_c(const Model *m)
 int main(int argc, char **argv)
 {
     EvalOptions opt = {0};
-    int no_build = 0, check_only = 0;
+    int no_build = 0, check_only = 0, no_main = 0;
     const char *file = NULL;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
@@ -169,6 +174,10 @@ int main(int argc, char **argv)
         }
         else if (strcmp(a, "--no-build") == 0)
             no_build = 1;
+        else if (strcmp(a, "--no-main") == 0) {
+            no_main = 1;
+            no_build = 1;
+        }
         else if (strcmp(a, "--units=error") == 0)
             opt.units = UNITS_ERROR;
         else if (strcmp(a, "--units=warn") == 0)
@@ -229,7 +238,9 @@ int main(int argc, char **argv)
     if (r.errors)
         status = 1;
     else if (r.model && !check_only) {
-        status = write_c(r.model);
+        status = write_file(r.model, "c", no_main);
+        if (!status && no_main)
+            status = write_file(r.model, "h", 1);
         if (!status && !no_build && !r.model->c_only) {
             status = build(r.model->name);
             if (status)                     /* no .c file and no program after an error */

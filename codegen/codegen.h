@@ -8,6 +8,8 @@
 
 /* Write the C program for m to f.  Deterministic: the same model gives the
  * same bytes. */
-void cg_emit(FILE *f, const Model *m);
+void cg_emit(FILE *f, const Model *m, int no_main);
+/* NAME.h: the C interface of a NAME.c written with no_main (mgc --no-main) */
+void cg_emit_header(FILE *f, const Model *m);
 
 #endif

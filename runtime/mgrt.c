@@ -12,25 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* {==== mgrt_fail: the only global state, reset by every mgrt_main ==== */
-static char fail_reason[MGRT_REASON_MAX];
-static int fail_pending;
-
-void mgrt_fail(const char *reason)
-{
-    snprintf(fail_reason, sizeof fail_reason, "%s", reason ? reason : "the model failed");
-    fail_pending = 1;
-}
-
-void mgrt_reset_fail(void)
-{
-    fail_reason[0] = '\0';
-    fail_pending = 0;
-}
-
-int mgrt_fail_pending(void) { return fail_pending; }
-const char *mgrt_fail_text(void) { return fail_reason; }
-/* }==== */
+/* mgrt_fail() and its state are in mgrt_fail.c, so that embedded models need no CVODE. */
 
 void mgrt_errorf(const mgrt_run *r, const char *fmt, ...)
 {
