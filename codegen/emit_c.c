@@ -388,6 +388,43 @@ static void emit_rhs(Gen *g)
     free(u.v);
 }
 
+/* the Jacobian d dy_i / d y_j of an explicit system, symbolically (for --method bdf) */
+static int emit_jac(Gen *g)
+{
+    FILE *f = g->f;
+    const Model *m = g->m;
+    int n = m->nstate;
+    if (m->nimp || n == 0 || n > 400)
+        return 0;
+    Ex **J = xmalloc((size_t)(n * n) * sizeof *J);
+    int *at = xmalloc((size_t)(n * n) * sizeof *at);
+    int nz = 0;
+    Uses u = {0};
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            Ex *d = ex_diff(m->states[i].rate, m->states[j].sym);
+            if (ex_is_zero(d))
+                continue;
+            J[nz] = d;
+            at[nz++] = i + j * n;
+            scan(&u, d);
+        }
+    fprintf(f, "/* the Jacobian of the right-hand side, column-major: jac[i + j*%d] = d dy[i] / d y[j] */\n", n);
+    fprintf(f, "static int model_jac(double t, const double *y, double *jac, const double *c)\n{\n");
+    fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n");
+    Cse *cs = plan(g, &u, nz, J);
+    prologue(g, &u, 1, cs);
+    fprintf(f, "    for (int i = 0; i < %d; i++)\n        jac[i] = 0.0;\n", n * n);
+    for (int k = 0; k < nz; k++)
+        fprintf(f, "    jac[%d] = %s;\n", at[k], cse_expr(cs, f, "    ", J[k]));
+    fprintf(f, "    return 0;\n}\n\n");
+    cse_free(cs);
+    free(J);
+    free(at);
+    free(u.v);
+    return 1;
+}
+
 static void emit_output(Gen *g)
 {
     FILE *f = g->f;
@@ -594,6 +631,7 @@ void cg_emit(FILE *f, const Model *m, int no_main)
     int has_initial = emit_initial(&g);
     emit_solve(&g);
     emit_rhs(&g);
+    int has_jac = emit_jac(&g);
     emit_output(&g);
 
     /* the output lists */
@@ -633,7 +671,7 @@ void cg_emit(FILE *f, const Model *m, int no_main)
     fprintf(f, ",\n    .nconst = %d,\n    .consts = model_consts,\n", nset);
     fprintf(f, "    .nderived = %d,\n    .derive = %s,\n", nderived, nderived ? "model_derive" : "NULL");
     fprintf(f, "    .nstate = %d,\n    .states = model_states,\n", m->nstate);
-    fprintf(f, "    .rhs = model_rhs,\n    .jac = NULL,\n");
+    fprintf(f, "    .rhs = model_rhs,\n    .jac = %s,\n", has_jac ? "model_jac" : "NULL");
     fprintf(f, "    .ncols = %d,\n    .output = model_output,\n", k);
     fprintf(f, "    .nlist = %d,\n    .lists = model_lists,\n", m->nlist);
     fprintf(f, "    .tInitial = ");

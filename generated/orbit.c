@@ -48,6 +48,29 @@ static int model_rhs(double t, const double *y, double *dy, const double *c)
     return 0;
 }
 
+/* the Jacobian of the right-hand side, column-major: jac[i + j*4] = d dy[i] / d y[j] */
+static int model_jac(double t, const double *y, double *jac, const double *c)
+{
+    (void)t;
+    (void)y;
+    (void)c;
+    const double G = c[0];
+    const double mE = c[1];
+    const double r = y[0];
+    const double r_d = y[2];
+    const double theta_d = y[3];
+    for (int i = 0; i < 16; i++)
+        jac[i] = 0.0;
+    jac[8] = 1.0;
+    jac[13] = 1.0;
+    jac[2] = theta_d*theta_d + 2*G*mE/(r*r*r);
+    jac[14] = 2*r*theta_d;
+    jac[3] = 2*theta_d*r_d/(r*r);
+    jac[11] = -2*theta_d/r;
+    jac[15] = -2*r_d/r;
+    return 0;
+}
+
 /* the output columns of every list, in SI units */
 static int model_output(double t, const double *y, const double *c, double *col)
 {
@@ -102,7 +125,7 @@ static const mgrt_model model = {
     .nstate = 4,
     .states = model_states,
     .rhs = model_rhs,
-    .jac = NULL,
+    .jac = model_jac,
     .ncols = 9,
     .output = model_output,
     .nlist = 2,
