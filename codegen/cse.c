@@ -65,6 +65,16 @@ static int repeats(Num k)
     return 1;
 }
 
+/* A factor b^k that C prints as a call (sqrt(b), pow(b, 1.0/3), in a
+ * denominator for k < 0) is shared as the node b^|k|, so that 1/sqrt(b) and
+ * sqrt(b)*x use one local; NULL for factors printed as b or b*b*b. */
+static Ex *call_factor(Ex *b, Num k)
+{
+    if (num_is_int(k) && k.p >= -3 && k.p <= 3)
+        return NULL;
+    return ex_pow(b, ex_num(num_sign(k) < 0 ? num_neg(k) : k));
+}
+
 Cse *cse_new(SymCNameFn sym_name, void *ctx)
 {
     Cse *c = xcalloc(1, sizeof *c);
@@ -98,8 +108,13 @@ static void count(Cse *c, Ex *e, int times)
             count(c, e->u.add.terms[i], 1);
         break;
     case EX_MUL:
-        for (int i = 0; i < e->u.mul.n; i++)
-            count(c, e->u.mul.bases[i], repeats(e->u.mul.exps[i]));
+        for (int i = 0; i < e->u.mul.n; i++) {
+            Ex *pf = call_factor(e->u.mul.bases[i], e->u.mul.exps[i]);
+            if (pf && pf != e)
+                count(c, pf, 1);
+            else
+                count(c, e->u.mul.bases[i], repeats(e->u.mul.exps[i]));
+        }
         break;
     case EX_POW:
         count(c, e->u.pow.base, 1);
@@ -154,8 +169,10 @@ static void ensure_children(Cse *c, FILE *f, const char *indent, Ex *e)
             ensure(c, f, indent, e->u.add.terms[i], 1);
         break;
     case EX_MUL:
-        for (int i = 0; i < e->u.mul.n; i++)
-            ensure(c, f, indent, e->u.mul.bases[i], 1);
+        for (int i = 0; i < e->u.mul.n; i++) {
+            Ex *pf = call_factor(e->u.mul.bases[i], e->u.mul.exps[i]);
+            ensure(c, f, indent, pf && pf != e ? pf : e->u.mul.bases[i], 1);
+        }
         break;
     case EX_POW:
         ensure(c, f, indent, e->u.pow.base, 1);
