@@ -274,7 +274,7 @@ int mgrt_main(int argc, char **argv, const mgrt_model *model)
     if (rc == 0) {
         rc = mgrt_out_open(&r);
         if (rc == 0)
-            rc = mgrt_solve(&r);
+            rc = mgrt_integrate(&r);
         int crc = mgrt_out_close(&r);
         if (rc == 0)
             rc = crc;

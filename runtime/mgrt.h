@@ -75,6 +75,14 @@ typedef struct mgrt_model {
  * the matrix is singular (a pivot below 1e-14 times the largest entry). */
 int mgrt_lu_solve(int n, double *A, double *b);
 
+/* The solve of ODE(eqs, unknowns) at every evaluation.  A (row-major, overwritten) is
+ * symmetric when `symmetric` (a mass matrix): Cholesky is tried first, LU with scaled
+ * partial pivoting when it fails.  ref[n] holds each row's largest entry at the first
+ * call (zero-initialised by the caller: it is filled then); a pivot below 1e-10 of its
+ * row's reference makes the matrix singular, so a matrix that degenerates during the run
+ * is reported instead of dividing by a vanishing pivot.  0, or -1 when singular. */
+int mgrt_linear_solve(int n, double *A, double *b, double *ref, int symmetric);
+
 /* Run the program: parse argv, integrate, write the files. Returns the exit
  * status (0 success, 1 integration failure, 2 usage error or missing values). */
 int mgrt_main(int argc, char **argv, const mgrt_model *model);

@@ -374,7 +374,7 @@ static int print_loop(Solver *s)
     return rc;
 }
 
-int mgrt_solve(mgrt_run *r)
+int mgrt_integrate(mgrt_run *r)
 {
     Solver s;
     int rc = 0;

@@ -67,6 +67,6 @@ int  mgrt_out_close(mgrt_run *r);          /* 0, or 2 after printing a write err
 void mgrt_out_plots(mgrt_run *r);          /* runs gnuplot, or prints the note */
 
 /* mgrt_cvode.c: integrate and write every row; 0, 1 (failure reported) or 2 (I/O error) */
-int  mgrt_solve(mgrt_run *r);
+int  mgrt_integrate(mgrt_run *r);
 
 #endif

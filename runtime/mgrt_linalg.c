@@ -4,6 +4,7 @@
  * different units (m*r'' next to m*r^2*theta'') pivot and test singularity
  * on equal terms. */
 #include <math.h>
+#include <string.h>
 
 #include "mgrt.h"
 
@@ -59,4 +60,72 @@ int mgrt_lu_solve(int n, double *A, double *b)
         b[i] = s / A[i * n + i];
     }
     return 0;
+}
+
+/* Cholesky A = L L^T in place (lower triangle), then the two triangular solves;
+ * -1 if a pivot is not positive (A is not positive definite) */
+static int cholesky(int n, double *A, double *b, const double *ref)
+{
+    for (int j = 0; j < n; j++) {
+        double d = A[j * n + j];
+        for (int k = 0; k < j; k++)
+            d -= A[j * n + k] * A[j * n + k];
+        if (!(d > 1e-10 * ref[j]))
+            return -1;
+        d = sqrt(d);
+        A[j * n + j] = d;
+        for (int i = j + 1; i < n; i++) {
+            double s = A[i * n + j];
+            for (int k = 0; k < j; k++)
+                s -= A[i * n + k] * A[j * n + k];
+            A[i * n + j] = s / d;
+        }
+    }
+    for (int i = 0; i < n; i++) {
+        double s = b[i];
+        for (int k = 0; k < i; k++)
+            s -= A[i * n + k] * b[k];
+        b[i] = s / A[i * n + i];
+    }
+    for (int i = n - 1; i >= 0; i--) {
+        double s = b[i];
+        for (int k = i + 1; k < n; k++)
+            s -= A[k * n + i] * b[k];
+        b[i] = s / A[i * n + i];
+    }
+    return 0;
+}
+
+int mgrt_linear_solve(int n, double *A, double *b, double *ref, int symmetric)
+{
+    if (n < 1 || n > MAX_ROWS)
+        return -1;
+    double copyA[n <= 64 ? n * n : 1], copyb[n <= 64 ? n : 1];
+    int first = 1;
+    for (int i = 0; i < n; i++) {
+        if (ref[i] > 0)
+            first = 0;
+    }
+    /* the reference scale of each row, from the first call */
+    double cur[MAX_ROWS];
+    for (int i = 0; i < n; i++) {
+        double s = 0;
+        for (int j = 0; j < n; j++)
+            if (fabs(A[i * n + j]) > s)
+                s = fabs(A[i * n + j]);
+        cur[i] = s;
+        if (first)
+            ref[i] = s;
+        if (!(s > 1e-10 * ref[i]) || !isfinite(s))
+            return -1;                          /* the row has degenerated (or is NaN) */
+    }
+    if (symmetric && n <= 64) {
+        memcpy(copyA, A, (size_t)(n * n) * sizeof *A);
+        memcpy(copyb, b, (size_t)n * sizeof *b);
+        if (cholesky(n, A, b, cur) == 0)
+            return 0;
+        memcpy(A, copyA, (size_t)(n * n) * sizeof *A);
+        memcpy(b, copyb, (size_t)n * sizeof *b);
+    }
+    return mgrt_lu_solve(n, A, b);
 }
