@@ -1053,6 +1053,22 @@ static void expr_stmt(Eval *ev, Stmt *s)
             solve_stmt(ev, s, call, 1);
             return;
         }
+        if ((name_eq(a->text, "Expand") || name_eq(a->text, "Factor") || name_eq(a->text, "FactorQuadratic")) &&
+            a->nargs >= 1 && a->args[0]->kind == AST_NAME && !a->args[0]->suffix) {
+            /* the simplification commands replace a name's definition (language.md 7.9) */
+            Ent *e = ev_lookup(ev, a->args[0]->text);
+            if (e && e->kind == E_NAME) {
+                LowerCtx lc = {0};
+                Ex *v = ev_lower(ev, a, &lc);
+                if (v) {
+                    e->d[0]->def = v;
+                    e->def[0] = v;
+                    ex_defs_changed();
+                    respond(ev, e->name, v);
+                }
+                return;
+            }
+        }
         if (name_eq(a->text, "Echo")) {
             for (int i = 0; i < a->nargs; i++) {
                 LowerCtx lc = {0};

@@ -310,6 +310,9 @@ Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
         }
         return ex_explicit(args[0]);
     }
+    if ((name_eq(f, "Expand") || name_eq(f, "Factor") || name_eq(f, "FactorQuadratic")) && n >= 1 &&
+        a->args[0]->kind == AST_NAME && args[0]->kind == EX_SYM && args[0]->u.sym->kind == SYM_NAME)
+        args[0] = args[0]->u.sym->def;      /* Expand(name) works on the name's definition */
     if (name_eq(f, "Expand")) {
         if (n != 1) {
             arity_error("Expand", 1, n, a->name_loc);
@@ -324,7 +327,20 @@ Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
             lc->failed = 1;
             return NULL;
         }
-        return args[0];             /* mathematically equal (language.md 7.9) */
+        /* mathematically equal (language.md 7.9): common factors out, or collected in the
+         * given variables */
+        if (n == 1)
+            return ex_factor(args[0]);
+        Sym **vars = arena_alloc((size_t)(n - 1) * sizeof *vars);
+        for (int i = 1; i < n; i++) {
+            if (args[i]->kind != EX_SYM) {
+                diag_error(a->args[i]->loc, "%s collects in names of variables or constants", f);
+                lc->failed = 1;
+                return NULL;
+            }
+            vars[i - 1] = args[i]->u.sym;
+        }
+        return ex_collect(args[0], n - 1, vars);
     }
     if (name_eq(f, "EvaluateToNumber") || name_eq(f, "EvaluateAtInput")) {
         if (n != 1) {

@@ -131,12 +131,11 @@ static Ex *fn_deriv(Ex *e, Sym *x)
     return ex_mul(f, du);
 }
 
-static Ex *deriv(Ex *e, Sym *x)
+/* the derivative of e by its rule; every child's derivative is memoised already
+ * (see deriv), so the calls to deriv() below return at once */
+static Ex *deriv_node(Ex *e, Sym *x)
 {
-    int sid = x ? x->id : 0;
-    Ex *r = memo_get(e->id, sid);
-    if (r)
-        return r;
+    Ex *r = NULL;
     switch (e->kind) {
     case EX_NUM:
         return ex_zero;
@@ -146,28 +145,42 @@ static Ex *deriv(Ex *e, Sym *x)
     case EX_ADD: {
         int n = e->u.add.n, k = 0;
         Ex **v = xmalloc((size_t)n * sizeof *v);
+        Num *c = xmalloc((size_t)n * sizeof *c);
         for (int i = 0; i < n; i++) {
             Ex *d = deriv(e->u.add.terms[i], x);
-            if (!ex_is_zero(d))
-                v[k++] = ex_mul(ex_num(e->u.add.coefs[i]), d);
+            if (!ex_is_zero(d)) {
+                v[k] = d;
+                c[k++] = e->u.add.coefs[i];
+            }
         }
-        r = ex_addv(k, v);
+        r = ex_lincomb(k, v, c);
         free(v);
+        free(c);
         break;
     }
     case EX_MUL: {
+        /* sum over i of coef*k_i * b_i^(k_i - 1) * d(b_i) * prod_{j != i} b_j^k_j,
+         * each term built in one go (no intermediate e*k_i or d/b_i nodes) */
         int n = e->u.mul.n, k = 0;
         Ex **v = xmalloc((size_t)n * sizeof *v);
+        Ex **bs = xmalloc((size_t)(n + 1) * sizeof *bs);
+        Num *ks = xmalloc((size_t)(n + 1) * sizeof *ks);
+        memcpy(bs, e->u.mul.bases, (size_t)n * sizeof *bs);
+        memcpy(ks, e->u.mul.exps, (size_t)n * sizeof *ks);
+        ks[n] = num_int(1);
         for (int i = 0; i < n; i++) {
-            Ex *b = e->u.mul.bases[i];
-            Ex *d = deriv(b, x);
+            Ex *d = deriv(e->u.mul.bases[i], x);
             if (ex_is_zero(d))
                 continue;
-            /* e * k_i * d(b_i) / b_i: the exponent of b_i drops by one when they merge */
-            v[k++] = ex_mul(ex_mul(e, ex_num(e->u.mul.exps[i])), ex_div(d, b));
+            ks[i] = num_add(e->u.mul.exps[i], num_int(-1));
+            bs[n] = d;
+            v[k++] = ex_monomial(num_mul(e->u.mul.coef, e->u.mul.exps[i]), n + 1, bs, ks);
+            ks[i] = e->u.mul.exps[i];
         }
         r = ex_addv(k, v);
         free(v);
+        free(bs);
+        free(ks);
         break;
     }
     case EX_POW: {
@@ -180,8 +193,85 @@ static Ex *deriv(Ex *e, Sym *x)
         r = fn_deriv(e, x);
         break;
     }
-    memo_put(e->id, sid, r);
     return r;
+}
+
+/* Is the derivative of e at hand without differentiating anything below it?
+ * Then *r is it. */
+static int ready(Ex *e, Sym *x, Ex **r)
+{
+    if (e->kind == EX_NUM) {
+        *r = ex_zero;
+        return 1;
+    }
+    if (e->kind == EX_SYM && !(e->u.sym->kind == SYM_NAME && e->u.sym->def)) {
+        *r = sym_deriv(e->u.sym, x);
+        return 1;
+    }
+    *r = memo_get(e->id, x ? x->id : 0);
+    return *r != NULL;
+}
+
+static int nkids(Ex *e)
+{
+    switch (e->kind) {
+    case EX_ADD: return e->u.add.n;
+    case EX_MUL: return e->u.mul.n;
+    case EX_FN: return e->u.fn.n;
+    case EX_POW: return 2;
+    case EX_SYM: return 1;                          /* an assigned name: its definition */
+    case EX_NUM: break;
+    }
+    return 0;
+}
+
+static Ex *kid(Ex *e, int i)
+{
+    switch (e->kind) {
+    case EX_ADD: return e->u.add.terms[i];
+    case EX_MUL: return e->u.mul.bases[i];
+    case EX_FN: return e->u.fn.args[i];
+    case EX_POW: return i ? e->u.pow.exp : e->u.pow.base;
+    case EX_SYM: return e->u.sym->def;
+    case EX_NUM: break;
+    }
+    return NULL;
+}
+
+/* Memoised differentiation in post-order with an explicit stack, so that the
+ * depth of an expression is not limited by the C stack. */
+static Ex *deriv(Ex *e, Sym *x)
+{
+    Ex *r;
+    if (ready(e, x, &r))
+        return r;
+    size_t cap = 64, top = 0;
+    Ex **stack = xmalloc(cap * sizeof *stack);
+    stack[top++] = e;
+    while (top > 0) {
+        Ex *t = stack[top - 1];
+        if (ready(t, x, &r)) {
+            top--;
+            continue;
+        }
+        size_t k = (size_t)nkids(t), before = top;
+        if (top + k > cap) {
+            cap = 2 * (top + k);
+            stack = xrealloc(stack, cap * sizeof *stack);
+        }
+        for (size_t i = 0; i < k; i++) {
+            Ex *c = kid(t, (int)i), *rc;
+            if (!ready(c, x, &rc))
+                stack[top++] = c;
+        }
+        if (top > before)
+            continue;                               /* the children first */
+        r = t->kind == EX_SYM ? deriv(t->u.sym->def, x) : deriv_node(t, x);
+        memo_put(t->id, x ? x->id : 0, r);
+        top--;
+    }
+    free(stack);
+    return memo_get(e->id, x ? x->id : 0);
 }
 
 Ex *ex_diff(Ex *e, Sym *x) { return deriv(e, x); }

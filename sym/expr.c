@@ -16,13 +16,17 @@
  *        increasing id; exponents non-zero and never integral floats; coef is
  *        non-zero; not a lone base^1 with coefficient exactly 1; not c*(sum)^1
  *        alone (numbers distribute over sums).  A numeric base is an exact
- *        number with an exponent strictly between 0 and 1, and a positive base is
- *        an integer (2^(3/2) is 2*2^(1/2), (1/2)^(1/2) is 2^(-1/2)...).  A
+ *        number with an exponent strictly between 0 and 1 that does not fold
+ *        (a negative base keeps its root: (-8)^(1/3) is not -2); a positive
+ *        base is an integer and not a perfect power (2^(3/2) is 2*2^(1/2),
+ *        (1/2)^(1/2) is 2^(1/2)/2, 4^(1/3) is 2^(2/3)); beside a float
+ *        coefficient there is none (0.25*2^(1/2) is 0.3535534).  A
  *        product base has a non-integer exponent that does not combine (no sign
  *        is assumed: (x^2)^(1/2), (x*y)^(1/2) and (-x)^(1/2) stay as they are).
  *        A sum as a base is primitive: exact coefficients with gcd 1 (their
  *        content goes to the coefficient: (x/2 + 3/2)*y is (x + 3)*y/2), and
  *        its first coefficient is positive when the exponent is an integer.
+ *        The flag trig2 marks sin(u)^k and cos(u)^k factors (derived data).
  *   POW  base^exp with a non-numeric exponent; the base is not 1.
  *   FN   odd functions of a negative argument are folded (sin(-x) = -sin(x)),
  *        even ones too (cos(-x) = cos(x)); min and max have sorted, distinct
@@ -30,7 +34,11 @@
  *        exact (sin(0), cos(pi/3), floor(7/2)).
  * Floats keep the text they were written with, for printing (a number node's
  * identity includes that text; coefficients compare by value); 1.0*x is a
- * product with the float coefficient 1.0 and stays one.
+ * product with the float coefficient 1.0 and stays one.  0^0 is 1 (as C's pow),
+ * 0^-k sets the division-by-zero flag, and -0.0 is 0.0.
+ *
+ * Sums also collapse k*R*sin(u)^2 + k*R*cos(u)^2 to k*R (sin^2 + cos^2 = 1),
+ * looking for the pair without building anything unless it is there.
  */
 #include "expr.h"
 
@@ -42,9 +50,11 @@
 
 Ex *ex_zero, *ex_one;
 
-/* ---- the intern table: open addressing, grown at load 1/2 ---- */
+/* ---- the intern table: open addressing, grown at load 1/2; the hash is
+ * stored beside each pointer, so a probe touches one cache line ---- */
 
-static Ex **table;
+typedef struct Slot { uint64_t hash; Ex *e; } Slot;    /* the hash beside the node: probes touch one line */
+static Slot *table;
 static size_t table_cap, table_n;
 static int next_id = 1;
 
@@ -67,7 +77,25 @@ static uint64_t num_hash(Num n)
     return mix(mix(0x4a, (uint64_t)n.p), (uint64_t)n.q);
 }
 
+static uint64_t node_hash_raw(const Ex *e);
+
+/* the table index comes from the low bits: finish with a full avalanche (splitmix64) */
+static uint64_t avalanche(uint64_t h)
+{
+    h ^= h >> 30;
+    h *= 0xbf58476d1ce4e5b9ull;
+    h ^= h >> 27;
+    h *= 0x94d049bb133111ebull;
+    h ^= h >> 31;
+    return h;
+}
+
 static uint64_t node_hash(const Ex *e)
+{
+    return avalanche(node_hash_raw(e));
+}
+
+static uint64_t node_hash_raw(const Ex *e)
 {
     uint64_t h = mix(0x51ed270b27a1d3f5ull, (uint64_t)e->kind);
     switch (e->kind) {
@@ -133,15 +161,14 @@ static int node_eq(const Ex *a, const Ex *b)
 static void grow(void)
 {
     size_t cap = table_cap ? 2 * table_cap : 4096;
-    Ex **t = arena_track(xcalloc(cap, sizeof *t));
+    Slot *t = arena_track(xcalloc(cap, sizeof *t));
     for (size_t i = 0; i < table_cap; i++) {
-        Ex *e = table[i];
-        if (!e)
+        if (!table[i].e)
             continue;
-        size_t j = e->hash & (cap - 1);
-        while (t[j])
+        size_t j = table[i].hash & (cap - 1);
+        while (t[j].e)
             j = (j + 1) & (cap - 1);
-        t[j] = e;
+        t[j] = table[i];
     }
     table = t;                  /* the old table stays tracked and goes with the arena */
     table_cap = cap;
@@ -154,10 +181,32 @@ int ex_is_interned(const Ex *e)
     uint64_t h = node_hash(e);
     if (h != e->hash)
         return 0;
-    for (size_t j = h & (table_cap - 1); table[j]; j = (j + 1) & (table_cap - 1))
-        if (table[j] == e)
+    for (size_t j = h & (table_cap - 1); table[j].e; j = (j + 1) & (table_cap - 1))
+        if (table[j].e == e)
             return 1;
     return 0;
+}
+
+/* the interned node equal to *tmp, or NULL: a lookup that creates nothing */
+static Ex *find(Ex *tmp)
+{
+    if (!table_cap)
+        return NULL;
+    tmp->hash = node_hash(tmp);
+    for (size_t j = tmp->hash & (table_cap - 1); table[j].e; j = (j + 1) & (table_cap - 1))
+        if (table[j].hash == tmp->hash && node_eq(table[j].e, tmp))
+            return table[j].e;
+    return NULL;
+}
+
+Ex *ex_find_power(Ex *b, Num k)
+{
+    Ex tmp = {.kind = EX_MUL};
+    tmp.u.mul.coef = num_int(1);
+    tmp.u.mul.n = 1;
+    tmp.u.mul.bases = &b;
+    tmp.u.mul.exps = &k;
+    return find(&tmp);
 }
 
 /* Return the interned node equal to *tmp, copying it (and its arrays) if new. */
@@ -167,9 +216,9 @@ static Ex *intern(Ex *tmp)
     if (2 * (table_n + 1) > table_cap)
         grow();
     size_t j = tmp->hash & (table_cap - 1);
-    for (Ex *e; (e = table[j]); j = (j + 1) & (table_cap - 1))
-        if (e->hash == tmp->hash && node_eq(e, tmp))
-            return e;
+    for (; table[j].e; j = (j + 1) & (table_cap - 1))
+        if (table[j].hash == tmp->hash && node_eq(table[j].e, tmp))
+            return table[j].e;
     Ex *e = arena_alloc(sizeof *e);
     *e = *tmp;
     switch (e->kind) {
@@ -187,6 +236,15 @@ static Ex *intern(Ex *tmp)
         e->u.mul.exps = arena_alloc((size_t)n * sizeof(Num));
         memcpy(e->u.mul.bases, tmp->u.mul.bases, (size_t)n * sizeof(Ex *));
         memcpy(e->u.mul.exps, tmp->u.mul.exps, (size_t)n * sizeof(Num));
+        /* trig2: which of sin(u)^k, cos(u)^k (k >= 2 an integer) are factors, for
+         * the Pythagoras pass of sums; derived from the node, not part of it */
+        e->u.mul.trig2 = 0;
+        for (int i = 0; i < n; i++) {
+            Ex *b = e->u.mul.bases[i];
+            Num k = e->u.mul.exps[i];
+            if (b->kind == EX_FN && num_is_int(k) && k.p >= 2)
+                e->u.mul.trig2 |= b->u.fn.fn == FN_SIN ? 1u : b->u.fn.fn == FN_COS ? 2u : 0u;
+        }
         break;
     }
     case EX_FN: {
@@ -199,7 +257,7 @@ static Ex *intern(Ex *tmp)
         break;
     }
     e->id = next_id++;
-    table[j] = e;
+    table[j] = (Slot){e->hash, e};
     table_n++;
 #ifdef MGC_DEBUG
     if (!ex_check_node(e, stderr))
@@ -415,13 +473,7 @@ static int pyth_partner(Ex *ti, Ex *tj, Ex *s, Ex *c)
  * nothing to do: no node is built until a pair is found. */
 static int has_square(Ex *t, FnId fn)
 {
-    for (int f = 0; f < nfactors(t); f++) {
-        Ex *b = factor_at(t, f);
-        Num k = exp_at(t, f);
-        if (b->kind == EX_FN && b->u.fn.fn == fn && num_is_int(k) && k.p >= 2)
-            return 1;
-    }
-    return 0;
+    return t->kind == EX_MUL && (t->u.mul.trig2 & (fn == FN_SIN ? 1u : 2u));
 }
 
 static int collapse_pythagoras(Acc *a)
@@ -569,6 +621,18 @@ static int num_factor(Acc *a, Ex *e, Num k)
         num_factor(a, ex_int(b.q), num_neg(k));
         return 1;
     }
+    if (b.p > 1 && b.q == 1) {                  /* a perfect power: 4^(1/3) = 2^(2/3) */
+        int64_t m;
+        for (int j = 62; j >= 2; j--) {
+            Num r;
+            if ((int64_t)1 << j > b.p)
+                continue;                       /* b < 2^j: not a j-th power */
+            if (num_pow(b, num_rat(1, j), &r) && !r.flt && r.q == 1 && (m = r.p) > 1) {
+                num_factor(a, ex_int(m), num_mul(k, num_int(j)));
+                return 1;
+            }
+        }
+    }
     Num n = num_round(k, 'f');
     if (!num_is_zero(n)) {                      /* b^(n+f) = b^n * b^f, 0 < f < 1 */
         Num bn;
@@ -632,6 +696,12 @@ static Num content(Ex *s, int sign)
         Num c = s->u.add.coef;
         g = num_gcd(g, num_sign(c) < 0 ? num_neg(c) : c);
     }
+    /* the primitive coefficients are integers that may not fit where the rationals did */
+    for (int i = 0; i < s->u.add.n; i++)
+        if (!num_quotient_fits(s->u.add.coefs[i], g))
+            return num_int(1);
+    if (!num_quotient_fits(s->u.add.coef, g))
+        return num_int(1);
     return sign && num_sign(s->u.add.coefs[0]) < 0 ? num_neg(g) : g;
 }
 
@@ -676,6 +746,19 @@ static Ex *mul_build(Acc *a)
         }
         if (!need)
             break;
+        if (a->coef.flt) {
+            /* a float coefficient takes the numeric factors in: 0.25*2^(1/2) is 0.3535534 */
+            int m = 0;
+            for (int i = 0; i < a->n; i++) {
+                Ex *e = a->v[i].e;
+                double v = e->kind == EX_NUM ? pow(num_val(e->u.num), num_val(a->v[i].c)) : NAN;
+                if (isfinite(v))
+                    a->coef = num_mul(a->coef, num_flt(v));
+                else
+                    a->v[m++] = a->v[i];
+            }
+            a->n = m;
+        }
         /* merged exponents may let numeric and product bases simplify:
          * 2^(1/2)*2^(1/2) = 2, (x*y)^(1/2)*(x*y)^(1/2)*z = x*y*z */
         Acc b = {a->coef, 0, 0, NULL};

@@ -72,7 +72,7 @@ struct Ex {
         Num num;
         Sym *sym;
         struct { Num coef; int n; Ex **terms; Num *coefs; } add;
-        struct { Num coef; int n; Ex **bases; Num *exps; } mul;
+        struct { Num coef; int n; unsigned trig2; Ex **bases; Num *exps; } mul;   /* trig2: derived, see expr.c */
         struct { Ex *base, *exp; } pow;
         struct { FnId fn; int n; Ex **args; } fn;
     } u;
@@ -96,6 +96,7 @@ int  num_pow(Num a, Num e, Num *out);        /* 1 if a^e is an exact number or a
 Num  num_round(Num a, int how);              /* how: 'f' floor, 'c' ceil, 'r' round, 't' trunc; exact */
 int  num_cmp(Num a, Num b);                  /* -1, 0, 1; exact for rationals */
 Num  num_gcd(Num a, Num b);                  /* gcd(p1,p2)/lcm(q1,q2) of rationals (> 0); 1 for floats */
+int  num_quotient_fits(Num a, Num b);        /* a/b is exact without overflow (b != 0) */
 
 /* Exact arithmetic that would overflow 64 bits sets this flag (and continues
  * in floating point); eval reports "number too large for exact arithmetic". */
@@ -135,6 +136,7 @@ int  ex_is_int(const Ex *e, int64_t *v);     /* an exact integer? */
 int  ex_depends_on(Ex *e, Sym *s);           /* s occurs in e, through assigned names too */
 int  ex_node_count(void);                    /* nodes created so far */
 int  ex_is_interned(const Ex *e);            /* e is the node the intern table holds */
+Ex  *ex_find_power(Ex *b, Num k);            /* the node b^k (a one-factor product) if it exists; creates nothing */
 size_t ex_dag_size(int n, Ex **roots);       /* distinct nodes reachable from the roots */
 const char *fn_name(FnId fn);
 const char *fn_cname(FnId fn);

@@ -108,6 +108,13 @@ static inline int ex_check_node(const Ex *e, FILE *err)
                     return exc_fail(err, e, "a numeric base with an exponent outside (0, 1)");
                 if (!v.flt && v.p > 0 && v.q != 1)
                     return exc_fail(err, e, "a positive fraction as a base");
+                if (c.flt && isfinite(pow(num_val(v), num_val(k))))
+                    return exc_fail(err, e, "a numeric factor beside a float coefficient");
+                for (int j = 2; !v.flt && v.p > 3 && v.q == 1 && j < 63; j++) {
+                    Num r;
+                    if (num_pow(v, num_rat(1, j), &r) && !r.flt && r.q == 1 && r.p > 1)
+                        return exc_fail(err, e, "a perfect power as a base");
+                }
             }
             if (b->kind == EX_ADD) {
                 int flt = b->u.add.coef.flt;
@@ -120,6 +127,10 @@ static inline int ex_check_node(const Ex *e, FILE *err)
                 }
                 if (!flt && !num_is_zero(b->u.add.coef))
                     g = num_gcd(g, num_sign(b->u.add.coef) < 0 ? num_neg(b->u.add.coef) : b->u.add.coef);
+                for (int j = 0; j < b->u.add.n && !flt; j++)
+                    flt = !num_quotient_fits(b->u.add.coefs[j], g);    /* too big to normalize */
+                if (!flt && !num_quotient_fits(b->u.add.coef, g))
+                    flt = 1;
                 if (!flt && !exc_exact_one(g))
                     return exc_fail(err, e, "a sum as a factor that is not primitive");
                 if (!flt && num_is_int(k) && num_sign(b->u.add.coefs[0]) < 0)

@@ -222,3 +222,26 @@ Num num_gcd(Num a, Num b)
         return num_int(1);              /* no common factor worth taking, and no overflow flag */
     return rat128(gp, l);
 }
+
+/* Is a/b (rationals, b != 0) representable without overflow? */
+int num_quotient_fits(Num a, Num b)
+{
+    if (a.flt || b.flt)
+        return 1;
+    __int128 n = (__int128)a.p * b.q, d = (__int128)a.q * b.p;
+    if (d < 0) {
+        n = -n;
+        d = -d;
+    }
+    __int128 x = n < 0 ? -n : n, y = d;
+    while (y) {
+        __int128 t = x % y;
+        x = y;
+        y = t;
+    }
+    if (x > 1) {
+        n /= x;
+        d /= x;
+    }
+    return n <= INT64_MAX && n >= -INT64_MAX && d <= INT64_MAX;
+}

@@ -138,6 +138,12 @@ static void print_num(Printer *p, Num n, int prec)
 /* base^k for a rational k > 0 */
 static void print_power(Printer *p, Ex *base, Num k)
 {
+    const char *nm;
+    Ex *pn;
+    if (p->node_name && !(num_is_int(k) && k.p <= 3) && (pn = ex_find_power(base, k)) && (nm = named(p, pn))) {
+        put(&p->b, nm);                     /* a common sqrt(...) or pow(...) factor */
+        return;
+    }
     if (num_is_one(k)) {
         print(p, base, P_MUL + 1, 0);
         return;

@@ -80,6 +80,8 @@ static Ex *factor_sum(Ex *s)
             Num a = num_sign(c) < 0 ? num_neg(c) : c;
             g = i == 0 ? a : num_gcd(g, a);
         }
+        for (int i = 0; i < n && !flt; i++)
+            flt = !num_quotient_fits(s->u.add.coefs[i], g);     /* as good as a float: no gcd */
         if (flt)
             g = num_int(1);
         if (allneg)

@@ -124,6 +124,10 @@ int main(void)
     SAME(ex_mul(ex_pow(ex_int(2), h), ex_pow(ex_int(2), h)), ex_int(2));
     SAME(ex_pow(ex_int(8), ex_rat(2, 3)), ex_int(4));
     SAME(ex_pow(ex_rat(4, 9), ex_rat(-1, 2)), ex_rat(3, 2));
+    SAME(ex_pow(ex_int(4), ex_rat(1, 3)), ex_mul(ex_pow(ex_int(2), ex_rat(1, 3)), ex_pow(ex_int(2), ex_rat(1, 3))));
+    SAME(ex_pow(ex_int(8), h), ex_mul(ex_int(2), ex_pow(ex_int(2), h)));
+    SAME(ex_pow(ex_rat(9, 4), ex_rat(1, 3)), ex_mul(ex_pow(ex_int(3), ex_rat(2, 3)), ex_pow(ex_int(2), ex_rat(-2, 3))));
+    TEXT(ex_mul(ex_float(0.25, "0.25"), ex_mul(ex_pow(ex_int(2), h), x)), "0.3535534*x");
     /* no sign assumed: fractional powers do not distribute over products */
     TEXT(ex_pow(ex_mul(x, y), h), "sqrt(x*y)");
     TEXT(ex_pow(ex_neg(x), h), "sqrt(-x)");
@@ -166,6 +170,14 @@ int main(void)
     ex_clear_overflow();
     SAME(ex_add(ex_int(INT64_MAX), ex_int(-1)), ex_int(INT64_MAX - 1));
     CHECK(!ex_overflowed(), "no overflow");
+    /* a sum as a factor is made primitive, unless its integer coefficients would not fit */
+    SAME(ex_mul(ex_add(x, ex_rat(3, 2)), ex_powi(ex_add(ex_mul(ex_int(2), x), ex_int(3)), -1)), h);
+    Ex *big_s = ex_add(ex_mul(ex_rat(1099511627777LL, 2), x), ex_mul(ex_rat(1, 1073741825LL), y));
+    ex_clear_overflow();
+    C(ex_mul(big_s, L));
+    CHECK(!ex_overflowed(), "normalizing a sum factor must not overflow");
+    Ex *neg_e = ex_div(ex_int(-1), ex_mul(ex_int(3), ex_add(ex_powi(ex_fn1(FN_SIN, q), 2), ex_rat(3, 2))));
+    SAME(ex_div(neg_e, neg_e), ex_one);
     /* printing: MotionGenesis text and C */
     TEXT(ex_sub(ex_mul(h, x), ex_div(ex_rat(3, 2), y)), "x/2 - 3/(2*y)");
     TEXT(ex_neg(ex_div(ex_add(x, y), q)), "-(x+y)/q");
