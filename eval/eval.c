@@ -462,6 +462,16 @@ static void assign_array(Eval *ev, Stmt *s, Ast *n, Val *v)
     e->kind = E_ARRAY;
     e->val = v;
     e->def_line[0] = s->line;
+    /* the results of GetDynamicsKane and GetDynamicsLagrange print one line per element,
+     * any other array on one line (language.md 0.8) */
+    Ast *r = s->rhs;
+    int per_element = (r->kind == AST_METHOD || r->kind == AST_CALL) &&
+                      (name_eq(r->text, "GetDynamicsKane") || name_eq(r->text, "GetKaneDynamics") ||
+                       name_eq(r->text, "GetDynamicsLagrange"));
+    if (!per_element) {
+        ev_respond(ev, e->name, v);
+        return;
+    }
     for (int i = 0; i < v->rows; i++)
         ev_respond(ev, arena_printf("%s[%d]", e->name, i + 1), v->el[i]);
 }
