@@ -756,6 +756,97 @@ static Ex *over(Ex *num, Ex *den)
     return r;
 }
 
+/* Does e mention one of the unknowns (through assigned names too)?  One pass over the
+ * DAG with a visited set, instead of n derivatives per coefficient. */
+typedef struct Seen { int *ids; size_t cap, n; } Seen;
+
+static int seen_add(Seen *v, int id)
+{
+    if (2 * (v->n + 1) > v->cap) {
+        Seen g = {NULL, v->cap ? 2 * v->cap : 64, 0};
+        g.ids = xcalloc(g.cap, sizeof *g.ids);
+        for (size_t i = 0; i < v->cap; i++)
+            if (v->ids[i])
+                seen_add(&g, v->ids[i]);
+        free(v->ids);
+        *v = g;
+    }
+    size_t j = ((size_t)id * 2654435761u) & (v->cap - 1);
+    while (v->ids[j]) {
+        if (v->ids[j] == id)
+            return 0;
+        j = (j + 1) & (v->cap - 1);
+    }
+    v->ids[j] = id;
+    v->n++;
+    return 1;
+}
+
+static int mentions(Ex *e, const ZeroSet *z, Seen *seen)
+{
+    if (e->kind == EX_NUM || !seen_add(seen, e->id))
+        return 0;
+    switch (e->kind) {
+    case EX_NUM: return 0;
+    case EX_SYM:
+        for (int i = 0; i < z->n; i++)
+            if (z->u[i].sym == e->u.sym)
+                return 1;
+        return e->u.sym->kind == SYM_NAME && e->u.sym->def && mentions(e->u.sym->def, z, seen);
+    case EX_ADD:
+        for (int i = 0; i < e->u.add.n; i++)
+            if (mentions(e->u.add.terms[i], z, seen))
+                return 1;
+        return 0;
+    case EX_MUL:
+        for (int i = 0; i < e->u.mul.n; i++)
+            if (mentions(e->u.mul.bases[i], z, seen))
+                return 1;
+        return 0;
+    case EX_POW: return mentions(e->u.pow.base, z, seen) || mentions(e->u.pow.exp, z, seen);
+    case EX_FN:
+        for (int i = 0; i < e->u.fn.n; i++)
+            if (mentions(e->u.fn.args[i], z, seen))
+                return 1;
+        return 0;
+    }
+    return 0;
+}
+
+/* eqs = A x - b with A and b free of the unknowns x; 0 (after the error) if not linear */
+static int linear_system(Ex **eqs, Loc *locs, int n, Unknown *u, Ex **A, Ex **b)
+{
+    ZeroSet z = {u, n};
+    Sym **xs = xmalloc((size_t)n * sizeof *xs);
+    for (int k = 0; k < n; k++)
+        xs[k] = u[k].sym;
+    for (int i = 0; i < n; i++) {
+        /* one pass finds the coefficients of a visibly linear equation */
+        if (ex_linear_split(eqs[i], n, xs, A + i * n, &b[i])) {
+            b[i] = ex_neg(b[i]);
+            continue;
+        }
+        for (int j = 0; j < n; j++) {
+            Ex *a = ex_diff(eqs[i], u[j].sym);
+            Seen seen = {0};
+            int dep = mentions(a, &z, &seen);
+            free(seen.ids);
+            for (int k = 0; dep && k < n; k++) {
+                Ex *dd = ex_diff(a, u[k].sym);
+                if (!ex_is_zero(dd) && !expr_is_zero_numeric(dd, 3)) {
+                    diag_error(locs[i], "equation %d is not linear in '%s'", i + 1, u[k].sym->name);
+                    free(xs);
+                    return 0;
+                }
+            }
+            A[i * n + j] = dep ? ex_subst(a, zero_unknowns, &z) : a;
+        }
+        b[i] = ex_neg(ex_subst(eqs[i], zero_unknowns, &z));
+    }
+    free(xs);
+    return 1;
+}
+
 /* the determinant of an n x n matrix, n <= 3, by cofactors */
 static Ex *det3(Ex **M, int n)
 {
@@ -777,22 +868,10 @@ static Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc 
     (void)ev;
     Ex **A = xmalloc((size_t)(n * n) * sizeof *A);
     Ex **b = xmalloc((size_t)n * sizeof *b);
-    ZeroSet z = {u, n};
-    for (int i = 0; i < n; i++) {
-        for (int j = 0; j < n; j++) {
-            Ex *a = ex_diff(eqs[i], u[j].sym);
-            for (int k = 0; k < n; k++) {
-                Ex *dd = ex_diff(a, u[k].sym);
-                if (!ex_is_zero(dd) && !expr_is_zero_numeric(dd, 3)) {
-                    diag_error(eqloc[i], "equation %d is not linear in '%s'", i + 1, u[k].sym->name);
-                    free(A);
-                    free(b);
-                    return NULL;
-                }
-            }
-            A[i * n + j] = ex_subst(a, zero_unknowns, &z);
-        }
-        b[i] = ex_neg(ex_subst(eqs[i], zero_unknowns, &z));
+    if (!linear_system(eqs, eqloc, n, u, A, b)) {
+        free(A);
+        free(b);
+        return NULL;
     }
     if (n <= 3) {
         /* Cramer's rule with expanded determinants: small systems (kinematical equations,
@@ -940,22 +1019,14 @@ int ev_implicit_system(Eval *ev, Stmt *ode, Sym ***xo, Ex ***Ao, Ex ***bo)
     }
     Ex **A = arena_alloc((size_t)(n * n) * sizeof *A), **b = arena_alloc((size_t)n * sizeof *b);
     Sym **x = arena_alloc((size_t)n * sizeof *x);
-    ZeroSet z = {u, n};
+    Ex **ev_eqs = arena_alloc((size_t)n * sizeof *ev_eqs);
+    Loc *lv = arena_alloc((size_t)n * sizeof *lv);
     for (int i = 0; i < n; i++) {
-        Ex *eq = ev_apply_defs(ev, eqs.v[i]);
-        for (int j = 0; j < n; j++) {
-            Ex *a = ex_diff(eq, u[j].sym);
-            for (int k = 0; k < n; k++) {
-                Ex *dd = ex_diff(a, u[k].sym);
-                if (!ex_is_zero(dd) && !expr_is_zero_numeric(dd, 3)) {
-                    diag_error(*(Loc *)locs.v[i], "equation %d is not linear in '%s'", i + 1, u[k].sym->name);
-                    return -1;
-                }
-            }
-            A[i * n + j] = ex_subst(a, zero_unknowns, &z);
-        }
-        b[i] = ex_neg(ex_subst(eq, zero_unknowns, &z));
+        ev_eqs[i] = ev_apply_defs(ev, eqs.v[i]);
+        lv[i] = *(Loc *)locs.v[i];
     }
+    if (!linear_system(ev_eqs, lv, n, u, A, b))
+        return -1;
     for (int i = 0; i < n; i++) {
         x[i] = u[i].sym;
         u[i].e->imp_order = u[i].k;

@@ -165,7 +165,20 @@ static void up_to(Frame *f, Frame *to, Ex *out[3][3])
         matmul(out, x->R, out);
 }
 
+/* the orientation parent: only a frame with a rotation matrix is connected to it */
+static Frame *oparent(Frame *f) { return f->oriented && !f->newtonian ? f->parent : NULL; }
+
 static Frame *common_ancestor(Frame *a, Frame *b)
+{
+    for (Frame *x = a; x; x = oparent(x))
+        for (Frame *y = b; y; y = oparent(y))
+            if (x == y)
+                return x;
+    return NULL;
+}
+
+/* the same through angular velocities (which a frame may have without an orientation) */
+static Frame *w_ancestor(Frame *a, Frame *b)
 {
     for (Frame *x = a; x; x = x->parent)
         for (Frame *y = b; y; y = y->parent)
@@ -174,9 +187,54 @@ static Frame *common_ancestor(Frame *a, Frame *b)
     return NULL;
 }
 
+/* rotation matrices between pairs of frames, cached: (b, a) -> b_a.  Orientations are
+ * set once and never change, so an entry stays valid; the table belongs to one Mech. */
 typedef struct RotCache { Frame *b, *a; Ex *R[3][3]; } RotCache;
 static RotCache *rcache;
-static int nrcache, caprcache;
+static size_t caprcache, nrcache;
+static Mech *rcache_owner;
+
+static size_t rot_slot(Frame *b, Frame *a)
+{
+    uint64_t h = (uint64_t)b->id * 0x9e3779b97f4a7c15ull ^ (uint64_t)a->id * 0xc2b2ae3d27d4eb4full;
+    return (size_t)(h ^ (h >> 31)) & (caprcache - 1);
+}
+
+static RotCache *rot_find(Frame *b, Frame *a, int insert)
+{
+    if (rcache_owner != mech) {             /* a new model: forget the old frames */
+        rcache = NULL;
+        caprcache = nrcache = 0;
+        rcache_owner = mech;
+    }
+    if (insert && 2 * (nrcache + 1) > caprcache) {
+        size_t cap = caprcache ? 2 * caprcache : 256;
+        RotCache *old = rcache;
+        size_t oldcap = caprcache;
+        rcache = arena_alloc(cap * sizeof *rcache);
+        caprcache = cap;
+        nrcache = 0;
+        for (size_t i = 0; i < oldcap; i++)
+            if (old[i].b) {
+                RotCache *e = rot_find(old[i].b, old[i].a, 1);
+                *e = old[i];
+            }
+    }
+    if (!caprcache)
+        return NULL;
+    for (size_t j = rot_slot(b, a);; j = (j + 1) & (caprcache - 1)) {
+        if (rcache[j].b == b && rcache[j].a == a)
+            return &rcache[j];
+        if (!rcache[j].b) {
+            if (!insert)
+                return NULL;
+            rcache[j].b = b;
+            rcache[j].a = a;
+            nrcache++;
+            return &rcache[j];
+        }
+    }
+}
 
 int frame_rotation(Frame *b, Frame *a, Ex *out[3][3])
 {
@@ -184,16 +242,18 @@ int frame_rotation(Frame *b, Frame *a, Ex *out[3][3])
         ident(out);
         return 1;
     }
-    for (int i = 0; i < nrcache; i++)
-        if (rcache[i].b == b && rcache[i].a == a && rcache[i].b->oriented) {
-            memcpy(out, rcache[i].R, sizeof rcache[i].R);
-            return 1;
-        }
+    RotCache *c = rot_find(b, a, 0);
+    if (c) {
+        memcpy(out, c->R, sizeof c->R);
+        return 1;
+    }
     Frame *L = common_ancestor(b, a);
     if (!L) {
-        Frame *unknown = b->parent || b->newtonian ? a : b;
-        return mech_fail("orientation of '%s' relative to '%s' is not known", unknown->name,
-                         unknown == b ? a->name : b->name);
+        Frame *unknown = !b->oriented ? b : a;
+        Frame *other = unknown == b ? a : b;
+        if (!other->newtonian && mech->N && unknown != mech->N)
+            other = mech->N;
+        return mech_fail("orientation of '%s' relative to '%s' is not known", unknown->name, other->name);
     }
     Ex *BL[3][3], *AL[3][3];
     up_to(b, L, BL);
@@ -206,17 +266,8 @@ int frame_rotation(Frame *b, Frame *a, Ex *out[3][3])
                     s = ex_add(s, ex_mul(BL[i][k], AL[j][k]));
             out[i][j] = s;
         }
-    if (nrcache == caprcache) {
-        caprcache = caprcache ? 2 * caprcache : 64;
-        RotCache *c = arena_alloc((size_t)caprcache * sizeof *c);
-        if (nrcache)
-            memcpy(c, rcache, (size_t)nrcache * sizeof *c);
-        rcache = c;
-    }
-    rcache[nrcache].b = b;
-    rcache[nrcache].a = a;
-    memcpy(rcache[nrcache].R, out, sizeof rcache[nrcache].R);
-    nrcache++;
+    c = rot_find(b, a, 1);
+    memcpy(c->R, out, sizeof c->R);
     return 1;
 }
 
@@ -249,7 +300,7 @@ int frame_w(Frame *b, Frame *a, Vec **out)
         *out = vec_zero();
         return 1;
     }
-    Frame *L = common_ancestor(b, a);
+    Frame *L = w_ancestor(b, a);
     if (!L)
         return mech_fail("angular velocity of '%s' in '%s' is not known", b->name, a->name);
     Vec *wb, *wa;
@@ -282,7 +333,9 @@ int frame_alf(Frame *b, Frame *a, Vec **out)
 
 int vec_dot(Vec *a, Vec *b, Ex **out)
 {
-    Ex *s = ex_zero;
+    /* the products are collected and summed once (a sum built term by term costs n^2) */
+    int cap = a->n * b->n, k = 0;
+    Ex **terms = xmalloc((size_t)(cap ? cap : 1) * sizeof *terms);
     for (int i = 0; i < a->n; i++)
         for (int j = 0; j < b->n; j++) {
             VTerm *x = &a->t[i], *y = &b->t[j];
@@ -291,14 +344,17 @@ int vec_dot(Vec *a, Vec *b, Ex **out)
                 d = x->i == y->i ? ex_one : ex_zero;
             else {
                 Ex *R[3][3];
-                if (!frame_rotation(x->f, y->f, R))
+                if (!frame_rotation(x->f, y->f, R)) {
+                    free(terms);
                     return 0;
+                }
                 d = R[x->i][y->i];
             }
             if (!ex_is_zero(d))
-                s = ex_add(s, ex_mul(ex_mul(x->c, y->c), d));
+                terms[k++] = ex_mul(ex_mul(x->c, y->c), d);
         }
-    *out = s;
+    *out = ex_addv(k, terms);
+    free(terms);
     return 1;
 }
 

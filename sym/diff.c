@@ -36,8 +36,15 @@ static Ex *memo_get(int eid, int sid)
 static void memo_put(int eid, int sid, Ex *r)
 {
     if (2 * (memo_n + 1) > memo_cap) {
-        size_t cap = memo_cap ? 2 * memo_cap : 4096;
-        Memo *m = arena_track(xcalloc(cap, sizeof *m));
+        /* entries of an earlier generation are dropped; the table doubles only when the
+         * live entries need it */
+        size_t live = 0;
+        for (size_t i = 0; i < memo_cap; i++)
+            live += memo[i].eid && memo[i].gen == generation;
+        size_t cap = memo_cap ? memo_cap : 4096;
+        while (4 * (live + 1) > cap)
+            cap *= 2;
+        Memo *m = xcalloc(cap, sizeof *m);
         Memo *old = memo;
         size_t oldcap = memo_cap;
         memo = m;
@@ -46,6 +53,7 @@ static void memo_put(int eid, int sid, Ex *r)
         for (size_t i = 0; i < oldcap; i++)
             if (old[i].eid && old[i].gen == generation)
                 memo_put(old[i].eid, old[i].sid, old[i].r);
+        free(old);
     }
     size_t j = memo_slot(eid, sid);
     while (memo[j].eid && !(memo[j].eid == eid && memo[j].sid == sid))
@@ -796,4 +804,156 @@ int ex_linear(Ex *e, Sym *x, Ex **a, Ex **b)
     *a = ra;
     *b = rb;
     return 1;
+}
+
+/* ---- linear coefficients in one pass ---- */
+
+typedef struct LinRes { int ok, dep; Ex **a; Ex *b; } LinRes;
+
+typedef struct LinCtx {
+    int n;
+    Sym **x;
+    int *ids;               /* memo: node id -> slot in res */
+    LinRes *res;
+    size_t cap;
+} LinCtx;
+
+static LinRes *lin_split(LinCtx *c, Ex *e);
+
+static LinRes *lin_slot(LinCtx *c, int id, int *fresh)
+{
+    size_t j = ((size_t)id * 2654435761u) & (c->cap - 1);
+    while (c->ids[j] && c->ids[j] != id)
+        j = (j + 1) & (c->cap - 1);
+    *fresh = !c->ids[j];
+    c->ids[j] = id;
+    return &c->res[j];
+}
+
+static Ex *lin_add(Ex *x, Ex *y) { return x ? (y ? ex_add(x, y) : x) : y; }
+
+static LinRes *lin_split(LinCtx *c, Ex *e)
+{
+    int fresh;
+    LinRes *r = lin_slot(c, e->id, &fresh);
+    if (!fresh)
+        return r;
+    r->ok = 1;
+    r->dep = 0;
+    r->a = NULL;
+    r->b = e;
+    switch (e->kind) {
+    case EX_NUM:
+        return r;
+    case EX_SYM:
+        for (int k = 0; k < c->n; k++)
+            if (c->x[k] == e->u.sym) {
+                r->dep = 1;
+                r->a = arena_alloc((size_t)c->n * sizeof *r->a);
+                r->a[k] = ex_one;
+                r->b = ex_zero;
+                return r;
+            }
+        if (e->u.sym->kind == SYM_NAME && e->u.sym->def) {
+            LinRes *d = lin_split(c, e->u.sym->def);
+            r = lin_slot(c, e->id, &fresh);         /* the table may not move: fixed size */
+            if (!d->ok || d->dep) {
+                *r = *d;
+                return r;
+            }
+        }
+        return r;
+    case EX_ADD: {
+        Ex **a = NULL, *b = ex_num(e->u.add.coef);
+        for (int i = 0; i < e->u.add.n; i++) {
+            LinRes *t = lin_split(c, e->u.add.terms[i]);
+            if (!t->ok) {
+                r->ok = 0;
+                return r;
+            }
+            Ex *ci = ex_num(e->u.add.coefs[i]);
+            if (!t->dep) {
+                b = ex_add(b, ex_mul(ci, e->u.add.terms[i]));
+                continue;
+            }
+            if (!a)
+                a = arena_alloc((size_t)c->n * sizeof *a);
+            for (int k = 0; k < c->n; k++)
+                if (t->a[k])
+                    a[k] = lin_add(a[k], ex_mul(ci, t->a[k]));
+            b = ex_add(b, ex_mul(ci, t->b));
+        }
+        if (a) {
+            r->dep = 1;
+            r->a = a;
+            r->b = b;
+        }
+        return r;
+    }
+    case EX_MUL: {
+        int which = -1;
+        for (int i = 0; i < e->u.mul.n; i++) {
+            LinRes *t = lin_split(c, e->u.mul.bases[i]);
+            if (!t->ok) {
+                r->ok = 0;
+                return r;
+            }
+            if (t->dep) {
+                if (which >= 0 || !num_is_one(e->u.mul.exps[i])) {
+                    r->ok = 0;                      /* a product or power of unknowns */
+                    return r;
+                }
+                which = i;
+            }
+        }
+        if (which < 0)
+            return r;
+        Ex *rest = ex_num(e->u.mul.coef);
+        for (int i = 0; i < e->u.mul.n; i++)
+            if (i != which)
+                rest = ex_mul(rest, ex_pow(e->u.mul.bases[i], ex_num(e->u.mul.exps[i])));
+        LinRes *t = lin_split(c, e->u.mul.bases[which]);
+        r->dep = 1;
+        r->a = arena_alloc((size_t)c->n * sizeof *r->a);
+        for (int k = 0; k < c->n; k++)
+            if (t->a[k])
+                r->a[k] = ex_mul(rest, t->a[k]);
+        r->b = ex_mul(rest, t->b);
+        return r;
+    }
+    case EX_POW: case EX_FN: {
+        /* linear only if no unknown is inside */
+        Ex **kids = e->kind == EX_POW ? (Ex *[]){e->u.pow.base, e->u.pow.exp} : e->u.fn.args;
+        int nk = e->kind == EX_POW ? 2 : e->u.fn.n;
+        for (int i = 0; i < nk; i++) {
+            LinRes *t = lin_split(c, kids[i]);
+            if (!t->ok || t->dep) {
+                r->ok = 0;
+                return r;
+            }
+        }
+        return r;
+    }
+    }
+    return r;
+}
+
+int ex_linear_split(Ex *e, int n, Sym **x, Ex **a, Ex **b)
+{
+    LinCtx c = {n, x, NULL, NULL, 0};
+    c.cap = 1;
+    while (c.cap < 4 * (size_t)ex_node_count() + 64)
+        c.cap *= 2;
+    c.ids = xcalloc(c.cap, sizeof *c.ids);
+    c.res = xcalloc(c.cap, sizeof *c.res);
+    LinRes *r = lin_split(&c, e);
+    int ok = r->ok;
+    if (ok) {
+        for (int k = 0; k < n; k++)
+            a[k] = r->dep && r->a[k] ? r->a[k] : ex_zero;
+        *b = r->b;
+    }
+    free(c.ids);
+    free(c.res);
+    return ok;
 }

@@ -172,6 +172,11 @@ double ex_eval(Ex *e, SymValueFn val, void *ctx);
  * 1e-9 of the error scale of its parts at each point. */
 int  expr_is_zero_numeric(Ex *e, int trials);
 
+/* e = sum a[k]*x[k] + b with a[], b free of the x in one pass over the DAG (through
+ * assigned names); returns 0 when e is not visibly linear (a product of unknowns, an
+ * unknown inside a function): ask ex_diff then */
+int  ex_linear_split(Ex *e, int n, Sym **x, Ex **a, Ex **b);
+
 /* linear in x: e = a*x + b with a, b free of x; returns 0 if not linear */
 int  ex_linear(Ex *e, Sym *x, Ex **a, Ex **b);
 
