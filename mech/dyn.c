@@ -587,6 +587,7 @@ int kane_dynamics(int nu, Sym **u, Ex ***out)
     ObjSet *s = system_all();
     Ex **K = arena_alloc((size_t)nu * sizeof *K);
     Ex **F = arena_alloc((size_t)nu * sizeof *F);
+    PtrVec *Kt = arena_alloc((size_t)nu * sizeof *Kt);      /* the terms of K[r], summed once */
     for (int r = 0; r < nu; r++)
         K[r] = F[r] = ex_zero;
     for (int i = 0; i < s->n; i++) {
@@ -600,9 +601,12 @@ int kane_dynamics(int nu, Sym **u, Ex ***out)
         Vec *ma = vec_scale(acc, m);
         for (int r = 0; r < nu; r++) {
             Ex *d;
-            if (!vec_dot(ma, vec_diff(v, u[r]), &d))
+            Vec *pv = vec_diff(v, u[r]);
+            if (vec_is_zero(pv))
+                continue;
+            if (!vec_dot(ma, pv, &d))
                 return 0;
-            K[r] = ex_add(K[r], d);
+            vec_push(&Kt[r], d);
         }
         if (o->b) {
             Vec *w, *e;
@@ -610,9 +614,12 @@ int kane_dynamics(int nu, Sym **u, Ex ***out)
                 return 0;
             for (int r = 0; r < nu; r++) {
                 Ex *d;
-                if (!vec_dot(e, vec_diff(w, u[r]), &d))
+                Vec *pw = vec_diff(w, u[r]);
+                if (vec_is_zero(pw))
+                    continue;
+                if (!vec_dot(e, pw, &d))
                     return 0;
-                K[r] = ex_add(K[r], d);
+                vec_push(&Kt[r], d);
             }
         }
     }
@@ -645,8 +652,10 @@ int kane_dynamics(int nu, Sym **u, Ex ***out)
     }
     (void)everything;
     Ex **res = arena_alloc((size_t)nu * sizeof *res);
-    for (int r = 0; r < nu; r++)
+    for (int r = 0; r < nu; r++) {
+        K[r] = ex_addv(Kt[r].n, (Ex **)Kt[r].v);
         res[r] = apply(ex_sub(K[r], F[r]));
+    }
     *out = res;
     return 1;
 }

@@ -813,21 +813,44 @@ typedef struct LinRes { int ok, dep; Ex **a; Ex *b; } LinRes;
 typedef struct LinCtx {
     int n;
     Sym **x;
-    int *ids;               /* memo: node id -> slot in res */
-    LinRes *res;
-    size_t cap;
+    int *ids;               /* memo: node id -> its result, grown at load 1/2 */
+    LinRes **res;
+    size_t cap, used;
 } LinCtx;
 
 static LinRes *lin_split(LinCtx *c, Ex *e);
 
 static LinRes *lin_slot(LinCtx *c, int id, int *fresh)
 {
+    if (2 * (c->used + 1) > c->cap) {
+        LinCtx g = *c;
+        g.cap = c->cap ? 2 * c->cap : 1024;
+        g.used = 0;
+        g.ids = xcalloc(g.cap, sizeof *g.ids);
+        g.res = xcalloc(g.cap, sizeof *g.res);
+        for (size_t i = 0; i < c->cap; i++)
+            if (c->ids[i]) {
+                size_t j = ((size_t)c->ids[i] * 2654435761u) & (g.cap - 1);
+                while (g.ids[j])
+                    j = (j + 1) & (g.cap - 1);
+                g.ids[j] = c->ids[i];
+                g.res[j] = c->res[i];
+                g.used++;
+            }
+        free(c->ids);
+        free(c->res);
+        *c = g;
+    }
     size_t j = ((size_t)id * 2654435761u) & (c->cap - 1);
     while (c->ids[j] && c->ids[j] != id)
         j = (j + 1) & (c->cap - 1);
     *fresh = !c->ids[j];
-    c->ids[j] = id;
-    return &c->res[j];
+    if (*fresh) {
+        c->ids[j] = id;
+        c->res[j] = arena_alloc(sizeof(LinRes));
+        c->used++;
+    }
+    return c->res[j];
 }
 
 static Ex *lin_add(Ex *x, Ex *y) { return x ? (y ? ex_add(x, y) : x) : y; }
@@ -856,7 +879,6 @@ static LinRes *lin_split(LinCtx *c, Ex *e)
             }
         if (e->u.sym->kind == SYM_NAME && e->u.sym->def) {
             LinRes *d = lin_split(c, e->u.sym->def);
-            r = lin_slot(c, e->id, &fresh);         /* the table may not move: fixed size */
             if (!d->ok || d->dep) {
                 *r = *d;
                 return r;
@@ -940,12 +962,7 @@ static LinRes *lin_split(LinCtx *c, Ex *e)
 
 int ex_linear_split(Ex *e, int n, Sym **x, Ex **a, Ex **b)
 {
-    LinCtx c = {n, x, NULL, NULL, 0};
-    c.cap = 1;
-    while (c.cap < 4 * (size_t)ex_node_count() + 64)
-        c.cap *= 2;
-    c.ids = xcalloc(c.cap, sizeof *c.ids);
-    c.res = xcalloc(c.cap, sizeof *c.res);
+    LinCtx c = {n, x, NULL, NULL, 0, 0};
     LinRes *r = lin_split(&c, e);
     int ok = r->ok;
     if (ok) {
