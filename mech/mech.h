@@ -101,6 +101,7 @@ int  dyad_express(Dyad *d, Frame *f, Dyad **out);
 char *dyad_to_text(Dyad *d);
 
 /* rotations */
+void mat3_mul(Ex *A[3][3], Ex *B[3][3], Ex *C[3][3]);     /* C = A B (C may be A or B) */
 int  frame_rotation(Frame *b, Frame *a, Ex *out[3][3]);    /* b_a */
 int  frame_orient(Frame *b, Frame *a, Ex *R[3][3], Vec *w);
 int  frame_w(Frame *b, Frame *a, Vec **out);               /* w_b_a> */

@@ -18,19 +18,6 @@ static void elementary(int axis, Ex *q, Ex *C[3][3])
     C[b][a] = ex_neg(s);
 }
 
-static void matmul(Ex *A[3][3], Ex *B[3][3], Ex *C[3][3])
-{
-    Ex *T[3][3];
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) {
-            Ex *s = ex_zero;
-            for (int k = 0; k < 3; k++)
-                if (!ex_is_zero(A[i][k]) && !ex_is_zero(B[k][j]))
-                    s = ex_add(s, ex_mul(A[i][k], B[k][j]));
-            T[i][j] = s;
-        }
-    memcpy(C, T, sizeof T);
-}
 
 static Ex *rate(Ex *q)
 {
@@ -65,7 +52,7 @@ int sequence_rotation(Frame *b, Frame *a, int body, const int axes[3], int n, Ex
     Ex *R[3][3];
     memcpy(R, C[0], sizeof R);
     for (int i = 1; i < n; i++)
-        matmul(C[i], R, R);
+        mat3_mul(C[i], R, R);
     Vec *w = NULL;
     if (with_w) {
         /* w = sum of ang_i' * (axis ax[i] of the frame after rotation i), expressed in b:
@@ -77,7 +64,7 @@ int sequence_rotation(Frame *b, Frame *a, int body, const int axes[3], int n, Ex
                 for (int c = 0; c < 3; c++)
                     M[r][c] = r == c ? ex_one : ex_zero;
             for (int k = i + 1; k < n; k++)
-                matmul(C[k], M, M);
+                mat3_mul(C[k], M, M);
             for (int r = 0; r < 3; r++)
                 if (!ex_is_zero(M[r][ax[i]]))
                     w = vec_add(w, vec_scale(vec_unit(b, r), ex_mul(M[r][ax[i]], rate(ang[i]))));

@@ -143,7 +143,7 @@ static void ident(Ex *R[3][3])
             R[i][j] = i == j ? ex_one : ex_zero;
 }
 
-static void matmul(Ex *A[3][3], Ex *B[3][3], Ex *C[3][3])
+void mat3_mul(Ex *A[3][3], Ex *B[3][3], Ex *C[3][3])
 {
     Ex *T[3][3];
     for (int i = 0; i < 3; i++)
@@ -162,7 +162,7 @@ static void up_to(Frame *f, Frame *to, Ex *out[3][3])
 {
     ident(out);
     for (Frame *x = f; x != to; x = x->parent)
-        matmul(out, x->R, out);
+        mat3_mul(out, x->R, out);
 }
 
 /* the orientation parent: only a frame with a rotation matrix is connected to it */
