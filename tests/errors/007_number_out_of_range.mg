@@ -1,0 +1,1 @@
+Constant a = 1.0E400

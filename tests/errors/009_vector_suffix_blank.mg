@@ -1,0 +1,2 @@
+Constant a
+b = a >

@@ -1,0 +1,2 @@
+Constant x
+y = 2 x

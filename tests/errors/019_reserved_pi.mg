@@ -1,0 +1,1 @@
+Constant pi = 3

@@ -1,0 +1,2 @@
+Constant R
+Constant r

@@ -1,0 +1,2 @@
+Variable x'
+Constant x

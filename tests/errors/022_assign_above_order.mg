@@ -1,0 +1,2 @@
+Variable s'
+s'' = 1

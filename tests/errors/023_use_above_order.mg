@@ -1,0 +1,2 @@
+Variable s'
+y = s''

@@ -1,0 +1,2 @@
+Constant Len = 0.8 m
+x = Len'

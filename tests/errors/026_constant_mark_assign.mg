@@ -1,0 +1,2 @@
+Constant g
+g' = 1

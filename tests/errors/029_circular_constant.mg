@@ -1,0 +1,2 @@
+Constant k
+k = 2*k

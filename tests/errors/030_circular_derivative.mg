@@ -1,0 +1,2 @@
+Variable x'
+x' = x' + 1

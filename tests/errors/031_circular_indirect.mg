@@ -1,0 +1,3 @@
+Variable x''
+x'' = x'
+x' = x''

@@ -1,0 +1,1 @@
+Constant L = 2 meterz

@@ -1,0 +1,1 @@
+Constant w = 3 lb

@@ -1,0 +1,1 @@
+SetUnitSystem slug, ft, s

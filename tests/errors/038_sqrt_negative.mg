@@ -1,0 +1,1 @@
+Constant a = sqrt(-4)

@@ -1,0 +1,1 @@
+Constant a = atan2(1)

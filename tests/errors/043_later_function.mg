@@ -1,0 +1,1 @@
+x = Factorial(3)

@@ -1,0 +1,2 @@
+Variable q
+x = D(q)

@@ -1,0 +1,2 @@
+Variable x
+Solve(x^2 - 4, x)

@@ -1,0 +1,2 @@
+Variable x, y
+Solve(x + y, x, y)

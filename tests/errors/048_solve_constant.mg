@@ -1,0 +1,3 @@
+Constant k
+Variable x
+Solve(k*x - 1, k)

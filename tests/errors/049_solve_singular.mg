@@ -1,0 +1,2 @@
+Variable x, y
+Solve(y - 1, x)

@@ -1,0 +1,2 @@
+Variable x
+Solve(x)

@@ -1,0 +1,1 @@
+Save session.txt

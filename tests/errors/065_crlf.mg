@@ -1,0 +1,2 @@
+Constant a = 1
+y = a + zz

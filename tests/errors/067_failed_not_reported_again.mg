@@ -1,0 +1,4 @@
+x = zz
+y = x + 1
+Variable v
+v = x

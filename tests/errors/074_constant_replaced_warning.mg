@@ -1,0 +1,2 @@
+Constant g = 9.8
+g = 10

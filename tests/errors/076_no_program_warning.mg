@@ -1,0 +1,2 @@
+Variable u''
+Input u = 1, tFinal = 1

@@ -1,0 +1,5 @@
+Variable x'
+x' = -x
+Input x = 1, tFinal = 1
+ODE() decay
+y = 2

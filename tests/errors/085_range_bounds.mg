@@ -1,0 +1,1 @@
+Variable q{3:1}

@@ -1,0 +1,3 @@
+Constant G = mec
+Constant G = 1
+x = G

@@ -1,0 +1,2 @@
+NewtonianFrame N
+NewtonianFrame M

@@ -1,0 +1,2 @@
+Particle Q
+v = Q.GetVelocity(N)

@@ -1,0 +1,4 @@
+NewtonianFrame N
+Point Tip
+RigidFrame R
+R.RotateZ(Tip, 1)

@@ -1,0 +1,5 @@
+NewtonianFrame N
+Particle Bob
+Variable x''
+Bob.Translate(No, x*Nx>)
+K = Bob.GetKineticEnergy()

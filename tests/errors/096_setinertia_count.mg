@@ -1,0 +1,3 @@
+NewtonianFrame N
+RigidBody B
+B.SetInertia(Bcm, 1, 2)

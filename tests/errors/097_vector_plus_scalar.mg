@@ -1,0 +1,2 @@
+NewtonianFrame N
+x = Nx> + 1

@@ -1,0 +1,2 @@
+NewtonianFrame N
+x> = Dt(Nx>)

@@ -1,0 +1,3 @@
+NewtonianFrame N
+RigidBody D
+Point Do

@@ -1,0 +1,3 @@
+NewtonianFrame N
+Particle Bob
+v> = Bob.GetVelocity(N)

@@ -1,0 +1,3 @@
+NewtonianFrame N
+Point Tip
+K = Tip.GetKineticEnergy()

@@ -1,0 +1,5 @@
+NewtonianFrame N
+RigidFrame A
+Variable q
+A.RotateZ(N, q)
+A.RotateX(N, q)

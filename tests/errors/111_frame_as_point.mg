@@ -1,0 +1,3 @@
+NewtonianFrame N
+Particle Q
+Q.Translate(N, Nx>)

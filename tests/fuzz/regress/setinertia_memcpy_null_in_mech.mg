@@ -1,0 +1,3 @@
+NewtonianFrame N
+RigidBody B
+B.SetInertia(Bmc, 1, 2)

@@ -1,0 +1,13 @@
+/* tests/fuzz/sym_reset_diff.c - sym/diff.c with a function that resets its file-scope
+ * state, for the in-process fuzzer (see fuzz_mgc.c). */
+#include "../../sym/diff.c"
+
+void fuzz_reset_diff(void);
+void fuzz_reset_diff(void)
+{
+    memo = NULL;
+    memo_cap = memo_n = 0;
+    generation = 1;
+    deriv_hook = NULL;
+    zero_sym = NULL;
+}
