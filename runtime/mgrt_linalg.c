@@ -4,7 +4,6 @@
  * different units (m*r'' next to m*r^2*theta'') pivot and test singularity
  * on equal terms. */
 #include <math.h>
-#include <string.h>
 
 #include "mgrt.h"
 
@@ -62,15 +61,16 @@ int mgrt_lu_solve(int n, double *A, double *b)
     return 0;
 }
 
-/* Cholesky A = L L^T in place (lower triangle), then the two triangular solves;
- * -1 if a pivot is not positive (A is not positive definite) */
-static int cholesky(int n, double *A, double *b, const double *ref)
+/* Cholesky A = L L^T in place: L overwrites the lower triangle and the diagonal, the
+ * upper triangle keeps A.  Then the two triangular solves.  -1 (b untouched) if a pivot
+ * is not positive against its row's scale: A is not positive definite. */
+static int cholesky(int n, double *A, double *b, const double *scale)
 {
     for (int j = 0; j < n; j++) {
         double d = A[j * n + j];
         for (int k = 0; k < j; k++)
             d -= A[j * n + k] * A[j * n + k];
-        if (!(d > 1e-10 * ref[j]))
+        if (!(d > 1e-10 * scale[j]))
             return -1;
         d = sqrt(d);
         A[j * n + j] = d;
@@ -100,32 +100,31 @@ int mgrt_linear_solve(int n, double *A, double *b, double *ref, int symmetric)
 {
     if (n < 1 || n > MAX_ROWS)
         return -1;
-    double copyA[n <= 64 ? n * n : 1], copyb[n <= 64 ? n : 1];
-    int first = 1;
-    for (int i = 0; i < n; i++) {
-        if (ref[i] > 0)
-            first = 0;
-    }
-    /* the reference scale of each row, from the first call */
-    double cur[MAX_ROWS];
+    double scale[MAX_ROWS], diag[MAX_ROWS];
+    int first = !(ref[0] > 0);
+    /* each row's largest entry; against the first call's, a row that has fallen to
+     * 1e-10 of it makes the matrix singular (a mechanism at a dead point) */
     for (int i = 0; i < n; i++) {
         double s = 0;
         for (int j = 0; j < n; j++)
             if (fabs(A[i * n + j]) > s)
                 s = fabs(A[i * n + j]);
-        cur[i] = s;
         if (first)
-            ref[i] = s;
+            ref[i] = s > 0 ? s : 1;
         if (!(s > 1e-10 * ref[i]) || !isfinite(s))
-            return -1;                          /* the row has degenerated (or is NaN) */
+            return -1;
+        scale[i] = s;
+        diag[i] = A[i * n + i];
     }
-    if (symmetric && n <= 64) {
-        memcpy(copyA, A, (size_t)(n * n) * sizeof *A);
-        memcpy(copyb, b, (size_t)n * sizeof *b);
-        if (cholesky(n, A, b, cur) == 0)
+    if (symmetric) {
+        if (cholesky(n, A, b, scale) == 0)
             return 0;
-        memcpy(A, copyA, (size_t)(n * n) * sizeof *A);
-        memcpy(b, copyb, (size_t)n * sizeof *b);
+        /* not positive definite: the upper triangle still holds A */
+        for (int i = 0; i < n; i++) {
+            A[i * n + i] = diag[i];
+            for (int j = 0; j < i; j++)
+                A[i * n + j] = A[j * n + i];
+        }
     }
     return mgrt_lu_solve(n, A, b);
 }
