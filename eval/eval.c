@@ -521,7 +521,8 @@ static void assign_element(Eval *ev, Stmt *s, Ast *lhs)
     if (i > e->val->rows) {
         Val **el = arena_alloc((size_t)(i + 1) * sizeof *el);
         if (e->val->rows)
-            memcpy(el, e->val->el, (size_t)e->val->rows * sizeof *el);
+            if (e->val->rows)
+                memcpy(el, e->val->el, (size_t)e->val->rows * sizeof *el);
         e->val->el = el;
         e->val->rows = (int)i;
     } else if (e->val->el[i - 1] && s->op == '=')

@@ -61,8 +61,10 @@ Dyad *dyad_add(Dyad *a, Dyad *b)
 {
     int n = a->n + b->n;
     DTerm *t = xmalloc((size_t)(n ? n : 1) * sizeof *t);
-    memcpy(t, a->t, (size_t)a->n * sizeof *t);
-    memcpy(t + a->n, b->t, (size_t)b->n * sizeof *t);
+    if (a->n)
+        memcpy(t, a->t, (size_t)a->n * sizeof *t);
+    if (b->n)
+        memcpy(t + a->n, b->t, (size_t)b->n * sizeof *t);
     return dyad_make(t, n);
 }
 
