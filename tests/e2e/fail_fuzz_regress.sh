@@ -1,19 +1,22 @@
 #!/bin/sh
 # tests/e2e/fail_fuzz_regress.sh - every input that once crashed or hung mgc (tests/fuzz/regress/,
-# found by `make fuzz`) now gets diagnostics or compiles: mgc exits 0 or 1 within 30 s, with no
-# sanitizer report or internal error, and leaves no C file after errors.
+# found by `make fuzz`) now gets diagnostics or compiles: mgc exits 0 or 1 within 30 s (150 s
+# under the sanitizers of `make asan`, which run mgc 3 to 5 times slower), with no sanitizer
+# report or internal error, and leaves no C file after errors.
 set -u
 top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
 mgc=${MGC:-$top/mgc}
 [ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
 fail=0; n=0
+limit=30
+[ -n "${ASAN_OPTIONS:-}" ] && limit=150
 for f in "$top"/tests/fuzz/regress/*; do
     [ -f "$f" ] || continue
     case "$f" in *.txt|*.md) continue;; esac
     n=$((n+1))
     b=$(basename "$f")
     rm -rf work && mkdir work && cp "$f" work/input.mg
-    (cd work && exec timeout 30 "$mgc" --no-build input.mg) >out.txt 2>err.txt
+    (cd work && exec timeout $limit "$mgc" --no-build input.mg) >out.txt 2>err.txt
     rc=$?
     why=""
     if [ $rc -ne 0 ] && [ $rc -ne 1 ]; then why="exit status $rc"
