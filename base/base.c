@@ -163,3 +163,32 @@ uint64_t hash_name(const char *s)
     }
     return h;
 }
+
+int idset_add(IdSet *v, int id)
+{
+    if (2 * (v->n + 1) > v->cap) {
+        IdSet g = {NULL, v->cap ? 2 * v->cap : 64, 0};
+        g.ids = xcalloc(g.cap, sizeof *g.ids);
+        for (size_t i = 0; i < v->cap; i++)
+            if (v->ids[i])
+                idset_add(&g, v->ids[i]);
+        free(v->ids);
+        *v = g;
+    }
+    size_t j = ((size_t)id * 2654435761u) & (v->cap - 1);
+    while (v->ids[j]) {
+        if (v->ids[j] == id)
+            return 0;
+        j = (j + 1) & (v->cap - 1);
+    }
+    v->ids[j] = id;
+    v->n++;
+    return 1;
+}
+
+void idset_free(IdSet *v)
+{
+    free(v->ids);
+    v->ids = NULL;
+    v->cap = v->n = 0;
+}

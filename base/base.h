@@ -40,6 +40,12 @@ void  arena_free_all(void);
 typedef struct PtrVec { void **v; int n, cap; } PtrVec;
 void vec_push(PtrVec *a, void *p);
 
+/* A set of positive ids (expression nodes), to visit a DAG once: idset_add returns 1 when
+ * the id is new.  malloc'ed; idset_free releases it. */
+typedef struct IdSet { int *ids; size_t cap, n; } IdSet;
+int  idset_add(IdSet *s, int id);
+void idset_free(IdSet *s);
+
 int  name_eq(const char *a, const char *b);      /* case-insensitive equality */
 uint64_t hash_bytes(const void *p, size_t n, uint64_t h);
 uint64_t hash_name(const char *s);               /* case-insensitive */

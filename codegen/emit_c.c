@@ -79,7 +79,7 @@ static const char *c_id(Sym *s, void *ctx)
 
 /* ---- which symbols an expression uses (through assigned names) ---- */
 
-typedef struct Uses { Sym **v; int n, cap; int sign; } Uses;
+typedef struct Uses { Sym **v; int n, cap; int sign; IdSet seen; } Uses;
 
 static int uses_has(Uses *u, Sym *s)
 {
@@ -102,6 +102,8 @@ static void uses_add(Uses *u, Sym *s)
 
 static void scan(Uses *u, Ex *e)
 {
+    if (e->kind != EX_NUM && !idset_add(&u->seen, e->id))
+        return;                     /* a shared node is visited once */
     switch (e->kind) {
     case EX_NUM: return;
     case EX_SYM:
@@ -293,6 +295,7 @@ static void emit_solve(Gen *g)
     cse_free(cs);
     free(roots);
     free(u.v);
+    idset_free(&u.seen);
 }
 
 /* symbols read straight from c[] and y[] (for the Input values computed at start) */
@@ -391,6 +394,7 @@ static void emit_rhs(Gen *g)
     cse_free(cs);
     free(roots);
     free(u.v);
+    idset_free(&u.seen);
 }
 
 /* the Jacobian d dy_i / d y_j of an explicit system, symbolically (for --method bdf) */
@@ -427,6 +431,7 @@ static int emit_jac(Gen *g)
     free(J);
     free(at);
     free(u.v);
+    idset_free(&u.seen);
     return 1;
 }
 
@@ -466,6 +471,7 @@ static void emit_output(Gen *g)
     cse_free(cs);
     free(roots);
     free(u.v);
+    idset_free(&u.seen);
 }
 
 static void emit_derive(Gen *g)
@@ -501,6 +507,7 @@ static void emit_derive(Gen *g)
     }
     fprintf(f, "    return 0;\n}\n\n");
     free(u.v);
+    idset_free(&u.seen);
 }
 
 /* the C prefix of the embedding API: the program name with other characters as '_' */
@@ -710,6 +717,7 @@ void cg_emit(FILE *f, const Model *m, int no_main)
         fprintf(f, "const mgrt_model *%s_model(void)\n{\n    return &model;\n}\n", p);
     }
     free(all.v);
+    idset_free(&all.seen);
     free(g.nm.syms);
     free(g.nm.ids);
 }

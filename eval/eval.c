@@ -169,7 +169,8 @@ static const char *marks_name(Ent *e, int k)
 
 static void respond(Eval *ev, const char *name, Ex *value)
 {
-    tr_response(ev, name, ex_to_text(value));
+    if (ev->want_tr)            /* no text for a transcript nobody reads */
+        tr_response(ev, name, ex_to_text(value));
 }
 
 /* ---- declarations ---- */
@@ -759,33 +760,9 @@ static Ex *over(Ex *num, Ex *den)
 
 /* Does e mention one of the unknowns (through assigned names too)?  One pass over the
  * DAG with a visited set, instead of n derivatives per coefficient. */
-typedef struct Seen { int *ids; size_t cap, n; } Seen;
-
-static int seen_add(Seen *v, int id)
+static int mentions(Ex *e, const ZeroSet *z, IdSet *seen)
 {
-    if (2 * (v->n + 1) > v->cap) {
-        Seen g = {NULL, v->cap ? 2 * v->cap : 64, 0};
-        g.ids = xcalloc(g.cap, sizeof *g.ids);
-        for (size_t i = 0; i < v->cap; i++)
-            if (v->ids[i])
-                seen_add(&g, v->ids[i]);
-        free(v->ids);
-        *v = g;
-    }
-    size_t j = ((size_t)id * 2654435761u) & (v->cap - 1);
-    while (v->ids[j]) {
-        if (v->ids[j] == id)
-            return 0;
-        j = (j + 1) & (v->cap - 1);
-    }
-    v->ids[j] = id;
-    v->n++;
-    return 1;
-}
-
-static int mentions(Ex *e, const ZeroSet *z, Seen *seen)
-{
-    if (e->kind == EX_NUM || !seen_add(seen, e->id))
+    if (e->kind == EX_NUM || !idset_add(seen, e->id))
         return 0;
     switch (e->kind) {
     case EX_NUM: return 0;
@@ -829,9 +806,9 @@ static int linear_system(Ex **eqs, Loc *locs, int n, Unknown *u, Ex **A, Ex **b)
         }
         for (int j = 0; j < n; j++) {
             Ex *a = ex_diff(eqs[i], u[j].sym);
-            Seen seen = {0};
+            IdSet seen = {0};
             int dep = mentions(a, &z, &seen);
-            free(seen.ids);
+            idset_free(&seen);
             for (int k = 0; dep && k < n; k++) {
                 Ex *dd = ex_diff(a, u[k].sym);
                 if (!ex_is_zero(dd) && !expr_is_zero_numeric(dd, 3)) {
@@ -1274,7 +1251,10 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     ex_init();
     ex_set_deriv_hook(deriv_hook);
     dims_reset(opt->units);
-    mech = NULL;                /* a new model: mech_init on first use */
+    mech = NULL;
+    ev.want_tr = opt->echo;
+    for (int i = 0; i < prog->nstmts; i++)
+        ev.want_tr |= prog->stmts[i]->kind == ST_SAVE;                /* a new model: mech_init on first use */
     for (int i = 0; i < prog->nstmts && !diag_too_many(); i++) {
         Stmt *s = prog->stmts[i];
         tr_echo_through(&ev, s->line);

@@ -85,6 +85,7 @@ typedef struct Eval {
     int echoed_line;            /* last physical line echoed */
     int pending_blank;          /* the last echoed line has responses */
     int silent;                 /* the current statement ends with ';' */
+    int want_tr;                /* the transcript is printed (--echo) or saved (Save) */
     Stmt *cur;
     /* generalized speeds and coordinates */
     PtrVec speeds;              /* Sym* */

@@ -141,12 +141,14 @@ static int nargs_is(Ast *call, int lo, int hi, const char *usage, LowerCtx *lc)
 
 static void respond_vec(Eval *ev, const char *name, Vec *v)
 {
-    tr_response(ev, name, vec_to_text(v));
+    if (ev->want_tr)
+        tr_response(ev, name, vec_to_text(v));
 }
 
 static void respond_ex(Eval *ev, const char *name, Ex *e)
 {
-    tr_response(ev, name, ex_to_text(e));
+    if (ev->want_tr)
+        tr_response(ev, name, ex_to_text(e));
 }
 
 /* ---- declarations ---- */
@@ -485,6 +487,8 @@ static int parse_sequence(const char *s, int *body, int axes[3])
 
 static void respond_rotation(Eval *ev, Frame *b, Frame *a, int seq)
 {
+    if (!ev->want_tr)
+        return;
     Ex *R[3][3];
     frame_rotation(b, a, R);
     if (seq) {
@@ -700,6 +704,8 @@ static Frame *shared_frame(Point *p, Point *o)
 
 static void respond_point(Eval *ev, Point *p, Point *from, int pos, int vel, int acc)
 {
+    if (!ev->want_tr)
+        return;
     Vec *v;
     if (pos && from && point_position(p, from, &v))
         respond_vec(ev, arena_printf("p_%s_%s>", from->name, p->name), v);

@@ -15,6 +15,7 @@ typedef struct Build {
     PtrVec inits;           /* Init* */
     PtrVec names;           /* Ent* of assigned quantities used, dependency order */
     PtrVec consts;          /* Ent* of constants used */
+    IdSet seen;             /* nodes collect() has visited */
 } Build;
 
 static int lowest_defined(Ent *e)
@@ -197,6 +198,8 @@ static void use_sym(Build *b, Sym *s)
 
 static void collect(Build *b, Ex *e)
 {
+    if (e->kind != EX_NUM && !idset_add(&b->seen, e->id))
+        return;                     /* a shared node is visited once */
     switch (e->kind) {
     case EX_NUM: return;
     case EX_SYM: use_sym(b, e->u.sym); return;
@@ -320,7 +323,7 @@ static const char *program_name(Eval *ev, Stmt *ode, const char *out_name, int *
 
 Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
 {
-    Build b = {ev, NULL, {0}, {0}, {0}};
+    Build b = {ev, NULL, {0}, {0}, {0}, {0}};
     Model *m = arena_alloc(sizeof *m);
     b.m = m;
     m->absError = 1.0E-8;
@@ -485,6 +488,7 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
             m->states[i].dim = arena_strdup(udim_str(d, buf, sizeof buf));
         }
     }
+    idset_free(&b.seen);
     return m->name ? m : NULL;
 }
 

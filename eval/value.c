@@ -95,7 +95,8 @@ char *val_text(Val *v)
 
 void ev_respond(Eval *ev, const char *name, Val *v)
 {
-    tr_response(ev, name, val_text(v));
+    if (ev->want_tr)
+        tr_response(ev, name, val_text(v));
 }
 
 /* the current definitions applied to a stored value */
