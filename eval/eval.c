@@ -3,6 +3,7 @@
 #include "eval_int.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -825,6 +826,28 @@ static int linear_system(Ex **eqs, Loc *locs, int n, Unknown *u, Ex **A, Ex **b)
     return 1;
 }
 
+/* A pivot for the symbolic elimination: not identically zero.  It is evaluated at random
+ * values of its symbols (in [0.5, 1.5]); a deep eliminated expression carries a large
+ * rounding estimate, so a plain value well away from zero is the test here. */
+static double pivot_value(Sym *s, void *ctx)
+{
+    uint64_t h = (uint64_t)s->id * 0x9e3779b97f4a7c15ull ^ (uint64_t)(intptr_t)ctx * 0xbf58476d1ce4e5b9ull;
+    h ^= h >> 31;
+    h *= 0x94d049bb133111ebull;
+    h ^= h >> 29;
+    return 0.5 + (double)(h >> 11) / 9007199254740992.0;
+}
+
+static int pivot_nonzero(Ex *e)
+{
+    for (intptr_t k = 1; k <= 3; k++) {
+        double v = ex_eval(e, pivot_value, (void *)k);
+        if (isfinite(v) && fabs(v) > 1e-9)
+            return 1;
+    }
+    return !expr_is_zero_numeric(e, 2);
+}
+
 /* the determinant of an n x n matrix, n <= 3, by cofactors */
 static Ex *det3(Ex **M, int n)
 {
@@ -876,7 +899,7 @@ static Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc 
     for (int c = 0; c < n; c++) {
         int p = -1;
         for (int r = c; r < n; r++)
-            if (!ex_is_zero(A[r * n + c]) && !expr_is_zero_numeric(A[r * n + c], 2)) {
+            if (!ex_is_zero(A[r * n + c]) && pivot_nonzero(A[r * n + c])) {
                 p = r;
                 break;
             }
