@@ -1,0 +1,247 @@
+/* bench/harness.c - times and checks the right-hand side of a C file that mgc generated.
+ *
+ * The generated NAME.c is #included, with its main() renamed, so that its static
+ * model_rhs, model_consts[] and model are reachable:
+ *
+ *   cc -O2 -std=c11 -D_DEFAULT_SOURCE -Iruntime -Ibench -DMODEL_C='"NAME.c"' [-DWITH_ABA] \
+ *      bench/harness.c [bench/aba_pendcart.c] build/libmgrt.a -lsundials_cvode -lsundials_nvecserial -lm
+ *
+ *   harness check [K]       (WITH_ABA) K random states (default 1000): mgc's dy against the
+ *                           articulated-body dy; prints the largest difference relative to
+ *                           max(1, |dy|) and exits 1 when it exceeds 1e-10
+ *   harness time [EVALS]    ns per right-hand side: median of 31 batches, EVALS evaluations
+ *                           in all (default 1e5) after a warm-up, cycling over 256 random
+ *                           states; "mgc_ns=..." and, WITH_ABA, "aba_ns=... ratio=..." (the
+ *                           two alternate batch by batch; ratio is the median of the
+ *                           batch ratios)
+ *   harness run-mgc ARGS    the generated program itself (mgrt_main with its model)
+ *   harness run-aba ARGS    (WITH_ABA) the same program with the articulated-body rhs, so
+ *                           CVODE, tolerances and output files are identical
+ *
+ * The state vector must be x, q1..qn, x', q1'..qn' (pendcart) for the ABA modes; the
+ * harness checks the names in model_states[] and the constants mc, m, L, g. */
+#define main mgc_generated_main
+#include MODEL_C
+#undef main
+
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#ifdef WITH_ABA
+#include "aba_pendcart.h"
+#endif
+
+enum { NSTATES = 256, BATCHES = 31 };
+
+static uint64_t rng = 0x9e3779b97f4a7c15ull;
+static double urand(double lo, double hi)
+{
+    rng ^= rng << 13;
+    rng ^= rng >> 7;
+    rng ^= rng << 17;
+    return lo + (hi - lo) * (double)(rng >> 11) / 9007199254740992.0;
+}
+
+static double now_ns(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e9 + (double)t.tv_nsec;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double *consts_array(void)
+{
+    int nc = model.nconst, nd = model.nderived;
+    double *c = calloc((size_t)(nc + nd + 1), sizeof *c);
+    for (int i = 0; i < nc; i++)
+        c[i] = model.consts[i].value;
+    if (model.derive && model.derive(c) < 0) {
+        fprintf(stderr, "harness: derive failed\n");
+        exit(2);
+    }
+    return c;
+}
+
+/* a random state: positions in [-pi, pi] (x in [-1, 1]), rates in [-2, 2] */
+static void random_state(double *y)
+{
+    int ns = model.nstate;
+    for (int i = 0; i < ns; i++) {
+        const char *nm = model.states[i].name;
+        int rate = strchr(nm, '\'') != NULL;
+        if (strcmp(nm, "x") == 0)
+            y[i] = urand(-1, 1);
+        else
+            y[i] = rate ? urand(-2, 2) : urand(-M_PI, M_PI);
+    }
+}
+
+#ifdef WITH_ABA
+static double const_value(const char *name)
+{
+    for (int i = 0; i < model.nconst; i++)
+        if (strcmp(model.consts[i].name, name) == 0)
+            return model.consts[i].value;
+    fprintf(stderr, "harness: the model has no constant '%s'\n", name);
+    exit(2);
+}
+
+static int n_links;
+static AbaParams aba_par;
+
+static void aba_setup(void)
+{
+    int ns = model.nstate;
+    if (ns < 4 || ns % 2) {
+        fprintf(stderr, "harness: %d states is not a pendulum on a cart\n", ns);
+        exit(2);
+    }
+    n_links = ns / 2 - 1;
+    for (int i = 0; i < ns; i++) {
+        char want[32];
+        int k = i % (n_links + 1);
+        if (k == 0)
+            snprintf(want, sizeof want, "x%s", i ? "'" : "");
+        else
+            snprintf(want, sizeof want, "q%d%s", k, i > n_links ? "'" : "");
+        if (strcmp(model.states[i].name, want) != 0) {
+            fprintf(stderr, "harness: state %d is '%s', expected '%s'\n", i, model.states[i].name, want);
+            exit(2);
+        }
+    }
+    aba_par.mc = const_value("mc");
+    aba_par.m = const_value("m");
+    aba_par.L = const_value("L");
+    aba_par.g = const_value("g");
+}
+
+/* with the constants --set may have changed: c[] is in model_consts order */
+static int aba_rhs(double t, const double *y, double *dy, const double *c)
+{
+    (void)t;
+    AbaParams p = {c[0], c[1], c[2], c[3]};
+    return aba_pendcart(n_links, &p, y, dy);
+}
+#endif
+
+typedef int (*RhsFn)(double, const double *, double *, const double *);
+
+static volatile double sink;
+
+/* ns per call of f over `per` calls, cycling through the random states */
+static double time_batch(RhsFn f, double **Y, const double *c, double *dy, long per)
+{
+    int ns = model.nstate;
+    double acc = 0, s = now_ns();
+    for (long k = 0; k < per; k++) {
+        f(0, Y[k % NSTATES], dy, c);
+        acc += dy[ns - 1];
+    }
+    double t = (now_ns() - s) / (double)per;
+    sink += acc;
+    return t;
+}
+
+static void warm_up(RhsFn f, double **Y, const double *c, double *dy)
+{
+    double t0 = now_ns();
+    for (long k = 0; k < 1000 || now_ns() - t0 < 2e7; k++)
+        f(0, Y[k % NSTATES], dy, c);
+}
+
+int main(int argc, char **argv)
+{
+    const char *mode = argc > 1 ? argv[1] : "";
+    int ns = model.nstate;
+
+    if (strcmp(mode, "run-mgc") == 0)
+        return mgrt_main(argc - 1, argv + 1, &model);
+#ifdef WITH_ABA
+    aba_setup();
+    if (strcmp(mode, "run-aba") == 0) {
+        mgrt_model m = model;
+        m.rhs = aba_rhs;
+        return mgrt_main(argc - 1, argv + 1, &m);
+    }
+#endif
+
+    double *c = consts_array();
+    double **Y = malloc(NSTATES * sizeof *Y);
+    for (int k = 0; k < NSTATES; k++) {
+        Y[k] = malloc((size_t)ns * sizeof **Y);
+        random_state(Y[k]);
+    }
+
+    if (strcmp(mode, "time") == 0) {
+        /* BATCHES batches of each, mgc's and (WITH_ABA) the articulated body's taken in
+         * turn, so that both see the same machine load; medians, and the median of the
+         * batch-by-batch ratios */
+        long evals = argc > 2 ? atol(argv[2]) : 100000, per = evals / BATCHES + 1;
+        double tm[BATCHES], ta[BATCHES], ratio[BATCHES];
+        double *dy = calloc((size_t)ns, sizeof *dy);
+        warm_up(model_rhs, Y, c, dy);
+#ifdef WITH_ABA
+        warm_up(aba_rhs, Y, c, dy);
+#endif
+        for (int b = 0; b < BATCHES; b++) {
+            tm[b] = time_batch(model_rhs, Y, c, dy, per);
+#ifdef WITH_ABA
+            ta[b] = time_batch(aba_rhs, Y, c, dy, per);
+            ratio[b] = tm[b] / ta[b];
+#else
+            ta[b] = ratio[b] = 0;
+#endif
+        }
+        qsort(tm, BATCHES, sizeof *tm, cmp_double);
+        qsort(ta, BATCHES, sizeof *ta, cmp_double);
+        qsort(ratio, BATCHES, sizeof *ratio, cmp_double);
+        printf("mgc_ns=%.1f", tm[BATCHES / 2]);
+#ifdef WITH_ABA
+        printf(" aba_ns=%.1f ratio=%.3f", ta[BATCHES / 2], ratio[BATCHES / 2]);
+#endif
+        printf(" evals=%ld\n", per * BATCHES);
+        free(dy);
+        return 0;
+    }
+#ifdef WITH_ABA
+    if (strcmp(mode, "check") == 0) {
+        int K = argc > 2 ? atoi(argv[2]) : 1000;
+        double *y = malloc((size_t)ns * sizeof *y), *d1 = malloc((size_t)ns * sizeof *d1),
+               *d2 = malloc((size_t)ns * sizeof *d2), worst = 0;
+        int worst_i = -1;
+        for (int k = 0; k < K; k++) {
+            random_state(y);
+            if (model_rhs(0, y, d1, c) != 0 || aba_rhs(0, y, d2, c) != 0) {
+                fprintf(stderr, "harness: rhs failed at state %d\n", k);
+                return 1;
+            }
+            double big = 1;
+            for (int i = 0; i < ns; i++)
+                if (fabs(d2[i]) > big)
+                    big = fabs(d2[i]);
+            for (int i = 0; i < ns; i++) {
+                double e = fabs(d1[i] - d2[i]) / big;
+                if (!(e <= worst)) {
+                    worst = e;
+                    worst_i = i;
+                }
+            }
+        }
+        printf("maxerr=%.2e states=%d worst=%s %s\n", worst, K,
+               worst_i >= 0 ? model.states[worst_i].name : "-", worst <= 1e-10 ? "ok" : "FAIL");
+        return worst <= 1e-10 ? 0 : 1;
+    }
+#endif
+    fprintf(stderr, "usage: harness check [K] | time [EVALS] | run-mgc ARGS | run-aba ARGS\n");
+    return 2;
+}
