@@ -23,6 +23,8 @@ mgc=${MGC:-$top/mgc}
 [ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
 pat='^[^ ]+:[0-9]+:[0-9]+: (error|warning|note): '
 export LC_ALL=C
+# a hang is a failure too (language.md 0.12), not a stuck test suite
+limit=""; command -v timeout >/dev/null 2>&1 && limit="timeout 120"
 n=0; pass=0; fail=0; known=0
 mkdir -p work
 for mg in "$top"/tests/errors/*.mg; do
@@ -41,7 +43,7 @@ for mg in "$top"/tests/errors/*.mg; do
         d="work/$b"
         rm -rf "$d" && mkdir -p "$d" && cp "$mg" "$d/"
         # shellcheck disable=SC2086
-        (cd "$d" && exec "$mgc" $args "$b.mg") >"work/$b.out" 2>"work/$b.err"
+        (cd "$d" && exec $limit "$mgc" $args "$b.mg") >"work/$b.out" 2>"work/$b.err"
         rc=$?
         grep -aE "$pat" "work/$b.err" >"work/$b.diag"
         grep -v '^#' "$exp" >"work/$b.want"

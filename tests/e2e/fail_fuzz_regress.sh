@@ -1,8 +1,8 @@
 #!/bin/sh
-# tests/e2e/fail_fuzz_regress.sh - every input that once crashed or hung mgc (tests/fuzz/regress/,
-# found by `make fuzz`) now gets diagnostics or compiles: mgc exits 0 or 1 within 30 s (150 s
-# under the sanitizers of `make asan`, which run mgc 3 to 5 times slower), with no sanitizer
-# report or internal error, and leaves no C file after errors.
+# tests/e2e/fail_fuzz_regress.sh - every input that once crashed or hung mgc (tests/fuzz/regress/
+# and tests/fuzz/slow/, found by `make fuzz` or by hand) now gets diagnostics or compiles: mgc exits
+# 0 or 1 within 30 s (150 s under the sanitizers of `make asan`, which run mgc 3 to 5 times
+# slower), with no sanitizer report or internal error, and leaves no C file after errors.
 set -u
 top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
 mgc=${MGC:-$top/mgc}
@@ -10,7 +10,7 @@ mgc=${MGC:-$top/mgc}
 fail=0; n=0
 limit=30
 [ -n "${ASAN_OPTIONS:-}" ] && limit=150
-for f in "$top"/tests/fuzz/regress/*; do
+for f in "$top"/tests/fuzz/regress/* "$top"/tests/fuzz/slow/*; do
     [ -f "$f" ] || continue
     case "$f" in *.txt|*.md) continue;; esac
     n=$((n+1))

@@ -5,6 +5,7 @@
 void fuzz_reset_diff(void);
 void fuzz_reset_diff(void)
 {
+    free(memo);                 /* diff.c owns its memo (malloc'ed, not in the arena) */
     memo = NULL;
     memo_cap = memo_n = 0;
     generation = 1;
