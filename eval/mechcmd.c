@@ -78,56 +78,44 @@ static Val *arg(Eval *ev, Ast *a, LowerCtx *lc)
     return ev_value(ev, a, lc);
 }
 
-static Vec *arg_vec(Eval *ev, Ast *a, const char *cmd, LowerCtx *lc)
+/* an argument of the given kind; cmd names the command in the message for a scalar or a
+ * vector of the wrong kind, objects are named by what they are */
+static Val *arg_of(Eval *ev, Ast *a, VKind want, const char *cmd, LowerCtx *lc)
 {
     Val *v = arg(ev, a, lc);
-    if (!v)
-        return NULL;
-    if (v->kind != V_VECTOR) {
-        diag_error(a->loc, "%s expects a vector, got %s", cmd, val_kind_name(v->kind));
-        lc->failed = 1;
-        return NULL;
-    }
-    return v->v;
+    if (!v || v->kind == want)
+        return v;
+    if (want == V_FRAME || want == V_POINT)
+        diag_error(a->loc, "'%s' is %s; a %s is expected here", val_name(v, a), object_desc(v),
+                   want == V_FRAME ? "frame" : "point");
+    else
+        diag_error(a->loc, "%s expects %s, got %s", cmd, val_kind_name(want), val_kind_name(v->kind));
+    lc->failed = 1;
+    return NULL;
+}
+
+static Vec *arg_vec(Eval *ev, Ast *a, const char *cmd, LowerCtx *lc)
+{
+    Val *v = arg_of(ev, a, V_VECTOR, cmd, lc);
+    return v ? v->v : NULL;
 }
 
 static Ex *arg_scalar(Eval *ev, Ast *a, const char *cmd, LowerCtx *lc)
 {
-    Val *v = arg(ev, a, lc);
-    if (!v)
-        return NULL;
-    if (v->kind != V_SCALAR) {
-        diag_error(a->loc, "%s expects a scalar, got %s", cmd, val_kind_name(v->kind));
-        lc->failed = 1;
-        return NULL;
-    }
-    return v->s;
+    Val *v = arg_of(ev, a, V_SCALAR, cmd, lc);
+    return v ? v->s : NULL;
 }
 
 static Frame *arg_frame(Eval *ev, Ast *a, LowerCtx *lc)
 {
-    Val *v = arg(ev, a, lc);
-    if (!v)
-        return NULL;
-    if (v->kind != V_FRAME) {
-        diag_error(a->loc, "'%s' is %s; a frame is expected here", val_name(v, a), object_desc(v));
-        lc->failed = 1;
-        return NULL;
-    }
-    return v->f;
+    Val *v = arg_of(ev, a, V_FRAME, NULL, lc);
+    return v ? v->f : NULL;
 }
 
 static Point *arg_point(Eval *ev, Ast *a, LowerCtx *lc)
 {
-    Val *v = arg(ev, a, lc);
-    if (!v)
-        return NULL;
-    if (v->kind != V_POINT) {
-        diag_error(a->loc, "'%s' is %s; a point is expected here", val_name(v, a), object_desc(v));
-        lc->failed = 1;
-        return NULL;
-    }
-    return v->p;
+    Val *v = arg_of(ev, a, V_POINT, NULL, lc);
+    return v ? v->p : NULL;
 }
 
 static int nargs_is(Ast *call, int lo, int hi, const char *usage, LowerCtx *lc)
