@@ -102,6 +102,26 @@ int mgrt_linear_solve(int n, double *A, double *b, double *ref, int symmetric)
         return -1;
     double scale[MAX_ROWS], diag[MAX_ROWS];
     int first = !(ref[0] > 0);
+    if (symmetric) {
+        /* a mass matrix: its diagonal bounds every entry (|a_ij| <= sqrt(a_ii a_jj)), so the
+         * diagonal is the scale, and Cholesky goes first */
+        int ok = 1;
+        for (int i = 0; i < n && ok; i++) {
+            diag[i] = scale[i] = A[i * n + i];
+            if (first)
+                ref[i] = diag[i] > 0 ? diag[i] : 1;
+            ok = diag[i] > 1e-10 * ref[i] && isfinite(diag[i]);
+        }
+        if (ok && cholesky(n, A, b, scale) == 0)
+            return 0;
+        if (ok)                         /* not positive definite: the upper triangle holds A */
+            for (int i = 0; i < n; i++) {
+                A[i * n + i] = diag[i];
+                for (int j = 0; j < i; j++)
+                    A[i * n + j] = A[j * n + i];
+            }
+        first = 0;
+    }
     /* each row's largest entry; against the first call's, a row that has fallen to
      * 1e-10 of it makes the matrix singular (a mechanism at a dead point) */
     for (int i = 0; i < n; i++) {
@@ -113,18 +133,6 @@ int mgrt_linear_solve(int n, double *A, double *b, double *ref, int symmetric)
             ref[i] = s > 0 ? s : 1;
         if (!(s > 1e-10 * ref[i]) || !isfinite(s))
             return -1;
-        scale[i] = s;
-        diag[i] = A[i * n + i];
-    }
-    if (symmetric) {
-        if (cholesky(n, A, b, scale) == 0)
-            return 0;
-        /* not positive definite: the upper triangle still holds A */
-        for (int i = 0; i < n; i++) {
-            A[i * n + i] = diag[i];
-            for (int j = 0; j < i; j++)
-                A[i * n + j] = A[j * n + i];
-        }
     }
     return mgrt_lu_solve(n, A, b);
 }
