@@ -1522,6 +1522,16 @@ Val *ev_mech_call(Eval *ev, Ast *a, LowerCtx *lc, int stmt, int *handled)
 
 /* ---- methods ---- */
 
+/* a getter's vector, or its magnitude (GetSpeed, GetAngularSpeed) */
+static Val *vector_or_size(Vec *v, int size)
+{
+    if (!size)
+        return val_vector(v);
+    Ex *s;
+    vec_magnitude(v, &s);
+    return val_scalar(s);
+}
+
 static Val *receiver(Eval *ev, Ast *r, LowerCtx *lc)
 {
     Val *v = ev_value(ev, r, lc);
@@ -1607,14 +1617,7 @@ Val *ev_method(Eval *ev, Ast *a, LowerCtx *lc, int stmt)
                 return mv;
             }
             int ok = name_eq(m, "GetAngularAcceleration") ? frame_alf(b, f, &v) : frame_w(b, f, &v);
-            if (!ok)
-                return fail_at(a->loc, lc);
-            if (name_eq(m, "GetAngularSpeed")) {
-                Ex *s;
-                vec_magnitude(v, &s);
-                return val_scalar(s);
-            }
-            return val_vector(v);
+            return ok ? vector_or_size(v, name_eq(m, "GetAngularSpeed")) : fail_at(a->loc, lc);
         }
         if (name_eq(m, "AddTorque")) {
             add_torque_cmd(ev, r, a, lc);
@@ -1690,14 +1693,7 @@ Val *ev_method(Eval *ev, Ast *a, LowerCtx *lc, int stmt)
             if (!f)
                 return NULL;
             int ok = name_eq(m, "GetAcceleration") ? point_acceleration(p, f, &v) : point_velocity(p, f, &v);
-            if (!ok)
-                return fail_at(a->loc, lc);
-            if (name_eq(m, "GetSpeed")) {
-                Ex *s;
-                vec_magnitude(v, &s);
-                return val_scalar(s);
-            }
-            return val_vector(v);
+            return ok ? vector_or_size(v, name_eq(m, "GetSpeed")) : fail_at(a->loc, lc);
         }
         if (name_eq(m, "GetPartialVelocity")) {
             if (!nargs_is(a, 1, 2, "a frame and a speed", lc))
