@@ -15,7 +15,10 @@
 # libmgrt: for n unknowns about n^3/3 + 2n^2 floating-point operations when the C calls
 # mgrt_linear_solve(n, ..., 1) (a symmetric mass matrix: Cholesky), else 2n^3/3 + 2n^2
 # (LU with pivoting; plus about n^2 comparisons and divisions for the pivot search);
-# lu= prints that estimate (0 when there is no numeric solve).
+# lu= prints that estimate (0 when there is no numeric solve).  When the C factors a
+# symmetric matrix itself (the unrolled L D L^T, up to 16 unknowns), its operations are in
+# the count and lu= is 0: the fallback after the label mg_general (mgrt_linear_solve, only
+# for a matrix that is not positive definite) is not counted.
 # Straight-line code only: a loop body is counted once.
 function count(s,   i, j, c, prev, nxt, ops, word) {
     ops = 0; ncalls = 0; prev = "("
@@ -70,7 +73,9 @@ infn {
     # declarations: "double mg_A[441], mg_b[21];" has no arithmetic
     if (line ~ /^[ \t]*double [A-Za-z_0-9\[\], ]*;[ \t]*$/) line = ""
     if (line ~ /^[ \t]*\(void\)/) line = ""
-    if (match($0, /mgrt_(lu|linear)_solve\([0-9]+/)) {
+    if (line ~ /^mg_general:/) fallback = 1
+    if (fallback) line = ""
+    if (!fallback && match($0, /mgrt_(lu|linear)_solve\([0-9]+/)) {
         t = substr($0, RSTART, RLENGTH)
         sub(/^[a-z_]*\(/, "", t)
         nlu = t + 0
@@ -82,7 +87,7 @@ infn {
         if (ch == "}") depth--
     }
     body = body "\n" line
-    if (started && depth == 0) infn = 0
+    if (started && depth == 0) { infn = 0; fallback = 0 }
 }
 END {
     total = count(body)

@@ -251,6 +251,104 @@ static void prologue(Gen *g, Uses *u, int with_states, Cse *cs)
     }
 }
 
+/* A symmetric coefficient matrix of up to LDL_UNROLL_MAX unknowns (a mass matrix) is
+ * factored in the C itself: A = L D L^T, unrolled, entries that are zero in the
+ * expressions (and the fill-in they imply) skipped.  It is the Cholesky factorization
+ * mgrt_linear_solve would do, without its loops, copies and pivot search, and it takes
+ * the same decisions: the first call records each diagonal entry as its row's scale,
+ * and a diagonal entry that falls to 1e-10 of it, a pivot d_i not above 1e-10 of A_ii,
+ * or a non-finite diagonal leaves A and b (untouched) to mgrt_linear_solve, which
+ * pivots or reports the matrix singular.  Above the limit the straight-line code grows
+ * as n^3/6 lines and the compile time with it, so the loops of libmgrt take over. */
+enum { LDL_UNROLL_MAX = 16 };
+
+static void emit_ldlt(Gen *g, int n)
+{
+    FILE *f = g->f;
+    const Model *m = g->m;
+    /* nz[i*n+j], j <= i: w_ij = l_ij * d_j (and l_ij) may be nonzero */
+    char *nz = xcalloc((size_t)(n * n), 1);
+    char *bz = xcalloc((size_t)n, 1);
+    fprintf(f, "    /* A = L D L^T (A is symmetric; its lower triangle, unrolled): row i has\n"
+               "     * w_ij = A_ij - sum_k<j w_ik l_jk, l_ij = w_ij / d_j, d_i = A_ii - sum_k<i w_ik l_ik;\n"
+               "     * then L u = b, x = L^-T (u / d).  Anything doubtful goes to mgrt_linear_solve. */\n");
+    fprintf(f, "    if (!(mg_ref[0] > 0))\n        for (int i = 0; i < %d; i++)\n"
+               "            mg_ref[i] = mg_A[i * %d] > 0 ? mg_A[i * %d] : 1;\n", n, n + 1, n + 1);
+    for (int i = 0; i < n; i++) {
+        for (int j = 0; j <= i; j++) {
+            int any = !ex_is_zero(m->imp_A[i * n + j]);
+            for (int k = 0; k < j && !any; k++)
+                any = nz[i * n + k] && nz[j * n + k];
+            nz[i * n + j] = (char)any;
+            if (j == i || !any)
+                continue;
+            fprintf(f, "    const double mg_w%d_%d = ", i, j);
+            int first = 1;
+            if (!ex_is_zero(m->imp_A[i * n + j])) {
+                fprintf(f, "mg_A[%d]", i * n + j);
+                first = 0;
+            }
+            for (int k = 0; k < j; k++)
+                if (nz[i * n + k] && nz[j * n + k]) {
+                    fprintf(f, "%smg_w%d_%d*mg_l%d_%d", first ? "-" : " - ", i, k, j, k);
+                    first = 0;
+                }
+            fprintf(f, ";\n    const double mg_l%d_%d = mg_w%d_%d*mg_r%d;\n", i, j, i, j, j);
+        }
+        fprintf(f, "    const double mg_d%d = mg_A[%d]", i, i * n + i);
+        for (int k = 0; k < i; k++)
+            if (nz[i * n + k])
+                fprintf(f, " - mg_w%d_%d*mg_l%d_%d", i, k, i, k);
+        fprintf(f, ";\n    if (!(mg_A[%d] > 1e-10*mg_ref[%d]) || !isfinite(mg_A[%d]) || !(mg_d%d > 1e-10*mg_A[%d]))\n"
+                   "        goto mg_general;\n", i * n + i, i, i * n + i, i, i * n + i);
+        fprintf(f, "    const double mg_r%d = 1/mg_d%d;\n", i, i);
+    }
+    for (int i = 0; i < n; i++) {
+        int any = !ex_is_zero(m->imp_b[i]);
+        for (int k = 0; k < i && !any; k++)
+            any = nz[i * n + k] && bz[k];
+        bz[i] = (char)any;
+        if (!any)
+            continue;
+        fprintf(f, "    const double mg_u%d = ", i);
+        int first = 1;
+        if (!ex_is_zero(m->imp_b[i])) {
+            fprintf(f, "mg_b[%d]", i);
+            first = 0;
+        }
+        for (int k = 0; k < i; k++)
+            if (nz[i * n + k] && bz[k]) {
+                fprintf(f, "%smg_l%d_%d*mg_u%d", first ? "-" : " - ", i, k, k);
+                first = 0;
+            }
+        fprintf(f, ";\n");
+    }
+    /* x_i = u_i / d_i - sum_k>i l_ki x_k, from the last row up; xz: x_k may be nonzero */
+    char *xz = xcalloc((size_t)n, 1);
+    for (int i = n - 1; i >= 0; i--) {
+        int any = bz[i];
+        for (int k = i + 1; k < n && !any; k++)
+            any = nz[k * n + i] && xz[k];
+        xz[i] = (char)any;
+        fprintf(f, "    mg_x[%d] = ", i);
+        int first = 1;
+        if (bz[i]) {
+            fprintf(f, "mg_u%d*mg_r%d", i, i);
+            first = 0;
+        }
+        for (int k = i + 1; k < n; k++)
+            if (nz[k * n + i] && xz[k]) {
+                fprintf(f, "%smg_l%d_%d*mg_x[%d]", first ? "-" : " - ", k, i, k);
+                first = 0;
+            }
+        fprintf(f, "%s;\n", first ? "0" : "");
+    }
+    fprintf(f, "    return 0;\nmg_general:\n");
+    free(nz);
+    free(bz);
+    free(xz);
+}
+
 /* ODE(eqs, unknowns): the coefficient matrix and right-hand side, solved by LU */
 static void emit_solve(Gen *g)
 {
@@ -289,6 +387,8 @@ static void emit_solve(Gen *g)
         for (int j = 0; j < i && symmetric; j++)
             symmetric = m->imp_A[i * n + j] == m->imp_A[j * n + i];
     fprintf(f, "    static double mg_ref[%d];    /* each row's scale at the first call */\n", n);
+    if (symmetric && n <= LDL_UNROLL_MAX)
+        emit_ldlt(g, n);
     fprintf(f, "    if (mgrt_linear_solve(%d, mg_A, mg_b, mg_ref, %d) != 0) {\n", n, symmetric);
     fprintf(f, "        mgrt_fail(\"singular coefficient matrix in ODE equations\");\n        return -1;\n    }\n");
     fprintf(f, "    for (int i = 0; i < %d; i++)\n        mg_x[i] = mg_b[i];\n    return 0;\n}\n\n", n);
