@@ -29,6 +29,7 @@ void mgrt_errorf(const mgrt_run *r, const char *fmt, ...)
 void mgrt_report_failure(mgrt_run *r, double t, const double *y, const char *reason)
 {
     const mgrt_model *m = r->model;
+    mgrt_out_flush(r);          /* every row before the failure is in its file first */
     fflush(stdout);
     fprintf(stderr, "%s: error at t = %E: %s\n", r->name, t, reason);
     fprintf(stderr, "%s: state:", r->name);
@@ -36,6 +37,60 @@ void mgrt_report_failure(mgrt_run *r, double t, const double *y, const char *rea
         fprintf(stderr, "%s %s = %E", i ? "," : "", m->states[i].name, y[i]);
     fputc('\n', stderr);
 }
+
+/* {==== stopping on a signal ==== */
+volatile sig_atomic_t mgrt_stop_signal;
+
+static const int stop_signals[] = {SIGINT, SIGTERM, SIGHUP};
+#define NSTOP ((int)(sizeof stop_signals / sizeof stop_signals[0]))
+
+static void on_stop_signal(int sig)
+{
+    if (mgrt_stop_signal)       /* a second one: stop now */
+        _Exit(128 + sig);
+    mgrt_stop_signal = sig;
+}
+
+const char *mgrt_stop_reason(void)
+{
+    switch (mgrt_stop_signal) {
+    case SIGINT: return "stopped by SIGINT (interrupt)";
+    case SIGTERM: return "stopped by SIGTERM";
+    case SIGHUP: return "stopped by SIGHUP";
+    default: return "stopped by a signal";
+    }
+}
+
+/* While the files are open a stop signal ends the run at the next right-hand side or
+ * print time, as a failure: the rows so far are written, the two lines of 10.5 say where
+ * it stopped, and the process then dies of the signal as it would have. */
+static void catch_stop_signals(struct sigaction *old)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    mgrt_stop_signal = 0;
+    for (int i = 0; i < NSTOP; i++) {
+        sigaction(stop_signals[i], NULL, &old[i]);
+        if (old[i].sa_handler != SIG_IGN)       /* nohup and friends keep theirs */
+            sigaction(stop_signals[i], &sa, NULL);
+    }
+}
+
+static void restore_stop_signals(const struct sigaction *old)
+{
+    for (int i = 0; i < NSTOP; i++)
+        sigaction(stop_signals[i], &old[i], NULL);
+    int sig = mgrt_stop_signal;
+    mgrt_stop_signal = 0;
+    if (sig) {
+        fflush(NULL);
+        signal(sig, SIG_DFL);
+        raise(sig);
+    }
+}
+/* }==== */
 
 /* {==== --help ==== */
 static int name_width(const mgrt_var *v, int n, int w)
@@ -272,12 +327,15 @@ int mgrt_main(int argc, char **argv, const mgrt_model *model)
     if (rc == 0)
         rc = derive_constants(&r);
     if (rc == 0) {
+        struct sigaction old[NSTOP];
+        catch_stop_signals(old);
         rc = mgrt_out_open(&r);
         if (rc == 0)
             rc = mgrt_integrate(&r);
         int crc = mgrt_out_close(&r);
         if (rc == 0)
             rc = crc;
+        restore_stop_signals(old);
         if (rc == 0)
             mgrt_out_plots(&r);
     }

@@ -77,6 +77,10 @@ static int rhs_cb(sunrealtype t, N_Vector yv, N_Vector ydot, void *data)
 
     if (s->cb_state == RHS_FAILED)
         return -1;
+    if (mgrt_stop_signal) {
+        record(s, RHS_FAILED, t, y, mgrt_stop_reason());
+        return -1;
+    }
     if (t == s->last_t) {
         if (++s->same_t > STALL_CALLS(m->nstate)) {
             /* the step no longer advances t: a blow-up or a jump the integrator cannot pass */

@@ -13,6 +13,7 @@
 #ifndef MGC_MGRT_INT_H
 #define MGC_MGRT_INT_H
 
+#include <signal.h>
 #include <stdio.h>
 
 #include "mgrt.h"
@@ -41,6 +42,7 @@ typedef struct mgrt_run {
     char **tabpath;             /* paths of the tables, for messages */
     double *cols;               /* ncols values of one print time */
     int io_failed;              /* a write failed; already reported */
+    double last_flush;          /* CLOCK_MONOTONIC seconds of the last flush of the files */
 
     /* a failure found inside a model callback (mgrt_cvode.c) */
     int failed;                 /* 1 once fail_t / fail_y / reason hold a failure */
@@ -63,8 +65,15 @@ int  mgrt_opts_parse(mgrt_run *r, int argc, char **argv);
 int  mgrt_out_open(mgrt_run *r);           /* 0, or 2 after printing the error */
 /* Compute and write the row at t: 0 ok, 1 after reporting a failure, 2 after an I/O error. */
 int  mgrt_out_row(mgrt_run *r, double t, const double *y);
+int  mgrt_out_flush(mgrt_run *r);          /* 0, or 2 after printing a write error */
 int  mgrt_out_close(mgrt_run *r);          /* 0, or 2 after printing a write error */
 void mgrt_out_plots(mgrt_run *r);          /* runs gnuplot, or prints the note */
+
+/* the signal (SIGINT, SIGTERM, SIGHUP) that asked the run to stop, or 0; set by mgrt_main's
+ * handler, read by the right-hand side and the print loop, which stop the run as a failure
+ * so that the rows so far are written out; mgrt_main then dies of the signal */
+extern volatile sig_atomic_t mgrt_stop_signal;
+const char *mgrt_stop_reason(void);
 
 /* mgrt_cvode.c: integrate and write every row; 0, 1 (failure reported) or 2 (I/O error) */
 int  mgrt_integrate(mgrt_run *r);

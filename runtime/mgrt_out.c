@@ -1,7 +1,11 @@
 /* runtime/mgrt_out.c - the files of a run: NAME.k tables (language.md 10.4), NAME.k.csv,
  * NAME.k.plt gnuplot scripts (10.2), and running gnuplot at the end.
  *
- * Every row is flushed as it is written, so a failure later in the run keeps it.
+ * Rows reach their files at most FLUSH_INTERVAL seconds after they are computed, and all
+ * of them before the program reports a failure or stops on SIGINT, SIGTERM or SIGHUP, so
+ * a failure later in the run keeps every row before it (docs/language-choices.md,
+ * "Output files": flushing each row costs one write(2) per row and file, half of the
+ * orbit program's time).
  * Standard output repeats lines 3 to 5 of NAME.1 and its rows unless -q.
  */
 #include "mgrt_int.h"
@@ -15,12 +19,22 @@
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #define ROW_FORMAT " %- 14.6E"  /* 10.4, exact */
 #define CSV_FORMAT "%.6E"       /* the same digits as the table */
 #define FIELD 15                /* header slot width of 10.4 */
+#define FLUSH_INTERVAL 0.1      /* s of wall time between two flushes of the files */
 
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Every table and CSV file out to the kernel: 0, or 2 after reporting a write error. */
 /* {==== paths ==== */
 static char *str_printf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
@@ -391,6 +405,7 @@ void mgrt_out_plots(mgrt_run *r)
 int mgrt_out_open(mgrt_run *r)
 {
     const mgrt_model *m = r->model;
+    r->last_flush = now();
     if (r->outdir && make_dirs(r->outdir) != 0) {
         mgrt_errorf(r, "cannot create directory '%s': %s", r->outdir, strerror(errno));
         return 2;
@@ -460,10 +475,27 @@ static int write_failed(mgrt_run *r, int k, const char *suffix)
     return 2;
 }
 
+int mgrt_out_flush(mgrt_run *r)
+{
+    r->last_flush = now();
+    for (int k = 0; k < r->model->nlist; k++) {
+        if (r->tab[k] && (fflush(r->tab[k]) != 0 || ferror(r->tab[k])))
+            return r->io_failed ? 2 : write_failed(r, k, "");
+        if (r->csvf[k] && (fflush(r->csvf[k]) != 0 || ferror(r->csvf[k])))
+            return r->io_failed ? 2 : write_failed(r, k, ".csv");
+    }
+    return 0;
+}
+
 int mgrt_out_row(mgrt_run *r, double t, const double *y)
 {
     const mgrt_model *m = r->model;
     char reason[MGRT_REASON_MAX];
+
+    if (mgrt_stop_signal) {
+        mgrt_report_failure(r, t, y, mgrt_stop_reason());
+        return 1;
+    }
 
     mgrt_reset_fail();
     int rc = m->output ? m->output(t, y, r->c, r->cols) : 0;
@@ -488,8 +520,6 @@ int mgrt_out_row(mgrt_run *r, double t, const double *y)
         for (int j = 0; j < l->ncol; j++)
             fprintf(f, ROW_FORMAT, v[j] / l->factors[j]);
         fputc('\n', f);
-        if (fflush(f) != 0 || ferror(f))
-            return write_failed(r, k, "");
         if (k == 0 && !r->quiet) {
             for (int j = 0; j < l->ncol; j++)
                 printf(ROW_FORMAT, v[j] / l->factors[j]);
@@ -499,10 +529,10 @@ int mgrt_out_row(mgrt_run *r, double t, const double *y)
             for (int j = 0; j < l->ncol; j++)
                 fprintf(r->csvf[k], j ? "," CSV_FORMAT : CSV_FORMAT, v[j] / l->factors[j]);
             fputc('\n', r->csvf[k]);
-            if (fflush(r->csvf[k]) != 0 || ferror(r->csvf[k]))
-                return write_failed(r, k, ".csv");
         }
     }
+    if (now() - r->last_flush >= FLUSH_INTERVAL)
+        return mgrt_out_flush(r);
     return 0;
 }
 
