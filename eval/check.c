@@ -128,7 +128,7 @@ void ev_check_solve(Eval *ev, Sym **qdd, Ex **sol, int n, Loc where)
     Ex **L;
     if (constrained)
         printf("check: Lagrange's method does not apply: the model has motion constraints\n");
-    else if (lagrange_dynamics(n, q, qd, U ? ex_explicit(U) : NULL, &L)) {
+    else if (lagrange_dynamics_energy(n, q, qd, U ? ex_explicit(U) : NULL, &L)) {
         double d = compare("Lagrange's method", L, qdd, sol, n);
         if (d > worst)
             worst = d;

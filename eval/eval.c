@@ -1061,10 +1061,15 @@ static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
         return;
     }
     PtrVec eqs = {0}, locs = {0};
-    if (!equations(ev, call->args[0], &eqs, &locs))
-        return;
     int n = call->nargs - 1;
     Unknown *u = arena_alloc((size_t)n * sizeof *u);
+    if (!equations(ev, call->args[0], &eqs, &locs)) {
+        /* reported; the unknowns stay undefined without a second error at ODE() */
+        for (int i = 0; i < n; i++)
+            if (resolve_unknown(ev, call->args[i + 1], &u[i]))
+                u[i].e->unsolved = 1;
+        return;
+    }
     for (int i = 0; i < n; i++)
         if (!resolve_unknown(ev, call->args[i + 1], &u[i]))
             return;
@@ -1078,8 +1083,11 @@ static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
         eqs.v[i] = ev_apply_defs(ev, eqs.v[i]);
     }
     Ex **x = solve_linear(ev, (Ex **)eqs.v, lv, n, u, call->name_loc);
-    if (!x)
+    if (!x) {
+        for (int i = 0; i < n; i++)
+            u[i].e->unsolved = 1;
         return;
+    }
     if (ev->opt->check && !dt) {
         Sym **qdd = arena_alloc((size_t)n * sizeof *qdd);
         for (int i = 0; i < n; i++)

@@ -59,6 +59,7 @@ typedef struct Ent {
     Val *val;                   /* E_ARRAY (el may hold NULL for unassigned), E_VEC, E_DYAD */
     int created;                /* a name a declaration created (No, Bcm): reserved */
     int imp_order;              /* the derivative that ODE(eqs, ...) solves for, or -1 */
+    int unsolved;               /* an unknown of a Solve that failed (reported there) */
 } Ent;
 
 typedef struct InputItem { AstItem *item; Stmt *stmt; } InputItem;

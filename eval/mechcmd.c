@@ -1301,6 +1301,24 @@ static Val *lagrange_cmd(Eval *ev, Ast *call, LowerCtx *lc)
         qs[i] = ev_deriv_sym(e, 0);
         qd[i] = ev_deriv_sym(e, 1);
     }
+    /* a motion constraint: a variable that is not a coordinate, whose rate is defined in
+     * the coordinates' rates (SolveDt of a velocity constraint) while it is integrated */
+    for (int i = 0; i < ev->ents.n; i++) {
+        Ent *e = ev->ents.v[i];
+        if (e->kind != E_VAR || e->order < 1 || !e->def[1] || e->def[0])
+            continue;
+        int coord = 0, dep = 0;
+        for (int j = 0; j < q.n && !coord; j++)
+            coord = q.v[j] == e;
+        Ex *d = coord ? NULL : ex_explicit(e->def[1]);
+        for (int j = 0; d && j < q.n && !dep; j++)
+            dep = ex_depends_on(d, qd[j]);
+        if (dep) {
+            diag_error(call->name_loc, "GetDynamicsLagrange does not handle motion constraints ('%s'' is dependent)", e->name);
+            lc->failed = 1;
+            return NULL;
+        }
+    }
     if (U) {
         Ex *Ux = ex_explicit(U);
         for (int i = 0; i < q.n; i++)

@@ -358,7 +358,7 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
     }
     for (int i = 0; i < ev->ents.n; i++) {
         Ent *e = ev->ents.v[i];
-        if (e->kind == E_VAR && e->order >= 1 && lowest_defined(e) < 0)
+        if (e->kind == E_VAR && e->order >= 1 && lowest_defined(e) < 0 && !e->unsolved)
             diag_error(ode->kw_loc.line ? ode->kw_loc : ode->loc,
                        "no equation defines '%s'; solve for it, or list it in ODE(eqs, ...)",
                        ev_deriv_sym(e, e->order)->name);

@@ -662,7 +662,75 @@ int kane_dynamics(int nu, Sym **u, Ex ***out)
 
 /* ---- Lagrange's method ---- */
 
+/* a variable in e (explicit) that is neither a coordinate nor a coordinate's derivative */
+static Sym *foreign_var(Ex *e, int nq, Sym **q, Sym **qd, IdSet *seen)
+{
+    if (!idset_add(seen, e->id))
+        return NULL;
+    switch (e->kind) {
+    case EX_NUM: return NULL;
+    case EX_SYM: {
+        Sym *s = e->u.sym;
+        if (s->kind != SYM_VAR)
+            return NULL;
+        for (int j = 0; j < nq; j++)
+            if (s == q[j] || s == qd[j])
+                return NULL;
+        return s;
+    }
+    case EX_ADD:
+        for (int i = 0; i < e->u.add.n; i++) {
+            Sym *b = foreign_var(e->u.add.terms[i], nq, q, qd, seen);
+            if (b)
+                return b;
+        }
+        return NULL;
+    case EX_MUL:
+        for (int i = 0; i < e->u.mul.n; i++) {
+            Sym *b = foreign_var(e->u.mul.bases[i], nq, q, qd, seen);
+            if (b)
+                return b;
+        }
+        return NULL;
+    case EX_POW: {
+        Sym *b = foreign_var(e->u.pow.base, nq, q, qd, seen);
+        return b ? b : foreign_var(e->u.pow.exp, nq, q, qd, seen);
+    }
+    case EX_FN:
+        for (int i = 0; i < e->u.fn.n; i++) {
+            Sym *b = foreign_var(e->u.fn.args[i], nq, q, qd, seen);
+            if (b)
+                return b;
+        }
+        return NULL;
+    }
+    return NULL;
+}
+
 int lagrange_dynamics(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out)
+{
+    ObjSet *s = system_all();
+    Ex *K;
+    if (!set_kinetic_energy(s, &K))
+        return 0;
+    IdSet seen = {0};
+    Sym *bad = foreign_var(ex_explicit(apply(K)), nq, q, qd, &seen);
+    idset_free(&seen);
+    if (bad)
+        return mech_fail("kinetic energy depends on '%s', which is not a generalized coordinate", bad->base->name);
+    /* with the coordinates' derivatives as the speeds, Kane's generalized inertia forces
+     * are Dt(D(K, qj')) - D(K, qj) and its active forces are the Qj */
+    Ex **res;
+    if (!kane_dynamics(nq, qd, &res))
+        return 0;
+    if (U)
+        for (int j = 0; j < nq; j++)
+            res[j] = apply(ex_add(res[j], ex_diff(U, q[j])));
+    *out = res;
+    return 1;
+}
+
+int lagrange_dynamics_energy(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out)
 {
     ObjSet *s = system_all();
     Ex *K;

@@ -137,6 +137,13 @@ ObjSet *system_all(void);
 
 /* Kane's and Lagrange's methods: nu speeds, nq coordinates (with their derivative syms) */
 int  kane_dynamics(int nu, Sym **u, Ex ***out);
+/* Lag[j] = Dt(D(K, qj')) - D(K, qj) + D(U, qj) - Qj (language.md 7.3), formed as
+ * sum m*a . D(v, qj') (+ bodies' Euler terms . D(w, qj')) + D(U, qj) - Qj: the same
+ * quantity (d'Alembert), at Kane's cost.  Fails if K depends on a variable that is not a
+ * coordinate. */
 int  lagrange_dynamics(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out);
+/* the same equations by differentiating the kinetic energy as 7.3 writes them: slower,
+ * an independent derivation for mgc --check */
+int  lagrange_dynamics_energy(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out);
 
 #endif
