@@ -5,6 +5,7 @@
 #include "codegen.h"
 
 #include "cse.h"
+#include "hoist.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -79,7 +80,8 @@ static const char *c_id(Sym *s, void *ctx)
 
 /* ---- which symbols an expression uses (through assigned names) ---- */
 
-typedef struct Uses { Sym **v; int n, cap; int sign; IdSet seen; } Uses;
+/* the symbols a function reads; m: the (hoisted) model whose name definitions count */
+typedef struct Uses { Sym **v; int n, cap; int sign; IdSet seen; const Model *m; } Uses;
 
 static int uses_has(Uses *u, Sym *s)
 {
@@ -109,8 +111,13 @@ static void scan(Uses *u, Ex *e)
     case EX_SYM:
         if (!uses_has(u, e->u.sym)) {
             uses_add(u, e->u.sym);
-            if (e->u.sym->kind == SYM_NAME && e->u.sym->def)
-                scan(u, e->u.sym->def);
+            if (e->u.sym->kind == SYM_NAME && e->u.sym->def) {
+                Ex *def = e->u.sym->def;
+                for (int i = 0; u->m && i < u->m->nname; i++)
+                    if (u->m->names[i].sym == e->u.sym)
+                        def = u->m->names[i].def;
+                scan(u, def);
+            }
         }
         return;
     case EX_ADD:
@@ -180,11 +187,16 @@ static void comment(FILE *f, const char *indent, const char *src, int line, cons
 
 typedef struct Gen {
     FILE *f;
-    const Model *m;
+    const Model *m;     /* the model with its constant parts hoisted (hoist.h) */
     Names nm;
     int nsettable;      /* constants with values or missing: c[0 .. nsettable-1] */
+    Hoist *hs;          /* the parameters: c[m->nconst + k] */
+    int njac;           /* the Jacobian's nonzero entries (explicit systems), hoisted */
+    Ex **jac;
+    int *jac_at;        /* i + j*n of each */
 } Gen;
 
+/* c[] holds the settable constants, the expression constants, then the parameters */
 static int const_index(Gen *g, Sym *s)
 {
     int k = 0;
@@ -197,6 +209,9 @@ static int const_index(Gen *g, Sym *s)
                 return k;
             k++;
         }
+    for (int i = 0; g->hs && i < hoist_count(g->hs); i++)
+        if (hoist_sym(g->hs, i) == s)
+            return k + i;
     return -1;
 }
 
@@ -226,6 +241,13 @@ static void prologue(Gen *g, Uses *u, int with_states, Cse *cs)
                 continue;
             fprintf(f, "    const double %s = c[%d];\n", c_id(c->sym, &g->nm), const_index(g, c->sym));
         }
+    for (int i = 0; i < hoist_count(g->hs); i++) {
+        Sym *p = hoist_sym(g->hs, i);
+        if (!uses_has(u, p))
+            continue;
+        fprintf(f, "    const double %s = c[%d];    /* %s */\n", c_id(p, &g->nm), const_index(g, p),
+                ex_to_text(hoist_value(g->hs, i)));
+    }
     if (with_states)
         for (int i = 0; i < g->m->nstate; i++)
             if (uses_has(u, g->m->states[i].sym))
@@ -357,7 +379,7 @@ static void emit_solve(Gen *g)
     int n = m->nimp;
     if (!n)
         return;
-    Uses u = {0};
+    Uses u = {.m = g->m};
     for (int i = 0; i < n * n; i++)
         scan(&u, m->imp_A[i]);
     for (int i = 0; i < n; i++)
@@ -470,7 +492,7 @@ static void emit_rhs(Gen *g)
 {
     FILE *f = g->f;
     const Model *m = g->m;
-    Uses u = {0};
+    Uses u = {.m = g->m};
     for (int i = 0; i < m->nstate; i++)
         scan(&u, m->states[i].rate);
     fprintf(f, "/* the right-hand side: dy = f(t, y) */\n");
@@ -502,44 +524,81 @@ static int emit_jac(Gen *g)
 {
     FILE *f = g->f;
     const Model *m = g->m;
-    int n = m->nstate;
-    if (m->nimp || n == 0 || n > 400)
+    int n = m->nstate, nz = g->njac;
+    if (!g->jac)
         return 0;
-    Ex **J = xmalloc((size_t)(n * n) * sizeof *J);
-    int *at = xmalloc((size_t)(n * n) * sizeof *at);
-    int nz = 0;
-    Uses u = {0};
-    for (int i = 0; i < n; i++)
-        for (int j = 0; j < n; j++) {
-            Ex *d = ex_diff(m->states[i].rate, m->states[j].sym);
-            if (ex_is_zero(d))
-                continue;
-            J[nz] = d;
-            at[nz++] = i + j * n;
-            scan(&u, d);
-        }
+    Uses u = {.m = g->m};
+    for (int k = 0; k < nz; k++)
+        scan(&u, g->jac[k]);
     fprintf(f, "/* the Jacobian of the right-hand side, column-major: jac[i + j*%d] = d dy[i] / d y[j] */\n", n);
     fprintf(f, "static int model_jac(double t, const double *y, double *jac, const double *c)\n{\n");
     fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n");
-    Cse *cs = plan(g, &u, nz, J);
+    Cse *cs = plan(g, &u, nz, g->jac);
     prologue(g, &u, 1, cs);
     fprintf(f, "    for (int i = 0; i < %d; i++)\n        jac[i] = 0.0;\n", n * n);
     for (int k = 0; k < nz; k++)
-        fprintf(f, "    jac[%d] = %s;\n", at[k], cse_expr(cs, f, "    ", J[k]));
+        fprintf(f, "    jac[%d] = %s;\n", g->jac_at[k], cse_expr(cs, f, "    ", g->jac[k]));
     fprintf(f, "    return 0;\n}\n\n");
     cse_free(cs);
-    free(J);
-    free(at);
     free(u.v);
     idset_free(&u.seen);
     return 1;
+}
+
+/* The Jacobian of an explicit system, from the script's rates (before hoisting), each
+ * entry then hoisted like everything else the functions print. */
+static void jacobian(Gen *g, const Model *orig)
+{
+    int n = orig->nstate;
+    if (orig->nimp || n == 0 || n > 400)
+        return;
+    g->jac = xmalloc((size_t)(n * n) * sizeof *g->jac);
+    g->jac_at = xmalloc((size_t)(n * n) * sizeof *g->jac_at);
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            Ex *d = ex_diff(orig->states[i].rate, orig->states[j].sym);
+            if (ex_is_zero(d))
+                continue;
+            g->jac[g->njac] = hoist(g->hs, d);
+            g->jac_at[g->njac++] = i + j * n;
+        }
+}
+
+/* The model as the functions print it: every expression they evaluate at each call with
+ * its constant parts as parameters.  The constants' own definitions, the Input values
+ * computed at start (model_derive and model_initial run once) and the output columns
+ * (once per row) keep theirs; a name that a column uses is computed as model_rhs does. */
+static Model *hoisted(Gen *g, const Model *m)
+{
+    Model *h = arena_alloc(sizeof *h);
+    *h = *m;
+    h->states = arena_alloc((size_t)(m->nstate + 1) * sizeof *h->states);
+    for (int i = 0; i < m->nstate; i++) {
+        h->states[i] = m->states[i];
+        h->states[i].rate = hoist(g->hs, m->states[i].rate);
+    }
+    h->names = arena_alloc((size_t)(m->nname + 1) * sizeof *h->names);
+    for (int i = 0; i < m->nname; i++) {
+        h->names[i] = m->names[i];
+        h->names[i].def = hoist(g->hs, m->names[i].def);
+    }
+    if (m->nimp) {
+        int n = m->nimp;
+        h->imp_A = arena_alloc((size_t)(n * n) * sizeof *h->imp_A);
+        h->imp_b = arena_alloc((size_t)n * sizeof *h->imp_b);
+        for (int i = 0; i < n * n; i++)
+            h->imp_A[i] = hoist(g->hs, m->imp_A[i]);
+        for (int i = 0; i < n; i++)
+            h->imp_b[i] = hoist(g->hs, m->imp_b[i]);
+    }
+    return h;
 }
 
 static void emit_output(Gen *g)
 {
     FILE *f = g->f;
     const Model *m = g->m;
-    Uses u = {0};
+    Uses u = {.m = g->m};
     for (int i = 0; i < m->nlist; i++)
         for (int j = 0; j < m->lists[i].ncol; j++)
             scan(&u, m->lists[i].cols[j].expr);
@@ -574,24 +633,38 @@ static void emit_output(Gen *g)
     idset_free(&u.seen);
 }
 
+/* c[] of a parameter, for model_derive (where the parameters are not locals) */
+static const char *param_id(Sym *s, void *ctx)
+{
+    Gen *g = ctx;
+    for (int i = 0; i < hoist_count(g->hs); i++)
+        if (hoist_sym(g->hs, i) == s)
+            return arena_printf("c[%d]", const_index(g, s));
+    return c_id(s, &g->nm);
+}
+
 static void emit_derive(Gen *g)
 {
     FILE *f = g->f;
     const Model *m = g->m;
-    int nderived = 0;
+    int nderived = 0, np = hoist_count(g->hs);
     for (int i = 0; i < m->nconst; i++)
         nderived += m->consts[i].def != NULL;
-    if (!nderived)
+    if (!nderived && !np)
         return;
-    Uses u = {0};
+    Uses u = {.m = g->m};
     for (int i = 0; i < m->nconst; i++)
         if (m->consts[i].def)
             scan(&u, m->consts[i].def);
-    fprintf(f, "/* constants defined by expressions of the others */\n");
+    Uses pu = {.m = g->m};      /* what the parameters read */
+    for (int i = 0; i < np; i++)
+        scan(&pu, hoist_value(g->hs, i));
+    fprintf(f, "/* constants defined by expressions of the others%s */\n",
+            np ? ", and the products and sums of constants the functions below use (mg_k...)" : "");
     fprintf(f, "static int model_derive(double *c)\n{\n");
     for (int i = 0; i < m->nconst; i++) {
         const MConst *c = &m->consts[i];
-        if (c->def || !uses_has(&u, c->sym))
+        if (c->def || !(uses_has(&u, c->sym) || uses_has(&pu, c->sym)))
             continue;
         fprintf(f, "    const double %s = c[%d];\n", c_id(c->sym, &g->nm), const_index(g, c->sym));
     }
@@ -602,12 +675,19 @@ static void emit_derive(Gen *g)
         comment(f, "    ", m->source, c->line, NULL);
         const char *id = c_id(c->sym, &g->nm);
         fprintf(f, "    const double %s = c[%d] = %s;\n", id, const_index(g, c->sym), ex_to_c(c->def, c_id, &g->nm));
-        if (!uses_has(&u, c->sym))
+        if (!uses_has(&u, c->sym) && !uses_has(&pu, c->sym))
             fprintf(f, "    (void)%s;\n", id);
+    }
+    for (int i = 0; i < np; i++) {
+        Sym *p = hoist_sym(g->hs, i);
+        fprintf(f, "    c[%d] = %s;    /* %s */\n", const_index(g, p), ex_to_c(hoist_value(g->hs, i), param_id, g),
+                c_id(p, &g->nm));
     }
     fprintf(f, "    return 0;\n}\n\n");
     free(u.v);
     idset_free(&u.seen);
+    free(pu.v);
+    idset_free(&pu.seen);
 }
 
 /* the C prefix of the embedding API: the program name with other characters as '_' */
@@ -638,8 +718,71 @@ static int count_cols(const Model *m)
     return k;
 }
 
+/* Hoisting pays when it saves at least this many operations per right-hand side (counted
+ * once per distinct expression); below, the C keeps every constant where the script has
+ * it (inputs/orbit.mg saves 3: G*mE twice and 2*G*mE in the Jacobian).  It is for explicit
+ * systems (closed forms from Solve): the pendulum on a cart with n = 2 went from 66 to
+ * 40 ns per right-hand side.  A coefficient matrix of ODE(eqs, unknowns) keeps its
+ * constants: its entries share their constant prefixes (3*m*L*L*...), which gcc's CSE
+ * finds, and the parameters measured 5 to 15% slower at n = 8 to 12 (more spills, and
+ * SLP vectorization that shuffles more). */
+enum { HOIST_MIN_SAVED = 16 };
+
+/* The generator of one model: its names, its hoisted form and Jacobian.  The header and
+ * the C file each build one; the same model gives the same parameters. */
+static void gen_init(Gen *g, FILE *f, const Model *m)
+{
+    memset(g, 0, sizeof *g);
+    g->f = f;
+    g->nm.m = m;
+    g->hs = hoist_new();
+    for (int i = 0; i < m->nconst; i++)
+        if (m->consts[i].init)
+            hoist_exclude(g->hs, m->consts[i].sym);
+    g->m = hoisted(g, m);
+    jacobian(g, m);
+    if (hoist_saved(g->hs) < HOIST_MIN_SAVED || m->nimp) {
+        /* a small model reads better with its constants where the script has them */
+        hoist_free(g->hs);
+        free(g->jac);
+        free(g->jac_at);
+        g->jac = NULL;
+        g->jac_at = NULL;
+        g->njac = 0;
+        g->hs = hoist_new();
+        hoist_exclude_all(g->hs);
+        g->m = m;
+        jacobian(g, m);
+    }
+    for (int i = 0; i < hoist_count(g->hs); i++) {
+        /* the parameters' identifiers are theirs: mg_ is never a script name's */
+        Names *nm = &g->nm;
+        if (nm->n == nm->cap) {
+            nm->cap = nm->cap ? 2 * nm->cap : 32;
+            nm->syms = xrealloc(nm->syms, (size_t)nm->cap * sizeof *nm->syms);
+            nm->ids = xrealloc(nm->ids, (size_t)nm->cap * sizeof *nm->ids);
+        }
+        nm->syms[nm->n] = hoist_sym(g->hs, i);
+        nm->ids[nm->n] = (char *)hoist_sym(g->hs, i)->name;
+        nm->n++;
+    }
+}
+
+static void gen_free(Gen *g)
+{
+    hoist_free(g->hs);
+    free(g->jac);
+    free(g->jac_at);
+    free(g->nm.syms);
+    free(g->nm.ids);
+}
+
 void cg_emit_header(FILE *f, const Model *m)
 {
+    Gen g;
+    gen_init(&g, f, m);
+    int np = hoist_count(g.hs);
+    gen_free(&g);
     const char *p = api_prefix(m);
     int nc = m->nconst, nd = count_derived(m);
     fprintf(f, "/* %s.h - the C interface of %s.c, generated by mgc from %s (mgc --no-main).\n", m->name, m->name, m->source);
@@ -650,6 +793,9 @@ void cg_emit_header(FILE *f, const Model *m)
         for (int i = 0; i < nc; i++)
             if ((m->consts[i].def != NULL) == pass)
                 fprintf(f, " *   c[%d] = %s\n", k++, m->consts[i].sym->name);
+    if (np)
+        fprintf(f, " *   c[%d .. %d] = mg_k1 .. mg_k%d: products and sums of constants (%s_derive computes them)\n",
+                nc, nc + np - 1, np, p);
     for (int i = 0; i < m->nstate; i++)
         fprintf(f, " *   y[%d] = %s\n", i, m->states[i].sym->name);
     fprintf(f, " * and the output columns, in the order of the script's Output lists:\n");
@@ -658,12 +804,13 @@ void cg_emit_header(FILE *f, const Model *m)
         for (int j = 0; j < m->lists[i].ncol; j++)
             fprintf(f, " *   col[%d] = %s (SI; its table prints %s)\n", k++, m->lists[i].cols[j].header, m->lists[i].cols[j].unit);
     fprintf(f, " */\n#ifndef MGC_%s_H\n#define MGC_%s_H\n\n#include \"mgrt.h\"\n\n", p, p);
-    fprintf(f, "enum { %s_NCONST = %d, %s_NSTATE = %d, %s_NCOLS = %d };\n\n", p, nc, p, m->nstate, p, count_cols(m));
+    fprintf(f, "enum { %s_NCONST = %d, %s_NSTATE = %d, %s_NCOLS = %d };\n\n", p, nc + np, p, m->nstate, p, count_cols(m));
     fprintf(f, "/* the script's constants and initial values, derived constants and Input values computed;\n"
                " * c has %s_NCONST and y %s_NSTATE elements.  0, or -1 when some value is missing\n"
                " * (NAN in c[] or y[]: set it and call %s_derive) */\n", p, p, p);
     fprintf(f, "int %s_init(double *c, double *y);\n", p);
-    fprintf(f, "/* after changing c[0 .. %d]: recompute the derived constants and Input values */\n", nc - nd - 1);
+    fprintf(f, "/* after changing c[0 .. %d]: recompute the derived constants%s and Input values */\n", nc - nd - 1,
+            np ? ", the mg_k" : "");
     fprintf(f, "int %s_derive(double *c, double *y);\n", p);
     fprintf(f, "/* dy = f(t, y); 0, or < 0 after mgrt_fail() (a singular matrix) */\n");
     fprintf(f, "int %s_rhs(double t, const double *y, double *dy, const double *c);\n", p);
@@ -673,10 +820,13 @@ void cg_emit_header(FILE *f, const Model *m)
     fprintf(f, "const mgrt_model *%s_model(void);\n\n#endif\n", p);
 }
 
-void cg_emit(FILE *f, const Model *m, int no_main)
+void cg_emit(FILE *f, const Model *orig, int no_main)
 {
-    Gen g = {f, m, {m, NULL, NULL, 0, 0}, 0};
-    Uses all = {0};
+    Gen g;
+    gen_init(&g, f, orig);
+    const Model *m = g.m;
+    int np = hoist_count(g.hs);
+    Uses all = {.m = m};
     for (int i = 0; i < m->nstate; i++)
         scan(&all, m->states[i].rate);
     for (int i = 0; i < m->nlist; i++)
@@ -685,6 +835,12 @@ void cg_emit(FILE *f, const Model *m, int no_main)
     for (int i = 0; i < m->nconst; i++)
         if (m->consts[i].def)
             scan(&all, m->consts[i].def);
+    for (int i = 0; i < m->nimp * m->nimp; i++)
+        scan(&all, m->imp_A[i]);
+    for (int i = 0; i < m->nimp; i++)
+        scan(&all, m->imp_b[i]);
+    for (int i = 0; i < np; i++)
+        scan(&all, hoist_value(g.hs, i));
 
     fprintf(f, "/* %s.c - generated by mgc from %s; do not edit: change %s and run mgc again.\n", m->name, m->source, m->source);
     fprintf(f, " *\n * State vector (y[i], SI units):\n");
@@ -781,7 +937,7 @@ void cg_emit(FILE *f, const Model *m, int no_main)
     fprintf(f, ",\n    .source = ");
     c_string(f, m->source);
     fprintf(f, ",\n    .nconst = %d,\n    .consts = model_consts,\n", nset);
-    fprintf(f, "    .nderived = %d,\n    .derive = %s,\n", nderived, nderived ? "model_derive" : "NULL");
+    fprintf(f, "    .nderived = %d,\n    .derive = %s,\n", nderived + np, nderived + np ? "model_derive" : "NULL");
     fprintf(f, "    .nstate = %d,\n    .states = model_states,\n", m->nstate);
     fprintf(f, "    .rhs = model_rhs,\n    .jac = %s,\n", has_jac ? "model_jac" : "NULL");
     fprintf(f, "    .ncols = %d,\n    .output = model_output,\n", k);
@@ -818,6 +974,5 @@ void cg_emit(FILE *f, const Model *m, int no_main)
     }
     free(all.v);
     idset_free(&all.seen);
-    free(g.nm.syms);
-    free(g.nm.ids);
+    gen_free(&g);
 }
