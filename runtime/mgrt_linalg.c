@@ -66,6 +66,7 @@ int mgrt_lu_solve(int n, double *A, double *b)
  * is not positive against its row's scale: A is not positive definite. */
 static int cholesky(int n, double *A, double *b, const double *scale)
 {
+    double inv[MAX_ROWS];               /* 1 / L_jj: n divisions instead of n^2/2 + 2n */
     for (int j = 0; j < n; j++) {
         double d = A[j * n + j];
         for (int k = 0; k < j; k++)
@@ -74,24 +75,25 @@ static int cholesky(int n, double *A, double *b, const double *scale)
             return -1;
         d = sqrt(d);
         A[j * n + j] = d;
+        inv[j] = 1 / d;
         for (int i = j + 1; i < n; i++) {
             double s = A[i * n + j];
             for (int k = 0; k < j; k++)
                 s -= A[i * n + k] * A[j * n + k];
-            A[i * n + j] = s / d;
+            A[i * n + j] = s * inv[j];
         }
     }
     for (int i = 0; i < n; i++) {
         double s = b[i];
         for (int k = 0; k < i; k++)
             s -= A[i * n + k] * b[k];
-        b[i] = s / A[i * n + i];
+        b[i] = s * inv[i];
     }
     for (int i = n - 1; i >= 0; i--) {
         double s = b[i];
         for (int k = i + 1; k < n; k++)
             s -= A[k * n + i] * b[k];
-        b[i] = s / A[i * n + i];
+        b[i] = s * inv[i];
     }
     return 0;
 }
