@@ -13,7 +13,7 @@
 #     sizeof/return;
 # ops = operators + calls.  The numeric solve of ODE(eqs, unknowns) is not in the C but in
 # libmgrt: for n unknowns about n^3/3 + 2n^2 floating-point operations when the C calls
-# mgrt_linear_solve(n, ..., 1) (a symmetric mass matrix: Cholesky), else 2n^3/3 + 2n^2
+# mgrt_linear_solve(n, ..., 1 or 2) (a symmetric mass matrix: Cholesky), else 2n^3/3 + 2n^2
 # (LU with pivoting; plus about n^2 comparisons and divisions for the pivot search);
 # lu= prints that estimate (0 when there is no numeric solve).  When the C factors a
 # symmetric matrix itself (the unrolled L D L^T, up to 16 unknowns), its operations are in
@@ -79,7 +79,7 @@ infn {
         t = substr($0, RSTART, RLENGTH)
         sub(/^[a-z_]*\(/, "", t)
         nlu = t + 0
-        sym = ($0 ~ /mgrt_linear_solve\([^)]*, *1\)/)
+        sym = ($0 ~ /mgrt_linear_solve\([^)]*, *[12]\)/)
     }
     for (k = 1; k <= length($0); k++) {
         ch = substr($0, k, 1)

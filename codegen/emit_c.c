@@ -390,13 +390,25 @@ static void emit_solve(Gen *g)
         fprintf(f, " x[%d] = %s", i, m->imp_x[i]->name);
     fprintf(f, " */\nstatic int model_solve(double t, const double *y, const double *c, double *mg_x)\n{\n");
     fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n");
+    int symmetric = 1;
+    for (int i = 0; i < n && symmetric; i++)
+        for (int j = 0; j < i && symmetric; j++)
+            symmetric = m->imp_A[i * n + j] == m->imp_A[j * n + i];
+    /* the entries the C computes: all, or the lower triangle of a symmetric matrix */
     Ex **roots = xmalloc((size_t)(n * n + n) * sizeof *roots);
-    memcpy(roots, m->imp_A, (size_t)(n * n) * sizeof *roots);
-    memcpy(roots + n * n, m->imp_b, (size_t)n * sizeof *roots);
-    Cse *cs = plan(g, &u, n * n + n, roots);
+    int nr = 0;
+    for (int i = 0; i < n * n; i++)
+        if (!symmetric || i % n <= i / n)
+            roots[nr++] = m->imp_A[i];
+    memcpy(roots + nr, m->imp_b, (size_t)n * sizeof *roots);
+    Cse *cs = plan(g, &u, nr + n, roots);
     prologue(g, &u, 1, cs);
     fprintf(f, "    double mg_A[%d], mg_b[%d];\n", n * n, n);
+    if (symmetric && n > 1)
+        fprintf(f, "    /* symmetric: the lower triangle (libmgrt copies it to the upper one if needed) */\n");
     for (int i = 0; i < n * n; i++) {
+        if (symmetric && i % n > i / n)
+            continue;
         const char *text = cse_expr(cs, f, "    ", m->imp_A[i]);
         fprintf(f, "    mg_A[%d] = %s;\n", i, text);
     }
@@ -404,14 +416,10 @@ static void emit_solve(Gen *g)
         const char *text = cse_expr(cs, f, "    ", m->imp_b[i]);
         fprintf(f, "    mg_b[%d] = %s;\n", i, text);
     }
-    int symmetric = 1;
-    for (int i = 0; i < n && symmetric; i++)
-        for (int j = 0; j < i && symmetric; j++)
-            symmetric = m->imp_A[i * n + j] == m->imp_A[j * n + i];
     fprintf(f, "    static double mg_ref[%d];    /* each row's scale at the first call */\n", n);
     if (symmetric && n <= LDL_UNROLL_MAX)
         emit_ldlt(g, n);
-    fprintf(f, "    if (mgrt_linear_solve(%d, mg_A, mg_b, mg_ref, %d) != 0) {\n", n, symmetric);
+    fprintf(f, "    if (mgrt_linear_solve(%d, mg_A, mg_b, mg_ref, %d) != 0) {\n", n, symmetric ? 2 : 0);
     fprintf(f, "        mgrt_fail(\"singular coefficient matrix in ODE equations\");\n        return -1;\n    }\n");
     fprintf(f, "    for (int i = 0; i < %d; i++)\n        mg_x[i] = mg_b[i];\n    return 0;\n}\n\n", n);
     cse_free(cs);

@@ -76,8 +76,9 @@ typedef struct mgrt_model {
 int mgrt_lu_solve(int n, double *A, double *b);
 
 /* The solve of ODE(eqs, unknowns) at every evaluation.  A (row-major, overwritten) is
- * symmetric when `symmetric` (a mass matrix): Cholesky is tried first, LU with scaled
- * partial pivoting when it fails.  ref[n] holds each row's largest entry at the first
+ * symmetric when `symmetric` is 1 (a mass matrix), and symmetric with only its lower
+ * triangle and diagonal filled when it is 2 (the upper triangle is copied from it first):
+ * Cholesky is tried first, LU with scaled partial pivoting when it fails.  ref[n] holds each row's largest entry at the first
  * call (zero-initialised by the caller: it is filled then); a pivot below 1e-10 of its
  * row's reference makes the matrix singular, so a matrix that degenerates during the run
  * is reported instead of dividing by a vanishing pivot.  0, or -1 when singular. */

@@ -104,6 +104,10 @@ int mgrt_linear_solve(int n, double *A, double *b, double *ref, int symmetric)
         return -1;
     double scale[MAX_ROWS], diag[MAX_ROWS];
     int first = !(ref[0] > 0);
+    if (symmetric == 2)
+        for (int i = 0; i < n; i++)
+            for (int j = 0; j < i; j++)
+                A[j * n + i] = A[i * n + j];
     if (symmetric) {
         /* a mass matrix: its diagonal bounds every entry (|a_ij| <= sqrt(a_ii a_jj)), so the
          * diagonal is the scale, and Cholesky goes first */
