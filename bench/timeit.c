@@ -4,7 +4,8 @@
  *   timeit [-n RUNS] [-t SECONDS] [-m MB] [-q] -- COMMAND [ARGS...]
  *
  *   -n RUNS     runs (default 5); the median is printed, with the minimum and maximum
- *   -t SECONDS  wall-clock limit per run: the command is killed (SIGKILL) after it
+ *   -t SECONDS  wall-clock limit per run: the command and its process group (a
+ *               compiler's cc1, say) are killed (SIGKILL) after it
  *   -m MB       address-space limit per run (setrlimit RLIMIT_AS), so a derivation that
  *               explodes fails instead of taking the machine's memory
  *   -q          the command's standard output and error go to /dev/null
@@ -42,6 +43,7 @@ static void on_alarm(int sig)
 {
     (void)sig;
     timed_out = 1;
+    kill(-child, SIGKILL);      /* its process group: cc's cc1 too */
     kill(child, SIGKILL);
 }
 
@@ -91,6 +93,7 @@ int main(int argc, char **argv)
             return 2;
         }
         if (pid == 0) {
+            setpgid(0, 0);          /* a group of its own, killed whole at the limit */
             if (quiet) {
                 int fd = open("/dev/null", O_WRONLY);
                 if (fd >= 0) {
@@ -109,6 +112,7 @@ int main(int argc, char **argv)
         }
         int st = 0;
         struct rusage ru;
+        setpgid(pid, pid);          /* also here: no window before the child's own call */
         child = pid;
         timed_out = 0;
         if (limit > 0) {
