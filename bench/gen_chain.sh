@@ -17,11 +17,10 @@
 #   B(i-1) (Bio.Translate(B(i-1)o, -L*B(i-1)z>)), Bicm at Bio + (a*Bix> - L/2*Biz>);
 #   gravity -g*Nz>, Kane.
 # solve: Solve(eqs, x'', q1'', ...) then ODE() NAME (symbolic solution in the C);
-# ode:   ODE(eqs, x'', q1'', ...) NAME (the C builds the mass matrix and LU-solves it
-#        at every right-hand side).  Default: solve for pendcart with n <= 2 (Cramer's
-#        rule; faster at run time there), ode otherwise (mgc's symbolic Gaussian
-#        elimination, used for more than 3 unknowns, fails or explodes; bench/README.md
-#        has the figures).
+# ode:   ODE(eqs, x'', q1'', ...) NAME (the C builds the mass matrix and factors it at
+#        every right-hand side).  Default: solve for pendcart with n <= 2 (Cramer's rule;
+#        as fast as ode there), ode otherwise (the closed forms of mgc's symbolic
+#        Gaussian elimination grow quickly; bench/README.md has the figures).
 # NAME defaults to pendcart_kane_N, pendcart_lagrange_N or chain3d_N.
 #
 # The state vector mgc builds is x, q1..qn, x', q1'..qn' (pendcart) or q1..qn, q1'..qn'
