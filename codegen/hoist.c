@@ -96,26 +96,11 @@ static int konst(Hoist *h, Ex *e)
     if (s->konst >= 0)
         return s->konst;
     int k = 1;
-    switch (e->kind) {
-    case EX_ADD:
-        for (int i = 0; i < e->u.add.n && k; i++)
-            k = konst(h, e->u.add.terms[i]);
-        break;
-    case EX_MUL:
-        for (int i = 0; i < e->u.mul.n && k; i++)
-            k = konst(h, e->u.mul.bases[i]);
-        break;
-    case EX_POW:
-        k = konst(h, e->u.pow.base) && konst(h, e->u.pow.exp);
-        break;
-    case EX_FN:
-        for (int i = 0; i < e->u.fn.n && k; i++)
-            k = konst(h, e->u.fn.args[i]);
-        break;
-    case EX_NUM:
-    case EX_SYM:
-        break;
-    }
+    Ex *pair[2];
+    Ex *const *ops;
+    int n = ex_operands(e, pair, &ops);
+    for (int i = 0; i < n && k; i++)
+        k = konst(h, ops[i]);
     s = slot(h, e);             /* the table may have grown */
     s->konst = (signed char)k;
     return k;

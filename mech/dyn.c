@@ -667,42 +667,20 @@ static Sym *foreign_var(Ex *e, int nq, Sym **q, Sym **qd, IdSet *seen)
 {
     if (!idset_add(seen, e->id))
         return NULL;
-    switch (e->kind) {
-    case EX_NUM: return NULL;
-    case EX_SYM: {
+    if (e->kind == EX_SYM) {
         Sym *s = e->u.sym;
-        if (s->kind != SYM_VAR)
-            return NULL;
-        for (int j = 0; j < nq; j++)
+        for (int j = 0; j < nq && s->kind == SYM_VAR; j++)
             if (s == q[j] || s == qd[j])
                 return NULL;
-        return s;
+        return s->kind == SYM_VAR ? s : NULL;
     }
-    case EX_ADD:
-        for (int i = 0; i < e->u.add.n; i++) {
-            Sym *b = foreign_var(e->u.add.terms[i], nq, q, qd, seen);
-            if (b)
-                return b;
-        }
-        return NULL;
-    case EX_MUL:
-        for (int i = 0; i < e->u.mul.n; i++) {
-            Sym *b = foreign_var(e->u.mul.bases[i], nq, q, qd, seen);
-            if (b)
-                return b;
-        }
-        return NULL;
-    case EX_POW: {
-        Sym *b = foreign_var(e->u.pow.base, nq, q, qd, seen);
-        return b ? b : foreign_var(e->u.pow.exp, nq, q, qd, seen);
-    }
-    case EX_FN:
-        for (int i = 0; i < e->u.fn.n; i++) {
-            Sym *b = foreign_var(e->u.fn.args[i], nq, q, qd, seen);
-            if (b)
-                return b;
-        }
-        return NULL;
+    Ex *pair[2];
+    Ex *const *ops;
+    int n = ex_operands(e, pair, &ops);
+    for (int i = 0; i < n; i++) {
+        Sym *b = foreign_var(ops[i], nq, q, qd, seen);
+        if (b)
+            return b;
     }
     return NULL;
 }

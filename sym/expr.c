@@ -323,6 +323,25 @@ static int divzero;
 int ex_divided_by_zero(void) { int d = divzero; divzero = 0; return d; }
 
 int ex_is_num(const Ex *e) { return e->kind == EX_NUM; }
+int ex_operands(Ex *e, Ex *pair[2], Ex *const **ops)
+{
+    switch (e->kind) {
+    case EX_ADD: *ops = e->u.add.terms; return e->u.add.n;
+    case EX_MUL: *ops = e->u.mul.bases; return e->u.mul.n;
+    case EX_FN: *ops = e->u.fn.args; return e->u.fn.n;
+    case EX_POW:
+        pair[0] = e->u.pow.base;
+        pair[1] = e->u.pow.exp;
+        *ops = pair;
+        return 2;
+    case EX_NUM:
+    case EX_SYM:
+        break;
+    }
+    *ops = NULL;
+    return 0;
+}
+
 int ex_is_zero(const Ex *e) { return e->kind == EX_NUM && num_is_zero(e->u.num); }
 int ex_is_one(const Ex *e) { return e->kind == EX_NUM && num_is_one(e->u.num); }
 

@@ -134,6 +134,10 @@ int  ex_is_zero(const Ex *e);
 int  ex_is_one(const Ex *e);
 int  ex_is_int(const Ex *e, int64_t *v);     /* an exact integer? */
 int  ex_depends_on(Ex *e, Sym *s);           /* s occurs in e, through assigned names too */
+/* the operands of e, for walkers that treat them alike: *ops gets the terms of a sum, the
+ * bases of a product, the arguments of a function, or pair[] = {base, exponent} of a power;
+ * returns how many (0 for numbers and symbols) */
+int  ex_operands(Ex *e, Ex *pair[2], Ex *const **ops);
 int  ex_node_count(void);                    /* nodes created so far */
 int  ex_is_interned(const Ex *e);            /* e is the node the intern table holds */
 Ex  *ex_find_power(Ex *b, Num k);            /* the node b^k (a one-factor product) if it exists; creates nothing */
