@@ -22,7 +22,8 @@
 
 static void usage(FILE *f)
 {
-    fputs("usage: mgc [--echo] [--check] [--units=error|warn|off] [--no-build] [-o NAME] FILE\n"
+    fputs("usage: mgc [--echo] [--check] [--units=error|warn|off] [--no-build] [--no-main] [--split=N]\n"
+          "           [-o NAME] FILE\n"
           "  Reads a MotionGenesis script FILE (.mg or .txt), writes NAME.c for its ODE\n"
           "  statement and builds ./NAME with CVODE.\n"
           "  --echo          print the transcript of the script's responses\n"
@@ -30,6 +31,9 @@ static void usage(FILE *f)
           "  --no-build      write NAME.c only\n"
           "  --no-main       write NAME.c without main() and NAME.h, its C interface, to embed\n"
           "                  the model in another program (implies --no-build)\n"
+          "  --split=N       assemble the coefficient matrix of ODE(eqs, unknowns) in several C\n"
+          "                  functions when its expressions exceed N distinct nodes (default 3000;\n"
+          "                  0: one function), which keeps large models quick to compile\n"
           "  --check         derive the equations also by the other methods (Kane, Lagrange) and\n"
           "                  print their largest relative difference; writes no files\n"
           "  -o NAME         name of the program (instead of the ODE statement's or the file's)\n"
@@ -137,7 +141,7 @@ static int build(const char *name)
     return 0;
 }
 
-static int write_file(const Model *m, const char *ext, int no_main)
+static int write_file(const Model *m, const char *ext, int no_main, int split)
 {
     char *path = arena_printf("%s.%s", m->name, ext);
     char *tmp = arena_printf("%s.tmp%ld", path, (long)getpid());
@@ -149,7 +153,7 @@ static int write_file(const Model *m, const char *ext, int no_main)
     if (ext[0] == 'h')
         cg_emit_header(f, m);
     else
-        cg_emit(f, m, no_main);
+        cg_emit(f, m, no_main, split);
     if (fclose(f) != 0 || rename(tmp, path) != 0) {
         fprintf(stderr, "mgc: error: cannot write '%s': %s\n", path, strerror(errno));
         unlink(tmp);
@@ -161,7 +165,7 @@ static int write_file(const Model *m, const char *ext, int no_main)
 int main(int argc, char **argv)
 {
     EvalOptions opt = {0};
-    int no_build = 0, check_only = 0, no_main = 0;
+    int no_build = 0, check_only = 0, no_main = 0, split = CG_SPLIT_DEFAULT;
     const char *file = NULL;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
@@ -177,6 +181,15 @@ int main(int argc, char **argv)
         else if (strcmp(a, "--no-main") == 0) {
             no_main = 1;
             no_build = 1;
+        }
+        else if (strncmp(a, "--split=", 8) == 0) {
+            char *end;
+            long v = strtol(a + 8, &end, 10);
+            if (end == a + 8 || *end || v < 0 || v > 1000000000) {
+                fprintf(stderr, "mgc: error: --split needs a number of nodes (0 or more), not '%s'\n", a + 8);
+                return 2;
+            }
+            split = (int)v;
         }
         else if (strcmp(a, "--units=error") == 0)
             opt.units = UNITS_ERROR;
@@ -238,9 +251,9 @@ int main(int argc, char **argv)
     if (r.errors)
         status = 1;
     else if (r.model && !check_only) {
-        status = write_file(r.model, "c", no_main);
+        status = write_file(r.model, "c", no_main, split);
         if (!status && no_main)
-            status = write_file(r.model, "h", 1);
+            status = write_file(r.model, "h", 1, split);
         if (!status && !no_build && !r.model->c_only) {
             status = build(r.model->name);
             if (status)                     /* no .c file and no program after an error */

@@ -7,8 +7,11 @@
 #include "model.h"
 
 /* Write the C program for m to f.  Deterministic: the same model gives the
- * same bytes. */
-void cg_emit(FILE *f, const Model *m, int no_main);
+ * same bytes.  split_nodes: a coefficient matrix of ODE(eqs, unknowns) whose
+ * expressions have more distinct nodes than this is assembled by several
+ * functions (CG_SPLIT_DEFAULT; 0: never). */
+enum { CG_SPLIT_DEFAULT = 3000 };
+void cg_emit(FILE *f, const Model *m, int no_main, int split_nodes);
 /* NAME.h: the C interface of a NAME.c written with no_main (mgc --no-main) */
 void cg_emit_header(FILE *f, const Model *m);
 

@@ -26,6 +26,7 @@ struct Cse {
     SymCNameFn sym_name;
     void *ctx;
     int nlocals;
+    int array;                  /* cse_use_array */
 };
 
 static Info *info(Cse *c, Ex *e)
@@ -92,6 +93,7 @@ void cse_free(Cse *c)
 }
 
 int cse_nlocals(const Cse *c) { return c->nlocals; }
+void cse_use_array(Cse *c) { c->array = 1; }
 
 static void count(Cse *c, Ex *e, int times)
 {
@@ -201,8 +203,14 @@ static void ensure(Cse *c, FILE *f, const char *indent, Ex *e, int self)
     }
     if (self && local(c, e)) {
         const char *text = to_c(c, e);
-        char *id = arena_printf("mg_z%d", ++c->nlocals);
-        fprintf(f, "%sconst double %s = %s;\n", indent, id, text);
+        char *id;
+        if (c->array) {
+            id = arena_printf("mg_z[%d]", c->nlocals++);
+            fprintf(f, "%s%s = %s;\n", indent, id, text);
+        } else {
+            id = arena_printf("mg_z%d", ++c->nlocals);
+            fprintf(f, "%sconst double %s = %s;\n", indent, id, text);
+        }
         info(c, e)->name = id;          /* info() may have moved the table */
     }
 }

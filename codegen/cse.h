@@ -25,6 +25,10 @@ const char *cse_expr(Cse *c, FILE *f, const char *indent, Ex *e);
 /* the same for the definition of the local `id`, which stands for e afterwards */
 const char *cse_def(Cse *c, FILE *f, const char *indent, Ex *e, const char *id);
 int  cse_nlocals(const Cse *c);             /* mg_z locals written so far */
+/* From now on the locals are the elements of an array the caller declares (mg_z[0],
+ * mg_z[1], ...: cse_nlocals() of them), written `mg_z[k] = ...;`, so that code split
+ * into several functions can share them through a pointer. */
+void cse_use_array(Cse *c);
 void cse_free(Cse *c);
 
 #endif

@@ -194,6 +194,7 @@ typedef struct Gen {
     int njac;           /* the Jacobian's nonzero entries (explicit systems), hoisted */
     Ex **jac;
     int *jac_at;        /* i + j*n of each */
+    int split_nodes;    /* cg_emit's: model_solve in parts above this many nodes (0: never) */
 } Gen;
 
 /* c[] holds the settable constants, the expression constants, then the parameters */
@@ -231,27 +232,12 @@ static Cse *plan(Gen *g, Uses *u, int n, Ex **roots)
 /* the declarations a function body needs: constants, states, the unknowns of
  * ODE(eqs, ...) (solved first), then the assigned names, in order, each after
  * the common subexpressions it is the first to need */
+static void declare(Gen *g, FILE *f, Uses *u, int with_states);
+
 static void prologue(Gen *g, Uses *u, int with_states, Cse *cs)
 {
     FILE *f = g->f;
-    for (int pass = 0; pass < 2; pass++)
-        for (int i = 0; i < g->m->nconst; i++) {
-            const MConst *c = &g->m->consts[i];
-            if ((c->def != NULL) != pass || !uses_has(u, c->sym))
-                continue;
-            fprintf(f, "    const double %s = c[%d];\n", c_id(c->sym, &g->nm), const_index(g, c->sym));
-        }
-    for (int i = 0; i < hoist_count(g->hs); i++) {
-        Sym *p = hoist_sym(g->hs, i);
-        if (!uses_has(u, p))
-            continue;
-        fprintf(f, "    const double %s = c[%d];    /* %s */\n", c_id(p, &g->nm), const_index(g, p),
-                ex_to_text(hoist_value(g->hs, i)));
-    }
-    if (with_states)
-        for (int i = 0; i < g->m->nstate; i++)
-            if (uses_has(u, g->m->states[i].sym))
-                fprintf(f, "    const double %s = y[%d];\n", c_id(g->m->states[i].sym, &g->nm), i);
+    declare(g, f, u, with_states);
     int need = 0;
     for (int i = 0; i < g->m->nimp; i++)
         need |= uses_has(u, g->m->imp_x[i]);
@@ -271,6 +257,29 @@ static void prologue(Gen *g, Uses *u, int with_states, Cse *cs)
         comment(f, "    ", g->m->source, n->line, n->text);
         fprintf(f, "    const double %s = %s;\n", id, text);
     }
+}
+
+/* the constants, parameters and (with_states) states in u, as locals */
+static void declare(Gen *g, FILE *f, Uses *u, int with_states)
+{
+    for (int pass = 0; pass < 2; pass++)
+        for (int i = 0; i < g->m->nconst; i++) {
+            const MConst *c = &g->m->consts[i];
+            if ((c->def != NULL) != pass || !uses_has(u, c->sym))
+                continue;
+            fprintf(f, "    const double %s = c[%d];\n", c_id(c->sym, &g->nm), const_index(g, c->sym));
+        }
+    for (int i = 0; i < hoist_count(g->hs); i++) {
+        Sym *p = hoist_sym(g->hs, i);
+        if (!uses_has(u, p))
+            continue;
+        fprintf(f, "    const double %s = c[%d];    /* %s */\n", c_id(p, &g->nm), const_index(g, p),
+                ex_to_text(hoist_value(g->hs, i)));
+    }
+    if (with_states)
+        for (int i = 0; i < g->m->nstate; i++)
+            if (uses_has(u, g->m->states[i].sym))
+                fprintf(f, "    const double %s = y[%d];\n", c_id(g->m->states[i].sym, &g->nm), i);
 }
 
 /* A symmetric coefficient matrix of up to LDL_UNROLL_MAX unknowns (a mass matrix) is
@@ -371,6 +380,151 @@ static void emit_ldlt(Gen *g, int n)
     free(xz);
 }
 
+static void solve_header(Gen *g)
+{
+    FILE *f = g->f;
+    const Model *m = g->m;
+    comment(f, "", m->source, m->imp_line, m->imp_text);
+    fprintf(f, "/* the unknowns x of A x = b:");
+    for (int i = 0; i < m->nimp; i++)
+        fprintf(f, " x[%d] = %s", i, m->imp_x[i]->name);
+    fprintf(f, " */\nstatic int model_solve(double t, const double *y, const double *c, double *mg_x)\n{\n");
+    fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n");
+}
+
+/* A coefficient matrix whose expressions exceed split_nodes distinct nodes (by default
+ * CG_SPLIT_DEFAULT, about 90 KB of C) is assembled by several functions of about
+ * SPLIT_BYTES each: gcc's time and memory grow
+ * faster than linearly with the size of one function (chain3d n = 12, 370 KB in one
+ * function: 22 s and 840 MB; in 7 parts: 5.6 s and 250 MB, and twice as fast to run, with
+ * fewer spills).  The shared subexpressions are then the elements of one array mg_z that
+ * model_solve declares and passes to each part, the assigned names it computes first are
+ * passed in mg_n. */
+enum { SPLIT_BYTES = 40000 };
+
+/* the symbols a part prints, recorded as the printer names them */
+typedef struct Track { Gen *g; Uses *cur; } Track;
+
+static const char *track_id(Sym *s, void *ctx)
+{
+    Track *tr = ctx;
+    if (!uses_has(tr->cur, s))
+        uses_add(tr->cur, s);
+    return c_id(s, &tr->g->nm);
+}
+
+static FILE *membuf(char **text, size_t *len)
+{
+    FILE *f = open_memstream(text, len);
+    if (!f) {
+        fprintf(stderr, "mgc: out of memory\n");
+        abort();
+    }
+    return f;
+}
+
+static void emit_solve_split(Gen *g, Uses *u, Ex **roots, int nr, int symmetric)
+{
+    FILE *f = g->f;
+    const Model *m = g->m;
+    int n = m->nimp;
+    Uses um = {.m = g->m};      /* what model_solve itself prints */
+    Track tr = {g, &um};
+    Cse *cs = cse_new(track_id, &tr);
+    cse_use_array(cs);
+    for (int i = 0; i < m->nname; i++)
+        if (uses_has(u, m->names[i].sym))
+            cse_use(cs, m->names[i].def);
+    for (int i = 0; i < nr + n; i++)
+        cse_use(cs, roots[i]);
+
+    /* model_solve's own text: the assigned names, which the parts get in mg_n */
+    char *mtext = NULL;
+    size_t mlen = 0;
+    FILE *mf = membuf(&mtext, &mlen);
+    int nn = 0;
+    for (int i = 0; i < m->nname; i++) {
+        const MName *nm = &m->names[i];
+        if (!uses_has(u, nm->sym))
+            continue;
+        const char *id = c_id(nm->sym, &g->nm);
+        const char *text = cse_def(cs, mf, "    ", nm->def, id);
+        comment(mf, "    ", m->source, nm->line, nm->text);
+        fprintf(mf, "    const double %s = %s;\n    mg_n[%d] = %s;\n", id, text, nn++, id);
+    }
+    fclose(mf);
+
+    /* the parts: consecutive entries until a part has SPLIT_BYTES of text */
+    PtrVec texts = {0}, uses = {0};
+    int k = 0, nparts = 0;
+    while (k < nr + n) {
+        char *text = NULL;
+        size_t len = 0;
+        FILE *pf = membuf(&text, &len);
+        Uses *pu = xcalloc(1, sizeof *pu);
+        pu->m = g->m;
+        tr.cur = pu;
+        do {
+            int row;
+            const char *t = cse_expr(cs, pf, "    ", roots[k]);
+            if (k < nr) {
+                /* the k-th entry computed: its index in mg_A */
+                int cnt = 0;
+                row = -1;
+                for (int i = 0; i < n * n && row < 0; i++)
+                    if ((!symmetric || i % n <= i / n) && cnt++ == k)
+                        row = i;
+                fprintf(pf, "    mg_A[%d] = %s;\n", row, t);
+            } else {
+                fprintf(pf, "    mg_b[%d] = %s;\n", k - nr, t);
+            }
+            k++;
+            fflush(pf);
+        } while (k < nr + n && len < SPLIT_BYTES);
+        fclose(pf);
+        vec_push(&texts, text);
+        vec_push(&uses, pu);
+        nparts++;
+    }
+    tr.cur = &um;
+
+    int nz = cse_nlocals(cs);
+    for (int p = 0; p < nparts; p++) {
+        Uses *pu = uses.v[p];
+        fprintf(f, "/* part %d of %d of model_solve's coefficient matrix and right-hand side */\n", p + 1, nparts);
+        fprintf(f, "static void model_solve_part%d(double t, const double *y, const double *c, const double *mg_n,\n"
+                   "                              double *mg_z, double *mg_A, double *mg_b)\n{\n", p + 1);
+        fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n    (void)mg_n;\n    (void)mg_z;\n    (void)mg_A;\n    (void)mg_b;\n");
+        declare(g, f, pu, 1);
+        for (int i = 0, j = 0; i < m->nname; i++)
+            if (uses_has(u, m->names[i].sym)) {
+                if (uses_has(pu, m->names[i].sym))
+                    fprintf(f, "    const double %s = mg_n[%d];\n", c_id(m->names[i].sym, &g->nm), j);
+                j++;
+            }
+        fputs(texts.v[p], f);
+        fprintf(f, "}\n\n");
+        free(texts.v[p]);
+        free(pu->v);
+        idset_free(&pu->seen);
+        free(pu);
+    }
+    /* model_solve up to its assembly; the caller writes the solve */
+    solve_header(g);
+    declare(g, f, &um, 1);
+    fprintf(f, "    double mg_n[%d], mg_z[%d];    /* the names, the shared subexpressions */\n", nn + 1, nz + 1);
+    fputs(mtext, f);
+    free(mtext);
+    fprintf(f, "    double mg_A[%d], mg_b[%d];\n", n * n, n);
+    if (symmetric && n > 1)
+        fprintf(f, "    /* symmetric: the lower triangle (libmgrt copies it to the upper one if needed) */\n");
+    for (int p = 0; p < nparts; p++)
+        fprintf(f, "    model_solve_part%d(t, y, c, mg_n, mg_z, mg_A, mg_b);\n", p + 1);
+    cse_free(cs);
+    free(um.v);
+    idset_free(&um.seen);
+}
+
 /* ODE(eqs, unknowns): the coefficient matrix and right-hand side, solved by LU */
 static void emit_solve(Gen *g)
 {
@@ -384,12 +538,6 @@ static void emit_solve(Gen *g)
         scan(&u, m->imp_A[i]);
     for (int i = 0; i < n; i++)
         scan(&u, m->imp_b[i]);
-    comment(f, "", m->source, m->imp_line, m->imp_text);
-    fprintf(f, "/* the unknowns x of A x = b:");
-    for (int i = 0; i < n; i++)
-        fprintf(f, " x[%d] = %s", i, m->imp_x[i]->name);
-    fprintf(f, " */\nstatic int model_solve(double t, const double *y, const double *c, double *mg_x)\n{\n");
-    fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n");
     int symmetric = 1;
     for (int i = 0; i < n && symmetric; i++)
         for (int j = 0; j < i && symmetric; j++)
@@ -401,20 +549,26 @@ static void emit_solve(Gen *g)
         if (!symmetric || i % n <= i / n)
             roots[nr++] = m->imp_A[i];
     memcpy(roots + nr, m->imp_b, (size_t)n * sizeof *roots);
-    Cse *cs = plan(g, &u, nr + n, roots);
-    prologue(g, &u, 1, cs);
-    fprintf(f, "    double mg_A[%d], mg_b[%d];\n", n * n, n);
-    if (symmetric && n > 1)
-        fprintf(f, "    /* symmetric: the lower triangle (libmgrt copies it to the upper one if needed) */\n");
-    for (int i = 0; i < n * n; i++) {
-        if (symmetric && i % n > i / n)
-            continue;
-        const char *text = cse_expr(cs, f, "    ", m->imp_A[i]);
-        fprintf(f, "    mg_A[%d] = %s;\n", i, text);
-    }
-    for (int i = 0; i < n; i++) {
-        const char *text = cse_expr(cs, f, "    ", m->imp_b[i]);
-        fprintf(f, "    mg_b[%d] = %s;\n", i, text);
+    if (g->split_nodes > 0 && ex_dag_size(nr + n, roots) > (size_t)g->split_nodes) {
+        emit_solve_split(g, &u, roots, nr, symmetric);
+    } else {
+        solve_header(g);
+        Cse *cs = plan(g, &u, nr + n, roots);
+        prologue(g, &u, 1, cs);
+        fprintf(f, "    double mg_A[%d], mg_b[%d];\n", n * n, n);
+        if (symmetric && n > 1)
+            fprintf(f, "    /* symmetric: the lower triangle (libmgrt copies it to the upper one if needed) */\n");
+        for (int i = 0; i < n * n; i++) {
+            if (symmetric && i % n > i / n)
+                continue;
+            const char *text = cse_expr(cs, f, "    ", m->imp_A[i]);
+            fprintf(f, "    mg_A[%d] = %s;\n", i, text);
+        }
+        for (int i = 0; i < n; i++) {
+            const char *text = cse_expr(cs, f, "    ", m->imp_b[i]);
+            fprintf(f, "    mg_b[%d] = %s;\n", i, text);
+        }
+        cse_free(cs);
     }
     fprintf(f, "    static double mg_ref[%d];    /* each row's scale at the first call */\n", n);
     if (symmetric && n <= LDL_UNROLL_MAX)
@@ -422,7 +576,6 @@ static void emit_solve(Gen *g)
     fprintf(f, "    if (mgrt_linear_solve(%d, mg_A, mg_b, mg_ref, %d) != 0) {\n", n, symmetric ? 2 : 0);
     fprintf(f, "        mgrt_fail(\"singular coefficient matrix in ODE equations\");\n        return -1;\n    }\n");
     fprintf(f, "    for (int i = 0; i < %d; i++)\n        mg_x[i] = mg_b[i];\n    return 0;\n}\n\n", n);
-    cse_free(cs);
     free(roots);
     free(u.v);
     idset_free(&u.seen);
@@ -828,10 +981,11 @@ void cg_emit_header(FILE *f, const Model *m)
     fprintf(f, "const mgrt_model *%s_model(void);\n\n#endif\n", p);
 }
 
-void cg_emit(FILE *f, const Model *orig, int no_main)
+void cg_emit(FILE *f, const Model *orig, int no_main, int split_nodes)
 {
     Gen g;
     gen_init(&g, f, orig);
+    g.split_nodes = split_nodes;
     const Model *m = g.m;
     int np = hoist_count(g.hs);
     Uses all = {.m = m};

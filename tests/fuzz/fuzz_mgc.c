@@ -58,7 +58,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     Program *prog = parse_file("fuzz.mg", text, len);
     EvalResult r = eval_program(prog, &opt);
     if (!r.errors && r.model)
-        cg_emit(devnull, r.model, 0);
+        cg_emit(devnull, r.model, 0, CG_SPLIT_DEFAULT);
     fflush(devnull);
     arena_free_all();
 
