@@ -27,6 +27,9 @@ struct Cse {
     void *ctx;
     int nlocals;
     int array;                  /* cse_use_array */
+    CseNextFn next;             /* cse_set_next */
+    void *next_ctx;
+    FILE *cur;                  /* the stream next() last returned */
 };
 
 static Info *info(Cse *c, Ex *e)
@@ -94,6 +97,23 @@ void cse_free(Cse *c)
 
 int cse_nlocals(const Cse *c) { return c->nlocals; }
 void cse_use_array(Cse *c) { c->array = 1; }
+
+void cse_set_next(Cse *c, CseNextFn next, void *ctx)
+{
+    c->next = next;
+    c->next_ctx = ctx;
+    c->cur = NULL;
+}
+
+FILE *cse_stream(Cse *c, FILE *f) { return c->cur ? c->cur : f; }
+
+FILE *cse_next(Cse *c, FILE *f)
+{
+    FILE *out = cse_stream(c, f);
+    if (c->next)
+        c->cur = out = c->next(c->next_ctx, out);
+    return out;
+}
 
 static void count(Cse *c, Ex *e, int times)
 {
@@ -204,13 +224,16 @@ static void ensure(Cse *c, FILE *f, const char *indent, Ex *e, int self)
     if (self && local(c, e)) {
         const char *text = to_c(c, e);
         char *id;
+        FILE *out = cse_stream(c, f);
         if (c->array) {
             id = arena_printf("mg_z[%d]", c->nlocals++);
-            fprintf(f, "%s%s = %s;\n", indent, id, text);
+            fprintf(out, "%s%s = %s;\n", indent, id, text);
         } else {
             id = arena_printf("mg_z%d", ++c->nlocals);
-            fprintf(f, "%sconst double %s = %s;\n", indent, id, text);
+            fprintf(out, "%sconst double %s = %s;\n", indent, id, text);
         }
+        if (c->next)
+            c->cur = c->next(c->next_ctx, out);
         info(c, e)->name = id;          /* info() may have moved the table */
     }
 }

@@ -29,6 +29,13 @@ int  cse_nlocals(const Cse *c);             /* mg_z locals written so far */
  * mg_z[1], ...: cse_nlocals() of them), written `mg_z[k] = ...;`, so that code split
  * into several functions can share them through a pointer. */
 void cse_use_array(Cse *c);
+/* After each local written, next(ctx, cur) may return another stream to continue in (the
+ * next part of a function split in several); cse_stream() is the one in use. */
+typedef FILE *(*CseNextFn)(void *ctx, FILE *cur);
+void cse_set_next(Cse *c, CseNextFn next, void *ctx);
+FILE *cse_stream(Cse *c, FILE *f);
+/* ask next() now (after the caller wrote to the stream itself); returns the stream in use */
+FILE *cse_next(Cse *c, FILE *f);
 void cse_free(Cse *c);
 
 #endif

@@ -402,8 +402,16 @@ static void solve_header(Gen *g)
  * passed in mg_n. */
 enum { SPLIT_BYTES = 40000 };
 
-/* the symbols a part prints, recorded as the printer names them */
-typedef struct Track { Gen *g; Uses *cur; } Track;
+/* the parts being written: the symbols each prints (recorded as the printer names them),
+ * and its text, in a memory stream */
+typedef struct Track {
+    Gen *g;
+    Uses *cur;
+    FILE *pf;                   /* the part being written */
+    char *text;
+    size_t len;
+    PtrVec texts, uses;         /* the parts done */
+} Track;
 
 static const char *track_id(Sym *s, void *ctx)
 {
@@ -423,13 +431,41 @@ static FILE *membuf(char **text, size_t *len)
     return f;
 }
 
+static void part_begin(Track *tr)
+{
+    tr->text = NULL;
+    tr->len = 0;
+    tr->pf = membuf(&tr->text, &tr->len);
+    tr->cur = xcalloc(1, sizeof *tr->cur);
+    tr->cur->m = tr->g->m;
+}
+
+static void part_end(Track *tr)
+{
+    fclose(tr->pf);
+    vec_push(&tr->texts, tr->text);
+    vec_push(&tr->uses, tr->cur);
+}
+
+/* cse's next stream: a new part once this one has SPLIT_BYTES (also between the locals
+ * of one entry, whose first use can bring in many) */
+static FILE *part_next(void *ctx, FILE *cur)
+{
+    Track *tr = ctx;
+    if (cur != tr->pf || ftell(cur) < SPLIT_BYTES)
+        return cur;
+    part_end(tr);
+    part_begin(tr);
+    return tr->pf;
+}
+
 static void emit_solve_split(Gen *g, Uses *u, Ex **roots, int nr, int symmetric)
 {
     FILE *f = g->f;
     const Model *m = g->m;
     int n = m->nimp;
     Uses um = {.m = g->m};      /* what model_solve itself prints */
-    Track tr = {g, &um};
+    Track tr = {.g = g, .cur = &um};
     Cse *cs = cse_new(track_id, &tr);
     cse_use_array(cs);
     for (int i = 0; i < m->nname; i++)
@@ -454,39 +490,26 @@ static void emit_solve_split(Gen *g, Uses *u, Ex **roots, int nr, int symmetric)
     }
     fclose(mf);
 
-    /* the parts: consecutive entries until a part has SPLIT_BYTES of text */
-    PtrVec texts = {0}, uses = {0};
-    int k = 0, nparts = 0;
-    while (k < nr + n) {
-        char *text = NULL;
-        size_t len = 0;
-        FILE *pf = membuf(&text, &len);
-        Uses *pu = xcalloc(1, sizeof *pu);
-        pu->m = g->m;
-        tr.cur = pu;
-        do {
-            int row;
-            const char *t = cse_expr(cs, pf, "    ", roots[k]);
-            if (k < nr) {
-                /* the k-th entry computed: its index in mg_A */
-                int cnt = 0;
-                row = -1;
-                for (int i = 0; i < n * n && row < 0; i++)
-                    if ((!symmetric || i % n <= i / n) && cnt++ == k)
-                        row = i;
-                fprintf(pf, "    mg_A[%d] = %s;\n", row, t);
-            } else {
-                fprintf(pf, "    mg_b[%d] = %s;\n", k - nr, t);
-            }
-            k++;
-            fflush(pf);
-        } while (k < nr + n && len < SPLIT_BYTES);
-        fclose(pf);
-        vec_push(&texts, text);
-        vec_push(&uses, pu);
-        nparts++;
+    /* the parts: the entries in order, a new part whenever one has SPLIT_BYTES of text */
+    part_begin(&tr);
+    cse_set_next(cs, part_next, &tr);
+    for (int k = 0, i = 0; k < nr + n; k++) {
+        const char *t = cse_expr(cs, tr.pf, "    ", roots[k]);
+        FILE *pf = cse_stream(cs, tr.pf);
+        if (k < nr) {
+            while (symmetric && i % n > i / n)      /* the k-th entry computed: mg_A[i] */
+                i++;
+            fprintf(pf, "    mg_A[%d] = %s;\n", i++, t);
+        } else {
+            fprintf(pf, "    mg_b[%d] = %s;\n", k - nr, t);
+        }
+        cse_next(cs, pf);
     }
+    cse_set_next(cs, NULL, NULL);
+    part_end(&tr);
     tr.cur = &um;
+    PtrVec texts = tr.texts, uses = tr.uses;
+    int nparts = texts.n;
 
     int nz = cse_nlocals(cs);
     for (int p = 0; p < nparts; p++) {
