@@ -65,6 +65,8 @@ static const char *c_id(Sym *s, void *ctx)
     }
     buf[k] = 0;
     char *id = arena_strdup(buf);
+    if (strncmp(id, "mgrt_", 5) == 0 || strncmp(id, "mg_", 3) == 0)
+        id = arena_printf("s_%s", id);      /* the prefixes of mgc's own names */
     while (id_taken(nm, id))
         id = arena_printf("%s_", id);
     if (nm->n == nm->cap) {
@@ -305,13 +307,29 @@ static void emit_ldlt(Gen *g, int n)
                "     * then L u = b, x = L^-T (u / d).  Anything doubtful goes to mgrt_linear_solve. */\n");
     fprintf(f, "    if (!(mg_ref[0] > 0))\n        for (int i = 0; i < %d; i++)\n"
                "            mg_ref[i] = mg_A[i * %d] > 0 ? mg_A[i * %d] : 1;\n", n, n + 1, n + 1);
-    for (int i = 0; i < n; i++) {
+    /* the pattern first: which l_ij and u_i can be nonzero, and which 1/d_j are used */
+    for (int i = 0; i < n; i++)
         for (int j = 0; j <= i; j++) {
             int any = !ex_is_zero(m->imp_A[i * n + j]);
             for (int k = 0; k < j && !any; k++)
                 any = nz[i * n + k] && nz[j * n + k];
             nz[i * n + j] = (char)any;
-            if (j == i || !any)
+        }
+    for (int i = 0; i < n; i++) {
+        int any = !ex_is_zero(m->imp_b[i]);
+        for (int k = 0; k < i && !any; k++)
+            any = nz[i * n + k] && bz[k];
+        bz[i] = (char)any;
+    }
+    char *rused = xcalloc((size_t)n, 1);
+    for (int j = 0; j < n; j++) {
+        rused[j] = bz[j];
+        for (int i = j + 1; i < n && !rused[j]; i++)
+            rused[j] = nz[i * n + j];
+    }
+    for (int i = 0; i < n; i++) {
+        for (int j = 0; j <= i; j++) {
+            if (j == i || !nz[i * n + j])
                 continue;
             fprintf(f, "    const double mg_w%d_%d = ", i, j);
             int first = 1;
@@ -332,14 +350,11 @@ static void emit_ldlt(Gen *g, int n)
                 fprintf(f, " - mg_w%d_%d*mg_l%d_%d", i, k, i, k);
         fprintf(f, ";\n    if (!(mg_A[%d] > 1e-10*mg_ref[%d]) || !isfinite(mg_A[%d]) || !(mg_d%d > 1e-10*mg_A[%d]))\n"
                    "        goto mg_general;\n", i * n + i, i, i * n + i, i, i * n + i);
-        fprintf(f, "    const double mg_r%d = 1/mg_d%d;\n", i, i);
+        if (rused[i])
+            fprintf(f, "    const double mg_r%d = 1/mg_d%d;\n", i, i);
     }
     for (int i = 0; i < n; i++) {
-        int any = !ex_is_zero(m->imp_b[i]);
-        for (int k = 0; k < i && !any; k++)
-            any = nz[i * n + k] && bz[k];
-        bz[i] = (char)any;
-        if (!any)
+        if (!bz[i])
             continue;
         fprintf(f, "    const double mg_u%d = ", i);
         int first = 1;
@@ -375,6 +390,7 @@ static void emit_ldlt(Gen *g, int n)
         fprintf(f, "%s;\n", first ? "0" : "");
     }
     fprintf(f, "    return 0;\nmg_general:\n");
+    free(rused);
     free(nz);
     free(bz);
     free(xz);
@@ -1147,6 +1163,8 @@ void cg_emit(FILE *f, const Model *orig, int no_main, int split_nodes)
         fprintf(f, "int %s_derive(double *c, double *y)\n{\n", p);
         fprintf(f, "    if (model.derive && model.derive(c) < 0)\n        return -1;\n");
         fprintf(f, "    if (model.initial && model.initial(c, y) < 0)\n        return -1;\n");
+        fprintf(f, "    /* again: expression constants may use the Input values just computed */\n");
+        fprintf(f, "    if (model.initial && model.derive && model.derive(c) < 0)\n        return -1;\n");
         fprintf(f, "    for (int i = 0; i < %d; i++)\n        if (c[i] != c[i])\n            return -1;\n", nset);
         fprintf(f, "    for (int i = 0; i < %d; i++)\n        if (y[i] != y[i])\n            return -1;\n    return 0;\n}\n\n", m->nstate);
         fprintf(f, "int %s_init(double *c, double *y)\n{\n", p);

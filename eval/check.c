@@ -108,12 +108,14 @@ void ev_check_solve(Eval *ev, Sym **qdd, Ex **sol, int n, Loc where)
     }
     double worst = overall < 0 ? 0 : overall;
     Ex *U = ev->potential;
+    if (U)      /* coordinates that Solve defined (q2 = 3*q1) replaced before differentiating */
+        U = ev_apply_defs(ev, ex_explicit(U));
     /* Kane, speeds q', with the forces of the potential added: Kane[r] + dU/dq_r */
     Ex **K;
     if (kane_dynamics(n, qd, &K)) {
         Ex **k2 = arena_alloc((size_t)n * sizeof *k2);
         for (int r = 0; r < n; r++)
-            k2[r] = U ? ex_add(K[r], ev_apply_defs(ev, ex_diff(ex_explicit(U), q[r]))) : K[r];
+            k2[r] = U ? ex_add(K[r], ev_apply_defs(ev, ex_diff(U, q[r]))) : K[r];
         double d = compare("Kane's method", k2, qdd, sol, n);
         if (d > worst)
             worst = d;
@@ -128,7 +130,7 @@ void ev_check_solve(Eval *ev, Sym **qdd, Ex **sol, int n, Loc where)
     Ex **L;
     if (constrained)
         printf("check: Lagrange's method does not apply: the model has motion constraints\n");
-    else if (lagrange_dynamics_energy(n, q, qd, U ? ex_explicit(U) : NULL, &L)) {
+    else if (lagrange_dynamics_energy(n, q, qd, U, &L)) {
         double d = compare("Lagrange's method", L, qdd, sol, n);
         if (d > worst)
             worst = d;

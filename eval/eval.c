@@ -1097,6 +1097,7 @@ static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
     for (int i = 0; i < n; i++) {
         Ent *e = u[i].e;
         define_deriv(ev, e, u[i].k, x[i], s, '=', u[i].loc);
+        e->solved = 1;
     }
     if (!dt)
         return;

@@ -60,6 +60,7 @@ typedef struct Ent {
     int created;                /* a name a declaration created (No, Bcm): reserved */
     int imp_order;              /* the derivative that ODE(eqs, ...) solves for, or -1 */
     int unsolved;               /* an unknown of a Solve that failed (reported there) */
+    int solved;                 /* defined by Solve or SolveDt (a dependent quantity) */
 } Ent;
 
 typedef struct InputItem { AstItem *item; Stmt *stmt; } InputItem;

@@ -1301,11 +1301,16 @@ static Val *lagrange_cmd(Eval *ev, Ast *call, LowerCtx *lc)
         qs[i] = ev_deriv_sym(e, 0);
         qd[i] = ev_deriv_sym(e, 1);
     }
-    /* a motion constraint: a variable that is not a coordinate, whose rate is defined in
-     * the coordinates' rates (SolveDt of a velocity constraint) while it is integrated */
+    /* a motion constraint: a variable that is not a coordinate, whose rate a Solve or
+     * SolveDt defined in the coordinates' rates (a velocity constraint) while the variable
+     * itself is integrated; an auxiliary such as work' = power is not one */
     for (int i = 0; i < ev->ents.n; i++) {
         Ent *e = ev->ents.v[i];
-        if (e->kind != E_VAR || e->order < 1 || !e->def[1] || e->def[0])
+        if (e->kind == E_VAR && e->unsolved) {
+            lc->failed = 1;             /* its Solve failed and said why */
+            return NULL;
+        }
+        if (e->kind != E_VAR || e->order < 1 || !e->def[1] || e->def[0] || !e->solved)
             continue;
         int coord = 0, dep = 0;
         for (int j = 0; j < q.n && !coord; j++)
@@ -1329,6 +1334,8 @@ static Val *lagrange_cmd(Eval *ev, Ast *call, LowerCtx *lc)
             }
     }
     Ex **L;
+    if (U)      /* the coordinates that Solve defined (q2 = 3*q1) in U too */
+        U = ev_apply_defs(ev, ex_explicit(U));
     if (!lagrange_dynamics(q.n, qs, qd, U, &L))
         return fail_at(call->name_loc, lc);
     return array_of(q.n, L);

@@ -343,13 +343,13 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
         m->imp_text = ast_source_raw(ode->loc);
         /* a mass matrix is symmetric, but its entries need not come out as the same
          * expression (Kane's coefficients of u_j'' in row i and of u_i'' in row j are
-         * formed from different dot products): entries equal at random points (relative
-         * 1e-9, with rounding tracked; sym/diff.c) are made one node, so that the C sees
+         * formed from different dot products): entries equal at random points of both
+         * signs (relative 1e-9, with rounding tracked; sym/diff.c) are made one node, so that the C sees
          * the symmetry and assembles and factors the lower triangle only */
         for (int i = 0; i < n; i++)
             for (int j = 0; j < i; j++) {
                 Ex **lo = &m->imp_A[i * n + j], **up = &m->imp_A[j * n + i];
-                if (*lo != *up && expr_is_zero_numeric(ex_explicit(ex_sub(*lo, *up)), 3))
+                if (*lo != *up && expr_is_zero_numeric_signed(ex_explicit(ex_sub(*lo, *up)), 3))
                     *up = *lo;
             }
         for (int i = 0; i < n * n; i++)

@@ -41,13 +41,16 @@ void mgrt_report_failure(mgrt_run *r, double t, const double *y, const char *rea
 /* {==== stopping on a signal ==== */
 volatile sig_atomic_t mgrt_stop_signal;
 
-static const int stop_signals[] = {SIGINT, SIGTERM, SIGHUP};
+static const int stop_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGXCPU};
 #define NSTOP ((int)(sizeof stop_signals / sizeof stop_signals[0]))
 
 static void on_stop_signal(int sig)
 {
-    if (mgrt_stop_signal)       /* a second one: stop now */
-        _Exit(128 + sig);
+    if (mgrt_stop_signal) {     /* a second one: die of it now */
+        signal(sig, SIG_DFL);
+        raise(sig);
+        return;
+    }
     mgrt_stop_signal = sig;
 }
 
@@ -57,6 +60,8 @@ const char *mgrt_stop_reason(void)
     case SIGINT: return "stopped by SIGINT (interrupt)";
     case SIGTERM: return "stopped by SIGTERM";
     case SIGHUP: return "stopped by SIGHUP";
+    case SIGPIPE: return "stopped by SIGPIPE (standard output was closed)";
+    case SIGXCPU: return "stopped by SIGXCPU (CPU time limit)";
     default: return "stopped by a signal";
     }
 }
@@ -136,6 +141,8 @@ static void print_help(const mgrt_run *r)
     printf("  --csv                    also write NAME.k.csv for each output list\n");
     printf("  --method adams|bdf       CVODE's method: adams (default, non-stiff) or bdf (stiff)\n");
     printf("  --stats                  print CVODE's counters on standard error at the end\n");
+    printf("  --flush                  write each row to the files at once (default: every 0.1 s,\n"
+           "                           and always before a failure is reported)\n");
     printf("  --svg                    plots are NAME.k.svg instead of NAME.k.png\n");
     printf("  --help                   print this summary and exit\n");
 
@@ -250,8 +257,18 @@ static int derive_constants(mgrt_run *r)
         return initial_values(r);
     mgrt_reset_fail();
     int rc = m->derive(r->c);
-    if (rc >= 0)
+    if (rc >= 0 && m->initial) {
+        /* constants computed at start by EvaluateToNumber may be used by expression
+         * constants (and the mg_k parameters): those are computed again after them */
+        if (initial_values(r) != 0)
+            return 1;
+        mgrt_reset_fail();
+        rc = m->derive(r->c);
+        if (rc >= 0)
+            return 0;
+    } else if (rc >= 0) {
         return initial_values(r);
+    }
     mgrt_report_failure(r, r->tInitial, r->y0,
                         mgrt_fail_pending() ? mgrt_fail_text() : "the derived constants could not be computed");
     return 1;
@@ -279,6 +296,7 @@ static void run_init(mgrt_run *r, const mgrt_model *m)
     r->cols = xcalloc((size_t)m->ncols, sizeof *r->cols);
     r->tab = xcalloc((size_t)m->nlist, sizeof *r->tab);
     r->csvf = xcalloc((size_t)m->nlist, sizeof *r->csvf);
+    r->bufs = xcalloc((size_t)(2 * m->nlist), sizeof *r->bufs);
     r->tabpath = xcalloc((size_t)m->nlist, sizeof *r->tabpath);
     for (int i = 0; i < m->nconst; i++)
         r->c[i] = m->consts[i].value;
@@ -299,6 +317,9 @@ static void run_free(mgrt_run *r)
         free(r->tabpath[k]);
     free(r->tabpath);
     free(r->tab);
+    for (int k = 0; k < 2 * r->model->nlist; k++)
+        free(r->bufs[k]);
+    free(r->bufs);
     free(r->csvf);
     free(r->cols);
     free(r->fail_y);

@@ -49,6 +49,7 @@ typedef struct Solver {
     int cb_state;               /* RHS_*: set by the callbacks, cleared before each CVode call */
     double last_t;              /* time of the last rhs call */
     long same_t;                /* rhs calls in a row at last_t */
+    unsigned long calls;        /* rhs calls, for the flush check every 64 */
     char cvmsg[MGRT_REASON_MAX];/* CVODE's last error message, kept off stderr */
 } Solver;
 
@@ -94,6 +95,11 @@ static int rhs_cb(sunrealtype t, N_Vector yv, N_Vector ydot, void *data)
         s->same_t = 0;
     }
 
+    /* rows that waited FLUSH_INTERVAL go out even while the next row takes long */
+    if ((++s->calls & 63) == 0 && mgrt_out_flush_due(s->r) != 0) {
+        record(s, RHS_FAILED, t, y, "an output file could not be written");
+        return -1;
+    }
     mgrt_reset_fail();
     int rc = m->rhs(t, y, dy, s->r->c);
     if (rc < 0) {

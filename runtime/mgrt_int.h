@@ -28,6 +28,7 @@ typedef struct mgrt_run {
 
     /* options (mgrt_opts.c) */
     int quiet, no_plot, csv, svg, stats, help;
+    int flush_rows;             /* --flush: every row to the files as it is written */
     int method;                 /* MGRT_ADAMS or MGRT_BDF */
     const char *outdir;         /* --out DIR, or NULL for the current directory */
 
@@ -39,10 +40,13 @@ typedef struct mgrt_run {
     /* output files (mgrt_out.c) */
     FILE **tab;                 /* nlist NAME.k tables */
     FILE **csvf;                /* nlist NAME.k.csv, when --csv */
+    char **bufs;                /* 2*nlist stdio buffers of FILE_BUFFER bytes (tab, csv) */
     char **tabpath;             /* paths of the tables, for messages */
     double *cols;               /* ncols values of one print time */
     int io_failed;              /* a write failed; already reported */
     double last_flush;          /* CLOCK_MONOTONIC seconds of the last flush of the files */
+    size_t unflushed;           /* bytes written to the files since then (0: nothing waits) */
+    size_t row_max;             /* the longest row of any file, bytes */
 
     /* a failure found inside a model callback (mgrt_cvode.c) */
     int failed;                 /* 1 once fail_t / fail_y / reason hold a failure */
@@ -66,6 +70,7 @@ int  mgrt_out_open(mgrt_run *r);           /* 0, or 2 after printing the error *
 /* Compute and write the row at t: 0 ok, 1 after reporting a failure, 2 after an I/O error. */
 int  mgrt_out_row(mgrt_run *r, double t, const double *y);
 int  mgrt_out_flush(mgrt_run *r);          /* 0, or 2 after printing a write error */
+int  mgrt_out_flush_due(mgrt_run *r);      /* the same, when rows have waited FLUSH_INTERVAL */
 int  mgrt_out_close(mgrt_run *r);          /* 0, or 2 after printing a write error */
 void mgrt_out_plots(mgrt_run *r);          /* runs gnuplot, or prints the note */
 

@@ -1,6 +1,6 @@
 /* runtime/mgrt_opts.c - the command line of a generated program (language.md 10.5).
  *
- *   -q --quiet  --no-plot  --csv  --svg  --stats  --help
+ *   -q --quiet  --no-plot  --csv  --svg  --stats  --flush  --help
  *   --out DIR  --method adams|bdf  --set NAME=VALUE [unit]
  * The options that take a value also accept `--out=DIR`, `--method=bdf`. Every error is
  * one line `NAME: error: ...` and makes mgrt_main return 2.
@@ -192,6 +192,8 @@ int mgrt_opts_parse(mgrt_run *r, int argc, char **argv)
             r->csv = 1;
         } else if (strcmp(a, "--svg") == 0) {
             r->svg = 1;
+        } else if (strcmp(a, "--flush") == 0) {
+            r->flush_rows = 1;
         } else if (strcmp(a, "--stats") == 0) {
             r->stats = 1;
         } else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {

@@ -26,6 +26,8 @@
 #define CSV_FORMAT "%.6E"       /* the same digits as the table */
 #define FIELD 15                /* header slot width of 10.4 */
 #define FLUSH_INTERVAL 0.1      /* s of wall time between two flushes of the files */
+#define FILE_BUFFER (1 << 20)   /* stdio buffer of each file: the runtime flushes before it fills,
+                                 * so the files only ever end on whole rows */
 
 static double now(void)
 {
@@ -402,6 +404,16 @@ void mgrt_out_plots(mgrt_run *r)
 /* }==== */
 
 /* {==== tables ==== */
+/* A buffer of our own: glibc ignores the size of setvbuf(f, NULL, ...). */
+static void set_buffer(mgrt_run *r, FILE *f, int slot)
+{
+    if (r->bufs[slot] == NULL && (r->bufs[slot] = malloc(FILE_BUFFER)) == NULL) {
+        fprintf(stderr, "mgrt: out of memory\n");
+        abort();
+    }
+    setvbuf(f, r->bufs[slot], _IOFBF, FILE_BUFFER);
+}
+
 int mgrt_out_open(mgrt_run *r)
 {
     const mgrt_model *m = r->model;
@@ -419,6 +431,7 @@ int mgrt_out_open(mgrt_run *r)
             mgrt_errorf(r, "cannot create '%s': %s", r->tabpath[k], strerror(errno));
             return 2;
         }
+        set_buffer(r, r->tab[k], 2 * k);
         header_lines(l, &line3, &line4);
         fprintf(r->tab[k], "%% FILE: %s.%d\n%%\n%s\n%s\n\n", r->name, k + 1, line3, line4);
         fflush(r->tab[k]);
@@ -435,6 +448,7 @@ int mgrt_out_open(mgrt_run *r)
                 free(path);
                 return 2;
             }
+            set_buffer(r, r->csvf[k], 2 * k + 1);
             free(path);
             for (int j = 0; j < l->ncol; j++) {
                 if (j)
@@ -478,12 +492,20 @@ static int write_failed(mgrt_run *r, int k, const char *suffix)
 int mgrt_out_flush(mgrt_run *r)
 {
     r->last_flush = now();
+    r->unflushed = 0;
     for (int k = 0; k < r->model->nlist; k++) {
         if (r->tab[k] && (fflush(r->tab[k]) != 0 || ferror(r->tab[k])))
             return r->io_failed ? 2 : write_failed(r, k, "");
         if (r->csvf[k] && (fflush(r->csvf[k]) != 0 || ferror(r->csvf[k])))
             return r->io_failed ? 2 : write_failed(r, k, ".csv");
     }
+    return 0;
+}
+
+int mgrt_out_flush_due(mgrt_run *r)
+{
+    if (r->unflushed && now() - r->last_flush >= FLUSH_INTERVAL)
+        return mgrt_out_flush(r);
     return 0;
 }
 
@@ -513,12 +535,16 @@ int mgrt_out_row(mgrt_run *r, double t, const double *y)
             return 1;
         }
 
+    /* the files' buffers never fill up on their own: flushed first when this row might not fit */
+    if (r->unflushed + 2 * r->row_max * (size_t)(2 * m->nlist) > FILE_BUFFER && mgrt_out_flush(r) != 0)
+        return 2;
     for (int k = 0; k < m->nlist; k++) {
         const mgrt_list *l = &m->lists[k];
         const double *v = r->cols + l->first;
         FILE *f = r->tab[k];
+        size_t bytes = 1;
         for (int j = 0; j < l->ncol; j++)
-            fprintf(f, ROW_FORMAT, v[j] / l->factors[j]);
+            bytes += (size_t)fprintf(f, ROW_FORMAT, v[j] / l->factors[j]);
         fputc('\n', f);
         if (k == 0 && !r->quiet) {
             for (int j = 0; j < l->ncol; j++)
@@ -526,14 +552,18 @@ int mgrt_out_row(mgrt_run *r, double t, const double *y)
             putchar('\n');
         }
         if (r->csvf[k]) {
+            bytes++;
             for (int j = 0; j < l->ncol; j++)
-                fprintf(r->csvf[k], j ? "," CSV_FORMAT : CSV_FORMAT, v[j] / l->factors[j]);
+                bytes += (size_t)fprintf(r->csvf[k], j ? "," CSV_FORMAT : CSV_FORMAT, v[j] / l->factors[j]);
             fputc('\n', r->csvf[k]);
         }
+        r->unflushed += bytes;
+        if (bytes > r->row_max)
+            r->row_max = bytes;
     }
-    if (now() - r->last_flush >= FLUSH_INTERVAL)
+    if (r->flush_rows)
         return mgrt_out_flush(r);
-    return 0;
+    return mgrt_out_flush_due(r);
 }
 
 int mgrt_out_close(mgrt_run *r)

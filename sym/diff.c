@@ -639,6 +639,7 @@ static double random_value(Sym *s, void *ctx)
  * (sums add the scales of their terms, products their relative errors,
  * functions scale by their slope).  A value well below its scale is zero. */
 typedef struct Scaled { Map memo; double *v, *m; int n, cap; int trial; } Scaled;
+enum { SIGNED_TRIALS = 1000 };      /* trial numbers from here give symbols either sign */
 
 static double slope(FnId fn, double a, double f)
 {
@@ -684,8 +685,12 @@ static double scaled_rec(Scaled *sc, Ex *e, double *mag)
             v = 3.14159265358979323846;
         else if (e->u.sym->kind == SYM_NAME && e->u.sym->def)
             v = scaled_rec(sc, e->u.sym->def, &m);
-        else
+        else {
             v = random_value(e->u.sym, (void *)(intptr_t)sc->trial);
+            /* signed trials: each symbol negative or positive (its value's last bit) */
+            if (sc->trial >= SIGNED_TRIALS && ((uint64_t)(v * 9007199254740992.0) & 1))
+                v = -v;
+        }
         if (m < fabs(v))
             m = fabs(v);
         break;
@@ -757,14 +762,14 @@ static double scaled_rec(Scaled *sc, Ex *e, double *mag)
     return v;
 }
 
-int expr_is_zero_numeric(Ex *e, int trials)
+static int zero_at_points(Ex *e, int first, int trials)
 {
     if (ex_is_zero(e))
         return 1;
     if (e->kind == EX_NUM)
         return 0;
     int zero = 1;
-    for (int k = 1; k <= trials && zero; k++) {
+    for (int k = first; k < first + trials && zero; k++) {
         Scaled sc = {{0}, NULL, NULL, 0, 0, k};
         double m, v = scaled_rec(&sc, e, &m);
         zero = isfinite(v) && fabs(v) <= 1e-9 * m;
@@ -773,6 +778,13 @@ int expr_is_zero_numeric(Ex *e, int trials)
         free(sc.m);
     }
     return zero;
+}
+
+int expr_is_zero_numeric(Ex *e, int trials) { return zero_at_points(e, 1, trials); }
+
+int expr_is_zero_numeric_signed(Ex *e, int trials)
+{
+    return zero_at_points(e, 1, trials) && zero_at_points(e, SIGNED_TRIALS, trials);
 }
 
 /* ---- linearity ---- */

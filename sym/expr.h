@@ -175,6 +175,9 @@ double ex_eval(Ex *e, SymValueFn val, void *ctx);
  * with a rounding-error estimate carried through every node: |e| must stay below
  * 1e-9 of the error scale of its parts at each point. */
 int  expr_is_zero_numeric(Ex *e, int trials);
+/* the same, and also at `trials` points where each symbol is negative or positive at
+ * random (values +-[0.5, 1.5]): abs(q) - q, sign(x)*k - k, sqrt(x^2) - x are not zero */
+int  expr_is_zero_numeric_signed(Ex *e, int trials);
 
 /* e = sum a[k]*x[k] + b with a[], b free of the x in one pass over the DAG (through
  * assigned names); returns 0 when e is not visibly linear (a product of unknowns, an

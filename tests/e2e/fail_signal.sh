@@ -2,7 +2,9 @@
 # A run stopped by SIGTERM (or SIGINT, SIGHUP) keeps its rows: the program writes out what
 # it has buffered (rows reach the files at most 0.1 s after they are computed), prints the
 # two lines of language.md 10.5 with "stopped by SIGTERM", and dies of the signal (exit
-# status 143 in the shell).  Every row in orbit.1 and orbit.2 is whole.
+# status 143 in the shell).  Every row in orbit.1 and orbit.2 is whole.  Then the same run
+# killed by SIGKILL, which nothing can catch: the files still end on a whole row (the
+# runtime flushes before stdio's buffer could cut one), and with --flush as well.
 set -u
 "$MGC" "$MGC_TOP/inputs/orbit.mg" || { echo "FAIL: mgc"; exit 1; }
 ./orbit -q --no-plot --set tFinal=4800000 hours 2> err.txt &
@@ -21,5 +23,19 @@ for k in 1 2; do
         NR == 1 { nf = NF }
         { if (NF != nf) bad++; for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9]\.[0-9][0-9][0-9][0-9][0-9][0-9]E[-+][0-9]+$/) bad++; n++ }
         END { printf "orbit.%d: %d rows kept, %d damaged\n", k, n, bad; exit bad > 0 || n < 100 }' || fail=1
+done
+for opt in "" --flush; do
+    rm -f orbit.1 orbit.2
+    ./orbit -q --no-plot $opt --set tFinal=4800000 hours 2> /dev/null &
+    pid=$!
+    sleep 1
+    kill -KILL $pid
+    wait $pid
+    for k in 1 2; do
+        tail -n +6 orbit.$k | awk -v k=$k -v o="${opt:-default}" '
+            NR == 1 { nf = NF }
+            { if (NF != nf) bad++; for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9]\.[0-9][0-9][0-9][0-9][0-9][0-9]E[-+][0-9]+$/) bad++; n++ }
+            END { printf "SIGKILL (%s): orbit.%d: %d rows, %d damaged\n", o, k, n, bad; exit bad > 0 || n < 10 }' || fail=1
+    done
 done
 exit $fail
