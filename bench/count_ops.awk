@@ -4,7 +4,8 @@
 #   awk -f bench/count_ops.awk NAME.c   ->   "ops=N calls=C lu=U" (N includes the C calls)
 #
 # Counted in the bodies of model_rhs and of model_solve (the mass-matrix assembly of
-# ODE(eqs, unknowns), which model_rhs calls), after removing comments:
+# ODE(eqs, unknowns), which model_rhs calls) and its parts model_solve_partN (mgc --split),
+# after removing comments:
 #   * each binary + - * / (a '-' right after '(', '=', ',', an operator or 'return' is a
 #     negation and not counted; ++, --, +=, -=, ->, and the '*' of a declaration are not
 #     counted),
@@ -32,7 +33,7 @@ function count(s,   i, j, c, prev, nxt, ops, word) {
             }
             j = i + 1
             while (substr(s, j, 1) == " ") j++
-            if (substr(s, j, 1) == "(" && word !~ /^(if|for|while|sizeof|return|model_solve|mgrt_lu_solve|mgrt_fail|void)$/)
+            if (substr(s, j, 1) == "(" && word !~ /^(if|for|while|sizeof|return|model_solve|model_solve_part[0-9]+|mgrt_lu_solve|mgrt_fail|void)$/)
                 ncalls++
             prev = (word == "return") ? "(" : "w"
             continue
@@ -67,12 +68,13 @@ function count(s,   i, j, c, prev, nxt, ops, word) {
     return ops + ncalls
 }
 { sub(/\/\*.*\*\//, "") }
-/^static int model_(rhs|solve)\(/ { infn = 1; depth = 0; started = 0; next }
+/^static (int|void) model_(rhs|solve|solve_part[0-9]+)\(/ { infn = 1; depth = 0; started = 0; next }
 infn {
     line = $0
     # declarations: "double mg_A[441], mg_b[21];" has no arithmetic
     if (line ~ /^[ \t]*double [A-Za-z_0-9\[\], ]*;[ \t]*$/) line = ""
     if (line ~ /^[ \t]*\(void\)/) line = ""
+    if (line ~ /^[ \t]*double \*mg_z, double \*mg_A, double \*mg_b\)/) line = ""   # a part's parameters
     if (line ~ /^mg_general:/) fallback = 1
     if (fallback) line = ""
     if (!fallback && match($0, /mgrt_(lu|linear)_solve\([0-9]+/)) {
