@@ -247,13 +247,14 @@ static Ex *rewrite(Hoist *h, Ex *e)
             break;
         }
         case EX_POW:
-            r = ex_pow(rewrite(h, e->u.pow.base), rewrite(h, e->u.pow.exp));
-            break;
         case EX_FN: {
-            Ex **a = xmalloc((size_t)e->u.fn.n * sizeof *a);
-            for (int i = 0; i < e->u.fn.n; i++)
-                a[i] = rewrite(h, e->u.fn.args[i]);
-            r = ex_fn(e->u.fn.fn, e->u.fn.n, a);
+            Ex *pair[2];
+            Ex *const *ops;
+            int n = ex_operands(e, pair, &ops);
+            Ex **a = xmalloc((size_t)n * sizeof *a);
+            for (int i = 0; i < n; i++)
+                a[i] = rewrite(h, ops[i]);
+            r = ex_rebuild(e, a);
             free(a);
             break;
         }

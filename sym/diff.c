@@ -338,6 +338,22 @@ typedef struct Rewriter {
 
 static Ex *expand_mul(Ex *a, Ex *b);
 
+static Ex *rewrite(Rewriter *w, Ex *e);
+
+/* e with each operand rewritten */
+static Ex *rewrite_operands(Rewriter *w, Ex *e)
+{
+    Ex *pair[2];
+    Ex *const *ops;
+    int n = ex_operands(e, pair, &ops);
+    Ex **v = xmalloc((size_t)n * sizeof *v);
+    for (int i = 0; i < n; i++)
+        v[i] = rewrite(w, ops[i]);
+    Ex *r = ex_rebuild(e, v);
+    free(v);
+    return r;
+}
+
 static Ex *rewrite(Rewriter *w, Ex *e)
 {
     Ex *r = map_get(&w->memo, e->id);
@@ -375,26 +391,13 @@ static Ex *rewrite(Rewriter *w, Ex *e)
             for (int i = 0; i < e->u.mul.n; i++)
                 r = expand_mul(r, ex_pow(rewrite(w, e->u.mul.bases[i]), ex_num(e->u.mul.exps[i])));
         } else {
-            int n = e->u.mul.n;
-            Ex **v = xmalloc((size_t)n * sizeof *v);
-            for (int i = 0; i < n; i++)
-                v[i] = rewrite(w, e->u.mul.bases[i]);
-            r = ex_monomial(e->u.mul.coef, n, v, e->u.mul.exps);
-            free(v);
+            r = rewrite_operands(w, e);
         }
         break;
     case EX_POW:
-        r = ex_pow(rewrite(w, e->u.pow.base), rewrite(w, e->u.pow.exp));
+    case EX_FN:
+        r = rewrite_operands(w, e);
         break;
-    case EX_FN: {
-        int n = e->u.fn.n;
-        Ex **v = xmalloc((size_t)n * sizeof *v);
-        for (int i = 0; i < n; i++)
-            v[i] = rewrite(w, e->u.fn.args[i]);
-        r = ex_fn(e->u.fn.fn, n, v);
-        free(v);
-        break;
-    }
     }
     map_put(&w->memo, e->id, r);
     return r;

@@ -342,6 +342,20 @@ int ex_operands(Ex *e, Ex *pair[2], Ex *const **ops)
     return 0;
 }
 
+Ex *ex_rebuild(Ex *e, Ex **ops)
+{
+    switch (e->kind) {
+    case EX_ADD: return ex_add(ex_lincomb(e->u.add.n, ops, e->u.add.coefs), ex_num(e->u.add.coef));
+    case EX_MUL: return ex_monomial(e->u.mul.coef, e->u.mul.n, ops, e->u.mul.exps);
+    case EX_POW: return ex_pow(ops[0], ops[1]);
+    case EX_FN: return ex_fn(e->u.fn.fn, e->u.fn.n, ops);
+    case EX_NUM:
+    case EX_SYM:
+        break;
+    }
+    return e;
+}
+
 int ex_is_zero(const Ex *e) { return e->kind == EX_NUM && num_is_zero(e->u.num); }
 int ex_is_one(const Ex *e) { return e->kind == EX_NUM && num_is_one(e->u.num); }
 

@@ -138,6 +138,9 @@ int  ex_depends_on(Ex *e, Sym *s);           /* s occurs in e, through assigned 
  * bases of a product, the arguments of a function, or pair[] = {base, exponent} of a power;
  * returns how many (0 for numbers and symbols) */
 int  ex_operands(Ex *e, Ex *pair[2], Ex *const **ops);
+/* e's kind (sum, product, power, function) with the operands ops[] in place of its own, in
+ * the order ex_operands gives them: a sum keeps its coefficients, a product its exponents */
+Ex  *ex_rebuild(Ex *e, Ex **ops);
 int  ex_node_count(void);                    /* nodes created so far */
 int  ex_is_interned(const Ex *e);            /* e is the node the intern table holds */
 Ex  *ex_find_power(Ex *b, Num k);            /* the node b^k (a one-factor product) if it exists; creates nothing */

@@ -134,24 +134,16 @@ static Ex *factor_rec(Memo1 *m, Ex *e)
             r = factor_sum(r);
         break;
     }
-    case EX_MUL: {
-        int n = e->u.mul.n;
-        Ex **v = xmalloc((size_t)n * sizeof *v);
-        for (int i = 0; i < n; i++)
-            v[i] = factor_rec(m, e->u.mul.bases[i]);
-        r = ex_monomial(e->u.mul.coef, n, v, e->u.mul.exps);
-        free(v);
-        break;
-    }
+    case EX_MUL:
     case EX_POW:
-        r = ex_pow(factor_rec(m, e->u.pow.base), factor_rec(m, e->u.pow.exp));
-        break;
     case EX_FN: {
-        int n = e->u.fn.n;
+        Ex *pair[2];
+        Ex *const *ops;
+        int n = ex_operands(e, pair, &ops);
         Ex **v = xmalloc((size_t)n * sizeof *v);
         for (int i = 0; i < n; i++)
-            v[i] = factor_rec(m, e->u.fn.args[i]);
-        r = ex_fn(e->u.fn.fn, n, v);
+            v[i] = factor_rec(m, ops[i]);
+        r = ex_rebuild(e, v);
         free(v);
         break;
     }
