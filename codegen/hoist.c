@@ -224,6 +224,8 @@ static Ex *rewrite_add(Hoist *h, Ex *e)
     return res;
 }
 
+static Ex *rewrite_op(void *h, Ex *e) { return rewrite(h, e); }
+
 static Ex *rewrite(Hoist *h, Ex *e)
 {
     if (e->kind == EX_NUM || e->kind == EX_SYM)
@@ -247,17 +249,9 @@ static Ex *rewrite(Hoist *h, Ex *e)
             break;
         }
         case EX_POW:
-        case EX_FN: {
-            Ex *pair[2];
-            Ex *const *ops;
-            int n = ex_operands(e, pair, &ops);
-            Ex **a = xmalloc((size_t)n * sizeof *a);
-            for (int i = 0; i < n; i++)
-                a[i] = rewrite(h, ops[i]);
-            r = ex_rebuild(e, a);
-            free(a);
+        case EX_FN:
+            r = ex_map_operands(e, rewrite_op, h);
             break;
-        }
         case EX_NUM:
         case EX_SYM:
             r = e;

@@ -341,18 +341,7 @@ static Ex *expand_mul(Ex *a, Ex *b);
 static Ex *rewrite(Rewriter *w, Ex *e);
 
 /* e with each operand rewritten */
-static Ex *rewrite_operands(Rewriter *w, Ex *e)
-{
-    Ex *pair[2];
-    Ex *const *ops;
-    int n = ex_operands(e, pair, &ops);
-    Ex **v = xmalloc((size_t)n * sizeof *v);
-    for (int i = 0; i < n; i++)
-        v[i] = rewrite(w, ops[i]);
-    Ex *r = ex_rebuild(e, v);
-    free(v);
-    return r;
-}
+static Ex *rewrite_op(void *w, Ex *e) { return rewrite(w, e); }
 
 static Ex *rewrite(Rewriter *w, Ex *e)
 {
@@ -391,12 +380,12 @@ static Ex *rewrite(Rewriter *w, Ex *e)
             for (int i = 0; i < e->u.mul.n; i++)
                 r = expand_mul(r, ex_pow(rewrite(w, e->u.mul.bases[i]), ex_num(e->u.mul.exps[i])));
         } else {
-            r = rewrite_operands(w, e);
+            r = ex_map_operands(e, rewrite_op, w);
         }
         break;
     case EX_POW:
     case EX_FN:
-        r = rewrite_operands(w, e);
+        r = ex_map_operands(e, rewrite_op, w);
         break;
     }
     map_put(&w->memo, e->id, r);

@@ -356,6 +356,21 @@ Ex *ex_rebuild(Ex *e, Ex **ops)
     return e;
 }
 
+Ex *ex_map_operands(Ex *e, Ex *(*f)(void *ctx, Ex *op), void *ctx)
+{
+    Ex *pair[2];
+    Ex *const *ops;
+    int n = ex_operands(e, pair, &ops);
+    if (n == 0)
+        return e;
+    Ex **v = xmalloc((size_t)n * sizeof *v);
+    for (int i = 0; i < n; i++)
+        v[i] = f(ctx, ops[i]);
+    Ex *r = ex_rebuild(e, v);
+    free(v);
+    return r;
+}
+
 int ex_is_zero(const Ex *e) { return e->kind == EX_NUM && num_is_zero(e->u.num); }
 int ex_is_one(const Ex *e) { return e->kind == EX_NUM && num_is_one(e->u.num); }
 

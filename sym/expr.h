@@ -141,6 +141,8 @@ int  ex_operands(Ex *e, Ex *pair[2], Ex *const **ops);
 /* e's kind (sum, product, power, function) with the operands ops[] in place of its own, in
  * the order ex_operands gives them: a sum keeps its coefficients, a product its exponents */
 Ex  *ex_rebuild(Ex *e, Ex **ops);
+/* ex_rebuild with each operand replaced by f(ctx, operand) */
+Ex  *ex_map_operands(Ex *e, Ex *(*f)(void *ctx, Ex *op), void *ctx);
 int  ex_node_count(void);                    /* nodes created so far */
 int  ex_is_interned(const Ex *e);            /* e is the node the intern table holds */
 Ex  *ex_find_power(Ex *b, Num k);            /* the node b^k (a one-factor product) if it exists; creates nothing */

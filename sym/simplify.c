@@ -108,6 +108,9 @@ static Ex *factor_sum(Ex *s)
     return r;
 }
 
+static Ex *factor_rec(Memo1 *m, Ex *e);
+static Ex *factor_op(void *m, Ex *e) { return factor_rec(m, e); }
+
 static Ex *factor_rec(Memo1 *m, Ex *e)
 {
     Ex **slot = memo1_slot(m, e);
@@ -136,17 +139,9 @@ static Ex *factor_rec(Memo1 *m, Ex *e)
     }
     case EX_MUL:
     case EX_POW:
-    case EX_FN: {
-        Ex *pair[2];
-        Ex *const *ops;
-        int n = ex_operands(e, pair, &ops);
-        Ex **v = xmalloc((size_t)n * sizeof *v);
-        for (int i = 0; i < n; i++)
-            v[i] = factor_rec(m, ops[i]);
-        r = ex_rebuild(e, v);
-        free(v);
+    case EX_FN:
+        r = ex_map_operands(e, factor_op, m);
         break;
-    }
     }
     if (slot)
         *slot = r;
