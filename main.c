@@ -153,7 +153,7 @@ static int write_file(const Model *m, const char *ext, int no_main, int split)
     if (ext[0] == 'h')
         cg_emit_header(f, m);
     else
-        cg_emit(f, m, no_main, split);
+        cg_emitters[m->target](f, m, no_main, split);
     if (fclose(f) != 0 || rename(tmp, path) != 0) {
         fprintf(stderr, "mgc: error: cannot write '%s': %s\n", path, strerror(errno));
         unlink(tmp);
@@ -251,10 +251,10 @@ int main(int argc, char **argv)
     if (r.errors)
         status = 1;
     else if (r.model && !check_only) {
-        status = write_file(r.model, "c", no_main, split);
+        status = write_file(r.model, cg_ext[r.model->target], no_main, split);
         if (!status && no_main)
             status = write_file(r.model, "h", 1, split);
-        if (!status && !no_build && !r.model->c_only) {
+        if (!status && !no_build && !r.model->c_only && r.model->target == LANG_C) {
             status = build(r.model->name);
             if (status)                     /* no .c file and no program after an error */
                 unlink(arena_printf("%s.c", r.model->name));

@@ -1,4 +1,6 @@
-/* codegen/codegen.h - the model as a C program that drives libmgrt. */
+/* codegen/codegen.h - the model as a program: C that drives libmgrt (emit_c.c), and
+ * the targets of language.md 10.6.  Each target is an emitter of the one walk of
+ * the Model (walk.h). */
 #ifndef MGC_CODEGEN_H
 #define MGC_CODEGEN_H
 
@@ -14,5 +16,10 @@ enum { CG_SPLIT_DEFAULT = 3000 };
 void cg_emit(FILE *f, const Model *m, int no_main, int split_nodes);
 /* NAME.h: the C interface of a NAME.c written with no_main (mgc --no-main) */
 void cg_emit_header(FILE *f, const Model *m);
+
+/* the program for m in its target language (m->target), and the file extension */
+typedef void (*CgEmitFn)(FILE *f, const Model *m, int no_main, int split_nodes);
+extern const CgEmitFn cg_emitters[LANG_COUNT];
+extern const char *const cg_ext[LANG_COUNT];
 
 #endif

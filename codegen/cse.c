@@ -23,10 +23,12 @@ typedef struct Info {
 struct Cse {
     Info *v;
     size_t cap, n;
+    const ExLang *lang;
     SymCNameFn sym_name;
     void *ctx;
+    CseLocalFn local;
+    void *lctx;
     int nlocals;
-    int array;                  /* cse_use_array */
     CseNextFn next;             /* cse_set_next */
     void *next_ctx;
     FILE *cur;                  /* the stream next() last returned */
@@ -79,11 +81,14 @@ static Ex *call_factor(Ex *b, Num k)
     return ex_pow(b, ex_num(num_sign(k) < 0 ? num_neg(k) : k));
 }
 
-Cse *cse_new(SymCNameFn sym_name, void *ctx)
+Cse *cse_new(const ExLang *lang, SymCNameFn sym_name, void *ctx, CseLocalFn local, void *lctx)
 {
     Cse *c = xcalloc(1, sizeof *c);
+    c->lang = lang;
     c->sym_name = sym_name;
     c->ctx = ctx;
+    c->local = local;
+    c->lctx = lctx;
     return c;
 }
 
@@ -96,7 +101,6 @@ void cse_free(Cse *c)
 }
 
 int cse_nlocals(const Cse *c) { return c->nlocals; }
-void cse_use_array(Cse *c) { c->array = 1; }
 
 void cse_set_next(Cse *c, CseNextFn next, void *ctx)
 {
@@ -179,7 +183,7 @@ static const char *sym_name(Sym *s, void *ctx)
     return c->sym_name(s, c->ctx);
 }
 
-static const char *to_c(Cse *c, Ex *e) { return ex_to_c_named(e, sym_name, node_name, c); }
+static const char *to_c(Cse *c, Ex *e) { return ex_to_code_named(e, c->lang, sym_name, node_name, c); }
 
 static void ensure(Cse *c, FILE *f, const char *indent, Ex *e, int self);
 
@@ -223,15 +227,8 @@ static void ensure(Cse *c, FILE *f, const char *indent, Ex *e, int self)
     }
     if (self && local(c, e)) {
         const char *text = to_c(c, e);
-        char *id;
         FILE *out = cse_stream(c, f);
-        if (c->array) {
-            id = arena_printf("mg_z[%d]", c->nlocals++);
-            fprintf(out, "%s%s = %s;\n", indent, id, text);
-        } else {
-            id = arena_printf("mg_z%d", ++c->nlocals);
-            fprintf(out, "%sconst double %s = %s;\n", indent, id, text);
-        }
+        const char *id = c->local(c->lctx, out, indent, c->nlocals++, text);
         if (c->next)
             c->cur = c->next(c->next_ctx, out);
         info(c, e)->name = id;          /* info() may have moved the table */

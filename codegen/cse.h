@@ -1,12 +1,14 @@
-/* codegen/cse.h - common-subexpression elimination for the emitted C: the
+/* codegen/cse.h - common-subexpression elimination for generated code: the
  * nodes that several expressions of one function share (or that one of them
- * prints twice, as b*b) are emitted once, as `const double mg_zN = ...;`
- * locals in dependency order, and the expressions are printed in terms of them.
+ * prints twice, as b*b) are computed once, as locals in dependency order, and
+ * the expressions are printed in terms of them.  Cse plans the locals and prints
+ * expressions in the target's language; the target writes each local (C:
+ * `const double mg_zN = ...;`) through a callback.
  *
  * Use: cse_use() every expression the function will print; then, in the
  * order they are printed, cse_def() for each named
  * local (an assigned name) and cse_expr() for each other expression.  Both
- * write the locals the expression needs first and return its C text.  Output
+ * have the locals the expression needs written first and return its text.  Output
  * depends only on the expressions and the order of the calls (node ids and
  * first use, never addresses), so it is reproducible. */
 #ifndef MGC_CSE_H
@@ -18,17 +20,17 @@
 
 typedef struct Cse Cse;
 
-Cse *cse_new(SymCNameFn sym_name, void *ctx);
+/* Write the local number k (0, 1, ...) whose value is text, to f after indent;
+ * return the identifier that stands for it from now on. */
+typedef const char *(*CseLocalFn)(void *lctx, FILE *f, const char *indent, int k, const char *text);
+
+Cse *cse_new(const ExLang *lang, SymCNameFn sym_name, void *ctx, CseLocalFn local, void *lctx);
 void cse_use(Cse *c, Ex *e);
 /* e's text, after writing (indented) the locals it needs that are not written yet */
 const char *cse_expr(Cse *c, FILE *f, const char *indent, Ex *e);
 /* the same for the definition of the local `id`, which stands for e afterwards */
 const char *cse_def(Cse *c, FILE *f, const char *indent, Ex *e, const char *id);
-int  cse_nlocals(const Cse *c);             /* mg_z locals written so far */
-/* From now on the locals are the elements of an array the caller declares (mg_z[0],
- * mg_z[1], ...: cse_nlocals() of them), written `mg_z[k] = ...;`, so that code split
- * into several functions can share them through a pointer. */
-void cse_use_array(Cse *c);
+int  cse_nlocals(const Cse *c);             /* locals written so far */
 /* After each local written, next(ctx, cur) may return another stream to continue in (the
  * next part of a function split in several); cse_stream() is the one in use. */
 typedef FILE *(*CseNextFn)(void *ctx, FILE *cur);

@@ -1,11 +1,13 @@
 /* codegen/emit_c.c - the ODE system as readable C: one function for the
  * right-hand side, one for the output columns, tables of the constants and
  * states, and main() calling libmgrt.  Every equation carries a comment with
- * the script line it came from. */
+ * the script line it came from.  The functions' bodies come from the walk
+ * (walk.h) through the C emitter below; what only C has is here too: the
+ * unrolled L D L^T, the coefficient matrix split into several functions, the
+ * Jacobian, the mgrt_model table and the embedding header. */
 #include "codegen.h"
 
-#include "cse.h"
-#include "hoist.h"
+#include "walk.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -14,13 +16,6 @@
 
 /* ---- C identifiers for symbols ---- */
 
-typedef struct Names {
-    const Model *m;
-    Sym **syms;
-    char **ids;
-    int n, cap;
-} Names;
-
 static const char *const taken[] = {
     "auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else", "enum",
     "extern", "float", "for", "goto", "if", "inline", "int", "long", "register", "restrict", "return",
@@ -28,120 +23,6 @@ static const char *const taken[] = {
     "volatile", "while", "main", "t", "y", "dy", "c", "col", "sin", "cos", "tan", "asin", "acos", "atan",
     "atan2", "sinh", "cosh", "tanh", "exp", "log", "log10", "fabs", "fmin", "fmax", "floor", "ceil",
     "round", "trunc", "pow", "sqrt", "mg_sign", "MG_PI", "NAN", "HUGE_VAL", "errno", NULL};
-
-static int id_taken(Names *nm, const char *id)
-{
-    for (int i = 0; taken[i]; i++)
-        if (strcmp(id, taken[i]) == 0)
-            return 1;
-    if (strncmp(id, "mgrt_", 5) == 0 || strncmp(id, "mg_", 3) == 0)
-        return 1;
-    for (int i = 0; i < nm->n; i++)
-        if (strcmp(nm->ids[i], id) == 0)
-            return 1;
-    return 0;
-}
-
-static const char *c_id(Sym *s, void *ctx)
-{
-    Names *nm = ctx;
-    if (s->kind == SYM_PI)
-        return "MG_PI";
-    if (s->kind == SYM_T)
-        return "t";
-    for (int i = 0; i < nm->n; i++)
-        if (nm->syms[i] == s)
-            return nm->ids[i];
-    char buf[512];
-    size_t k = 0;
-    for (const char *p = s->name; *p && k + 3 < sizeof buf; p++) {
-        if (*p == '\'') {
-            if (k == 0 || buf[k - 1] != 'd' || (k >= 2 && buf[k - 2] != '_' && buf[k - 2] != 'd'))
-                buf[k++] = '_';
-            buf[k++] = 'd';
-        } else {
-            buf[k++] = *p;
-        }
-    }
-    buf[k] = 0;
-    char *id = arena_strdup(buf);
-    if (strncmp(id, "mgrt_", 5) == 0 || strncmp(id, "mg_", 3) == 0)
-        id = arena_printf("s_%s", id);      /* the prefixes of mgc's own names */
-    while (id_taken(nm, id))
-        id = arena_printf("%s_", id);
-    if (nm->n == nm->cap) {
-        nm->cap = nm->cap ? 2 * nm->cap : 32;
-        nm->syms = xrealloc(nm->syms, (size_t)nm->cap * sizeof *nm->syms);
-        nm->ids = xrealloc(nm->ids, (size_t)nm->cap * sizeof *nm->ids);
-    }
-    nm->syms[nm->n] = s;
-    nm->ids[nm->n] = id;
-    nm->n++;
-    return id;
-}
-
-/* ---- which symbols an expression uses (through assigned names) ---- */
-
-/* the symbols a function reads; m: the (hoisted) model whose name definitions count */
-typedef struct Uses { Sym **v; int n, cap; int sign; IdSet seen; const Model *m; } Uses;
-
-static int uses_has(Uses *u, Sym *s)
-{
-    for (int i = 0; i < u->n; i++)
-        if (u->v[i] == s)
-            return 1;
-    return 0;
-}
-
-static void uses_add(Uses *u, Sym *s)
-{
-    if (uses_has(u, s))
-        return;
-    if (u->n == u->cap) {
-        u->cap = u->cap ? 2 * u->cap : 32;
-        u->v = xrealloc(u->v, (size_t)u->cap * sizeof *u->v);
-    }
-    u->v[u->n++] = s;
-}
-
-static void scan(Uses *u, Ex *e)
-{
-    if (e->kind != EX_NUM && !idset_add(&u->seen, e->id))
-        return;                     /* a shared node is visited once */
-    switch (e->kind) {
-    case EX_NUM: return;
-    case EX_SYM:
-        if (!uses_has(u, e->u.sym)) {
-            uses_add(u, e->u.sym);
-            if (e->u.sym->kind == SYM_NAME && e->u.sym->def) {
-                Ex *def = e->u.sym->def;
-                for (int i = 0; u->m && i < u->m->nname; i++)
-                    if (u->m->names[i].sym == e->u.sym)
-                        def = u->m->names[i].def;
-                scan(u, def);
-            }
-        }
-        return;
-    case EX_ADD:
-        for (int i = 0; i < e->u.add.n; i++)
-            scan(u, e->u.add.terms[i]);
-        return;
-    case EX_MUL:
-        for (int i = 0; i < e->u.mul.n; i++)
-            scan(u, e->u.mul.bases[i]);
-        return;
-    case EX_POW:
-        scan(u, e->u.pow.base);
-        scan(u, e->u.pow.exp);
-        return;
-    case EX_FN:
-        if (e->u.fn.fn == FN_SIGN)
-            u->sign = 1;
-        for (int i = 0; i < e->u.fn.n; i++)
-            scan(u, e->u.fn.args[i]);
-        return;
-    }
-}
 
 /* ---- emitting ---- */
 
@@ -187,103 +68,6 @@ static void comment(FILE *f, const char *indent, const char *src, int line, cons
     fputs(" */\n", f);
 }
 
-typedef struct Gen {
-    FILE *f;
-    const Model *m;     /* the model with its constant parts hoisted (hoist.h) */
-    Names nm;
-    int nsettable;      /* constants with values or missing: c[0 .. nsettable-1] */
-    Hoist *hs;          /* the parameters: c[m->nconst + k] */
-    int njac;           /* the Jacobian's nonzero entries (explicit systems), hoisted */
-    Ex **jac;
-    int *jac_at;        /* i + j*n of each */
-    int split_nodes;    /* cg_emit's: model_solve in parts above this many nodes (0: never) */
-} Gen;
-
-/* c[] holds the settable constants, the expression constants, then the parameters */
-static int const_index(Gen *g, Sym *s)
-{
-    int k = 0;
-    for (int pass = 0; pass < 2; pass++)
-        for (int i = 0; i < g->m->nconst; i++) {
-            const MConst *c = &g->m->consts[i];
-            if ((c->def != NULL) != pass)
-                continue;
-            if (c->sym == s)
-                return k;
-            k++;
-        }
-    for (int i = 0; g->hs && i < hoist_count(g->hs); i++)
-        if (hoist_sym(g->hs, i) == s)
-            return k + i;
-    return -1;
-}
-
-/* the common subexpressions of a function that prints the assigned names it
- * uses (in order) and then the n roots */
-static Cse *plan(Gen *g, Uses *u, int n, Ex **roots)
-{
-    Cse *cs = cse_new(c_id, &g->nm);
-    for (int i = 0; i < g->m->nname; i++)
-        if (uses_has(u, g->m->names[i].sym))
-            cse_use(cs, g->m->names[i].def);
-    for (int i = 0; i < n; i++)
-        cse_use(cs, roots[i]);
-    return cs;
-}
-
-/* the declarations a function body needs: constants, states, the unknowns of
- * ODE(eqs, ...) (solved first), then the assigned names, in order, each after
- * the common subexpressions it is the first to need */
-static void declare(Gen *g, FILE *f, Uses *u, int with_states);
-
-static void prologue(Gen *g, Uses *u, int with_states, Cse *cs)
-{
-    FILE *f = g->f;
-    declare(g, f, u, with_states);
-    int need = 0;
-    for (int i = 0; i < g->m->nimp; i++)
-        need |= uses_has(u, g->m->imp_x[i]);
-    if (with_states && need) {
-        fprintf(f, "    double mg_x[%d];\n", g->m->nimp);
-        fprintf(f, "    if (model_solve(t, y, c, mg_x) < 0)\n        return -1;\n");
-        for (int i = 0; i < g->m->nimp; i++)
-            if (uses_has(u, g->m->imp_x[i]))
-                fprintf(f, "    const double %s = mg_x[%d];\n", c_id(g->m->imp_x[i], &g->nm), i);
-    }
-    for (int i = 0; i < g->m->nname; i++) {
-        const MName *n = &g->m->names[i];
-        if (!uses_has(u, n->sym))
-            continue;
-        const char *id = c_id(n->sym, &g->nm);
-        const char *text = cse_def(cs, f, "    ", n->def, id);
-        comment(f, "    ", g->m->source, n->line, n->text);
-        fprintf(f, "    const double %s = %s;\n", id, text);
-    }
-}
-
-/* the constants, parameters and (with_states) states in u, as locals */
-static void declare(Gen *g, FILE *f, Uses *u, int with_states)
-{
-    for (int pass = 0; pass < 2; pass++)
-        for (int i = 0; i < g->m->nconst; i++) {
-            const MConst *c = &g->m->consts[i];
-            if ((c->def != NULL) != pass || !uses_has(u, c->sym))
-                continue;
-            fprintf(f, "    const double %s = c[%d];\n", c_id(c->sym, &g->nm), const_index(g, c->sym));
-        }
-    for (int i = 0; i < hoist_count(g->hs); i++) {
-        Sym *p = hoist_sym(g->hs, i);
-        if (!uses_has(u, p))
-            continue;
-        fprintf(f, "    const double %s = c[%d];    /* %s */\n", c_id(p, &g->nm), const_index(g, p),
-                ex_to_text(hoist_value(g->hs, i)));
-    }
-    if (with_states)
-        for (int i = 0; i < g->m->nstate; i++)
-            if (uses_has(u, g->m->states[i].sym))
-                fprintf(f, "    const double %s = y[%d];\n", c_id(g->m->states[i].sym, &g->nm), i);
-}
-
 /* A symmetric coefficient matrix of up to LDL_UNROLL_MAX unknowns (a mass matrix) is
  * factored in the C itself: A = L D L^T, unrolled, entries that are zero in the
  * expressions (and the fill-in they imply) skipped.  It is the Cholesky factorization
@@ -295,7 +79,7 @@ static void declare(Gen *g, FILE *f, Uses *u, int with_states)
  * as n^3/6 lines and the compile time with it, so the loops of libmgrt take over. */
 enum { LDL_UNROLL_MAX = 16 };
 
-static void emit_ldlt(Gen *g, int n)
+static void emit_ldlt(Walk *g, int n)
 {
     FILE *f = g->f;
     const Model *m = g->m;
@@ -396,18 +180,6 @@ static void emit_ldlt(Gen *g, int n)
     free(xz);
 }
 
-static void solve_header(Gen *g)
-{
-    FILE *f = g->f;
-    const Model *m = g->m;
-    comment(f, "", m->source, m->imp_line, m->imp_text);
-    fprintf(f, "/* the unknowns x of A x = b:");
-    for (int i = 0; i < m->nimp; i++)
-        fprintf(f, " x[%d] = %s", i, m->imp_x[i]->name);
-    fprintf(f, " */\nstatic int model_solve(double t, const double *y, const double *c, double *mg_x)\n{\n");
-    fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n");
-}
-
 /* A coefficient matrix whose expressions exceed split_nodes distinct nodes (by default
  * CG_SPLIT_DEFAULT, about 90 KB of C) is assembled by several functions of about
  * SPLIT_BYTES each: gcc's time and memory grow
@@ -421,7 +193,7 @@ enum { SPLIT_BYTES = 40000 };
 /* the parts being written: the symbols each prints (recorded as the printer names them),
  * and its text, in a memory stream */
 typedef struct Track {
-    Gen *g;
+    Walk *g;
     Uses *cur;
     FILE *pf;                   /* the part being written */
     char *text;
@@ -434,7 +206,7 @@ static const char *track_id(Sym *s, void *ctx)
     Track *tr = ctx;
     if (!uses_has(tr->cur, s))
         uses_add(tr->cur, s);
-    return c_id(s, &tr->g->nm);
+    return walk_id(s, &tr->g->nm);
 }
 
 static FILE *membuf(char **text, size_t *len)
@@ -475,15 +247,26 @@ static FILE *part_next(void *ctx, FILE *cur)
     return tr->pf;
 }
 
-static void emit_solve_split(Gen *g, Uses *u, Ex **roots, int nr, int symmetric)
+/* the shared subexpressions of the parts: elements of the array mg_z that model_solve
+ * declares and passes to each */
+static const char *array_local(void *ctx, FILE *f, const char *indent, int k, const char *text)
+{
+    (void)ctx;
+    char *id = arena_printf("mg_z[%d]", k);
+    fprintf(f, "%s%s = %s;\n", indent, id, text);
+    return id;
+}
+
+static void c_fn_begin(Walk *w, CgFn fn);
+
+static void emit_solve_split(Walk *g, Uses *u, Ex **roots, int nr, int symmetric)
 {
     FILE *f = g->f;
     const Model *m = g->m;
     int n = m->nimp;
     Uses um = {.m = g->m};      /* what model_solve itself prints */
     Track tr = {.g = g, .cur = &um};
-    Cse *cs = cse_new(track_id, &tr);
-    cse_use_array(cs);
+    Cse *cs = cse_new(&ex_langs[LANG_C], track_id, &tr, array_local, NULL);
     for (int i = 0; i < m->nname; i++)
         if (uses_has(u, m->names[i].sym))
             cse_use(cs, m->names[i].def);
@@ -499,7 +282,7 @@ static void emit_solve_split(Gen *g, Uses *u, Ex **roots, int nr, int symmetric)
         const MName *nm = &m->names[i];
         if (!uses_has(u, nm->sym))
             continue;
-        const char *id = c_id(nm->sym, &g->nm);
+        const char *id = walk_id(nm->sym, &g->nm);
         const char *text = cse_def(cs, mf, "    ", nm->def, id);
         comment(mf, "    ", m->source, nm->line, nm->text);
         fprintf(mf, "    const double %s = %s;\n    mg_n[%d] = %s;\n", id, text, nn++, id);
@@ -534,11 +317,11 @@ static void emit_solve_split(Gen *g, Uses *u, Ex **roots, int nr, int symmetric)
         fprintf(f, "static void model_solve_part%d(double t, const double *y, const double *c, const double *mg_n,\n"
                    "                              double *mg_z, double *mg_A, double *mg_b)\n{\n", p + 1);
         fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n    (void)mg_n;\n    (void)mg_z;\n    (void)mg_A;\n    (void)mg_b;\n");
-        declare(g, f, pu, 1);
+        walk_declare(g, pu, 1);
         for (int i = 0, j = 0; i < m->nname; i++)
             if (uses_has(u, m->names[i].sym)) {
                 if (uses_has(pu, m->names[i].sym))
-                    fprintf(f, "    const double %s = mg_n[%d];\n", c_id(m->names[i].sym, &g->nm), j);
+                    fprintf(f, "    const double %s = mg_n[%d];\n", walk_id(m->names[i].sym, &g->nm), j);
                 j++;
             }
         fputs(texts.v[p], f);
@@ -549,8 +332,8 @@ static void emit_solve_split(Gen *g, Uses *u, Ex **roots, int nr, int symmetric)
         free(pu);
     }
     /* model_solve up to its assembly; the caller writes the solve */
-    solve_header(g);
-    declare(g, f, &um, 1);
+    c_fn_begin(g, CG_SOLVE);
+    walk_declare(g, &um, 1);
     fprintf(f, "    double mg_n[%d], mg_z[%d];    /* the names, the shared subexpressions */\n", nn + 1, nz + 1);
     fputs(mtext, f);
     free(mtext);
@@ -564,332 +347,182 @@ static void emit_solve_split(Gen *g, Uses *u, Ex **roots, int nr, int symmetric)
     idset_free(&um.seen);
 }
 
-/* ODE(eqs, unknowns): the coefficient matrix and right-hand side, solved by LU */
-static void emit_solve(Gen *g)
+/* ---- the C emitter: the walk's pieces as C ---- */
+
+static const char *c_elem(CgArr a, int n, int i, int j)
 {
-    FILE *f = g->f;
-    const Model *m = g->m;
-    int n = m->nimp;
-    if (!n)
+    switch (a) {
+    case CG_C: return arena_printf("c[%d]", i);
+    case CG_Y: return arena_printf("y[%d]", i);
+    case CG_DY: return arena_printf("dy[%d]", i);
+    case CG_COL: return arena_printf("col[%d]", i);
+    case CG_A: return arena_printf("mg_A[%d]", i * n + j);      /* row-major */
+    case CG_B: return arena_printf("mg_b[%d]", i);
+    case CG_X: return arena_printf("mg_x[%d]", i);
+    case CG_JACM: return arena_printf("jac[%d]", i);
+    }
+    unreachable();
+}
+
+static void c_fn_begin(Walk *w, CgFn fn)
+{
+    FILE *f = w->f;
+    const Model *m = w->m;
+    switch (fn) {
+    case CG_RHS:
+        fprintf(f, "/* the right-hand side: dy = f(t, y) */\n");
+        fprintf(f, "static int model_rhs(double t, const double *y, double *dy, const double *c)\n{\n");
+        break;
+    case CG_OUTPUT:
+        fprintf(f, "/* the output columns of every list, in SI units */\n");
+        fprintf(f, "static int model_output(double t, const double *y, const double *c, double *col)\n{\n");
+        break;
+    case CG_JAC:
+        fprintf(f, "/* the Jacobian of the right-hand side, column-major: jac[i + j*%d] = d dy[i] / d y[j] */\n", m->nstate);
+        fprintf(f, "static int model_jac(double t, const double *y, double *jac, const double *c)\n{\n");
+        break;
+    case CG_SOLVE:
+        comment(f, "", m->source, m->imp_line, m->imp_text);
+        fprintf(f, "/* the unknowns x of A x = b:");
+        for (int i = 0; i < m->nimp; i++)
+            fprintf(f, " x[%d] = %s", i, m->imp_x[i]->name);
+        fprintf(f, " */\nstatic int model_solve(double t, const double *y, const double *c, double *mg_x)\n{\n");
+        break;
+    case CG_DERIVE:
+        fprintf(f, "/* constants defined by expressions of the others%s */\n",
+                hoist_count(w->hs) ? ", and the products and sums of constants the functions below use (mg_k...)" : "");
+        fprintf(f, "static int model_derive(double *c)\n{\n");
         return;
-    Uses u = {.m = g->m};
-    for (int i = 0; i < n * n; i++)
-        scan(&u, m->imp_A[i]);
-    for (int i = 0; i < n; i++)
-        scan(&u, m->imp_b[i]);
-    int symmetric = 1;
-    for (int i = 0; i < n && symmetric; i++)
-        for (int j = 0; j < i && symmetric; j++)
-            symmetric = m->imp_A[i * n + j] == m->imp_A[j * n + i];
-    /* the entries the C computes: all, or the lower triangle of a symmetric matrix */
-    Ex **roots = xmalloc((size_t)(n * n + n) * sizeof *roots);
-    int nr = 0;
-    for (int i = 0; i < n * n; i++)
-        if (!symmetric || i % n <= i / n)
-            roots[nr++] = m->imp_A[i];
-    memcpy(roots + nr, m->imp_b, (size_t)n * sizeof *roots);
-    if (g->split_nodes > 0 && ex_dag_size(nr + n, roots) > (size_t)g->split_nodes) {
-        emit_solve_split(g, &u, roots, nr, symmetric);
+    case CG_INITIAL:
+        fprintf(f, "/* Input values given as EvaluateToNumber(...): computed at start */\n");
+        fprintf(f, "static int model_initial(double *c, double *y)\n{\n    const double t = ");
+        c_double(f, m->tInitial);
+        fprintf(f, ";\n    (void)t;\n    (void)c;\n    (void)y;\n");
+        return;
+    }
+    fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n");
+}
+
+static void c_fn_end(Walk *w, CgFn fn)
+{
+    if (fn != CG_SOLVE)             /* c_solve's phase 1 ends model_solve */
+        fprintf(w->f, "    return 0;\n}\n\n");
+}
+
+static void c_decl(Walk *w, const char *id, const char *from, const char *note)
+{
+    fprintf(w->f, "    const double %s = %s;", id, from);
+    if (note)
+        fprintf(w->f, "    /* %s */", note);
+    fputc('\n', w->f);
+}
+
+static const char *c_local(void *w, FILE *f, const char *indent, int k, const char *text)
+{
+    (void)w;
+    char *id = arena_printf("mg_z%d", k + 1);
+    fprintf(f, "%sconst double %s = %s;\n", indent, id, text);
+    return id;
+}
+
+static void c_name(Walk *w, const char *id, const char *text)
+{
+    fprintf(w->f, "    const double %s = %s;\n", id, text);
+}
+
+static void c_assign(Walk *w, const char *target, const char *text, int line, const char *note)
+{
+    fprintf(w->f, "    %s = %s;", target, text);
+    if (line)
+        fprintf(w->f, "    /* %s:%d  %s */\n", w->m->source, line, note);
+    else
+        fputc('\n', w->f);
+}
+
+static void c_comment(Walk *w, const char *indent, int line, const char *text)
+{
+    comment(w->f, indent, w->m->source, line, text);
+}
+
+static void c_solve_call(Walk *w, int n)
+{
+    fprintf(w->f, "    double mg_x[%d];\n", n);
+    fprintf(w->f, "    if (model_solve(t, y, c, mg_x) < 0)\n        return -1;\n");
+}
+
+static void c_store(Walk *w, const char *id, const char *target, const char *text, const char *note, int used)
+{
+    if (id) {
+        fprintf(w->f, "    const double %s = %s = %s;\n", id, target, text);
+        if (!used)
+            fprintf(w->f, "    (void)%s;\n", id);
     } else {
-        solve_header(g);
-        Cse *cs = plan(g, &u, nr + n, roots);
-        prologue(g, &u, 1, cs);
+        fprintf(w->f, "    %s = %s;    /* %s */\n", target, text, note);
+    }
+}
+
+static void c_solve(Walk *w, int n, int symmetric, int phase)
+{
+    FILE *f = w->f;
+    if (phase == 0) {
         fprintf(f, "    double mg_A[%d], mg_b[%d];\n", n * n, n);
         if (symmetric && n > 1)
             fprintf(f, "    /* symmetric: the lower triangle (libmgrt copies it to the upper one if needed) */\n");
-        for (int i = 0; i < n * n; i++) {
-            if (symmetric && i % n > i / n)
-                continue;
-            const char *text = cse_expr(cs, f, "    ", m->imp_A[i]);
-            fprintf(f, "    mg_A[%d] = %s;\n", i, text);
-        }
-        for (int i = 0; i < n; i++) {
-            const char *text = cse_expr(cs, f, "    ", m->imp_b[i]);
-            fprintf(f, "    mg_b[%d] = %s;\n", i, text);
-        }
-        cse_free(cs);
+        return;
     }
     fprintf(f, "    static double mg_ref[%d];    /* each row's scale at the first call */\n", n);
     if (symmetric && n <= LDL_UNROLL_MAX)
-        emit_ldlt(g, n);
+        emit_ldlt(w, n);
     fprintf(f, "    if (mgrt_linear_solve(%d, mg_A, mg_b, mg_ref, %d) != 0) {\n", n, symmetric ? 2 : 0);
     fprintf(f, "        mgrt_fail(\"singular coefficient matrix in ODE equations\");\n        return -1;\n    }\n");
     fprintf(f, "    for (int i = 0; i < %d; i++)\n        mg_x[i] = mg_b[i];\n    return 0;\n}\n\n", n);
-    free(roots);
-    free(u.v);
-    idset_free(&u.seen);
 }
 
-/* symbols read straight from c[] and y[] (for the Input values computed at start) */
-typedef struct Direct { Gen *g; } Direct;
-static const char *direct_id(Sym *s, void *ctx)
-{
-    Gen *g = ((Direct *)ctx)->g;
-    if (s->kind == SYM_PI)
-        return "MG_PI";
-    if (s->kind == SYM_T)
-        return "t";
-    int k = const_index(g, s);
-    if (k >= 0)
-        return arena_printf("c[%d]", k);
-    for (int i = 0; i < g->m->nstate; i++)
-        if (g->m->states[i].sym == s)
-            return arena_printf("y[%d]", i);
-    return c_id(s, &g->nm);
-}
-
-static int emit_initial(Gen *g)
-{
-    FILE *f = g->f;
-    const Model *m = g->m;
-    int any = 0;
-    for (int i = 0; i < m->nconst; i++)
-        any |= m->consts[i].init != NULL;
-    for (int i = 0; i < m->nstate; i++)
-        any |= m->states[i].init != NULL;
-    if (!any)
-        return 0;
-    Direct d = {g};
-    fprintf(f, "/* Input values given as EvaluateToNumber(...): computed at start */\n");
-    fprintf(f, "static int model_initial(double *c, double *y)\n{\n    const double t = ");
-    c_double(f, m->tInitial);
-    fprintf(f, ";\n    (void)t;\n    (void)c;\n    (void)y;\n");
-    /* in dependency order: an Input value is computed once those it uses are */
-    int nc = m->nconst, ns = m->nstate;
-    char *done = xcalloc((size_t)(nc + ns + 1), 1);
-    for (int pass = 0; pass <= nc + ns; pass++) {
-        int progress = 0;
-        for (int k = 0; k < nc + ns; k++) {
-            Ex *e = k < nc ? m->consts[k].init : m->states[k - nc].init;
-            if (!e || done[k])
-                continue;
-            int ready = 1;
-            for (int j = 0; j < nc + ns && ready; j++) {
-                Ex *o = j < nc ? m->consts[j].init : m->states[j - nc].init;
-                Sym *sj = j < nc ? m->consts[j].sym : m->states[j - nc].sym;
-                if (j != k && o && !done[j] && pass < nc + ns && ex_depends_on(e, sj))
-                    ready = 0;
-            }
-            if (!ready)
-                continue;
-            if (k < nc)
-                fprintf(f, "    c[%d] = %s;    /* %s */\n", const_index(g, m->consts[k].sym), ex_to_c(e, direct_id, &d),
-                        m->consts[k].sym->name);
-            else
-                fprintf(f, "    y[%d] = %s;    /* %s */\n", k - nc, ex_to_c(e, direct_id, &d), m->states[k - nc].sym->name);
-            done[k] = 1;
-            progress = 1;
-        }
-        if (!progress)
-            break;
-    }
-    free(done);
-    fprintf(f, "    return 0;\n}\n\n");
-    return 1;
-}
-
-static void emit_rhs(Gen *g)
-{
-    FILE *f = g->f;
-    const Model *m = g->m;
-    Uses u = {.m = g->m};
-    for (int i = 0; i < m->nstate; i++)
-        scan(&u, m->states[i].rate);
-    fprintf(f, "/* the right-hand side: dy = f(t, y) */\n");
-    fprintf(f, "static int %s_rhs(double t, const double *y, double *dy, const double *c)\n{\n", "model");
-    fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n");
-    Ex **roots = xmalloc((size_t)(m->nstate + 1) * sizeof *roots);
-    for (int i = 0; i < m->nstate; i++)
-        roots[i] = m->states[i].rate;
-    Cse *cs = plan(g, &u, m->nstate, roots);
-    prologue(g, &u, 1, cs);
-    for (int i = 0; i < m->nstate; i++) {
-        const MState *s = &m->states[i];
-        const char *text = cse_expr(cs, f, "    ", s->rate);
-        if (s->rate_line)
-            comment(f, "    ", m->source, s->rate_line, s->rate_text);
-        fprintf(f, "    dy[%d] = %s;%s", i, text, s->rate_line ? "\n" : "");
-        if (!s->rate_line)
-            fprintf(f, "    /* %s:%d  %s' */\n", m->source, s->decl_line, s->sym->name);
-    }
-    fprintf(f, "    return 0;\n}\n\n");
-    cse_free(cs);
-    free(roots);
-    free(u.v);
-    idset_free(&u.seen);
-}
+static const CgEmitter c_emitter = {
+    .lang = &ex_langs[LANG_C],
+    .reserved = taken,
+    .pi = "MG_PI",
+    .indent = "    ",
+    .elem = c_elem,
+    .fn_begin = c_fn_begin,
+    .fn_end = c_fn_end,
+    .decl = c_decl,
+    .local = c_local,
+    .name = c_name,
+    .assign = c_assign,
+    .comment = c_comment,
+    .solve_call = c_solve_call,
+    .solve = c_solve,
+    .store = c_store,
+    .solve_split = emit_solve_split,
+};
 
 /* the Jacobian d dy_i / d y_j of an explicit system, symbolically (for --method bdf) */
-static int emit_jac(Gen *g)
+static int emit_jac(Walk *g)
 {
-    FILE *f = g->f;
     const Model *m = g->m;
     int n = m->nstate, nz = g->njac;
     if (!g->jac)
         return 0;
     Uses u = {.m = g->m};
     for (int k = 0; k < nz; k++)
-        scan(&u, g->jac[k]);
-    fprintf(f, "/* the Jacobian of the right-hand side, column-major: jac[i + j*%d] = d dy[i] / d y[j] */\n", n);
-    fprintf(f, "static int model_jac(double t, const double *y, double *jac, const double *c)\n{\n");
-    fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n");
-    Cse *cs = plan(g, &u, nz, g->jac);
-    prologue(g, &u, 1, cs);
-    fprintf(f, "    for (int i = 0; i < %d; i++)\n        jac[i] = 0.0;\n", n * n);
-    for (int k = 0; k < nz; k++)
-        fprintf(f, "    jac[%d] = %s;\n", g->jac_at[k], cse_expr(cs, f, "    ", g->jac[k]));
-    fprintf(f, "    return 0;\n}\n\n");
+        uses_scan(&u, g->jac[k]);
+    c_fn_begin(g, CG_JAC);
+    Cse *cs = walk_plan(g, &u, nz, g->jac);
+    walk_prologue(g, &u, 1, cs);
+    fprintf(g->f, "    for (int i = 0; i < %d; i++)\n        jac[i] = 0.0;\n", n * n);
+    for (int k = 0; k < nz; k++) {
+        const char *text = cse_expr(cs, g->f, "    ", g->jac[k]);
+        c_assign(g, c_elem(CG_JACM, n, g->jac_at[k], 0), text, 0, NULL);
+    }
+    c_fn_end(g, CG_JAC);
     cse_free(cs);
-    free(u.v);
-    idset_free(&u.seen);
+    uses_free(&u);
     return 1;
 }
 
 /* The Jacobian of an explicit system, from the script's rates (before hoisting), each
  * entry then hoisted like everything else the functions print. */
-static void jacobian(Gen *g, const Model *orig)
-{
-    int n = orig->nstate;
-    if (orig->nimp || n == 0 || n > 400)
-        return;
-    g->jac = xmalloc((size_t)(n * n) * sizeof *g->jac);
-    g->jac_at = xmalloc((size_t)(n * n) * sizeof *g->jac_at);
-    for (int i = 0; i < n; i++)
-        for (int j = 0; j < n; j++) {
-            Ex *d = ex_diff(orig->states[i].rate, orig->states[j].sym);
-            if (ex_is_zero(d))
-                continue;
-            g->jac[g->njac] = hoist(g->hs, d);
-            g->jac_at[g->njac++] = i + j * n;
-        }
-}
-
-/* The model as the functions print it: every expression they evaluate at each call with
- * its constant parts as parameters.  The constants' own definitions, the Input values
- * computed at start (model_derive and model_initial run once) and the output columns
- * (once per row) keep theirs; a name that a column uses is computed as model_rhs does. */
-static Model *hoisted(Gen *g, const Model *m)
-{
-    Model *h = arena_alloc(sizeof *h);
-    *h = *m;
-    h->states = arena_alloc((size_t)(m->nstate + 1) * sizeof *h->states);
-    for (int i = 0; i < m->nstate; i++) {
-        h->states[i] = m->states[i];
-        h->states[i].rate = hoist(g->hs, m->states[i].rate);
-    }
-    h->names = arena_alloc((size_t)(m->nname + 1) * sizeof *h->names);
-    for (int i = 0; i < m->nname; i++) {
-        h->names[i] = m->names[i];
-        h->names[i].def = hoist(g->hs, m->names[i].def);
-    }
-    if (m->nimp) {
-        int n = m->nimp;
-        h->imp_A = arena_alloc((size_t)(n * n) * sizeof *h->imp_A);
-        h->imp_b = arena_alloc((size_t)n * sizeof *h->imp_b);
-        for (int i = 0; i < n * n; i++)
-            h->imp_A[i] = hoist(g->hs, m->imp_A[i]);
-        for (int i = 0; i < n; i++)
-            h->imp_b[i] = hoist(g->hs, m->imp_b[i]);
-    }
-    return h;
-}
-
-static void emit_output(Gen *g)
-{
-    FILE *f = g->f;
-    const Model *m = g->m;
-    Uses u = {.m = g->m};
-    for (int i = 0; i < m->nlist; i++)
-        for (int j = 0; j < m->lists[i].ncol; j++)
-            scan(&u, m->lists[i].cols[j].expr);
-    fprintf(f, "/* the output columns of every list, in SI units */\n");
-    fprintf(f, "static int %s_output(double t, const double *y, const double *c, double *col)\n{\n", "model");
-    fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n");
-    int ncols = 0;
-    for (int i = 0; i < m->nlist; i++)
-        ncols += m->lists[i].ncol;
-    Ex **roots = xmalloc((size_t)(ncols + 1) * sizeof *roots);
-    int k = 0;
-    for (int i = 0; i < m->nlist; i++)
-        for (int j = 0; j < m->lists[i].ncol; j++)
-            roots[k++] = m->lists[i].cols[j].expr;
-    Cse *cs = plan(g, &u, ncols, roots);
-    prologue(g, &u, 1, cs);
-    k = 0;
-    for (int i = 0; i < m->nlist; i++)
-        for (int j = 0; j < m->lists[i].ncol; j++, k++) {
-            const MColumn *c = &m->lists[i].cols[j];
-            const char *text = cse_expr(cs, f, "    ", c->expr);
-            fprintf(f, "    col[%d] = %s;", k, text);
-            if (c->line)
-                fprintf(f, "    /* %s:%d  %s */\n", m->source, c->line, c->header);
-            else
-                fprintf(f, "\n");
-        }
-    fprintf(f, "    return 0;\n}\n\n");
-    cse_free(cs);
-    free(roots);
-    free(u.v);
-    idset_free(&u.seen);
-}
-
-/* c[] of a parameter, for model_derive (where the parameters are not locals) */
-static const char *param_id(Sym *s, void *ctx)
-{
-    Gen *g = ctx;
-    for (int i = 0; i < hoist_count(g->hs); i++)
-        if (hoist_sym(g->hs, i) == s)
-            return arena_printf("c[%d]", const_index(g, s));
-    return c_id(s, &g->nm);
-}
-
-static void emit_derive(Gen *g)
-{
-    FILE *f = g->f;
-    const Model *m = g->m;
-    int nderived = 0, np = hoist_count(g->hs);
-    for (int i = 0; i < m->nconst; i++)
-        nderived += m->consts[i].def != NULL;
-    if (!nderived && !np)
-        return;
-    Uses u = {.m = g->m};
-    for (int i = 0; i < m->nconst; i++)
-        if (m->consts[i].def)
-            scan(&u, m->consts[i].def);
-    Uses pu = {.m = g->m};      /* what the parameters read */
-    for (int i = 0; i < np; i++)
-        scan(&pu, hoist_value(g->hs, i));
-    fprintf(f, "/* constants defined by expressions of the others%s */\n",
-            np ? ", and the products and sums of constants the functions below use (mg_k...)" : "");
-    fprintf(f, "static int model_derive(double *c)\n{\n");
-    for (int i = 0; i < m->nconst; i++) {
-        const MConst *c = &m->consts[i];
-        if (c->def || !(uses_has(&u, c->sym) || uses_has(&pu, c->sym)))
-            continue;
-        fprintf(f, "    const double %s = c[%d];\n", c_id(c->sym, &g->nm), const_index(g, c->sym));
-    }
-    for (int i = 0; i < m->nconst; i++) {
-        const MConst *c = &m->consts[i];
-        if (!c->def)
-            continue;
-        comment(f, "    ", m->source, c->line, NULL);
-        const char *id = c_id(c->sym, &g->nm);
-        fprintf(f, "    const double %s = c[%d] = %s;\n", id, const_index(g, c->sym), ex_to_c(c->def, c_id, &g->nm));
-        if (!uses_has(&u, c->sym) && !uses_has(&pu, c->sym))
-            fprintf(f, "    (void)%s;\n", id);
-    }
-    for (int i = 0; i < np; i++) {
-        Sym *p = hoist_sym(g->hs, i);
-        fprintf(f, "    c[%d] = %s;    /* %s */\n", const_index(g, p), ex_to_c(hoist_value(g->hs, i), param_id, g),
-                c_id(p, &g->nm));
-    }
-    fprintf(f, "    return 0;\n}\n\n");
-    free(u.v);
-    idset_free(&u.seen);
-    free(pu.v);
-    idset_free(&pu.seen);
-}
-
 /* the C prefix of the embedding API: the program name with other characters as '_' */
 static const char *api_prefix(const Model *m)
 {
@@ -901,90 +534,14 @@ static const char *api_prefix(const Model *m)
         p = arena_printf("m_%s", p);
     return p;
 }
-
-static int count_derived(const Model *m)
-{
-    int n = 0;
-    for (int i = 0; i < m->nconst; i++)
-        n += m->consts[i].def != NULL;
-    return n;
-}
-
-static int count_cols(const Model *m)
-{
-    int k = 0;
-    for (int i = 0; i < m->nlist; i++)
-        k += m->lists[i].ncol;
-    return k;
-}
-
-/* Hoisting pays when it saves at least this many operations per right-hand side (counted
- * once per distinct expression); below, the C keeps every constant where the script has
- * it (inputs/orbit.mg saves 3: G*mE twice and 2*G*mE in the Jacobian).  It is for explicit
- * systems (closed forms from Solve): the pendulum on a cart with n = 2 went from 66 to
- * 40 ns per right-hand side.  A coefficient matrix of ODE(eqs, unknowns) keeps its
- * constants: its entries share their constant prefixes (3*m*L*L*...), which gcc's CSE
- * finds, and the parameters measured 5 to 15% slower at n = 8 to 12 (more spills, and
- * SLP vectorization that shuffles more). */
-enum { HOIST_MIN_SAVED = 16 };
-
-/* The generator of one model: its names, its hoisted form and Jacobian.  The header and
- * the C file each build one; the same model gives the same parameters. */
-static void gen_init(Gen *g, FILE *f, const Model *m)
-{
-    memset(g, 0, sizeof *g);
-    g->f = f;
-    g->nm.m = m;
-    g->hs = hoist_new();
-    for (int i = 0; i < m->nconst; i++)
-        if (m->consts[i].init)
-            hoist_exclude(g->hs, m->consts[i].sym);
-    g->m = hoisted(g, m);
-    jacobian(g, m);
-    if (hoist_saved(g->hs) < HOIST_MIN_SAVED || m->nimp) {
-        /* a small model reads better with its constants where the script has them */
-        hoist_free(g->hs);
-        free(g->jac);
-        free(g->jac_at);
-        g->jac = NULL;
-        g->jac_at = NULL;
-        g->njac = 0;
-        g->hs = hoist_new();
-        hoist_exclude_all(g->hs);
-        g->m = m;
-        jacobian(g, m);
-    }
-    for (int i = 0; i < hoist_count(g->hs); i++) {
-        /* the parameters' identifiers are theirs: mg_ is never a script name's */
-        Names *nm = &g->nm;
-        if (nm->n == nm->cap) {
-            nm->cap = nm->cap ? 2 * nm->cap : 32;
-            nm->syms = xrealloc(nm->syms, (size_t)nm->cap * sizeof *nm->syms);
-            nm->ids = xrealloc(nm->ids, (size_t)nm->cap * sizeof *nm->ids);
-        }
-        nm->syms[nm->n] = hoist_sym(g->hs, i);
-        nm->ids[nm->n] = (char *)hoist_sym(g->hs, i)->name;
-        nm->n++;
-    }
-}
-
-static void gen_free(Gen *g)
-{
-    hoist_free(g->hs);
-    free(g->jac);
-    free(g->jac_at);
-    free(g->nm.syms);
-    free(g->nm.ids);
-}
-
 void cg_emit_header(FILE *f, const Model *m)
 {
-    Gen g;
-    gen_init(&g, f, m);
+    Walk g;
+    walk_init(&g, f, m, &c_emitter);
     int np = hoist_count(g.hs);
-    gen_free(&g);
+    walk_free(&g);
     const char *p = api_prefix(m);
-    int nc = m->nconst, nd = count_derived(m);
+    int nc = m->nconst, nd = walk_count_derived(m);
     fprintf(f, "/* %s.h - the C interface of %s.c, generated by mgc from %s (mgc --no-main).\n", m->name, m->name, m->source);
     fprintf(f, " *\n * Link %s.c with libmgrt.a (for mgrt_fail and mgrt_linear_solve; CVODE is not needed).\n", m->name);
     fprintf(f, " * All values are SI.  c[] holds the constants, y[] the states:\n");
@@ -1004,7 +561,7 @@ void cg_emit_header(FILE *f, const Model *m)
         for (int j = 0; j < m->lists[i].ncol; j++)
             fprintf(f, " *   col[%d] = %s (SI; its table prints %s)\n", k++, m->lists[i].cols[j].header, m->lists[i].cols[j].unit);
     fprintf(f, " */\n#ifndef MGC_%s_H\n#define MGC_%s_H\n\n#include \"mgrt.h\"\n\n", p, p);
-    fprintf(f, "enum { %s_NCONST = %d, %s_NSTATE = %d, %s_NCOLS = %d };\n\n", p, nc + np, p, m->nstate, p, count_cols(m));
+    fprintf(f, "enum { %s_NCONST = %d, %s_NSTATE = %d, %s_NCOLS = %d };\n\n", p, nc + np, p, m->nstate, p, walk_count_cols(m));
     fprintf(f, "/* the script's constants and initial values, derived constants and Input values computed;\n"
                " * c has %s_NCONST and y %s_NSTATE elements.  0, or -1 when some value is missing\n"
                " * (NAN in c[] or y[]: set it and call %s_derive) */\n", p, p, p);
@@ -1022,26 +579,26 @@ void cg_emit_header(FILE *f, const Model *m)
 
 void cg_emit(FILE *f, const Model *orig, int no_main, int split_nodes)
 {
-    Gen g;
-    gen_init(&g, f, orig);
+    Walk g;
+    walk_init(&g, f, orig, &c_emitter);
     g.split_nodes = split_nodes;
     const Model *m = g.m;
     int np = hoist_count(g.hs);
     Uses all = {.m = m};
     for (int i = 0; i < m->nstate; i++)
-        scan(&all, m->states[i].rate);
+        uses_scan(&all, m->states[i].rate);
     for (int i = 0; i < m->nlist; i++)
         for (int j = 0; j < m->lists[i].ncol; j++)
-            scan(&all, m->lists[i].cols[j].expr);
+            uses_scan(&all, m->lists[i].cols[j].expr);
     for (int i = 0; i < m->nconst; i++)
         if (m->consts[i].def)
-            scan(&all, m->consts[i].def);
+            uses_scan(&all, m->consts[i].def);
     for (int i = 0; i < m->nimp * m->nimp; i++)
-        scan(&all, m->imp_A[i]);
+        uses_scan(&all, m->imp_A[i]);
     for (int i = 0; i < m->nimp; i++)
-        scan(&all, m->imp_b[i]);
+        uses_scan(&all, m->imp_b[i]);
     for (int i = 0; i < np; i++)
-        scan(&all, hoist_value(g.hs, i));
+        uses_scan(&all, hoist_value(g.hs, i));
 
     fprintf(f, "/* %s.c - generated by mgc from %s; do not edit: change %s and run mgc again.\n", m->name, m->source, m->source);
     fprintf(f, " *\n * State vector (y[i], SI units):\n");
@@ -1096,12 +653,12 @@ void cg_emit(FILE *f, const Model *orig, int no_main, int split_nodes)
         fprintf(f, "    {NULL, NULL, 0.0}\n");
     fprintf(f, "};\n\n");
 
-    emit_derive(&g);
-    int has_initial = emit_initial(&g);
-    emit_solve(&g);
-    emit_rhs(&g);
+    walk_derive(&g);
+    int has_initial = walk_initial(&g);
+    walk_solve(&g);
+    walk_rhs(&g);
     int has_jac = emit_jac(&g);
-    emit_output(&g);
+    walk_output(&g);
 
     /* the output lists */
     int k = 0;
@@ -1177,5 +734,5 @@ void cg_emit(FILE *f, const Model *orig, int no_main, int split_nodes)
     }
     free(all.v);
     idset_free(&all.seen);
-    gen_free(&g);
+    walk_free(&g);
 }

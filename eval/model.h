@@ -52,6 +52,7 @@ typedef struct Model {
     const char *name;           /* program stem */
     const char *source;         /* script base name ("orbit.mg") */
     int c_only;                 /* ODE() NAME.c: write the C file only */
+    LangId target;              /* the program's language: NAME.c (LANG_C), NAME.m, NAME.py */
     int nconst;
     MConst *consts;
     int nstate;

@@ -948,23 +948,24 @@ Ex *ex_div(Ex *x, Ex *y)
 /* {==== functions ==== */
 
 static const char *const fn_names[] = {
-#define FN(id, name, cname, arity) name,
+#define FN(id, name, cname, mname, pyname, arity) name,
 #include "fn_list.h"
 #undef FN
 };
-static const char *const fn_cnames[] = {
-#define FN(id, name, cname, arity) cname,
+static const char *const fn_lnames[][LANG_COUNT] = {
+#define FN(id, name, cname, mname, pyname, arity) {cname, mname, pyname},
 #include "fn_list.h"
 #undef FN
 };
 static const int fn_arities[] = {
-#define FN(id, name, cname, arity) arity,
+#define FN(id, name, cname, mname, pyname, arity) arity,
 #include "fn_list.h"
 #undef FN
 };
 
 const char *fn_name(FnId fn) { return fn_names[fn]; }
-const char *fn_cname(FnId fn) { return fn_cnames[fn]; }
+const char *fn_cname(FnId fn) { return fn_lnames[fn][LANG_C]; }
+const char *fn_lang_name(FnId fn, LangId lang) { return fn_lnames[fn][lang]; }
 int fn_arity(FnId fn) { return fn_arities[fn]; }
 
 int fn_lookup(const char *name)

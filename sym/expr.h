@@ -28,7 +28,7 @@ typedef enum ExKind {
 } ExKind;
 
 typedef enum FnId {
-#define FN(id, name, cname, arity) FN_##id,
+#define FN(id, name, cname, mname, pyname, arity) FN_##id,
 #include "fn_list.h"
 #undef FN
     FN_COUNT
@@ -194,13 +194,30 @@ int  ex_linear(Ex *e, Sym *x, Ex **a, Ex **b);
 
 /* printing */
 char *ex_to_text(Ex *e);                     /* MotionGenesis notation (arena string) */
-/* C notation; name gives the C identifier of each symbol */
+
+/* The target languages of code (codegen/): what their printers differ in.  Every
+ * target prints + - * / the same way, small integer powers as products (x*x), and
+ * two-argument min/max nested; the rest is this table. */
+typedef enum LangId { LANG_C, LANG_M, LANG_PY, LANG_COUNT } LangId;
+typedef struct ExLang {
+    LangId id;
+    const char *pow;                         /* b^e as a call: pow(b, e) */
+    const char *sqrt;
+    const char *inf, *neg_inf, *nan;         /* literals of the special values */
+} ExLang;
+extern const ExLang ex_langs[LANG_COUNT];
+const ExLang *ex_lang(LangId id);
+const char *fn_lang_name(FnId fn, LangId lang);  /* the target's column of fn_list.h */
+
+/* code; name gives the target's identifier of each symbol */
 typedef const char *(*SymCNameFn)(Sym *s, void *ctx);
-char *ex_to_c(Ex *e, SymCNameFn name, void *ctx);
-/* C notation where node_name may name whole subexpressions (common subexpressions):
- * it returns the C identifier to print for a node, or NULL to print the node. */
+char *ex_to_c(Ex *e, SymCNameFn name, void *ctx);    /* C */
+char *ex_to_code(Ex *e, const ExLang *lang, SymCNameFn name, void *ctx);
+/* code where node_name may name whole subexpressions (common subexpressions):
+ * it returns the identifier to print for a node, or NULL to print the node. */
 typedef const char *(*ExCNameFn)(Ex *e, void *ctx);
 char *ex_to_c_named(Ex *e, SymCNameFn name, ExCNameFn node_name, void *ctx);
+char *ex_to_code_named(Ex *e, const ExLang *lang, SymCNameFn name, ExCNameFn node_name, void *ctx);
 char *num_to_text(Num n);
 
 #endif

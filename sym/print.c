@@ -1,5 +1,5 @@
 /* sym/print.c - expressions as MotionGenesis text (transcript, language.md
- * 11.1) and as C. */
+ * 11.1) and as code: C, MATLAB/Octave, Python (the ExLang table). */
 #include "expr.h"
 
 #include <math.h>
@@ -28,7 +28,7 @@ static char *finish(Buf *b)
 
 typedef struct Printer {
     Buf b;
-    int c;                      /* 0: MotionGenesis text, 1: C */
+    const ExLang *lang;         /* NULL: MotionGenesis text; else the target language */
     SymCNameFn cname;
     ExCNameFn node_name;        /* C: identifiers of common subexpressions, or NULL */
     Ex *root;                   /* the node being printed, never replaced by its own name */
@@ -53,15 +53,23 @@ static void put_double_text(Buf *b, double v)
     put(b, t);
 }
 
-static void put_double_c(Buf *b, double v)
+const ExLang ex_langs[LANG_COUNT] = {
+    {LANG_C, "pow", "sqrt", "HUGE_VAL", "(-HUGE_VAL)", "NAN"},
+    {LANG_M, "power", "sqrt", "Inf", "(-Inf)", "NaN"},
+    {LANG_PY, "pow", "sqrt", "inf", "(-inf)", "nan"},      /* math.pow: a domain error raises */
+};
+
+const ExLang *ex_lang(LangId id) { return &ex_langs[id]; }
+
+static void put_double_c(Buf *b, const ExLang *lang, double v)
 {
     char t[64];
     if (isinf(v)) {
-        put(b, v > 0 ? "HUGE_VAL" : "(-HUGE_VAL)");
+        put(b, v > 0 ? lang->inf : lang->neg_inf);
         return;
     }
     if (isnan(v)) {
-        put(b, "NAN");
+        put(b, lang->nan);
         return;
     }
     snprintf(t, sizeof t, "%.17g", v);
@@ -96,16 +104,16 @@ static void put_num(Printer *p, Num n, int alone)
     if (n.flt) {
         if (n.text)
             put(&p->b, n.text);
-        else if (p->c)
-            put_double_c(&p->b, n.f);
+        else if (p->lang)
+            put_double_c(&p->b, p->lang, n.f);
         else
             put_double_text(&p->b, n.f);
         return;
     }
     if (n.q == 1)
-        snprintf(t, sizeof t, p->c && alone ? "%lld.0" : "%lld", (long long)n.p);
+        snprintf(t, sizeof t, p->lang && alone ? "%lld.0" : "%lld", (long long)n.p);
     else
-        snprintf(t, sizeof t, p->c ? "%lld.0/%lld" : "%lld/%lld", (long long)n.p, (long long)n.q);
+        snprintf(t, sizeof t, p->lang ? "%lld.0/%lld" : "%lld/%lld", (long long)n.p, (long long)n.q);
     put(&p->b, t);
 }
 
@@ -123,7 +131,7 @@ static int num_prec(Num n)
 static void print_num(Printer *p, Num n, int prec)
 {
     int np = num_prec(n);
-    int paren = np < prec || (p->c && np == P_MUL && prec >= P_MUL);
+    int paren = np < prec || (p->lang && np == P_MUL && prec >= P_MUL);
     if (paren)
         put(&p->b, "(");
     if (num_sign(n) < 0) {
@@ -149,12 +157,13 @@ static void print_power(Printer *p, Ex *base, Num k)
         return;
     }
     if (!k.flt && k.p == 1 && k.q == 2) {
-        put(&p->b, "sqrt(");
+        put(&p->b, p->lang ? p->lang->sqrt : "sqrt");
+        put(&p->b, "(");
         print(p, base, 0, 0);
         put(&p->b, ")");
         return;
     }
-    if (p->c) {
+    if (p->lang) {
         if (num_is_int(k) && k.p <= 3) {
             for (int64_t i = 0; i < k.p; i++) {
                 if (i)
@@ -163,7 +172,8 @@ static void print_power(Printer *p, Ex *base, Num k)
             }
             return;
         }
-        put(&p->b, "pow(");
+        put(&p->b, p->lang->pow);
+        put(&p->b, "(");
         print(p, base, 0, 0);
         put(&p->b, ", ");
         if (k.flt || k.q != 1) {
@@ -211,7 +221,7 @@ static void print_prod(Printer *p, Num c, int n, Ex **bases, const Num *exps, in
         put(&p->b, "(");
     int first = 1;
     if (!num_is_one(cn) || (cn.flt && cn.text) || nnum == 0) {        /* 1.0*x as written */
-        put_num(p, cn, nnum == 0 && !p->c);
+        put_num(p, cn, nnum == 0 && !p->lang);
         first = 0;
     }
     for (int i = 0; i < n; i++) {
@@ -226,7 +236,7 @@ static void print_prod(Printer *p, Num c, int n, Ex **bases, const Num *exps, in
         put(&p->b, "/");
         int many = nden + has_cd > 1 || (nden == 1 && has_cd == 0 && 0);
         /* one denominator factor with a power needs no parentheses in text (x/r^2), but in C x*x does */
-        if (!many && nden == 1 && p->c) {
+        if (!many && nden == 1 && p->lang) {
             for (int i = 0; i < n; i++) {
                 Num k = exps[i];
                 if (num_sign(k) < 0 && !(num_is_int(k) && k.p == -1) && num_is_int(k) && k.p >= -3)
@@ -268,8 +278,8 @@ static void print_mul_abs(Printer *p, Ex *e, int prec)
 static void print_term(Printer *p, Num c, Ex *t, int first, int top)
 {
     int neg = num_sign(c) < 0;
-    const char *plus = top && !p->c ? " + " : p->c ? " + " : "+";
-    const char *minus = top && !p->c ? " - " : p->c ? " - " : "-";
+    const char *plus = top && !p->lang ? " + " : p->lang ? " + " : "+";
+    const char *minus = top && !p->lang ? " - " : p->lang ? " - " : "-";
     if (first)
         put(&p->b, neg ? "-" : "");
     else
@@ -297,7 +307,7 @@ static void print(Printer *p, Ex *e, int prec, int top)
         print_num(p, e->u.num, prec);
         return;
     case EX_SYM:
-        if (p->c)
+        if (p->lang)
             put(&p->b, p->cname(e->u.sym, p->ctx));
         else
             put(&p->b, e->u.sym->name);
@@ -311,7 +321,7 @@ static void print(Printer *p, Ex *e, int prec, int top)
         Num c = e->u.add.coef;
         if (!num_is_zero(c)) {
             int neg = num_sign(c) < 0;
-            put(&p->b, top && !paren && !p->c ? (neg ? " - " : " + ") : p->c ? (neg ? " - " : " + ") : (neg ? "-" : "+"));
+            put(&p->b, top && !paren && !p->lang ? (neg ? " - " : " + ") : p->lang ? (neg ? " - " : " + ") : (neg ? "-" : "+"));
             put_num(p, neg ? num_neg(c) : c, 1);
         }
         if (paren)
@@ -331,11 +341,11 @@ static void print(Printer *p, Ex *e, int prec, int top)
             return;
         }
         if (num_is_one(e->u.mul.coef) && e->u.mul.n == 1 && num_sign(e->u.mul.exps[0]) > 0) {
-            int paren = prec > P_POW && !(p->c && 0);
+            int paren = prec > P_POW && !(p->lang && 0);
             Num k = e->u.mul.exps[0];
             int fn_like = !k.flt && k.p == 1 && k.q == 2;
-            int cmul = p->c && num_is_int(k) && k.p <= 3;
-            if (fn_like || (p->c && !cmul))
+            int cmul = p->lang && num_is_int(k) && k.p <= 3;
+            if (fn_like || (p->lang && !cmul))
                 paren = 0;
             if (cmul)
                 paren = prec > P_MUL;
@@ -350,8 +360,9 @@ static void print(Printer *p, Ex *e, int prec, int top)
         return;
     }
     case EX_POW:
-        if (p->c) {
-            put(&p->b, "pow(");
+        if (p->lang) {
+            put(&p->b, p->lang->pow);
+            put(&p->b, "(");
             print(p, e->u.pow.base, 0, 0);
             put(&p->b, ", ");
             print(p, e->u.pow.exp, 0, 0);
@@ -367,15 +378,15 @@ static void print(Printer *p, Ex *e, int prec, int top)
         }
         return;
     case EX_FN:
-        put(&p->b, p->c ? fn_cname(e->u.fn.fn) : fn_name(e->u.fn.fn));
+        put(&p->b, p->lang ? fn_lang_name(e->u.fn.fn, p->lang->id) : fn_name(e->u.fn.fn));
         put(&p->b, "(");
-        if (p->c && (e->u.fn.fn == FN_MIN || e->u.fn.fn == FN_MAX) && e->u.fn.n > 2) {
+        if (p->lang && (e->u.fn.fn == FN_MIN || e->u.fn.fn == FN_MAX) && e->u.fn.n > 2) {
             /* fmin takes two arguments: nest */
             for (int i = 0; i < e->u.fn.n - 1; i++) {
                 print(p, e->u.fn.args[i], 0, 0);
                 put(&p->b, ", ");
                 if (i < e->u.fn.n - 2) {
-                    put(&p->b, fn_cname(e->u.fn.fn));
+                    put(&p->b, fn_lang_name(e->u.fn.fn, p->lang->id));
                     put(&p->b, "(");
                 }
             }
@@ -385,7 +396,7 @@ static void print(Printer *p, Ex *e, int prec, int top)
         } else {
             for (int i = 0; i < e->u.fn.n; i++) {
                 if (i)
-                    put(&p->b, p->c ? ", " : ",");
+                    put(&p->b, p->lang ? ", " : ",");
                 print(p, e->u.fn.args[i], 0, 0);
             }
         }
@@ -397,21 +408,26 @@ static void print(Printer *p, Ex *e, int prec, int top)
 
 char *ex_to_text(Ex *e)
 {
-    Printer p = {{0}, 0, NULL, NULL, NULL, NULL};
+    Printer p = {{0}, NULL, NULL, NULL, NULL, NULL};
     print(&p, e, 0, 1);
     return finish(&p.b);
 }
 
-char *ex_to_c(Ex *e, SymCNameFn name, void *ctx)
+char *ex_to_code_named(Ex *e, const ExLang *lang, SymCNameFn name, ExCNameFn node_name, void *ctx)
 {
-    Printer p = {{0}, 1, name, NULL, NULL, ctx};
+    Printer p = {{0}, lang, name, node_name, node_name ? e : NULL, ctx};
     print(&p, e, 0, 1);
     return finish(&p.b);
 }
+
+char *ex_to_code(Ex *e, const ExLang *lang, SymCNameFn name, void *ctx)
+{
+    return ex_to_code_named(e, lang, name, NULL, ctx);
+}
+
+char *ex_to_c(Ex *e, SymCNameFn name, void *ctx) { return ex_to_code(e, &ex_langs[LANG_C], name, ctx); }
 
 char *ex_to_c_named(Ex *e, SymCNameFn name, ExCNameFn node_name, void *ctx)
 {
-    Printer p = {{0}, 1, name, node_name, e, ctx};
-    print(&p, e, 0, 1);
-    return finish(&p.b);
+    return ex_to_code_named(e, &ex_langs[LANG_C], name, node_name, ctx);
 }

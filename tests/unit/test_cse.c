@@ -83,13 +83,22 @@ static Ex *gen(int depth)
     }
 }
 
+/* each local as the C emitter writes it */
+static const char *local(void *ctx, FILE *f, const char *indent, int k, const char *text)
+{
+    (void)ctx;
+    char *id = arena_printf("mg_z%d", k + 1);
+    fprintf(f, "%sconst double %s = %s;\n", indent, id, text);
+    return id;
+}
+
 /* the function body for the roots and the names, as cg_emit writes it */
 static char *emit(Ex **roots, int n, Sym **names, int nnames)
 {
     char *buf = NULL;
     size_t len = 0;
     FILE *f = open_memstream(&buf, &len);
-    Cse *cs = cse_new(cname, NULL);
+    Cse *cs = cse_new(ex_lang(LANG_C), cname, NULL, local, NULL);
     for (int i = 0; i < nnames; i++)
         cse_use(cs, names[i]->def);
     for (int i = 0; i < n; i++)

@@ -1,0 +1,567 @@
+/* codegen/walk.c - the walk of the Model shared by every target.  See walk.h. */
+#include "walk.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- identifiers for symbols ---- */
+
+static int id_taken(Names *nm, const char *id)
+{
+    for (int i = 0; nm->reserved[i]; i++)
+        if (strcmp(id, nm->reserved[i]) == 0)
+            return 1;
+    if (strncmp(id, "mgrt_", 5) == 0 || strncmp(id, "mg_", 3) == 0)
+        return 1;
+    for (int i = 0; i < nm->n; i++)
+        if (strcmp(nm->ids[i], id) == 0)
+            return 1;
+    return 0;
+}
+
+static void names_add(Names *nm, Sym *s, char *id)
+{
+    if (nm->n == nm->cap) {
+        nm->cap = nm->cap ? 2 * nm->cap : 32;
+        nm->syms = xrealloc(nm->syms, (size_t)nm->cap * sizeof *nm->syms);
+        nm->ids = xrealloc(nm->ids, (size_t)nm->cap * sizeof *nm->ids);
+    }
+    nm->syms[nm->n] = s;
+    nm->ids[nm->n] = id;
+    nm->n++;
+}
+
+/* x'' -> x_dd, then a '_' appended until the identifier is free */
+const char *walk_id(Sym *s, void *ctx)
+{
+    Names *nm = ctx;
+    if (s->kind == SYM_PI)
+        return nm->pi;
+    if (s->kind == SYM_T)
+        return "t";
+    for (int i = 0; i < nm->n; i++)
+        if (nm->syms[i] == s)
+            return nm->ids[i];
+    char buf[512];
+    size_t k = 0;
+    for (const char *p = s->name; *p && k + 3 < sizeof buf; p++) {
+        if (*p == '\'') {
+            if (k == 0 || buf[k - 1] != 'd' || (k >= 2 && buf[k - 2] != '_' && buf[k - 2] != 'd'))
+                buf[k++] = '_';
+            buf[k++] = 'd';
+        } else {
+            buf[k++] = *p;
+        }
+    }
+    buf[k] = 0;
+    char *id = arena_strdup(buf);
+    if (strncmp(id, "mgrt_", 5) == 0 || strncmp(id, "mg_", 3) == 0)
+        id = arena_printf("s_%s", id);      /* the prefixes of mgc's own names */
+    while (id_taken(nm, id))
+        id = arena_printf("%s_", id);
+    names_add(nm, s, id);
+    return id;
+}
+
+/* ---- which symbols an expression uses (through assigned names) ---- */
+
+int uses_has(Uses *u, Sym *s)
+{
+    for (int i = 0; i < u->n; i++)
+        if (u->v[i] == s)
+            return 1;
+    return 0;
+}
+
+void uses_add(Uses *u, Sym *s)
+{
+    if (uses_has(u, s))
+        return;
+    if (u->n == u->cap) {
+        u->cap = u->cap ? 2 * u->cap : 32;
+        u->v = xrealloc(u->v, (size_t)u->cap * sizeof *u->v);
+    }
+    u->v[u->n++] = s;
+}
+
+void uses_free(Uses *u)
+{
+    free(u->v);
+    idset_free(&u->seen);
+}
+
+void uses_scan(Uses *u, Ex *e)
+{
+    if (e->kind != EX_NUM && !idset_add(&u->seen, e->id))
+        return;                     /* a shared node is visited once */
+    switch (e->kind) {
+    case EX_NUM: return;
+    case EX_SYM:
+        if (!uses_has(u, e->u.sym)) {
+            uses_add(u, e->u.sym);
+            if (e->u.sym->kind == SYM_NAME && e->u.sym->def) {
+                Ex *def = e->u.sym->def;
+                for (int i = 0; u->m && i < u->m->nname; i++)
+                    if (u->m->names[i].sym == e->u.sym)
+                        def = u->m->names[i].def;
+                uses_scan(u, def);
+            }
+        }
+        return;
+    case EX_ADD:
+        for (int i = 0; i < e->u.add.n; i++)
+            uses_scan(u, e->u.add.terms[i]);
+        return;
+    case EX_MUL:
+        for (int i = 0; i < e->u.mul.n; i++)
+            uses_scan(u, e->u.mul.bases[i]);
+        return;
+    case EX_POW:
+        uses_scan(u, e->u.pow.base);
+        uses_scan(u, e->u.pow.exp);
+        return;
+    case EX_FN:
+        if (e->u.fn.fn == FN_SIGN)
+            u->sign = 1;
+        for (int i = 0; i < e->u.fn.n; i++)
+            uses_scan(u, e->u.fn.args[i]);
+        return;
+    }
+}
+
+/* ---- the model's arrays ---- */
+
+/* c holds the settable constants, the expression constants, then the parameters */
+int walk_const_index(Walk *w, Sym *s)
+{
+    int k = 0;
+    for (int pass = 0; pass < 2; pass++)
+        for (int i = 0; i < w->m->nconst; i++) {
+            const MConst *c = &w->m->consts[i];
+            if ((c->def != NULL) != pass)
+                continue;
+            if (c->sym == s)
+                return k;
+            k++;
+        }
+    for (int i = 0; w->hs && i < hoist_count(w->hs); i++)
+        if (hoist_sym(w->hs, i) == s)
+            return k + i;
+    return -1;
+}
+
+int walk_count_derived(const Model *m)
+{
+    int n = 0;
+    for (int i = 0; i < m->nconst; i++)
+        n += m->consts[i].def != NULL;
+    return n;
+}
+
+int walk_count_cols(const Model *m)
+{
+    int k = 0;
+    for (int i = 0; i < m->nlist; i++)
+        k += m->lists[i].ncol;
+    return k;
+}
+
+int walk_symmetric(const Model *m)
+{
+    int n = m->nimp;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < i; j++)
+            if (m->imp_A[i * n + j] != m->imp_A[j * n + i])
+                return 0;
+    return 1;
+}
+
+static const char *elem(Walk *w, CgArr a, int i)
+{
+    return w->em->elem(a, w->m->nimp, i, 0);
+}
+
+/* ---- the parts of a function ---- */
+
+Cse *walk_plan(Walk *w, Uses *u, int n, Ex **roots)
+{
+    Cse *cs = cse_new(w->em->lang, walk_id, &w->nm, w->em->local, w);
+    for (int i = 0; i < w->m->nname; i++)
+        if (uses_has(u, w->m->names[i].sym))
+            cse_use(cs, w->m->names[i].def);
+    for (int i = 0; i < n; i++)
+        cse_use(cs, roots[i]);
+    return cs;
+}
+
+void walk_declare(Walk *w, Uses *u, int with_states)
+{
+    const Model *m = w->m;
+    for (int pass = 0; pass < 2; pass++)
+        for (int i = 0; i < m->nconst; i++) {
+            const MConst *c = &m->consts[i];
+            if ((c->def != NULL) != pass || !uses_has(u, c->sym))
+                continue;
+            w->em->decl(w, walk_id(c->sym, &w->nm), elem(w, CG_C, walk_const_index(w, c->sym)), NULL);
+        }
+    for (int i = 0; i < hoist_count(w->hs); i++) {
+        Sym *p = hoist_sym(w->hs, i);
+        if (!uses_has(u, p))
+            continue;
+        w->em->decl(w, walk_id(p, &w->nm), elem(w, CG_C, walk_const_index(w, p)), ex_to_text(hoist_value(w->hs, i)));
+    }
+    if (with_states)
+        for (int i = 0; i < m->nstate; i++)
+            if (uses_has(u, m->states[i].sym))
+                w->em->decl(w, walk_id(m->states[i].sym, &w->nm), elem(w, CG_Y, i), NULL);
+}
+
+void walk_prologue(Walk *w, Uses *u, int with_states, Cse *cs)
+{
+    const Model *m = w->m;
+    const char *in = w->em->indent;
+    walk_declare(w, u, with_states);
+    int need = 0;
+    for (int i = 0; i < m->nimp; i++)
+        need |= uses_has(u, m->imp_x[i]);
+    if (with_states && need) {
+        w->em->solve_call(w, m->nimp);
+        for (int i = 0; i < m->nimp; i++)
+            if (uses_has(u, m->imp_x[i]))
+                w->em->decl(w, walk_id(m->imp_x[i], &w->nm), elem(w, CG_X, i), NULL);
+    }
+    for (int i = 0; i < m->nname; i++) {
+        const MName *n = &m->names[i];
+        if (!uses_has(u, n->sym))
+            continue;
+        const char *id = walk_id(n->sym, &w->nm);
+        const char *text = cse_def(cs, w->f, in, n->def, id);
+        w->em->comment(w, in, n->line, n->text);
+        w->em->name(w, id, text);
+    }
+}
+
+/* ---- the functions ---- */
+
+/* a parameter as its element of c (in derive, where the parameters are not locals) */
+static const char *param_id(Sym *s, void *ctx)
+{
+    Walk *w = ctx;
+    for (int i = 0; i < hoist_count(w->hs); i++)
+        if (hoist_sym(w->hs, i) == s)
+            return elem(w, CG_C, walk_const_index(w, s));
+    return walk_id(s, &w->nm);
+}
+
+int walk_derive(Walk *w)
+{
+    const Model *m = w->m;
+    const ExLang *lang = w->em->lang;
+    int np = hoist_count(w->hs);
+    if (!walk_count_derived(m) && !np)
+        return 0;
+    Uses u = {.m = m};
+    for (int i = 0; i < m->nconst; i++)
+        if (m->consts[i].def)
+            uses_scan(&u, m->consts[i].def);
+    Uses pu = {.m = m};         /* what the parameters read */
+    for (int i = 0; i < np; i++)
+        uses_scan(&pu, hoist_value(w->hs, i));
+    w->em->fn_begin(w, CG_DERIVE);
+    for (int i = 0; i < m->nconst; i++) {
+        const MConst *c = &m->consts[i];
+        if (c->def || !(uses_has(&u, c->sym) || uses_has(&pu, c->sym)))
+            continue;
+        w->em->decl(w, walk_id(c->sym, &w->nm), elem(w, CG_C, walk_const_index(w, c->sym)), NULL);
+    }
+    for (int i = 0; i < m->nconst; i++) {
+        const MConst *c = &m->consts[i];
+        if (!c->def)
+            continue;
+        w->em->comment(w, w->em->indent, c->line, NULL);
+        w->em->store(w, walk_id(c->sym, &w->nm), elem(w, CG_C, walk_const_index(w, c->sym)),
+                     ex_to_code(c->def, lang, walk_id, &w->nm), NULL, uses_has(&u, c->sym) || uses_has(&pu, c->sym));
+    }
+    for (int i = 0; i < np; i++) {
+        Sym *p = hoist_sym(w->hs, i);
+        w->em->store(w, NULL, elem(w, CG_C, walk_const_index(w, p)), ex_to_code(hoist_value(w->hs, i), lang, param_id, w),
+                     walk_id(p, &w->nm), 1);
+    }
+    w->em->fn_end(w, CG_DERIVE);
+    uses_free(&u);
+    uses_free(&pu);
+    return 1;
+}
+
+/* symbols read straight from c and y (for the Input values computed at start) */
+static const char *direct_id(Sym *s, void *ctx)
+{
+    Walk *w = ctx;
+    if (s->kind == SYM_PI)
+        return w->em->pi;
+    if (s->kind == SYM_T)
+        return "t";
+    int k = walk_const_index(w, s);
+    if (k >= 0)
+        return elem(w, CG_C, k);
+    for (int i = 0; i < w->m->nstate; i++)
+        if (w->m->states[i].sym == s)
+            return elem(w, CG_Y, i);
+    return walk_id(s, &w->nm);
+}
+
+int walk_initial(Walk *w)
+{
+    const Model *m = w->m;
+    int any = 0;
+    for (int i = 0; i < m->nconst; i++)
+        any |= m->consts[i].init != NULL;
+    for (int i = 0; i < m->nstate; i++)
+        any |= m->states[i].init != NULL;
+    if (!any)
+        return 0;
+    w->em->fn_begin(w, CG_INITIAL);
+    /* in dependency order: an Input value is computed once those it uses are */
+    int nc = m->nconst, ns = m->nstate;
+    char *done = xcalloc((size_t)(nc + ns + 1), 1);
+    for (int pass = 0; pass <= nc + ns; pass++) {
+        int progress = 0;
+        for (int k = 0; k < nc + ns; k++) {
+            Ex *e = k < nc ? m->consts[k].init : m->states[k - nc].init;
+            if (!e || done[k])
+                continue;
+            int ready = 1;
+            for (int j = 0; j < nc + ns && ready; j++) {
+                Ex *o = j < nc ? m->consts[j].init : m->states[j - nc].init;
+                Sym *sj = j < nc ? m->consts[j].sym : m->states[j - nc].sym;
+                if (j != k && o && !done[j] && pass < nc + ns && ex_depends_on(e, sj))
+                    ready = 0;
+            }
+            if (!ready)
+                continue;
+            const char *text = ex_to_code(e, w->em->lang, direct_id, w);
+            if (k < nc)
+                w->em->store(w, NULL, elem(w, CG_C, walk_const_index(w, m->consts[k].sym)), text, m->consts[k].sym->name, 1);
+            else
+                w->em->store(w, NULL, elem(w, CG_Y, k - nc), text, m->states[k - nc].sym->name, 1);
+            done[k] = 1;
+            progress = 1;
+        }
+        if (!progress)
+            break;
+    }
+    free(done);
+    w->em->fn_end(w, CG_INITIAL);
+    return 1;
+}
+
+int walk_solve(Walk *w)
+{
+    const Model *m = w->m;
+    const CgEmitter *em = w->em;
+    int n = m->nimp;
+    if (!n)
+        return 0;
+    Uses u = {.m = m};
+    for (int i = 0; i < n * n; i++)
+        uses_scan(&u, m->imp_A[i]);
+    for (int i = 0; i < n; i++)
+        uses_scan(&u, m->imp_b[i]);
+    int symmetric = walk_symmetric(m);
+    /* the entries computed: all, or the lower triangle of a symmetric matrix */
+    Ex **roots = xmalloc((size_t)(n * n + n) * sizeof *roots);
+    int nr = 0;
+    for (int i = 0; i < n * n; i++)
+        if (!symmetric || i % n <= i / n)
+            roots[nr++] = m->imp_A[i];
+    memcpy(roots + nr, m->imp_b, (size_t)n * sizeof *roots);
+    if (em->solve_split && w->split_nodes > 0 && ex_dag_size(nr + n, roots) > (size_t)w->split_nodes) {
+        em->solve_split(w, &u, roots, nr, symmetric);
+    } else {
+        em->fn_begin(w, CG_SOLVE);
+        Cse *cs = walk_plan(w, &u, nr + n, roots);
+        walk_prologue(w, &u, 1, cs);
+        em->solve(w, n, symmetric, 0);
+        for (int i = 0; i < n * n; i++) {
+            if (symmetric && i % n > i / n)
+                continue;
+            const char *text = cse_expr(cs, w->f, em->indent, m->imp_A[i]);
+            em->assign(w, em->elem(CG_A, n, i / n, i % n), text, 0, NULL);
+        }
+        for (int i = 0; i < n; i++) {
+            const char *text = cse_expr(cs, w->f, em->indent, m->imp_b[i]);
+            em->assign(w, elem(w, CG_B, i), text, 0, NULL);
+        }
+        cse_free(cs);
+    }
+    em->solve(w, n, symmetric, 1);
+    em->fn_end(w, CG_SOLVE);
+    free(roots);
+    uses_free(&u);
+    return 1;
+}
+
+int walk_rhs(Walk *w)
+{
+    const Model *m = w->m;
+    const CgEmitter *em = w->em;
+    Uses u = {.m = m};
+    for (int i = 0; i < m->nstate; i++)
+        uses_scan(&u, m->states[i].rate);
+    em->fn_begin(w, CG_RHS);
+    Ex **roots = xmalloc((size_t)(m->nstate + 1) * sizeof *roots);
+    for (int i = 0; i < m->nstate; i++)
+        roots[i] = m->states[i].rate;
+    Cse *cs = walk_plan(w, &u, m->nstate, roots);
+    walk_prologue(w, &u, 1, cs);
+    for (int i = 0; i < m->nstate; i++) {
+        const MState *s = &m->states[i];
+        const char *text = cse_expr(cs, w->f, em->indent, s->rate);
+        if (s->rate_line) {
+            em->comment(w, em->indent, s->rate_line, s->rate_text);
+            em->assign(w, elem(w, CG_DY, i), text, 0, NULL);
+        } else {
+            em->assign(w, elem(w, CG_DY, i), text, s->decl_line, arena_printf("%s'", s->sym->name));
+        }
+    }
+    em->fn_end(w, CG_RHS);
+    cse_free(cs);
+    free(roots);
+    uses_free(&u);
+    return 1;
+}
+
+int walk_output(Walk *w)
+{
+    const Model *m = w->m;
+    const CgEmitter *em = w->em;
+    Uses u = {.m = m};
+    for (int i = 0; i < m->nlist; i++)
+        for (int j = 0; j < m->lists[i].ncol; j++)
+            uses_scan(&u, m->lists[i].cols[j].expr);
+    em->fn_begin(w, CG_OUTPUT);
+    int ncols = walk_count_cols(m);
+    Ex **roots = xmalloc((size_t)(ncols + 1) * sizeof *roots);
+    int k = 0;
+    for (int i = 0; i < m->nlist; i++)
+        for (int j = 0; j < m->lists[i].ncol; j++)
+            roots[k++] = m->lists[i].cols[j].expr;
+    Cse *cs = walk_plan(w, &u, ncols, roots);
+    walk_prologue(w, &u, 1, cs);
+    k = 0;
+    for (int i = 0; i < m->nlist; i++)
+        for (int j = 0; j < m->lists[i].ncol; j++, k++) {
+            const MColumn *c = &m->lists[i].cols[j];
+            const char *text = cse_expr(cs, w->f, em->indent, c->expr);
+            em->assign(w, elem(w, CG_COL, k), text, c->line, c->header);
+        }
+    em->fn_end(w, CG_OUTPUT);
+    cse_free(cs);
+    free(roots);
+    uses_free(&u);
+    return 1;
+}
+
+/* ---- the hoisted model ---- */
+
+/* The Jacobian of an explicit system, from the script's rates (before hoisting), each
+ * entry then hoisted like everything else the functions print. */
+static void jacobian(Walk *w, const Model *orig)
+{
+    int n = orig->nstate;
+    if (orig->nimp || n == 0 || n > 400)
+        return;
+    w->jac = xmalloc((size_t)(n * n) * sizeof *w->jac);
+    w->jac_at = xmalloc((size_t)(n * n) * sizeof *w->jac_at);
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            Ex *d = ex_diff(orig->states[i].rate, orig->states[j].sym);
+            if (ex_is_zero(d))
+                continue;
+            w->jac[w->njac] = hoist(w->hs, d);
+            w->jac_at[w->njac++] = i + j * n;
+        }
+}
+
+/* The model as the functions print it: every expression they evaluate at each call with
+ * its constant parts as parameters.  The constants' own definitions, the Input values
+ * computed at start (derive and initial run once) and the output columns (once per
+ * row) keep theirs; a name that a column uses is computed as the right-hand side does. */
+static Model *hoisted(Walk *w, const Model *m)
+{
+    Model *h = arena_alloc(sizeof *h);
+    *h = *m;
+    h->states = arena_alloc((size_t)(m->nstate + 1) * sizeof *h->states);
+    for (int i = 0; i < m->nstate; i++) {
+        h->states[i] = m->states[i];
+        h->states[i].rate = hoist(w->hs, m->states[i].rate);
+    }
+    h->names = arena_alloc((size_t)(m->nname + 1) * sizeof *h->names);
+    for (int i = 0; i < m->nname; i++) {
+        h->names[i] = m->names[i];
+        h->names[i].def = hoist(w->hs, m->names[i].def);
+    }
+    if (m->nimp) {
+        int n = m->nimp;
+        h->imp_A = arena_alloc((size_t)(n * n) * sizeof *h->imp_A);
+        h->imp_b = arena_alloc((size_t)n * sizeof *h->imp_b);
+        for (int i = 0; i < n * n; i++)
+            h->imp_A[i] = hoist(w->hs, m->imp_A[i]);
+        for (int i = 0; i < n; i++)
+            h->imp_b[i] = hoist(w->hs, m->imp_b[i]);
+    }
+    return h;
+}
+
+/* Hoisting pays when it saves at least this many operations per right-hand side (counted
+ * once per distinct expression); below, the code keeps every constant where the script
+ * has it (inputs/orbit.mg saves 3: G*mE twice and 2*G*mE in the Jacobian).  It is for
+ * explicit systems (closed forms from Solve): the pendulum on a cart with n = 2 went from
+ * 66 to 40 ns per right-hand side in C.  A coefficient matrix of ODE(eqs, unknowns) keeps
+ * its constants: its entries share their constant prefixes (3*m*L*L*...), which gcc's CSE
+ * finds, and the parameters measured 5 to 15% slower at n = 8 to 12 (more spills, and
+ * SLP vectorization that shuffles more). */
+enum { HOIST_MIN_SAVED = 16 };
+
+/* The walk of one model: its names, its hoisted form and Jacobian.  The same model gives
+ * the same parameters in every target. */
+void walk_init(Walk *w, FILE *f, const Model *m, const CgEmitter *em)
+{
+    memset(w, 0, sizeof *w);
+    w->f = f;
+    w->em = em;
+    w->orig = m;
+    w->nm.reserved = em->reserved;
+    w->nm.pi = em->pi;
+    w->hs = hoist_new();
+    for (int i = 0; i < m->nconst; i++)
+        if (m->consts[i].init)
+            hoist_exclude(w->hs, m->consts[i].sym);
+    w->m = hoisted(w, m);
+    jacobian(w, m);
+    if (hoist_saved(w->hs) < HOIST_MIN_SAVED || m->nimp) {
+        /* a small model reads better with its constants where the script has them */
+        hoist_free(w->hs);
+        free(w->jac);
+        free(w->jac_at);
+        w->jac = NULL;
+        w->jac_at = NULL;
+        w->njac = 0;
+        w->hs = hoist_new();
+        hoist_exclude_all(w->hs);
+        w->m = m;
+        jacobian(w, m);
+    }
+    /* the parameters' identifiers are theirs: mg_ is never a script name's */
+    for (int i = 0; i < hoist_count(w->hs); i++)
+        names_add(&w->nm, hoist_sym(w->hs, i), (char *)hoist_sym(w->hs, i)->name);
+}
+
+void walk_free(Walk *w)
+{
+    hoist_free(w->hs);
+    free(w->jac);
+    free(w->jac_at);
+    free(w->nm.syms);
+    free(w->nm.ids);
+}

@@ -1,0 +1,132 @@
+/* codegen/walk.h - one walk of the Model for every target language.
+ *
+ * What the generated programs compute is the same in C, MATLAB/Octave and Python:
+ * the state order, the constants (settable ones, then those defined by expressions,
+ * then the hoisted parameters, codegen/hoist.h), the common subexpressions
+ * (codegen/cse.h), the line comments naming the script, the linear solve of
+ * ODE(eqs, unknowns) and the output columns with their unit factors.  The walk
+ * decides all of that and hands the pieces, in order, to an emitter: a small table
+ * of functions that writes them in one language (emit_c.c, emit_m.c, emit_py.c).
+ * The emitter writes the program around them (the C runtime table, the .m and .py
+ * drivers). */
+#ifndef MGC_WALK_H
+#define MGC_WALK_H
+
+#include <stdio.h>
+
+#include "cse.h"
+#include "hoist.h"
+#include "model.h"
+
+/* the functions of a generated program */
+typedef enum CgFn {
+    CG_RHS,             /* dy = f(t, y) */
+    CG_OUTPUT,          /* every output column, SI */
+    CG_SOLVE,           /* ODE(eqs, unknowns): assemble A x = b and solve it */
+    CG_JAC,             /* the Jacobian of an explicit system (C only) */
+    CG_DERIVE,          /* the expression constants and parameters, once per run */
+    CG_INITIAL          /* Input values given as EvaluateToNumber(...), at start */
+} CgFn;
+
+/* the arrays the functions read and write */
+typedef enum CgArr {
+    CG_C,               /* constants and parameters */
+    CG_Y,               /* states */
+    CG_DY,              /* their derivatives */
+    CG_COL,             /* output columns, of every list in order */
+    CG_A, CG_B,         /* the coefficient matrix (row i, column j) and right-hand side */
+    CG_X,               /* the unknowns of A x = b */
+    CG_JACM             /* Jacobian entry i + j*n */
+} CgArr;
+
+/* target identifiers of symbols */
+typedef struct Names {
+    const char *const *reserved;    /* NULL-terminated */
+    const char *pi;
+    Sym **syms;
+    char **ids;
+    int n, cap;
+} Names;
+
+/* the symbols a function reads; m: the (hoisted) model whose name definitions count */
+typedef struct Uses { Sym **v; int n, cap; int sign; IdSet seen; const Model *m; } Uses;
+
+typedef struct Walk Walk;
+
+typedef struct CgEmitter {
+    const ExLang *lang;
+    const char *const *reserved;    /* identifiers a symbol may not take (mg_, mgrt_ never) */
+    const char *pi;                 /* how the target writes pi */
+    const char *indent;             /* of a function body */
+    /* element i (j: the column of A, n: A's order) of an array, with the target's index
+     * base and layout */
+    const char *(*elem)(CgArr a, int n, int i, int j);
+    void (*fn_begin)(Walk *w, CgFn fn);
+    void (*fn_end)(Walk *w, CgFn fn);
+    /* a local read from an array element (from: elem's text), with an optional note */
+    void (*decl)(Walk *w, const char *id, const char *from, const char *note);
+    /* the common subexpression number k (cse.h's callback) */
+    const char *(*local)(void *w, FILE *f, const char *indent, int k, const char *text);
+    /* an assigned name: the local id = text */
+    void (*name)(Walk *w, const char *id, const char *text);
+    /* target (elem's text) = text; line > 0: a trailing comment naming the script line and note */
+    void (*assign)(Walk *w, const char *target, const char *text, int line, const char *note);
+    /* a comment naming the script line, and the statement's text (or NULL) */
+    void (*comment)(Walk *w, const char *indent, int line, const char *text);
+    /* before the assigned names: get the n unknowns of A x = b (CG_X) */
+    void (*solve_call)(Walk *w, int n);
+    /* phase 0: before the entries of A and b are assigned; phase 1: after, the solve of
+     * A x = b into CG_X (symmetric: only the lower triangle was assigned) */
+    void (*solve)(Walk *w, int n, int symmetric, int phase);
+    /* a value computed once: target = text (id: also a local of that name, used: it is
+     * read afterwards; note: what it is) */
+    void (*store)(Walk *w, const char *id, const char *target, const char *text, const char *note, int used);
+    /* ODE(eqs, unknowns) too large for one function (C, --split): assemble A and b
+     * (roots: the nr entries computed, then b) and begin the solve; NULL: never */
+    void (*solve_split)(Walk *w, Uses *u, Ex **roots, int nr, int symmetric);
+} CgEmitter;
+
+struct Walk {
+    FILE *f;
+    const Model *m;     /* the model with its constant parts hoisted (hoist.h) */
+    const Model *orig;  /* as eval gave it */
+    const CgEmitter *em;
+    Names nm;
+    Hoist *hs;          /* the parameters: after the constants in c */
+    int njac;           /* the Jacobian's nonzero entries (explicit systems), hoisted */
+    Ex **jac;
+    int *jac_at;        /* i + j*n of each */
+    int split_nodes;    /* model_solve in parts above this many nodes (0: never) */
+    void *ctx;          /* the emitter's own */
+};
+
+void walk_init(Walk *w, FILE *f, const Model *m, const CgEmitter *em);
+void walk_free(Walk *w);
+
+const char *walk_id(Sym *s, void *names);      /* SymCNameFn over a Names */
+int  walk_const_index(Walk *w, Sym *s);        /* 0-based place in c, or -1 */
+int  walk_count_derived(const Model *m);
+int  walk_count_cols(const Model *m);
+int  walk_symmetric(const Model *m);           /* A of ODE(eqs, unknowns) is symmetric */
+
+int  uses_has(Uses *u, Sym *s);
+void uses_add(Uses *u, Sym *s);
+void uses_scan(Uses *u, Ex *e);
+void uses_free(Uses *u);
+
+/* the common subexpressions of a function that prints the assigned names it uses
+ * (in order) and then the n roots */
+Cse *walk_plan(Walk *w, Uses *u, int n, Ex **roots);
+/* the locals a function reads (constants, parameters, with_states: states) */
+void walk_declare(Walk *w, Uses *u, int with_states);
+/* walk_declare, the unknowns of A x = b, then the assigned names, in order */
+void walk_prologue(Walk *w, Uses *u, int with_states, Cse *cs);
+
+/* the functions; each returns 0 when the model has none (nothing written) */
+int walk_derive(Walk *w);
+int walk_initial(Walk *w);
+int walk_solve(Walk *w);
+int walk_rhs(Walk *w);
+int walk_output(Walk *w);
+
+#endif
