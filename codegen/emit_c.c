@@ -1076,6 +1076,17 @@ void cg_emit(FILE *f, const Model *orig, int no_main, int split_nodes)
     if (!nset)
         fprintf(f, "    {NULL, NULL, 0.0}\n");
     fprintf(f, "};\n\n");
+    int nsigned = 0;
+    for (int i = 0; i < m->nconst; i++)
+        nsigned += m->consts[i].def == NULL && m->consts[i].sign;
+    if (nsigned) {
+        fprintf(f, "/* Constant b+ (1: not negative), k- (-1: not positive): --set refuses the wrong sign */\n");
+        fprintf(f, "static const signed char model_const_signs[] = {");
+        for (int i = 0, k = 0; i < m->nconst; i++)
+            if (!m->consts[i].def)
+                fprintf(f, "%s%d", k++ ? ", " : "", m->consts[i].sign == '+' ? 1 : m->consts[i].sign == '-' ? -1 : 0);
+        fprintf(f, "};\n\n");
+    }
 
     fprintf(f, "/* initial values of the states (SI units) */\n");
     fprintf(f, "static const mgrt_var model_states[] = {\n");
@@ -1138,6 +1149,8 @@ void cg_emit(FILE *f, const Model *orig, int no_main, int split_nodes)
     fprintf(f, ",\n    .source = ");
     c_string(f, m->source);
     fprintf(f, ",\n    .nconst = %d,\n    .consts = model_consts,\n", nset);
+    if (nsigned)
+        fprintf(f, "    .const_signs = model_const_signs,\n");
     fprintf(f, "    .nderived = %d,\n    .derive = %s,\n", nderived + np, nderived + np ? "model_derive" : "NULL");
     fprintf(f, "    .nstate = %d,\n    .states = model_states,\n", m->nstate);
     fprintf(f, "    .rhs = model_rhs,\n    .jac = %s,\n", has_jac ? "model_jac" : "NULL");

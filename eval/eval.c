@@ -254,8 +254,11 @@ static void declare_constant(Eval *ev, AstItem *it)
         }
         char **names;
         int n = range_names(t.range, t.name->text, &names);
-        for (int i = 0; i < n; i++)
-            ev_declare(ev, names[i], t.name->loc, E_CONST);
+        for (int i = 0; i < n; i++) {
+            Ent *e = ev_declare(ev, names[i], t.name->loc, E_CONST);
+            if (e)
+                e->sign = it->sign;
+        }
         return;
     }
     LowerCtx lc = {0};
@@ -268,6 +271,8 @@ static void declare_constant(Eval *ev, AstItem *it)
         }
     }
     Ent *e = ev_declare(ev, t.name->text, t.name->loc, E_CONST);
+    if (e)
+        e->sign = it->sign;
     if (!e || !v)
         return;
     if (ev_literal(v)) {
@@ -286,6 +291,8 @@ static void declare_constant(Eval *ev, AstItem *it)
             diag_error(it->value->loc, "number out of range");
             return;
         }
+        if (!ev_sign_ok(e, x))
+            diag_error(it->value->loc, "'%s' must not be %s", e->name, e->sign == '+' ? "negative" : "positive");
         e->has_value = 1;
         e->value = x * f;
     } else {
@@ -402,8 +409,33 @@ static void unit_system(Eval *ev, Stmt *s)
         diag_error(s->kw_loc, "only the kg, m, s unit system is supported");
 }
 
+/* SetUnitSystem( kg, meter, sec ): the call form of the statement (9.4) */
+static void unit_system_call(Eval *ev, Ast *a)
+{
+    static const char *const want[3] = {"kg", "m", "s"};
+    int ok = a->nargs == 3;
+    for (int i = 0; ok && i < 3; i++) {
+        Ast *t = a->args[i];
+        ok = t->kind == AST_NAME && !t->suffix && is_kg_m_s(t->text, want[i]);
+    }
+    (void)ev;
+    if (!ok)
+        diag_error(a->name_loc, "only the kg, m, s unit system is supported");
+}
+
+int ev_sign_ok(const Ent *e, double x)
+{
+    return !(e->sign == '+' && x < 0) && !(e->sign == '-' && x > 0);
+}
+
 static void keyword_stmt(Eval *ev, Stmt *s)
 {
+    if (s->kw != KW_CONSTANT && s->kw != KW_CONSTANTS)
+        for (int i = 0; i < s->nitems; i++)
+            if (s->items[i]->sign) {
+                diag_error(s->items[i]->sign_loc, "a sign after a name is only allowed in a Constant declaration (Constant b+)");
+                return;
+            }
     switch (s->kw) {
     case KW_CONSTANT: case KW_CONSTANTS:
         for (int i = 0; i < s->nitems; i++)
@@ -417,7 +449,7 @@ static void keyword_stmt(Eval *ev, Stmt *s)
         for (int i = 0; i < s->nitems; i++)
             declare_variable(ev, s->items[i], E_SPEC, s);
         return;
-    case KW_INPUT:
+    case KW_INPUT: case KW_SETINPUT:
         input_list(ev, s);
         return;
     case KW_OUTPUT:
@@ -533,8 +565,44 @@ static void assign_element(Eval *ev, Stmt *s, Ast *lhs)
     ev_respond(ev, arena_printf("%s[%d]", e->name, (int)i), v);
 }
 
+/* x += e, Zero[1] *= e (0.7): x := x + (e).  Returns the statement to run, or NULL after the
+ * error for a name or element without a value. */
+static Stmt *compound_assign(Eval *ev, Stmt *s)
+{
+    Ast *lhs = s->lhs;
+    Ast *n = lhs->kind == AST_INDEX ? lhs->a : lhs;
+    Ent *e = n->kind != AST_NAME ? NULL
+             : ev_lookup(ev, n->suffix ? arena_printf("%s%s", n->text, n->suffix == 1 ? ">" : ">>") : n->text);
+    int ok = 0;
+    if (e && lhs->kind == AST_INDEX && e->kind == E_ARRAY && lhs->nargs == 1) {
+        LowerCtx lc = {0};
+        Ex *ix = ev_lower(ev, lhs->args[0], &lc);
+        int64_t i;
+        if (!ix)
+            return NULL;
+        ok = ex_is_int(ix, &i) && i >= 1 && i <= e->val->rows && e->val->el[i - 1];
+    } else if (e && lhs->kind != AST_INDEX) {
+        ok = e->kind == E_NAME || e->kind == E_VEC || e->kind == E_DYAD;
+    }
+    if (e && e->kind == E_FAILED)
+        return NULL;
+    if (!ok) {
+        diag_error(lhs->loc, "'%s' has no value to update; assign it first", ast_source_text(lhs->loc));
+        return NULL;
+    }
+    Stmt *t = arena_alloc(sizeof *t);
+    *t = *s;
+    t->rhs = ast_bin(s->op, lhs, s->rhs);
+    t->rhs->loc = s->rhs->loc;
+    t->op = ':';
+    return t;
+}
+
 static void assign(Eval *ev, Stmt *s)
 {
+    int compound = s->op != '=' && s->op != ':';
+    if (compound && !(s = compound_assign(ev, s)))
+        return;
     Ast *lhs = s->lhs;
     if (lhs->kind == AST_INDEX) {
         assign_element(ev, s, lhs);
@@ -615,6 +683,8 @@ static void assign(Eval *ev, Stmt *s)
             mark_failed(ev, n->text, n->loc);
         return;
     }
+    if (compound && e && e->kind == E_NAME)
+        v = ev_subst_one(v, e->d[0], e->def[0]);        /* x += e: the x of the right side is its value */
     if (e && e->kind == E_FAILED)
         return;
     if (!e) {
@@ -1120,6 +1190,10 @@ static void expr_stmt(Eval *ev, Stmt *s)
         return;
     }
     if (a->kind == AST_CALL) {
+        if (name_eq(a->text, "SetUnitSystem") || name_eq(a->text, "UnitSystem")) {
+            unit_system_call(ev, a);
+            return;
+        }
         if (ev_is_ignored_cmd(a->text)) {
             diag_warning(a->name_loc, "'%s' is ignored by mgc", a->text);
             return;

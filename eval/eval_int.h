@@ -61,6 +61,7 @@ typedef struct Ent {
     int imp_order;              /* the derivative that ODE(eqs, ...) solves for, or -1 */
     int unsolved;               /* an unknown of a Solve that failed (reported there) */
     int solved;                 /* defined by Solve or SolveDt (a dependent quantity) */
+    int sign;                   /* Constant b+ ('+': not negative), k- ('-': not positive), or 0 */
 } Ent;
 
 typedef struct InputItem { AstItem *item; Stmt *stmt; } InputItem;
@@ -119,6 +120,8 @@ int ev_literal(Ex *e);                  /* only numbers, pi and functions of the
 
 Ex *ev_lower_number(Ast *a);
 Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc);
+Ast *ev_dtdt(Ast *a);
+int ev_sign_ok(const Ent *e, double x);    /* x suits the sign restriction of constant e (1.3) */                   /* DtDt(x [, A]) as Dt(Dt(x [, A]) [, A]) */
 Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc);
 
 /* values */

@@ -161,8 +161,25 @@ Ex *ev_subst_one(Ex *e, Sym *s, Ex *v)
     return ex_subst(e, one_map, &o);
 }
 
+/* DtDt( expr ) and DtDt( v>, A ) (language.md 7.5): Dt( Dt( ... ) ), with the frame in both */
+Ast *ev_dtdt(Ast *a)
+{
+    if (a->kind != AST_CALL || !name_eq(a->text, "DtDt") || a->nargs < 1)
+        return a;
+    Ast *inner = ast_new(AST_CALL, a->loc), *outer = ast_new(AST_CALL, a->loc);
+    inner->text = outer->text = "Dt";
+    inner->name_loc = outer->name_loc = a->name_loc;
+    for (int i = 0; i < a->nargs; i++)
+        ast_add_arg(inner, a->args[i]);
+    ast_add_arg(outer, inner);
+    for (int i = 1; i < a->nargs; i++)
+        ast_add_arg(outer, a->args[i]);
+    return outer;
+}
+
 Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
 {
+    a = ev_dtdt(a);
     const char *f = a->text;
     int n = a->nargs;
     Ex *args[64];

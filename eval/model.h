@@ -13,6 +13,7 @@ typedef struct MConst {
     const char *dim;            /* SI dimension string, or NULL when unknown */
     int line;                   /* declaration line */
     Ex *init;                   /* Input k = EvaluateToNumber(expr): computed at start */
+    int sign;                   /* Constant b+ ('+'), k- ('-'), or 0 */
 } MConst;
 
 typedef struct MState {

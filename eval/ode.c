@@ -115,6 +115,10 @@ static void input_item(Build *b, InputItem *in)
             diag_error(t->loc, "'%s' is a constant; it has no time derivative", e->name);
             return;
         }
+        if (!init && !ev_sign_ok(e, x * f)) {
+            diag_error(it->value->loc, "'%s' must not be %s", e->name, e->sign == '+' ? "negative" : "positive");
+            return;
+        }
         e->has_value = 1;
         e->value = x * f;
         e->init = init;
@@ -483,6 +487,7 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
         c->value = e->value;
         c->def = e->cdef;
         c->init = e->init;
+        c->sign = e->sign;
         c->line = e->loc.line;
         if (e->dim_known) {
             char buf[64];

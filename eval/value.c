@@ -638,6 +638,7 @@ static Val *value_node(Eval *ev, Ast *a, LowerCtx *lc)
     }
     case AST_CALL: {
         int handled = 0;
+        a = ev_dtdt(a);
         Val *v = ev_mech_call(ev, a, lc, 0, &handled);
         if (handled)
             return v;

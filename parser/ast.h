@@ -56,7 +56,7 @@ typedef struct Ast {
 
 typedef enum StmtKind {
     ST_KEYWORD,     /* kw items */
-    ST_ASSIGN,      /* lhs = rhs (op '=') or lhs := rhs (op ':') */
+    ST_ASSIGN,      /* lhs = rhs (op '='), lhs := rhs (op ':'), lhs += rhs (op '+', '-', '*', '/') */
     ST_EXPR,        /* a lone expression (a call is an expression) */
     ST_ODE,         /* ODE(args) stem */
     ST_SAVE,        /* Save stem */
@@ -75,7 +75,8 @@ typedef enum StmtKind {
     K(KW_POINT, "Point") K(KW_POINTS, "Points") \
     K(KW_INPUT, "Input") K(KW_OUTPUT, "Output") K(KW_OUTPUTPLOT, "OutputPlot") \
     K(KW_SETUNITSYSTEM, "SetUnitSystem") K(KW_UNITSYSTEM, "UnitSystem") \
-    K(KW_ODE, "ODE") K(KW_SAVE, "Save") K(KW_QUIT, "Quit")
+    K(KW_ODE, "ODE") K(KW_SAVE, "Save") K(KW_QUIT, "Quit") \
+    K(KW_SETINPUT, "SetInput")
 
 typedef enum Keyword {
     KW_NONE,
@@ -96,6 +97,8 @@ typedef struct AstItem {
     Loc eq_loc;                     /* the '=' */
     AstUnit *unit;                  /* NULL if none */
     int comma_before;               /* 0 when the item follows the previous one without ',' */
+    int sign;                       /* '+' or '-' after the name (Constant b+, k-), else 0 */
+    Loc sign_loc;
 } AstItem;
 
 typedef struct Stmt {

@@ -110,6 +110,7 @@ static Ast *name_node(Loc loc, const char *text, int suffix)
 
 %token <tok> NUM "number" NAME "name" VNAME "vector name" DNAME "dyadic name"
 %token <tok> KEYWORD "keyword" KODE "ODE" KSAVE "Save" KQUIT "Quit" QUOTES "'"
+%token <tok> CASSIGN "compound assignment"
 %token ZEROVEC "0>" ZERODYAD "0>>" UNITDYAD "1>>"
 %token EOL "end of line" SEMI ";" ROWSEP "; (row separator)" ASSIGN2 ":=" DOT "." LEXERR "invalid token"
 
@@ -117,7 +118,7 @@ static Ast *name_node(Loc loc, const char *text, int suffix)
 %type <item> item_n item_u
 %type <ast> expr postfix primary args_opt args arg rows row ranges
 %type <unit> unit uterm uterm1 uatom uatom1
-%type <num> uexp
+%type <num> uexp sign
 
 %left '+' '-'
 %left '*' '/'
@@ -158,6 +159,8 @@ stmt
     | expr                  { $$ = stmt_new(ST_EXPR, @$); $$->rhs = $1; }
     | expr '=' expr         { $$ = stmt_new(ST_ASSIGN, @$); $$->lhs = $1; $$->rhs = $3; $$->op = '='; $$->op_loc = @2; }
     | expr ASSIGN2 expr     { $$ = stmt_new(ST_ASSIGN, @$); $$->lhs = $1; $$->rhs = $3; $$->op = ':'; $$->op_loc = @2; }
+    | expr CASSIGN expr     { $$ = stmt_new(ST_ASSIGN, @$); $$->lhs = $1; $$->rhs = $3; $$->op = (int)$2.num; $$->op_loc = @2; }
+    | items ','             { $$ = $1; }            /* `Constant mA, mB,`: the comma is ignored (1.3) */
     ;
 
 /* The items of a keyword statement.  After an item with a unit a comma may be
@@ -179,14 +182,27 @@ items_u
     | items_u item_u        { $$ = $1; $$->loc.end = @2.end; add_item($$, $2, 0); }
     ;
 
+/* `b+`, `k- = 3`: a sign-restricted constant (1.3); `x := 3`: as `x = 3` (10.1) */
 item_n
     : expr                  { $$ = item_new(@$, $1, NULL, loc_none, NULL); }
     | expr '=' expr         { $$ = item_new(@$, $1, $3, @2, NULL); }
+    | expr ASSIGN2 expr     { $$ = item_new(@$, $1, $3, @2, NULL); }
+    | expr sign             { $$ = item_new(@$, $1, NULL, loc_none, NULL); $$->sign = $2; $$->sign_loc = @2; }
+    | expr sign '=' expr    { $$ = item_new(@$, $1, $4, @3, NULL); $$->sign = $2; $$->sign_loc = @2; }
     ;
 
 item_u
     : expr unit             { $$ = item_new(@$, $1, NULL, loc_none, $2); }
     | expr '=' expr unit    { $$ = item_new(@$, $1, $3, @2, $4); }
+    | expr ASSIGN2 expr unit
+                            { $$ = item_new(@$, $1, $3, @2, $4); }
+    | expr sign '=' expr unit
+                            { $$ = item_new(@$, $1, $4, @3, $5); $$->sign = $2; $$->sign_loc = @2; }
+    ;
+
+sign
+    : '+'                   { $$ = '+'; }
+    | '-'                   { $$ = '-'; }
     ;
 
 unit

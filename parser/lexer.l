@@ -47,6 +47,24 @@ static int tok(struct LexState *st, int t)
     return t;
 }
 
+/* A name, or a statement keyword at the start of a statement.  `SetUnitSystem( kg, m, s )`
+ * with parentheses (before_paren) is a call, handled by eval like the keyword form. */
+static int id_token(struct LexState *st, YYSTYPE *lval, const char *text, int len, int before_paren)
+{
+    lval->tok.text = arena_strndup(text, (size_t)len);
+    if (st->at_start) {
+        Keyword k = kw_lookup(lval->tok.text);
+        lval->tok.kw = k;
+        if (before_paren && (k == KW_SETUNITSYSTEM || k == KW_UNITSYSTEM))
+            return tok(st, NAME);
+        if (k == KW_ODE) return tok(st, KODE);
+        if (k == KW_SAVE) return tok(st, KSAVE);
+        if (k == KW_QUIT) return tok(st, KQUIT);
+        if (k != KW_NONE) return tok(st, KEYWORD);
+    }
+    return tok(st, NAME);
+}
+
 static void newline(struct LexState *st)
 {
     st->line++;
@@ -113,6 +131,7 @@ NUMBER  ({D}+(\.{D}*)?{EXP}?|\.{D}+{EXP}?)
 \n                          { int t = tok(yyextra, EOL); newline(yyextra); return t; }
 ";"                         { return tok(yyextra, yyextra->brackets > 0 ? ROWSEP : SEMI); }
 ":="                        { return tok(yyextra, ASSIGN2); }
+[-+*/]"="                   { yylval->tok.num = yytext[0]; return tok(yyextra, CASSIGN); }
 "0>>"                       { return tok(yyextra, ZERODYAD); }
 "1>>"                       { return tok(yyextra, UNITDYAD); }
 "0>"                        { return tok(yyextra, ZEROVEC); }
@@ -131,18 +150,24 @@ NUMBER  ({D}+(\.{D}*)?{EXP}?|\.{D}+{EXP}?)
                             }
 {ID}">>"                    { yylval->tok.text = arena_strndup(yytext, yyleng - 2); return tok(yyextra, DNAME); }
 {ID}">"                     { yylval->tok.text = arena_strndup(yytext, yyleng - 1); return tok(yyextra, VNAME); }
-{ID}                        {
-                                yylval->tok.text = arena_strndup(yytext, yyleng);
-                                if (yyextra->at_start) {
-                                    Keyword k = kw_lookup(yytext);
-                                    yylval->tok.kw = k;
-                                    if (k == KW_ODE) return tok(yyextra, KODE);
-                                    if (k == KW_SAVE) return tok(yyextra, KSAVE);
-                                    if (k == KW_QUIT) return tok(yyextra, KQUIT);
-                                    if (k != KW_NONE) return tok(yyextra, KEYWORD);
+(?i:Help|Plot|SetWorkingDirectory|Run)[ \t]+[^ \t\r\n(=:%&;,'\[+*/^-][^%\n]*  {
+                                /* a session command without parentheses (11.2): the rest of the
+                                 * line up to a comment is skipped, so that a Windows path in
+                                 * `SetWorkingDirectory C:\Homework3` is not read as tokens */
+                                int n = 0;
+                                while (n < (int)yyleng && yytext[n] != ' ' && yytext[n] != '\t')
+                                    n++;
+                                yylloc->end = yylloc->off + n;
+                                if (!yyextra->at_start) {
+                                    int drop = (int)yyleng - n;
+                                    yyextra->off -= drop;
+                                    yyextra->col -= drop;
+                                    yyless(n);
                                 }
-                                return tok(yyextra, NAME);
+                                return id_token(yyextra, yylval, yytext, n, 0);
                             }
+{ID}/[ \t]*"("              { return id_token(yyextra, yylval, yytext, (int)yyleng, 1); }
+{ID}                        { return id_token(yyextra, yylval, yytext, (int)yyleng, 0); }
 "'"+                        { yylval->tok.num = (double)yyleng; return tok(yyextra, QUOTES); }
 ">"+                        { diag_error(*yylloc, "'>' must follow a name directly (vector suffix)"); return tok(yyextra, LEXERR); }
 "."/{L}                     { return tok(yyextra, DOT); }

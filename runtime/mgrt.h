@@ -68,7 +68,37 @@ typedef struct mgrt_model {
      * when the program starts, after --set and derive, from the constants and
      * the other initial values.  May be NULL.  Returns 0, or <0 after mgrt_fail(). */
     int (*initial)(double *c, double *y);
+
+    /* sign restrictions of the constants (Constant b+, k-), NULL when there are none:
+     * 1 must not be negative, -1 must not be positive, 0 any; --set refuses the wrong sign */
+    const signed char *const_signs;
+    /* SolveSetInput (language.md 10.7), NULL when the script has none */
+    const struct mgrt_setinput *setinput;
+    /* what NAME.in (10.4) needs: the units the script gave the values in; NULL for none */
+    const struct mgrt_record *record;
 } mgrt_model;
+
+/* SolveSetInput( eqs, x1 = guess1, ... ): Newton's method on eqs = 0 for n unknowns, each a
+ * settable constant or an initial value, at the start of each run after --set, before the
+ * Input values computed at start.  Derived constants are computed again after every step. */
+typedef struct mgrt_setinput {
+    int n;                     /* equations = unknowns */
+    const int *slots;          /* unknown j is c[slots[j]] when slots[j] < nconst, else y[slots[j] - nconst] */
+    /* f[i] = eq_i, J[i*n + j] = d eq_i / d x_j, mag[i] = the largest magnitude among eq_i's terms;
+     * 0, or < 0 after mgrt_fail() */
+    int (*eval)(const double *c, const double *y, double *f, double *J, double *mag);
+} mgrt_setinput;
+
+/* The record of the inputs NAME.in (10.4): each value in the unit the script gave it. */
+typedef struct mgrt_record {
+    int always;                /* 1 when the script has Animate: written without --record */
+    const char *const *const_units;   /* nconst entries; NULL entry: given without a unit ("UNITS") */
+    const double *const_factors;      /* printed value = SI value / factor */
+    const char *const *state_units;   /* nstate */
+    const double *state_factors;
+    const char *const *param_units;   /* tInitial, tFinal, tStep */
+    const double *param_factors;
+} mgrt_record;
 
 /* Solve A x = b in place (b becomes x) by LU decomposition with partial
  * pivoting; A is n x n, row-major, and is overwritten.  Returns 0, or -1 when

@@ -22,6 +22,7 @@ typedef struct Target {
     const char *dim;            /* SI dimension string, or NULL when unknown */
     int unitless;               /* 1 for absError / relError: no unit allowed */
     double *slot;
+    int sign;                   /* the constant's sign restriction (mgrt_model.const_signs) */
 } Target;
 
 static int find_target(mgrt_run *r, const char *name, Target *t)
@@ -32,17 +33,17 @@ static int find_target(mgrt_run *r, const char *name, Target *t)
 
     for (int i = 0; i < m->nconst; i++)
         if (strcasecmp(name, m->consts[i].name) == 0) {
-            *t = (Target){m->consts[i].name, m->consts[i].dim, 0, &r->c[i]};
+            *t = (Target){m->consts[i].name, m->consts[i].dim, 0, &r->c[i], m->const_signs ? m->const_signs[i] : 0};
             return 1;
         }
     for (int i = 0; i < m->nstate; i++)
         if (strcasecmp(name, m->states[i].name) == 0) {
-            *t = (Target){m->states[i].name, m->states[i].dim, 0, &r->y0[i]};
+            *t = (Target){m->states[i].name, m->states[i].dim, 0, &r->y0[i], 0};
             return 1;
         }
     for (int i = 0; i < 6; i++)
         if (strcasecmp(name, params[i]) == 0) {
-            *t = (Target){params[i], i < 4 ? "s" : "noUnits", i >= 4, slots[i]};
+            *t = (Target){params[i], i < 4 ? "s" : "noUnits", i >= 4, slots[i], 0};
             return 1;
         }
     return 0;
@@ -150,6 +151,10 @@ static int apply_set(mgrt_run *r, const char *text, const char *next, int *used_
             goto done;
         }
         v *= u.factor;
+    }
+    if ((t.sign > 0 && v < 0) || (t.sign < 0 && v > 0)) {
+        mgrt_errorf(r, "'%s' must not be %s", t.name, t.sign > 0 ? "negative" : "positive");
+        goto done;
     }
     *t.slot = v;
     rc = 0;
