@@ -66,7 +66,7 @@ check "DtDt of a vector in a frame: -L*q'^2*Ax> + L*q''*Ay>" test "$(resp 'aP>')
 check "DtDt of an array, element by element" test "$(resp AccArr)" = "[3*cos(q)*q'' - 6*sin(q)*q'^2 - 3*q*cos(q)*q'^2 - 3*q*sin(q)*q'';  q'']"
 check "SetWorkingDirectory without parentheses: one warning" has err.txt "ok.mg:2:1: warning: 'SetWorkingDirectory' is ignored by mgc"
 check "Plot q: a warning" has err.txt "ok.mg:27:1: warning: 'Plot' is ignored by mgc"
-check "no other diagnostic" test "$(grep -c 'error\|warning' err.txt)" -eq 4
+check "no other diagnostic" test "$(grep -c 'error\|warning' err.txt)" -eq 3
 ./ok --set k=-1 >out.txt 2>&1
 check "the program runs with a negative k- (exit 0)" test $? -eq 0
 rm -f ok.1
