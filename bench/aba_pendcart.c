@@ -3,7 +3,8 @@
  *
  * The model: a cart C of mass mc slides on Nx> (coordinate x); link i (i = 1..n) is
  * massless, of length L, at the absolute angle qi about Nz>, and carries a point mass m at
- * its end P_i = P_(i-1) + L*(sin qi, -cos qi) (P_0 = (x, 0)); gravity is -g*Ny>.
+ * its end P_i = P_(i-1) + L*(sin qi, -cos qi) (P_0 = (x, 0)); gravity is -g*Ny>.  With
+ * p->mi and p->Li, link i has its own mass mi[i-1] and length Li[i-1] (pendcartd).
  *
  * Every quantity is expressed in the Newtonian frame about its origin No, so no
  * coordinate transforms are needed between bodies (the joint axes move instead):
@@ -41,7 +42,7 @@ int aba_pendcart(int n, const AbaParams *p, const double *y, double *dy)
     static double S[MAXN][3], c[MAXN][3], pA[MAXN][3], U[MAXN][3], Dinv[MAXN], u[MAXN];
     static Sym3 IA[MAXN];
     const double *q = y + 1, *qd = y + n + 2;
-    const double L = p->L, g = p->g;
+    const double g = p->g;
 
     /* ---- pass 1, outward: positions, joint axes, velocities, bias terms ---- */
     double px = y[0], py = 0;                  /* the pivot of the next joint: P_(i-1) */
@@ -65,9 +66,10 @@ int aba_pendcart(int n, const AbaParams *p, const double *y, double *dy)
             c[i][1] = (-w * s2 + vy * s0) * th_d;
             c[i][2] = (w * s1 - vx * s0) * th_d;
             double sn = sin(q[i - 1]), cs = cos(q[i - 1]);
+            double L = p->Li ? p->Li[i - 1] : p->L;
             px += L * sn;
             py -= L * cs;
-            mass = p->m;
+            mass = p->mi ? p->mi[i - 1] : p->m;
             cx = px; cy = py;
         }
         /* rigid-body inertia of a point mass at (cx, cy), and its bias force

@@ -3,6 +3,7 @@
 #
 #   sh bench/gen_chain.sh pendcart N kane|lagrange [solve|ode] [NAME]  > NAME.mg
 #   sh bench/gen_chain.sh chain3d  N [solve|ode] [NAME]                 > NAME.mg
+#   sh bench/gen_chain.sh pendcartd N kane|lagrange [solve|ode] [NAME] > NAME.mg
 #
 # pendcart: planar n-link pendulum on a cart.  Particle C (mass mc) slides on Nx> (x);
 #   n massless links of length L with absolute angles q1..qn about Nz> (RigidFrame Ai,
@@ -11,6 +12,9 @@
 #   under gravity -g*Ny>.  kane: System.AddForceGravity(-g*Ny>) and GetDynamicsKane;
 #   lagrange: U = System.GetForceGravityPotentialEnergy(-g*Ny>, No) and
 #   GetDynamicsLagrange(SystemPotential = U).
+# pendcartd: the same pendulum on a cart as users write it, with a mass and a length of its
+#   own for every link: constants m1..mn (0.5 + 0.05*(i mod 5) kg) and L1..Ln
+#   (0.4 + 0.05*(i mod 3) m) instead of one m and one L.
 # chain3d: n rigid bodies B1..Bn, each with mass mB and a full inertia matrix about Bicm
 #   (three moments and three products), revolute joints alternately about X and Y
 #   (Bi.RotateX(B(i-1), qi) for odd i, RotateY for even i; B0 = N); Bio is at the tip of
@@ -35,6 +39,8 @@ usage() {
 
 [ $# -ge 2 ] || usage
 model=$1
+distinct=0
+[ "$model" = pendcartd ] && { model=pendcart; distinct=1; }
 n=$2
 case $n in ''|*[!0-9]*) usage ;; esac
 [ "$n" -ge 1 ] || usage
@@ -45,7 +51,7 @@ pendcart)
     method=$3
     case $method in kane|lagrange) ;; *) usage ;; esac
     form=${4:-auto}
-    name=${5:-pendcart_${method}_$n}
+    if [ $distinct = 1 ]; then name=${5:-pendcartd_${method}_$n}; else name=${5:-pendcart_${method}_$n}; fi
     ;;
 chain3d)
     method=kane
@@ -60,7 +66,7 @@ solve|ode) ;;
 *) usage ;;
 esac
 
-awk -v model="$model" -v n="$n" -v method="$method" -v form="$form" -v name="$name" '
+awk -v model="$model" -v distinct="$distinct" -v n="$n" -v method="$method" -v form="$form" -v name="$name" '
 function unknowns(   s, i) {
     s = (model == "pendcart") ? "x'"''"'" : ""
     for (i = 1; i <= n; i++)
@@ -80,12 +86,18 @@ function decl(kw, prefix, extra,   i, s) {
 }
 BEGIN {
     if (model == "pendcart") {
-        printf "%% %s: planar %d-link pendulum on a cart (%s, %s); written by bench/gen_chain.sh\n", name, n,
+        printf "%% %s: planar %d-link pendulum on a cart%s (%s, %s); written by bench/gen_chain.sh\n", name, n,
+            distinct ? ", a mass and a length per link" : "",
             method == "kane" ? "Kane" : "Lagrange", form == "solve" ? "Solve" : "ODE(eqs, unknowns)"
         print "NewtonianFrame N"
         decl("RigidFrame", "A", "")
         decl("Particle  ", "P", "C")
-        print "Constant  mc = 1 kg, m = 0.5 kg, L = 0.5 m, g = 9.81 m/s^2"
+        if (distinct) {
+            print "Constant  mc = 1 kg, g = 9.81 m/s^2"
+            for (i = 1; i <= n; i++)
+                printf "Constant  m%d = %.2f kg, L%d = %.2f m\n", i, 0.5 + 0.05 * (i % 5), i, 0.4 + 0.05 * (i % 3)
+        } else
+            print "Constant  mc = 1 kg, m = 0.5 kg, L = 0.5 m, g = 9.81 m/s^2"
         for (i = 1; i <= n; i += 10) {
             s = (i == 1) ? "x'"''"'" : ""
             for (j = i; j < i + 10 && j <= n; j++)
@@ -93,11 +105,11 @@ BEGIN {
             print "Variable  " s
         }
         print "C.SetMass( mc )"
-        for (i = 1; i <= n; i++) print "P" i ".SetMass( m )"
+        for (i = 1; i <= n; i++) print "P" i ".SetMass( m" (distinct ? i : "") " )"
         for (i = 1; i <= n; i++) print "A" i ".RotateZ( N, q" i " )"
         print "C.Translate( No, x*Nx> )"
         for (i = 1; i <= n; i++)
-            print "P" i ".Translate( " (i == 1 ? "C" : "P" (i - 1)) ", -L*A" i "y> )"
+            print "P" i ".Translate( " (i == 1 ? "C" : "P" (i - 1)) ", -L" (distinct ? i : "") "*A" i "y> )"
         if (method == "kane") {
             print "System.AddForceGravity( -g*Ny> )"
             eq = "Kane"

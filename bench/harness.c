@@ -19,7 +19,8 @@
  *                           CVODE, tolerances and output files are identical
  *
  * The state vector must be x, q1..qn, x', q1'..qn' (pendcart) for the ABA modes; the
- * harness checks the names in model_states[] and the constants mc, m, L, g. */
+ * harness checks the names in model_states[] and the constants mc, g and m, L (or m1..mn,
+ * L1..Ln: pendcartd). */
 #define main mgc_generated_main
 #include MODEL_C
 #undef main
@@ -87,17 +88,23 @@ static void random_state(double *y)
 }
 
 #ifdef WITH_ABA
-static double const_value(const char *name)
+static int n_links;
+/* where the ABA's parameters are in model_consts: mc, g, then m and L (shared) or
+ * m1..mn and L1..Ln (pendcartd) */
+static int ix_mc, ix_g, ix_m, ix_L, *ix_mi, *ix_Li;
+static double *par_mi, *par_Li;
+
+static int const_index(const char *name, int must)
 {
     for (int i = 0; i < model.nconst; i++)
         if (strcmp(model.consts[i].name, name) == 0)
-            return model.consts[i].value;
-    fprintf(stderr, "harness: the model has no constant '%s'\n", name);
-    exit(2);
+            return i;
+    if (must) {
+        fprintf(stderr, "harness: the model has no constant '%s'\n", name);
+        exit(2);
+    }
+    return -1;
 }
-
-static int n_links;
-static AbaParams aba_par;
 
 static void aba_setup(void)
 {
@@ -119,17 +126,43 @@ static void aba_setup(void)
             exit(2);
         }
     }
-    aba_par.mc = const_value("mc");
-    aba_par.m = const_value("m");
-    aba_par.L = const_value("L");
-    aba_par.g = const_value("g");
+    ix_mc = const_index("mc", 1);
+    ix_g = const_index("g", 1);
+    ix_m = const_index("m", 0);
+    ix_L = const_index("L", 0);
+    if (ix_m < 0 || ix_L < 0) {
+        ix_mi = malloc((size_t)n_links * sizeof *ix_mi);
+        ix_Li = malloc((size_t)n_links * sizeof *ix_Li);
+        par_mi = malloc((size_t)n_links * sizeof *par_mi);
+        par_Li = malloc((size_t)n_links * sizeof *par_Li);
+        for (int i = 0; i < n_links; i++) {
+            char nm[32];
+            snprintf(nm, sizeof nm, "m%d", i + 1);
+            ix_mi[i] = const_index(nm, 1);
+            snprintf(nm, sizeof nm, "L%d", i + 1);
+            ix_Li[i] = const_index(nm, 1);
+        }
+    }
 }
 
 /* with the constants --set may have changed: c[] is in model_consts order */
 static int aba_rhs(double t, const double *y, double *dy, const double *c)
 {
     (void)t;
-    AbaParams p = {c[0], c[1], c[2], c[3]};
+    AbaParams p = {c[ix_mc], 0, 0, c[ix_g], NULL, NULL};
+    static const double *last;                  /* copied once per constants array */
+    if (ix_mi) {
+        for (int i = 0; c != last && i < n_links; i++) {
+            par_mi[i] = c[ix_mi[i]];
+            par_Li[i] = c[ix_Li[i]];
+        }
+        last = c;
+        p.mi = par_mi;
+        p.Li = par_Li;
+    } else {
+        p.m = c[ix_m];
+        p.L = c[ix_L];
+    }
     return aba_pendcart(n_links, &p, y, dy);
 }
 #endif

@@ -3,6 +3,7 @@
  * Lagrange's methods (7.1-7.3). */
 #include "mech.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -550,7 +551,7 @@ static int velocity_in_speeds(Point *p, Vec *v, int nu, Sym **u)
     return 1;
 }
 
-typedef struct KaneCtx { int nu; Sym **u; Ex **F; } KaneCtx;
+typedef struct KaneCtx { int nu; Sym **u; PtrVec *F; } KaneCtx;   /* F[r]: the terms of F_r */
 
 static int kane_force(Point *at, Vec *F, void *ctx)
 {
@@ -562,7 +563,7 @@ static int kane_force(Point *at, Vec *F, void *ctx)
         Ex *d;
         if (!vec_dot(F, vec_diff(v, k->u[r]), &d))
             return 0;
-        k->F[r] = ex_add(k->F[r], d);
+        vec_push(&k->F[r], d);
     }
     return 1;
 }
@@ -577,19 +578,120 @@ static int kane_torque(Frame *on, Vec *T, void *ctx)
         Ex *d;
         if (!vec_dot(T, vec_diff(w, k->u[r]), &d))
             return 0;
-        k->F[r] = ex_add(k->F[r], d);
+        vec_push(&k->F[r], d);
     }
     return 1;
+}
+
+/* Kane's m*a.v_r of the objects, grouped.  Each pair of a term of a_cm (c_a times a unit
+ * vector) and a term of the partial velocity v_r (c_v times a unit vector) contributes
+ * m*c_a*c_v*(unit . unit); the objects whose accelerations and partial velocities share
+ * that pair (the links below a joint of a chain) add their masses first, so the pair gives
+ * one term with a composite mass instead of one term per object: O(n^2) terms instead of
+ * O(n^3) for a chain of n links with masses of their own (issue 18).  With equal masses
+ * the terms are the ones the objects' sum merged into before. */
+typedef struct KGroup { int r; VTerm a, v; int first, last; } KGroup;
+typedef struct KMass { Ex *m; int next; } KMass;
+typedef struct KTab {
+    KGroup *g; int ng, capg;
+    KMass *m; int nm, capm;
+    int *slot; size_t cap;          /* group index + 1, open addressing, load <= 1/2 */
+} KTab;
+
+static size_t kgroup_hash(int r, const VTerm *a, const VTerm *v)
+{
+    uint64_t h = (uint64_t)(unsigned)r * 0x9e3779b97f4a7c15u;
+    h ^= (uint64_t)a->f->id * 0xff51afd7ed558ccdu + (uint64_t)a->i + ((uint64_t)(unsigned)a->c->id << 2);
+    h *= 0xc4ceb9fe1a85ec53u;
+    h ^= (uint64_t)v->f->id * 0xff51afd7ed558ccdu + (uint64_t)v->i + ((uint64_t)(unsigned)v->c->id << 2);
+    h *= 0x9e3779b97f4a7c15u;
+    return (size_t)(h ^ (h >> 29));
+}
+
+static int kgroup_same(const KGroup *g, int r, const VTerm *a, const VTerm *v)
+{
+    return g->r == r && g->a.f == a->f && g->a.i == a->i && g->a.c == a->c &&
+           g->v.f == v->f && g->v.i == v->i && g->v.c == v->c;
+}
+
+static void ktab_add(KTab *t, int r, const VTerm *a, const VTerm *v, Ex *m)
+{
+    if (2 * ((size_t)t->ng + 1) > t->cap) {
+        size_t cap = t->cap ? 2 * t->cap : 1024;
+        int *slot = xcalloc(cap, sizeof *slot);
+        for (int i = 0; i < t->ng; i++) {
+            size_t j = kgroup_hash(t->g[i].r, &t->g[i].a, &t->g[i].v) & (cap - 1);
+            while (slot[j])
+                j = (j + 1) & (cap - 1);
+            slot[j] = i + 1;
+        }
+        free(t->slot);
+        t->slot = slot;
+        t->cap = cap;
+    }
+    size_t j = kgroup_hash(r, a, v) & (t->cap - 1);
+    while (t->slot[j] && !kgroup_same(&t->g[t->slot[j] - 1], r, a, v))
+        j = (j + 1) & (t->cap - 1);
+    if (t->nm == t->capm) {
+        t->capm = t->capm ? 2 * t->capm : 1024;
+        t->m = xrealloc(t->m, (size_t)t->capm * sizeof *t->m);
+    }
+    t->m[t->nm] = (KMass){m, -1};
+    if (!t->slot[j]) {
+        if (t->ng == t->capg) {
+            t->capg = t->capg ? 2 * t->capg : 1024;
+            t->g = xrealloc(t->g, (size_t)t->capg * sizeof *t->g);
+        }
+        t->g[t->ng] = (KGroup){r, *a, *v, t->nm, t->nm};
+        t->slot[j] = ++t->ng;
+    } else {
+        KGroup *g = &t->g[t->slot[j] - 1];
+        t->m[g->last].next = t->nm;
+        g->last = t->nm;
+    }
+    t->nm++;
+}
+
+/* the grouped terms, in the order the pairs first appeared, pushed onto Kt[r] */
+static int ktab_terms(KTab *t, PtrVec *Kt)
+{
+    PtrVec ms = {0};
+    for (int i = 0; i < t->ng; i++) {
+        KGroup *g = &t->g[i];
+        Ex *d;
+        if (g->a.f == g->v.f)
+            d = g->a.i == g->v.i ? ex_one : ex_zero;
+        else {
+            Ex *R[3][3];
+            if (!frame_rotation(g->a.f, g->v.f, R))
+                return 0;
+            d = R[g->a.i][g->v.i];
+        }
+        if (ex_is_zero(d))
+            continue;
+        ms.n = 0;
+        for (int k = g->first; k >= 0; k = t->m[k].next)
+            vec_push(&ms, t->m[k].m);
+        Ex *m = ms.n == 1 ? ms.v[0] : ex_addv(ms.n, (Ex **)ms.v);
+        vec_push(&Kt[g->r], ex_mulv(4, (Ex *[]){m, g->a.c, g->v.c, d}));
+    }
+    return 1;
+}
+
+static void ktab_free(KTab *t)
+{
+    free(t->g);
+    free(t->m);
+    free(t->slot);
 }
 
 int kane_dynamics(int nu, Sym **u, Ex ***out)
 {
     ObjSet *s = system_all();
-    Ex **K = arena_alloc((size_t)nu * sizeof *K);
-    Ex **F = arena_alloc((size_t)nu * sizeof *F);
     PtrVec *Kt = arena_alloc((size_t)nu * sizeof *Kt);      /* the terms of K[r], summed once */
-    for (int r = 0; r < nu; r++)
-        K[r] = F[r] = ex_zero;
+    PtrVec *Ft = arena_alloc((size_t)nu * sizeof *Ft);      /* and of F[r] */
+    KTab kt = {0};
+    int ok = 0;
     for (int i = 0; i < s->n; i++) {
         MObj *o = &s->v[i];
         Point *cm = obj_point(o);
@@ -597,67 +699,60 @@ int kane_dynamics(int nu, Sym **u, Ex ***out)
         Vec *v, *acc;
         if (!obj_mass(o, &m) || !point_velocity(cm, mech->N, &v) || !velocity_in_speeds(cm, v, nu, u) ||
             !point_acceleration(cm, mech->N, &acc))
-            return 0;
-        Vec *ma = vec_scale(acc, m);
+            goto done;
         for (int r = 0; r < nu; r++) {
-            Ex *d;
             Vec *pv = vec_diff(v, u[r]);
-            if (vec_is_zero(pv))
-                continue;
-            if (!vec_dot(ma, pv, &d))
-                return 0;
-            vec_push(&Kt[r], d);
+            for (int j = 0; j < acc->n; j++)
+                for (int k = 0; k < pv->n; k++)
+                    ktab_add(&kt, r, &acc->t[j], &pv->t[k], m);
         }
         if (o->b) {
             Vec *w, *e;
             if (!frame_w(o->b, mech->N, &w) || !euler_terms(o->b, &e))
-                return 0;
+                goto done;
             for (int r = 0; r < nu; r++) {
                 Ex *d;
                 Vec *pw = vec_diff(w, u[r]);
                 if (vec_is_zero(pw))
                     continue;
                 if (!vec_dot(e, pw, &d))
-                    return 0;
+                    goto done;
                 vec_push(&Kt[r], d);
             }
         }
     }
+    if (!ktab_terms(&kt, Kt))
+        goto done;
     /* the applied forces, each action and reaction on both of its objects (no cancelling:
      * a pair contributes through the difference of the partial velocities) */
-    ObjSet everything = *s;
-    everything.all = 1;
-    KaneCtx kc = {nu, u, F};
+    KaneCtx kc = {nu, u, Ft};
     for (int i = 0; i < mech->forces.n; i++) {
         Force *f = mech->forces.v[i];
         if (vec_is_zero(f->F))
             continue;
         Vec *FF = vec_apply(f->F);
-        if (!kane_force(f->on, FF, &kc))
-            return 0;
-        if (f->from && !kane_force(f->from, vec_scale(FF, ex_int(-1)), &kc)) {
-            /* a reaction on a point whose velocity is unknown and that has no mass: it cannot move with u */
-            return 0;
-        }
+        /* a reaction on a point whose velocity is unknown and that has no mass cannot move with u */
+        if (!kane_force(f->on, FF, &kc) || (f->from && !kane_force(f->from, vec_scale(FF, ex_int(-1)), &kc)))
+            goto done;
     }
     for (int i = 0; i < mech->torques.n; i++) {
         Torque *t = mech->torques.v[i];
         if (vec_is_zero(t->T))
             continue;
         Vec *T = vec_apply(t->T);
-        if (!kane_torque(t->on, T, &kc))
-            return 0;
-        if (t->from && !kane_torque(t->from, vec_scale(T, ex_int(-1)), &kc))
-            return 0;
+        if (!kane_torque(t->on, T, &kc) || (t->from && !kane_torque(t->from, vec_scale(T, ex_int(-1)), &kc)))
+            goto done;
     }
-    (void)everything;
     Ex **res = arena_alloc((size_t)nu * sizeof *res);
     for (int r = 0; r < nu; r++) {
-        K[r] = ex_addv(Kt[r].n, (Ex **)Kt[r].v);
-        res[r] = apply(ex_sub(K[r], F[r]));
+        Ex *K = ex_addv(Kt[r].n, (Ex **)Kt[r].v), *F = ex_addv(Ft[r].n, (Ex **)Ft[r].v);
+        res[r] = apply(ex_sub(K, F));
     }
     *out = res;
-    return 1;
+    ok = 1;
+done:
+    ktab_free(&kt);
+    return ok;
 }
 
 /* ---- Lagrange's method ---- */
@@ -715,9 +810,7 @@ int lagrange_dynamics_energy(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out)
     if (!set_kinetic_energy(s, &K))
         return 0;
     K = ex_explicit(apply(K));
-    Ex **Q = arena_alloc((size_t)nq * sizeof *Q);
-    for (int j = 0; j < nq; j++)
-        Q[j] = ex_zero;
+    PtrVec *Q = arena_alloc((size_t)nq * sizeof *Q);        /* the terms of Q[j] */
     KaneCtx kc = {nq, qd, Q};
     for (int i = 0; i < mech->forces.n; i++) {
         Force *f = mech->forces.v[i];
@@ -743,7 +836,7 @@ int lagrange_dynamics_energy(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out)
         Ex *e = ex_sub(apply(ex_dt(p)), ex_diff(K, q[j]));
         if (U)
             e = ex_add(e, ex_diff(U, q[j]));
-        res[j] = apply(ex_sub(e, Q[j]));
+        res[j] = apply(ex_sub(e, ex_addv(Q[j].n, (Ex **)Q[j].v)));
     }
     *out = res;
     return 1;

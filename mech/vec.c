@@ -351,7 +351,7 @@ int vec_dot(Vec *a, Vec *b, Ex **out)
                 d = R[x->i][y->i];
             }
             if (!ex_is_zero(d))
-                terms[k++] = ex_mul(ex_mul(x->c, y->c), d);
+                terms[k++] = ex_mulv(3, (Ex *[]){x->c, y->c, d});  /* no x->c*y->c node */
         }
     *out = ex_addv(k, terms);
     free(terms);

@@ -857,7 +857,6 @@ static LinRes *lin_slot(LinCtx *c, int id, int *fresh)
     return c->res[j];
 }
 
-static Ex *lin_add(Ex *x, Ex *y) { return x ? (y ? ex_add(x, y) : x) : y; }
 
 static LinRes *lin_split(LinCtx *c, Ex *e)
 {
@@ -890,30 +889,41 @@ static LinRes *lin_split(LinCtx *c, Ex *e)
         }
         return r;
     case EX_ADD: {
-        Ex **a = NULL, *b = ex_num(e->u.add.coef);
-        for (int i = 0; i < e->u.add.n; i++) {
-            LinRes *t = lin_split(c, e->u.add.terms[i]);
-            if (!t->ok) {
+        /* the terms of b and of every a[k] are collected first and each sum is built once:
+         * adding one term at a time to a growing sum interns a new flattened sum per term
+         * (T^2 work and memory for T terms; issue 18) */
+        int nt = e->u.add.n, any = 0;
+        LinRes **ts = xmalloc((size_t)nt * sizeof *ts);
+        for (int i = 0; i < nt; i++) {
+            ts[i] = lin_split(c, e->u.add.terms[i]);
+            if (!ts[i]->ok) {
+                free(ts);
                 r->ok = 0;
                 return r;
             }
-            Ex *ci = ex_num(e->u.add.coefs[i]);
-            if (!t->dep) {
-                b = ex_add(b, ex_mul(ci, e->u.add.terms[i]));
-                continue;
-            }
-            if (!a)
-                a = arena_alloc((size_t)c->n * sizeof *a);
-            for (int k = 0; k < c->n; k++)
-                if (t->a[k])
-                    a[k] = lin_add(a[k], ex_mul(ci, t->a[k]));
-            b = ex_add(b, ex_mul(ci, t->b));
+            any |= ts[i]->dep;
         }
-        if (a) {
-            r->dep = 1;
-            r->a = a;
-            r->b = b;
+        if (!any) {
+            free(ts);
+            return r;
         }
+        Ex **v = xmalloc((size_t)(nt + 1) * sizeof *v);
+        int nv = 0;
+        v[nv++] = ex_num(e->u.add.coef);
+        for (int i = 0; i < nt; i++)
+            v[nv++] = ex_mul(ex_num(e->u.add.coefs[i]), ts[i]->dep ? ts[i]->b : e->u.add.terms[i]);
+        r->dep = 1;
+        r->b = ex_addv(nv, v);
+        r->a = arena_alloc((size_t)c->n * sizeof *r->a);
+        for (int k = 0; k < c->n; k++) {
+            nv = 0;
+            for (int i = 0; i < nt; i++)
+                if (ts[i]->dep && ts[i]->a[k])
+                    v[nv++] = ex_mul(ex_num(e->u.add.coefs[i]), ts[i]->a[k]);
+            r->a[k] = nv ? ex_addv(nv, v) : NULL;
+        }
+        free(v);
+        free(ts);
         return r;
     }
     case EX_MUL: {
@@ -934,10 +944,19 @@ static LinRes *lin_split(LinCtx *c, Ex *e)
         }
         if (which < 0)
             return r;
-        Ex *rest = ex_num(e->u.mul.coef);
-        for (int i = 0; i < e->u.mul.n; i++)
-            if (i != which)
-                rest = ex_mul(rest, ex_pow(e->u.mul.bases[i], ex_num(e->u.mul.exps[i])));
+        /* the other factors in one product (not one partial product per factor) */
+        int nm = e->u.mul.n;
+        Ex **rb = xmalloc((size_t)nm * sizeof *rb);
+        Num *rx = xmalloc((size_t)nm * sizeof *rx);
+        int nr = 0;
+        for (int i = 0; i < nm; i++)
+            if (i != which) {
+                rb[nr] = e->u.mul.bases[i];
+                rx[nr++] = e->u.mul.exps[i];
+            }
+        Ex *rest = ex_monomial(e->u.mul.coef, nr, rb, rx);
+        free(rb);
+        free(rx);
         LinRes *t = lin_split(c, e->u.mul.bases[which]);
         r->dep = 1;
         r->a = arena_alloc((size_t)c->n * sizeof *r->a);
