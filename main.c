@@ -37,6 +37,8 @@ static void usage(FILE *f)
           "  --check         derive the equations also by the other methods (Kane, Lagrange) and\n"
           "                  print their largest relative difference; writes no files\n"
           "  -o NAME         name of the program (instead of the ODE statement's or the file's)\n"
+          "  --commands      list the commands mgc knows: name, method or function, receivers,\n"
+          "                  number of arguments\n"
           "  --help, --version\n", f);
 }
 
@@ -201,6 +203,9 @@ int main(int argc, char **argv)
             opt.out_name = argv[++i];
         else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             usage(stdout);
+            return 0;
+        } else if (strcmp(a, "--commands") == 0) {
+            ev_list_commands(stdout);
             return 0;
         } else if (strcmp(a, "--version") == 0) {
             printf("mgc %s\n", MGC_VERSION);

@@ -4,6 +4,8 @@
 #ifndef MGC_EVAL_H
 #define MGC_EVAL_H
 
+#include <stdio.h>
+
 #include "ast.h"
 #include "model.h"
 
@@ -24,5 +26,9 @@ typedef struct EvalResult {
 } EvalResult;
 
 EvalResult eval_program(Program *prog, const EvalOptions *opt);
+
+/* the table of commands (eval/cmd.c), one line each: name, method or function, the
+ * receivers, the argument count (mgc --commands) */
+void ev_list_commands(FILE *out);
 
 #endif

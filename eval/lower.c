@@ -1,7 +1,7 @@
 /* eval/lower.c - syntax tree to symbolic expressions: names resolved,
  * definitions substituted (language.md 1.4), built-in functions (section 8),
  * and the symbolic commands that are expressions (D, Dt, Explicit, ...). */
-#include "eval_int.h"
+#include "cmd.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -167,30 +167,14 @@ Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
     int n = a->nargs;
     Ex *args[64];
     int nlow = n < 64 ? n : 64;
-    /* the symbolic commands that take non-expression arguments */
-    if (name_eq(f, "Evaluate")) {
-        if (n < 1)
-            return arity_error("Evaluate", 1, 0, a->name_loc), lc->failed = 1, NULL;
-        Ex *e = ev_lower(ev, a->args[0], lc);
-        for (int i = 1; i < n && e; i++) {
-            Ast *eq = a->args[i];
-            if (eq->kind != AST_EQ) {
-                diag_error(eq->loc, "Evaluate expects 'name = value' after the expression");
-                lc->failed = 1;
-                return NULL;
-            }
-            Ex *x = ev_lower(ev, eq->a, lc), *v = ev_lower(ev, eq->b, lc);
-            if (!x || !v)
-                return NULL;
-            if (x->kind != EX_SYM) {
-                diag_error(eq->a->loc, "Evaluate can only substitute a name");
-                lc->failed = 1;
-                return NULL;
-            }
-            e = ev_subst_one(ex_explicit(e), x->u.sym, v);
-        }
-        return e;
+    const Cmd *c = cmd_find(f, CMD_SCALAR);
+    if (c && c->lo >= 0 && (n < c->lo || n > c->hi)) {
+        arity_error(c->name, n < c->lo ? c->lo : c->hi, n, a->name_loc);
+        lc->failed = 1;
+        return NULL;
     }
+    if (c && (c->flags & CMD_RAW_ARGS))
+        return c->sfn(ev, a, NULL, n, c, lc);
     for (int i = 0; i < nlow; i++) {
         if (a->args[i]->kind == AST_EQ || a->args[i]->kind == AST_UNIT) {
             diag_error(a->args[i]->loc, "unexpected '%s' in the arguments of %s",
@@ -265,98 +249,8 @@ Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
             return ex_fn1(degs[i].fn, ex_mul(args[0], k));
         return ex_div(ex_fn(degs[i].fn, n, args), k);
     }
-    if (name_eq(f, "sqrt") || name_eq(f, "Squared")) {
-        if (n != 1) {
-            arity_error(name_eq(f, "sqrt") ? "sqrt" : "Squared", 1, n, a->name_loc);
-            lc->failed = 1;
-            return NULL;
-        }
-        if (name_eq(f, "sqrt") && args[0]->kind == EX_NUM && num_sign(args[0]->u.num) < 0) {
-            diag_error(a->loc, "sqrt of a negative number");
-            lc->failed = 1;
-            return NULL;
-        }
-        return ex_pow(args[0], name_eq(f, "sqrt") ? ex_rat(1, 2) : ex_int(2));
-    }
-    if (name_eq(f, "Dt")) {
-        if (n != 1) {
-            if (n == 2)
-                diag_error(a->name_loc, "'Dt of a vector' is not supported by this version of mgc");
-            else
-                arity_error("Dt", 1, n, a->name_loc);
-            lc->failed = 1;
-            return NULL;
-        }
-        return ev_apply_defs(ev, ex_dt(args[0]));
-    }
-    if (name_eq(f, "D")) {
-        if (n != 2) {
-            arity_error("D", 2, n, a->name_loc);
-            lc->failed = 1;
-            return NULL;
-        }
-        if (args[1]->kind != EX_SYM) {
-            diag_error(a->args[1]->loc, "D needs a variable, a derivative, a constant or t as its second argument");
-            lc->failed = 1;
-            return NULL;
-        }
-        return ex_diff(args[0], args[1]->u.sym);
-    }
-    if (name_eq(f, "Explicit")) {
-        if (n < 1) {
-            arity_error("Explicit", 1, n, a->name_loc);
-            lc->failed = 1;
-            return NULL;
-        }
-        return ex_explicit(args[0]);
-    }
-    if ((name_eq(f, "Expand") || name_eq(f, "Factor") || name_eq(f, "FactorQuadratic")) && n >= 1 &&
-        a->args[0]->kind == AST_NAME && args[0]->kind == EX_SYM && args[0]->u.sym->kind == SYM_NAME)
-        args[0] = args[0]->u.sym->def;      /* Expand(name) works on the name's definition */
-    if (name_eq(f, "Expand")) {
-        if (n != 1) {
-            arity_error("Expand", 1, n, a->name_loc);
-            lc->failed = 1;
-            return NULL;
-        }
-        return ex_expand(args[0]);
-    }
-    if (name_eq(f, "Factor") || name_eq(f, "FactorQuadratic")) {
-        if (n < 1) {
-            arity_error(f, 1, n, a->name_loc);
-            lc->failed = 1;
-            return NULL;
-        }
-        /* mathematically equal (language.md 7.9): common factors out, or collected in the
-         * given variables */
-        if (n == 1)
-            return ex_factor(args[0]);
-        Sym **vars = arena_alloc((size_t)(n - 1) * sizeof *vars);
-        for (int i = 1; i < n; i++) {
-            if (args[i]->kind != EX_SYM) {
-                diag_error(a->args[i]->loc, "%s collects in names of variables or constants", f);
-                lc->failed = 1;
-                return NULL;
-            }
-            vars[i - 1] = args[i]->u.sym;
-        }
-        return ex_collect(args[0], n - 1, vars);
-    }
-    if (name_eq(f, "EvaluateToNumber") || name_eq(f, "EvaluateAtInput")) {
-        if (n != 1) {
-            arity_error(f, 1, n, a->name_loc);
-            lc->failed = 1;
-            return NULL;
-        }
-        double v;
-        const char *missing;
-        if (!ev_numeric(ev, args[0], &v, &missing)) {
-            diag_error(a->args[0]->loc, "'%s' has no value; EvaluateToNumber needs a number", missing);
-            lc->failed = 1;
-            return NULL;
-        }
-        return ex_float(v, NULL);
-    }
+    if (c)
+        return c->sfn(ev, a, args, n, c, lc);
     for (int i = 0; known_cmds[i]; i++)
         if (name_eq(f, known_cmds[i])) {
             diag_error(a->name_loc, "'%s' is not supported by this version of mgc", known_cmds[i]);

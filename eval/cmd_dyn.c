@@ -1,0 +1,236 @@
+/* eval/cmd_dyn.c - dynamics (language.md 7): generalized speeds and coordinates,
+ * GetDynamicsKane, GetDynamicsLagrange. */
+#include "cmd.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+/* ---- generalized speeds and coordinates, Kane, Lagrange ---- */
+
+static Ent *var_of(Eval *ev, Ast *a, int *marks, LowerCtx *lc)
+{
+    *marks = 0;
+    if (a->kind == AST_MARK) {
+        *marks = a->marks;
+        a = a->a;
+    }
+    Ent *e = a->kind == AST_NAME && !a->suffix ? ev_lookup(ev, a->text) : NULL;
+    if (!e || e->kind != E_VAR) {
+        if (e && e->kind == E_FAILED) {
+            lc->failed = 1;
+            return NULL;
+        }
+        diag_error(a->loc, e ? "'%s' is not a variable" : "'%s' is not declared", a->kind == AST_NAME ? a->text : ast_source_text(a->loc));
+        lc->failed = 1;
+        return NULL;
+    }
+    return e;
+}
+
+static int gen_speeds_cmd(Eval *ev, Ast *call, LowerCtx *lc)
+{
+    for (int i = 0; i < call->nargs; i++) {
+        int marks;
+        Ent *e = var_of(ev, call->args[i], &marks, lc);
+        if (!e)
+            return 0;
+        if (marks > 1 || marks > e->order) {
+            diag_error(call->args[i]->loc, "a generalized speed is a variable or the first derivative of one");
+            lc->failed = 1;
+            return 0;
+        }
+        Sym *s = ev_deriv_sym(e, marks);
+        for (int j = 0; j < ev->speeds.n; j++)
+            if (ev->speeds.v[j] == s) {
+                diag_error(call->args[i]->loc, "'%s' is already a generalized speed", s->name);
+                lc->failed = 1;
+                return 0;
+            }
+        vec_push(&ev->speeds, s);
+    }
+    ev->speeds_set = 1;
+    return 1;
+}
+
+static int gen_coords_cmd(Eval *ev, Ast *call, LowerCtx *lc)
+{
+    for (int i = 0; i < call->nargs; i++) {
+        int marks;
+        Ent *e = var_of(ev, call->args[i], &marks, lc);
+        if (!e)
+            return 0;
+        if (marks || e->order < 2) {
+            diag_error(call->args[i]->loc, "a generalized coordinate is a variable of declared order 2 or more");
+            lc->failed = 1;
+            return 0;
+        }
+        for (int j = 0; j < ev->coords.n; j++)
+            if (ev->coords.v[j] == e) {
+                diag_error(call->args[i]->loc, "'%s' is already a generalized coordinate", e->name);
+                lc->failed = 1;
+                return 0;
+            }
+        vec_push(&ev->coords, e);
+    }
+    ev->coords_set = 1;
+    return 1;
+}
+
+/* default coordinates: variables of order 2 whose second derivative is not defined */
+static void default_coords(Eval *ev, PtrVec *out)
+{
+    if (ev->coords_set) {
+        *out = ev->coords;
+        return;
+    }
+    for (int i = 0; i < ev->ents.n; i++) {
+        Ent *e = ev->ents.v[i];
+        if (e->kind == E_VAR && e->order == 2 && !e->def[2] && !e->def[1] && !e->def[0])
+            vec_push(out, e);
+    }
+}
+
+static Val *kane_cmd(Eval *ev, Ast *call, LowerCtx *lc)
+{
+    PtrVec speeds = {0};
+    if (ev->speeds_set)
+        speeds = ev->speeds;
+    else {
+        PtrVec q = {0};
+        default_coords(ev, &q);
+        for (int i = 0; i < q.n; i++)
+            vec_push(&speeds, ev_deriv_sym(q.v[i], 1));
+    }
+    /* speeds made dependent leave the list */
+    PtrVec u = {0};
+    for (int i = 0; i < speeds.n; i++) {
+        Sym *s = speeds.v[i];
+        Ent *e = s->user;
+        if (!e->def[s->order])
+            vec_push(&u, s);
+    }
+    if (!u.n) {
+        diag_error(call->name_loc, "no generalized speeds; use SetGeneralizedSpeed");
+        lc->failed = 1;
+        return NULL;
+    }
+    Ex **K;
+    if (!kane_dynamics(u.n, (Sym **)u.v, &K))
+        return cmd_fail(call->name_loc, lc);
+    return cmd_array_of(u.n, K);
+}
+
+static Val *lagrange_cmd(Eval *ev, Ast *call, LowerCtx *lc)
+{
+    Ex *U = NULL;
+    if (call->nargs == 1) {
+        Ast *a = call->args[0];
+        if (a->kind == AST_EQ) {
+            if (a->a->kind != AST_NAME || !name_eq(a->a->text, "SystemPotential")) {
+                diag_error(a->a->loc, "GetDynamicsLagrange takes SystemPotential = U");
+                lc->failed = 1;
+                return NULL;
+            }
+            a = a->b;
+        }
+        if (!(U = ev_lower(ev, a, lc)))
+            return NULL;
+        ev->potential = U;
+        dims_kind(a->loc, val_scalar(U), dims_of(1, 2, -2), "the potential energy");
+    }
+    PtrVec q = {0};
+    default_coords(ev, &q);
+    if (!q.n) {
+        diag_error(call->name_loc, "no generalized coordinates; use SetGeneralizedCoordinate");
+        lc->failed = 1;
+        return NULL;
+    }
+    Sym **qs = arena_alloc((size_t)q.n * sizeof *qs), **qd = arena_alloc((size_t)q.n * sizeof *qd);
+    for (int i = 0; i < q.n; i++) {
+        Ent *e = q.v[i];
+        if (e->def[1]) {
+            diag_error(call->name_loc, "'%s'' is defined at line %d; GetDynamicsLagrange needs %s' free", e->name, e->def_line[1], e->name);
+            lc->failed = 1;
+            return NULL;
+        }
+        qs[i] = ev_deriv_sym(e, 0);
+        qd[i] = ev_deriv_sym(e, 1);
+    }
+    /* a motion constraint: a variable that is not a coordinate, whose rate a Solve or
+     * SolveDt defined in the coordinates' rates (a velocity constraint) while the variable
+     * itself is integrated; an auxiliary such as work' = power is not one */
+    for (int i = 0; i < ev->ents.n; i++) {
+        Ent *e = ev->ents.v[i];
+        if (e->kind == E_VAR && e->unsolved) {
+            lc->failed = 1;             /* its Solve failed and said why */
+            return NULL;
+        }
+        if (e->kind != E_VAR || e->order < 1 || !e->def[1] || e->def[0] || !e->solved)
+            continue;
+        int coord = 0, dep = 0;
+        for (int j = 0; j < q.n && !coord; j++)
+            coord = q.v[j] == e;
+        Ex *d = coord ? NULL : ex_explicit(e->def[1]);
+        for (int j = 0; d && j < q.n && !dep; j++)
+            dep = ex_depends_on(d, qd[j]);
+        if (dep) {
+            diag_error(call->name_loc, "GetDynamicsLagrange does not handle motion constraints ('%s'' is dependent)", e->name);
+            lc->failed = 1;
+            return NULL;
+        }
+    }
+    if (U) {
+        Ex *Ux = ex_explicit(U);
+        for (int i = 0; i < q.n; i++)
+            if (ex_depends_on(Ux, qd[i])) {
+                diag_error(call->args[0]->loc, "the potential energy depends on '%s'; it must depend on coordinates only", qd[i]->name);
+                lc->failed = 1;
+                return NULL;
+            }
+    }
+    Ex **L;
+    if (U)      /* the coordinates that Solve defined (q2 = 3*q1) in U too */
+        U = ev_apply_defs(ev, ex_explicit(U));
+    if (!lagrange_dynamics(q.n, qs, qd, U, &L))
+        return cmd_fail(call->name_loc, lc);
+    return cmd_array_of(q.n, L);
+}
+
+/* ---- the handlers of the table (cmd.c) ---- */
+
+Val *cmd_kane(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
+{
+    (void)c;
+    if (r->kind != V_SET || !r->set->all) {
+        diag_error(call->name_loc, "'GetDynamicsKane on a receiver other than System' is not supported by this version of mgc");
+        lc->failed = 1;
+        return NULL;
+    }
+    return kane_cmd(ev, call, lc);
+}
+
+/* System.GetDynamicsLagrange(...) or GetDynamicsLagrange(...): of the whole system */
+Val *cmd_lagrange(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
+{
+    (void)r;
+    (void)c;
+    return lagrange_cmd(ev, call, lc);
+}
+
+Val *cmd_gen_speeds(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
+{
+    (void)r;
+    (void)c;
+    gen_speeds_cmd(ev, call, lc);
+    return NULL;
+}
+
+Val *cmd_gen_coords(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
+{
+    (void)r;
+    (void)c;
+    gen_coords_cmd(ev, call, lc);
+    return NULL;
+}

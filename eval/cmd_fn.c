@@ -1,0 +1,349 @@
+/* eval/cmd_fn.c - the functions of vectors and the symbolic commands
+ * (language.md 7.5, 7.9, 11): System(...), Dot, Cross, Express, GetMagnitude,
+ * Dt, D, Explicit, Evaluate, Expand, Factor, EvaluateToNumber. */
+#include "cmd.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- functions of vectors (CMD_FUNC) ---- */
+
+/* System(A, B, Q): a set of particles and bodies; a member that is not one is kept for
+ * the getter, which refuses it with its reason */
+Val *cmd_system(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    (void)r;
+    (void)c;
+    ObjSet *s = arena_alloc(sizeof *s);
+    s->v = arena_alloc((size_t)a->nargs * sizeof *s->v);
+    for (int i = 0; i < a->nargs; i++) {
+        Val *v = cmd_arg(ev, a->args[i], lc);
+        if (!v)
+            return NULL;
+        if (v->kind == V_POINT && v->p->particle)
+            s->v[s->n++] = (MObj){v->p, NULL};
+        else if (v->kind == V_FRAME && v->f->body)
+            s->v[s->n++] = (MObj){NULL, v->f};
+        else {
+            Val *bad = arena_alloc(sizeof *bad);
+            *bad = *v;
+            s->n = -1 - i;
+            Val *out = arena_alloc(sizeof *out);
+            out->kind = V_SET;
+            out->set = s;
+            out->el = arena_alloc(sizeof *out->el);
+            out->el[0] = bad;
+            out->rows = i;
+            return out;
+        }
+    }
+    Val *out = arena_alloc(sizeof *out);
+    out->kind = V_SET;
+    out->set = s;
+    return out;
+}
+
+/* Dot (variant 0) and Cross (1) */
+Val *cmd_dot_cross(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    (void)r;
+    int dot = c->variant == 0;
+    Val *x = cmd_arg(ev, a->args[0], lc), *y = cmd_arg(ev, a->args[1], lc);
+    if (!x || !y)
+        return NULL;
+    if (dot && x->kind == V_DYADIC && y->kind == V_VECTOR) {
+        Vec *v;
+        return dyad_dot_vec(x->d, y->v, &v) ? val_vector(v) : cmd_fail(a->loc, lc);
+    }
+    if (dot && x->kind == V_VECTOR && y->kind == V_DYADIC) {
+        Vec *v;
+        return vec_dot_dyad(x->v, y->d, &v) ? val_vector(v) : cmd_fail(a->loc, lc);
+    }
+    if (x->kind != V_VECTOR || y->kind != V_VECTOR) {
+        Ast *bad = x->kind != V_VECTOR ? a->args[0] : a->args[1];
+        diag_error(bad->loc, "%s expects vectors, got %s", c->name, val_kind_name((x->kind != V_VECTOR ? x : y)->kind));
+        lc->failed = 1;
+        return NULL;
+    }
+    if (dot) {
+        Ex *e;
+        return vec_dot(x->v, y->v, &e) ? val_scalar(e) : cmd_fail(a->loc, lc);
+    }
+    Vec *v;
+    return vec_cross(x->v, y->v, &v) ? val_vector(v) : cmd_fail(a->loc, lc);
+}
+
+Val *cmd_express(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    (void)r;
+    (void)c;
+    Val *x = cmd_arg(ev, a->args[0], lc);
+    Frame *fr = cmd_arg_frame(ev, a->args[1], lc);
+    if (!x || !fr)
+        return NULL;
+    if (x->kind == V_VECTOR) {
+        Vec *v;
+        return vec_express(x->v, fr, &v) ? val_vector(v) : cmd_fail(a->loc, lc);
+    }
+    if (x->kind == V_DYADIC) {
+        Dyad *d;
+        if (!dyad_express(x->d, fr, &d))
+            return cmd_fail(a->loc, lc);
+        Val *v = arena_alloc(sizeof *v);
+        v->kind = V_DYADIC;
+        v->d = d;
+        return v;
+    }
+    diag_error(a->args[0]->loc, "Express expects a vector or a dyadic, got %s", val_kind_name(x->kind));
+    lc->failed = 1;
+    return NULL;
+}
+
+/* GetMagnitude (variant 0), GetMagnitudeSquared (1), GetUnitVector (2) */
+Val *cmd_magnitude(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    (void)r;
+    Vec *v = cmd_arg_vec(ev, a->args[0], a->text, lc);
+    if (!v)
+        return NULL;
+    Ex *d;
+    if (!vec_dot(v, v, &d))
+        return cmd_fail(a->loc, lc);
+    if (c->variant == 1)
+        return val_scalar(d);
+    Ex *m = ex_pow(d, ex_rat(1, 2));
+    if (c->variant == 0)
+        return val_scalar(m);
+    return val_vector(vec_scale(v, ex_powi(m, -1)));
+}
+
+/* GetAngleBetweenVectors (variant 0), GetAngleBetweenUnitVectors (1) */
+Val *cmd_angle_between(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    (void)r;
+    Vec *x = cmd_arg_vec(ev, a->args[0], a->text, lc), *y = cmd_arg_vec(ev, a->args[1], a->text, lc);
+    Ex *d, *xx, *yy;
+    if (!x || !y)
+        return NULL;
+    if (!vec_dot(x, y, &d))
+        return cmd_fail(a->loc, lc);
+    if (c->variant == 1)
+        return val_scalar(ex_fn1(FN_ACOS, d));
+    if (!vec_dot(x, x, &xx) || !vec_dot(y, y, &yy))
+        return cmd_fail(a->loc, lc);
+    return val_scalar(ex_fn1(FN_ACOS, ex_mul(d, ex_pow(ex_mul(xx, yy), ex_rat(-1, 2)))));
+}
+
+/* Dt(v>, N), Dt(scalar), Dt(array) */
+Val *cmd_dt_vec(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    (void)r;
+    (void)c;
+    Val *x = cmd_arg(ev, a->args[0], lc);
+    if (!x)
+        return NULL;
+    if (x->kind == V_VECTOR) {
+        if (a->nargs != 2) {
+            diag_error(a->loc, "Dt of a vector needs a frame: Dt(v>, N)");
+            lc->failed = 1;
+            return NULL;
+        }
+        Frame *fr = cmd_arg_frame(ev, a->args[1], lc);
+        Vec *v;
+        if (!fr)
+            return NULL;
+        return vec_dt(x->v, fr, &v) ? val_vector(vec_apply(v)) : cmd_fail(a->loc, lc);
+    }
+    if (x->kind == V_SCALAR && a->nargs == 1)
+        return val_scalar(ev_apply_defs(ev, ex_dt(x->s)));
+    if (x->kind == V_ARRAY && a->nargs == 1) {
+        Val *out = cmd_array_of(0, NULL);
+        out->rows = x->rows;
+        out->el = arena_alloc((size_t)(x->rows + 1) * sizeof *out->el);
+        for (int i = 0; i < x->rows; i++)
+            out->el[i] = val_scalar(ev_apply_defs(ev, ex_dt(x->el[i]->s)));
+        return out;
+    }
+    diag_error(a->loc, a->nargs == 2 ? "Dt(expr, frame) needs a vector" : "Dt expects one scalar");
+    lc->failed = 1;
+    return NULL;
+}
+
+/* D(v>, q): the partial of a vector; D of a scalar is the scalar command */
+Val *cmd_d_vec(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    (void)r;
+    (void)c;
+    Val *x = cmd_arg(ev, a->args[0], lc);
+    if (!x)
+        return NULL;
+    if (x->kind != V_VECTOR) {
+        Ex *e = ev_lower_call(ev, a, lc);
+        return e ? val_scalar(e) : NULL;
+    }
+    Ex *s = ev_lower(ev, a->args[1], lc);
+    if (!s)
+        return NULL;
+    if (s->kind != EX_SYM) {
+        diag_error(a->args[1]->loc, "D needs a variable, a derivative, a constant or t as its second argument");
+        lc->failed = 1;
+        return NULL;
+    }
+    return val_vector(vec_diff(x->v, s->u.sym));
+}
+
+/* Explicit of a scalar, a vector or each element of an array */
+Val *cmd_explicit_val(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    (void)r;
+    (void)c;
+    Val *x = cmd_arg(ev, a->args[0], lc);
+    if (!x)
+        return NULL;
+    if (x->kind == V_VECTOR)
+        return val_vector(vec_map(x->v, cmd_explicit_cb, NULL));
+    if (x->kind == V_SCALAR)
+        return val_scalar(ex_explicit(x->s));
+    if (x->kind == V_ARRAY) {
+        Val *out = cmd_array_of(0, NULL);
+        out->rows = x->rows;
+        out->el = arena_alloc((size_t)(x->rows + 1) * sizeof *out->el);
+        for (int i = 0; i < x->rows; i++)
+            out->el[i] = x->el[i]->kind == V_SCALAR ? val_scalar(ex_explicit(x->el[i]->s)) : x->el[i];
+        return out;
+    }
+    return x;
+}
+
+/* ---- symbolic commands of scalars (CMD_SCALAR, called by ev_lower_call) ---- */
+
+/* Evaluate(expr, x = value, ...) */
+Ex *cmd_evaluate(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
+{
+    (void)args;
+    (void)c;
+    Ex *e = ev_lower(ev, a->args[0], lc);
+    for (int i = 1; i < n && e; i++) {
+        Ast *eq = a->args[i];
+        if (eq->kind != AST_EQ) {
+            diag_error(eq->loc, "Evaluate expects 'name = value' after the expression");
+            lc->failed = 1;
+            return NULL;
+        }
+        Ex *x = ev_lower(ev, eq->a, lc), *v = ev_lower(ev, eq->b, lc);
+        if (!x || !v)
+            return NULL;
+        if (x->kind != EX_SYM) {
+            diag_error(eq->a->loc, "Evaluate can only substitute a name");
+            lc->failed = 1;
+            return NULL;
+        }
+        e = ev_subst_one(ex_explicit(e), x->u.sym, v);
+    }
+    return e;
+}
+
+/* sqrt(x), Squared(x) */
+Ex *cmd_sqrt(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
+{
+    (void)ev;
+    (void)n;
+    int sq = name_eq(c->name, "sqrt");
+    if (sq && args[0]->kind == EX_NUM && num_sign(args[0]->u.num) < 0) {
+        diag_error(a->loc, "sqrt of a negative number");
+        lc->failed = 1;
+        return NULL;
+    }
+    return ex_pow(args[0], sq ? ex_rat(1, 2) : ex_int(2));
+}
+
+Ex *cmd_dt(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
+{
+    (void)c;
+    if (n != 1) {
+        if (n == 2)
+            diag_error(a->name_loc, "'Dt of a vector' is not supported by this version of mgc");
+        else
+            diag_error(a->name_loc, "Dt expects 1 argument, got %d", n);
+        lc->failed = 1;
+        return NULL;
+    }
+    return ev_apply_defs(ev, ex_dt(args[0]));
+}
+
+Ex *cmd_d(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
+{
+    (void)ev;
+    (void)n;
+    (void)c;
+    if (args[1]->kind != EX_SYM) {
+        diag_error(a->args[1]->loc, "D needs a variable, a derivative, a constant or t as its second argument");
+        lc->failed = 1;
+        return NULL;
+    }
+    return ex_diff(args[0], args[1]->u.sym);
+}
+
+Ex *cmd_explicit(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
+{
+    (void)ev;
+    (void)a;
+    (void)n;
+    (void)c;
+    (void)lc;
+    return ex_explicit(args[0]);
+}
+
+/* Expand(name) and Factor(name) work on the name's definition */
+static Ex *definition_of(Ast *a, Ex *x)
+{
+    if (a->kind == AST_NAME && x->kind == EX_SYM && x->u.sym->kind == SYM_NAME)
+        return x->u.sym->def;
+    return x;
+}
+
+Ex *cmd_expand(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
+{
+    (void)ev;
+    (void)n;
+    (void)c;
+    (void)lc;
+    return ex_expand(definition_of(a->args[0], args[0]));
+}
+
+/* Factor, FactorQuadratic: mathematically equal (language.md 7.9): common factors out, or
+ * collected in the given variables */
+Ex *cmd_factor(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
+{
+    (void)ev;
+    (void)c;
+    Ex *x = definition_of(a->args[0], args[0]);
+    if (n == 1)
+        return ex_factor(x);
+    Sym **vars = arena_alloc((size_t)(n - 1) * sizeof *vars);
+    for (int i = 1; i < n; i++) {
+        if (args[i]->kind != EX_SYM) {
+            diag_error(a->args[i]->loc, "%s collects in names of variables or constants", a->text);
+            lc->failed = 1;
+            return NULL;
+        }
+        vars[i - 1] = args[i]->u.sym;
+    }
+    return ex_collect(x, n - 1, vars);
+}
+
+/* EvaluateToNumber(expr), EvaluateAtInput(expr) */
+Ex *cmd_to_number(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
+{
+    (void)n;
+    (void)c;
+    double v;
+    const char *missing;
+    if (!ev_numeric(ev, args[0], &v, &missing)) {
+        diag_error(a->args[0]->loc, "'%s' has no value; EvaluateToNumber needs a number", missing);
+        lc->failed = 1;
+        return NULL;
+    }
+    return ex_float(v, NULL);
+}

@@ -1,0 +1,219 @@
+/* eval/cmd_get.c - the getters (language.md 4, 7.8): of frames and points, and of
+ * sets of particles and bodies. */
+#include "cmd.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+ObjSet *cmd_as_set(Val *r, Ast *recv, const char *what, LowerCtx *lc)
+{
+    if (r->kind == V_SET)
+        return r->set;
+    if ((r->kind == V_POINT && r->p->particle) || (r->kind == V_FRAME && r->f->body)) {
+        ObjSet *s = arena_alloc(sizeof *s);
+        s->v = arena_alloc(sizeof *s->v);
+        s->n = 1;
+        s->v[0] = r->kind == V_POINT ? (MObj){r->p, NULL} : (MObj){NULL, r->f};
+        return s;
+    }
+    const char *n = r->kind == V_VECTOR ? arena_printf("%s", ast_source_text(recv->loc)) : cmd_val_name(r, recv);
+    const char *kind = r->kind == V_POINT ? "a point" : r->kind == V_FRAME ? "a frame" : val_kind_name(r->kind);
+    if (what)
+        diag_error(recv->loc, "'%s' is %s; it has no mass, so no %s", n, kind, what);
+    else
+        diag_error(recv->loc, "'%s' is %s; it has no mass", n, kind);
+    lc->failed = 1;
+    return NULL;
+}
+
+/* System.GetKineticEnergy(), B.GetMass(), ...: of a set, a particle or a body; GetPower,
+ * GetDynamics and the resultants also of a point (forces act on points too) */
+Val *cmd_set_getter(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
+{
+    const char *m = c->name;
+    ObjSet *s;
+    if ((c->recv & RV_POINT) && r->kind == V_POINT && !r->p->particle) {
+        ObjSet *one = arena_alloc(sizeof *one);
+        one->v = arena_alloc(sizeof *one->v);
+        one->n = 1;
+        one->v[0] = (MObj){r->p, NULL};
+        s = one;
+        if (name_eq(m, "GetDynamics") && !r->p->mass) {
+            diag_error(call->a->loc, "'%s' has no mass; use %s.SetMass(...) first", r->p->name, r->p->name);
+            lc->failed = 1;
+            return NULL;
+        }
+    } else if (!(s = cmd_as_set(r, call->a, c->what, lc)))
+        return NULL;
+    int ok = 0;
+    Val *out = NULL;
+    Ex *e;
+    Vec *v;
+    if (name_eq(m, "GetMass")) {
+        if ((ok = set_mass(s, &e)))
+            out = val_scalar(e);
+    } else if (name_eq(m, "GetKineticEnergy")) {
+        if ((ok = set_kinetic_energy(s, &e)))
+            out = val_scalar(e);
+    } else if (name_eq(m, "GetLinearMomentum")) {
+        if ((ok = set_linear_momentum(s, &v)))
+            out = val_vector(v);
+    } else if (name_eq(m, "GetAngularMomentum") || name_eq(m, "GetCmPosition") || name_eq(m, "GetResultantMoment")) {
+        Point *o = cmd_arg_point(ev, call->args[0], lc);
+        if (!o)
+            return NULL;
+        ok = name_eq(m, "GetAngularMomentum") ? set_angular_momentum(s, o, &v)
+           : name_eq(m, "GetCmPosition") ? set_cm_position(s, o, &v) : set_resultant_moment(s, o, &v);
+        if (ok)
+            out = val_vector(v);
+    } else if (name_eq(m, "GetForceGravityPotentialEnergy")) {
+        Vec *g = cmd_arg_vec(ev, call->args[0], m, lc);
+        Point *o = cmd_arg_point(ev, call->args[1], lc);
+        if (!g || !o)
+            return NULL;
+        if ((ok = set_gravity_potential(s, g, o, &e)))
+            out = val_scalar(e);
+    } else if (name_eq(m, "GetPower")) {
+        if ((ok = set_power(s, &e)))
+            out = val_scalar(e);
+    } else if (name_eq(m, "GetResultantForce")) {
+        if ((ok = set_resultant_force(s, &v)))
+            out = val_vector(v);
+    } else if (name_eq(m, "GetDynamics")) {
+        if (call->nargs == 1) {
+            Point *o = cmd_arg_point(ev, call->args[0], lc);
+            if (!o)
+                return NULL;
+            ok = set_dynamics_moment(s, o, &v);
+        } else
+            ok = set_dynamics(s, &v);
+        if (ok)
+            out = val_vector(v);
+    }
+    if (lc->failed)
+        return NULL;
+    if (!ok)
+        return cmd_fail(call->name_loc, lc);
+    return out;
+}
+
+/* ---- generalized speeds and coordinates, Kane, Lagrange ---- */
+
+/* ---- frames ---- */
+
+/* a getter's vector, or its magnitude (GetSpeed, GetAngularSpeed) */
+static Val *vector_or_size(Vec *v, int size)
+{
+    if (!size)
+        return val_vector(v);
+    Ex *s;
+    vec_magnitude(v, &s);
+    return val_scalar(s);
+}
+
+/* B.GetAngularVelocity(A), GetAngularAcceleration (variant 1), GetAngularSpeed (2) */
+Val *cmd_frame_getter(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    Frame *f = cmd_arg_frame(ev, a->args[0], lc);
+    Vec *v;
+    if (!f)
+        return NULL;
+    int ok = c->variant == 1 ? frame_alf(r->f, f, &v) : frame_w(r->f, f, &v);
+    return ok ? vector_or_size(v, c->variant == 2) : cmd_fail(a->loc, lc);
+}
+
+Val *cmd_rotation_matrix(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    (void)c;
+    Frame *f = cmd_arg_frame(ev, a->args[0], lc);
+    Ex *R[3][3];
+    if (!f)
+        return NULL;
+    if (!frame_rotation(r->f, f, R))
+        return cmd_fail(a->loc, lc);
+    Val *mv = arena_alloc(sizeof *mv);
+    mv->kind = V_MATRIX;
+    mv->rows = mv->cols = 3;
+    mv->el = arena_alloc(9 * sizeof *mv->el);
+    for (int i = 0; i < 9; i++)
+        mv->el[i] = val_scalar(R[i / 3][i % 3]);
+    return mv;
+}
+
+/* the partials of v with respect to one speed, or to each generalized speed (an array) */
+static Val *partials(Eval *ev, Vec *v, Ast *a, LowerCtx *lc)
+{
+    if (a->nargs == 2) {
+        Ex *u = ev_lower(ev, a->args[1], lc);
+        if (!u)
+            return NULL;
+        if (u->kind != EX_SYM) {
+            diag_error(a->args[1]->loc, "%s expects a generalized speed", a->text);
+            lc->failed = 1;
+            return NULL;
+        }
+        return val_vector(vec_diff(v, u->u.sym));
+    }
+    Val *arr = arena_alloc(sizeof *arr);
+    arr->kind = V_ARRAY;
+    arr->rows = ev->speeds.n;
+    arr->el = arena_alloc((size_t)(ev->speeds.n + 1) * sizeof *arr->el);
+    for (int i = 0; i < ev->speeds.n; i++)
+        arr->el[i] = val_vector(vec_diff(v, ev->speeds.v[i]));
+    return arr;
+}
+
+Val *cmd_partial_angular(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    (void)c;
+    Frame *f = cmd_arg_frame(ev, a->args[0], lc);
+    Vec *w;
+    if (!f)
+        return NULL;
+    if (!frame_w(r->f, f, &w))
+        return cmd_fail(a->loc, lc);
+    return partials(ev, w, a, lc);
+}
+
+/* ---- points ---- */
+
+/* P.GetPosition(O), GetDistance (variant 1), GetDistanceSquared (2) */
+Val *cmd_point_position(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    Point *o = cmd_arg_point(ev, a->args[0], lc);
+    Vec *v;
+    Ex *d;
+    if (!o)
+        return NULL;
+    if (!point_position(r->p, o, &v))
+        return cmd_fail(a->loc, lc);
+    if (c->variant == 0)
+        return val_vector(v);
+    vec_dot(v, v, &d);
+    return val_scalar(c->variant == 1 ? ex_pow(d, ex_rat(1, 2)) : d);
+}
+
+/* P.GetVelocity(N), GetAcceleration (variant 1), GetSpeed (2) */
+Val *cmd_point_velocity(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    Frame *f = cmd_arg_frame(ev, a->args[0], lc);
+    Vec *v;
+    if (!f)
+        return NULL;
+    int ok = c->variant == 1 ? point_acceleration(r->p, f, &v) : point_velocity(r->p, f, &v);
+    return ok ? vector_or_size(v, c->variant == 2) : cmd_fail(a->loc, lc);
+}
+
+Val *cmd_partial_velocity(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    (void)c;
+    Frame *f = cmd_arg_frame(ev, a->args[0], lc);
+    Vec *v;
+    if (!f)
+        return NULL;
+    if (!point_velocity(r->p, f, &v))
+        return cmd_fail(a->loc, lc);
+    return partials(ev, v, a, lc);
+}

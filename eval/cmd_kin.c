@@ -1,0 +1,456 @@
+/* eval/cmd_kin.c - kinematics (language.md 3, 4): rotations, SetRotationMatrixODE,
+ * Translate, SetPosition, Set*Velocity/Acceleration of points and frames. */
+#include "cmd.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+/* ---- rotations ---- */
+
+static int parse_sequence(const char *s, int *body, int axes[3])
+{
+    int n = 0;
+    if (strncasecmp(s, "Body", 4) == 0)
+        *body = 1;
+    else if (strncasecmp(s, "Space", 5) == 0)
+        *body = 0;
+    else
+        return 0;
+    const char *p = s + (*body ? 4 : 5);
+    for (; *p; p++) {
+        int a = *p == 'x' || *p == 'X' ? 0 : *p == 'y' || *p == 'Y' ? 1 : *p == 'z' || *p == 'Z' ? 2 : -1;
+        if (a < 0 || n == 3 || (n > 0 && axes[n - 1] == a))
+            return 0;
+        axes[n++] = a;
+    }
+    return n;
+}
+
+static void respond_rotation(Eval *ev, Frame *b, Frame *a, int seq)
+{
+    if (!ev->want_tr)
+        return;
+    Ex *R[3][3];
+    frame_rotation(b, a, R);
+    if (seq) {
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                cmd_respond_ex(ev, arena_printf("%s_%s[%d,%d]", b->name, a->name, i + 1, j + 1), R[i][j]);
+    } else {
+        char *m = "[";
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                m = arena_printf("%s%s%s", m, j ? ", " : i ? ";  " : "", ex_to_text(R[i][j]));
+        tr_response(ev, arena_printf("%s_%s", b->name, a->name), arena_printf("%s]", m));
+    }
+    if (!b->w)
+        return;
+    Vec *w, *alf;
+    if (frame_w(b, a, &w))
+        cmd_respond_vec(ev, arena_printf("w_%s_%s>", b->name, a->name), w);
+    if (!a->newtonian && mech->N && frame_w(b, mech->N, &w))
+        cmd_respond_vec(ev, arena_printf("w_%s_%s>", b->name, mech->N->name), w);
+    if (frame_alf(b, a, &alf))
+        cmd_respond_vec(ev, arena_printf("alf_%s_%s>", b->name, a->name), alf);
+    if (!a->newtonian && mech->N && frame_alf(b, mech->N, &alf))
+        cmd_respond_vec(ev, arena_printf("alf_%s_%s>", b->name, mech->N->name), alf);
+}
+
+static void respond_rotation(Eval *ev, Frame *b, Frame *a, int seq);
+static void respond_rotation_matrix_only(Eval *ev, Frame *b, Frame *a, int seq)
+{
+    Vec *w = b->w;
+    b->w = NULL;
+    respond_rotation(ev, b, a, seq);
+    b->w = w;
+}
+
+static int check_orient(Frame *b, Frame *a, Ast *call, LowerCtx *lc)
+{
+    if (b->newtonian) {
+        diag_error(call->a->loc, "'%s' is the Newtonian frame; it cannot be rotated", b->name);
+        lc->failed = 1;
+        return 0;
+    }
+    if (b == a) {
+        diag_error(call->args[0]->loc, "'%s' cannot be rotated relative to itself", b->name);
+        lc->failed = 1;
+        return 0;
+    }
+    if (b->oriented) {
+        diag_error(call->name_loc, "orientation of '%s' is already set (relative to '%s' at line %d)", b->name,
+                   b->parent ? b->parent->name : "?", b->orient_line);
+        lc->failed = 1;
+        return 0;
+    }
+    for (Frame *x = a; x; x = x->parent)
+        if (x == b) {
+            diag_error(call->args[0]->loc, "rotating '%s' relative to '%s' would make a cycle", b->name, a->name);
+            lc->failed = 1;
+            return 0;
+        }
+    return 1;
+}
+
+static int rotate_cmd(Eval *ev, Frame *b, Ast *call, const char *m, LowerCtx *lc)
+{
+    /* RotateX / RotatePositiveX / RotateNegativeX / SetRotationMatrixX... / Rotate(A, seq, q...) */
+    int matrix_only = strncasecmp(m, "SetRotationMatrix", 17) == 0;
+    const char *rest = m + (matrix_only ? 17 : 6);
+    int neg = 0;
+    if (strncasecmp(rest, "Positive", 8) == 0)
+        rest += 8;
+    else if (strncasecmp(rest, "Negative", 8) == 0) {
+        rest += 8;
+        neg = 1;
+    }
+    if (b->fixed_in && !matrix_only) {
+        diag_error(call->name_loc, "'%s' is fixed in '%s'; orient it with SetRotationMatrix* and constant angles", b->name,
+                   b->fixed_in->name);
+        lc->failed = 1;
+        return 0;
+    }
+    if (strlen(rest) == 1) {
+        int axis = rest[0] == 'x' || rest[0] == 'X' ? 0 : rest[0] == 'y' || rest[0] == 'Y' ? 1 : rest[0] == 'z' || rest[0] == 'Z' ? 2 : -1;
+        if (axis < 0)
+            return -1;
+        Frame *a = cmd_arg_frame(ev, call->args[0], lc);
+        Ex *q = cmd_arg_scalar(ev, call->args[1], call->text, lc);
+        if (!a || !q || !check_orient(b, a, call, lc))
+            return 0;
+        dims_angle(call->args[1]->loc, val_scalar(q), ast_source_text(call->args[1]->loc));
+        if (neg)
+            q = ex_neg(q);
+        simple_rotation(b, a, axis, q, call->loc.line);
+        if (matrix_only) {
+            b->w = b->fixed_in ? vec_zero() : NULL;
+        }
+        respond_rotation(ev, b, a, 0);
+        return 1;
+    }
+    if (*rest == 0 && !neg) {
+        Frame *a = cmd_arg_frame(ev, call->args[0], lc);
+        if (!a)
+            return 0;
+        Ast *sq = call->args[1];
+        int body, axes[3], n = 0;
+        if (sq->kind == AST_NAME)
+            n = parse_sequence(sq->text, &body, axes);
+        if (!n) {
+            diag_error(sq->loc, "'%s' is not a rotation sequence", ast_source_text(sq->loc));
+            lc->failed = 1;
+            return 0;
+        }
+        if (call->nargs != 2 + n) {
+            diag_error(call->name_loc, "%s with %s expects %d angle%s", call->text, sq->text, n, n > 1 ? "s" : "");
+            lc->failed = 1;
+            return 0;
+        }
+        Ex *q[3];
+        for (int i = 0; i < n; i++) {
+            if (!(q[i] = cmd_arg_scalar(ev, call->args[2 + i], call->text, lc)))
+                return 0;
+            dims_angle(call->args[2 + i]->loc, val_scalar(q[i]), ast_source_text(call->args[2 + i]->loc));
+        }
+        if (!check_orient(b, a, call, lc))
+            return 0;
+        sequence_rotation(b, a, body, axes, n, q, !matrix_only, call->loc.line);
+        if (matrix_only)
+            b->w = b->fixed_in ? vec_zero() : NULL;
+        respond_rotation(ev, b, a, n > 1);
+        return 1;
+    }
+    return -1;
+}
+
+/* B.SetRotationMatrixODE( A, BodyXYZ, q1, q2, q3 ): B_A, and q1', q2', q3' from the
+ * angular velocity set before (language.md 3.2) */
+static int rotation_ode_cmd(Eval *ev, Frame *b, Ast *call, LowerCtx *lc)
+{
+    Frame *a = cmd_arg_frame(ev, call->args[0], lc);
+    if (!a)
+        return 0;
+    if (!b->w || (b->parent && b->parent != a)) {
+        diag_error(call->name_loc, "angular velocity of '%s' in '%s' is not set; use SetAngularVelocity first", b->name, a->name);
+        lc->failed = 1;
+        return 0;
+    }
+    Ast *sq = call->args[1];
+    int body, axes[3], n = 0;
+    if (sq->kind == AST_NAME)
+        n = parse_sequence(sq->text, &body, axes);
+    if (!n || call->nargs != 2 + n) {
+        diag_error(sq->loc, n ? "%s with %s expects %d angles" : "'%s' is not a rotation sequence", n ? call->text : ast_source_text(sq->loc),
+                   sq->text, n);
+        lc->failed = 1;
+        return 0;
+    }
+    Ex *q[3];
+    Ast *qd[3];
+    for (int i = 0; i < n; i++) {
+        if (!(q[i] = cmd_arg_scalar(ev, call->args[2 + i], call->text, lc)))
+            return 0;
+        if (call->args[2 + i]->kind != AST_NAME) {
+            diag_error(call->args[2 + i]->loc, "SetRotationMatrixODE needs the names of the angles");
+            lc->failed = 1;
+            return 0;
+        }
+        qd[i] = ast_un(AST_MARK, call->args[2 + i]->loc, call->args[2 + i]);
+        qd[i]->marks = 1;
+    }
+    Vec *given = b->w;
+    b->parent = NULL;
+    b->oriented = 0;
+    if (!check_orient(b, a, call, lc))
+        return 0;
+    sequence_rotation(b, a, body, axes, n, q, 1, call->loc.line);
+    Vec *seq = b->w;
+    b->w = given;
+    b->alf = NULL;
+    respond_rotation_matrix_only(ev, b, a, n > 1);
+    /* Dot(w_given, Bi>) = Dot(w of the sequence, Bi>), i = x, y, z */
+    Ex *eqs[3];
+    Loc locs[3];
+    for (int i = 0; i < 3; i++) {
+        if (!vec_dot(vec_sub(given, seq), vec_unit(b, i), &eqs[i]))
+            return cmd_fail(call->name_loc, lc) != NULL;
+        locs[i] = call->name_loc;
+    }
+    return ev_solve_exprs(ev, ev->cur, eqs, locs, n == 3 ? 3 : n, qd, call->name_loc);
+}
+
+/* ---- kinematics of points ---- */
+
+/* the frame B in which both P and O are fixed (language.md 4.2) */
+static Frame *shared_frame(Point *p, Point *o)
+{
+    Frame *fp = p->fixed_in ? p->fixed_in : p->body;
+    Frame *fo = o->fixed_in ? o->fixed_in : o->body;
+    if (fp && fo && fp == fo)
+        return fp;
+    if (!fp && fo)
+        return fo;
+    return NULL;
+}
+
+static void respond_point(Eval *ev, Point *p, Point *from, int pos, int vel, int acc)
+{
+    if (!ev->want_tr)
+        return;
+    Vec *v;
+    if (pos && from && point_position(p, from, &v))
+        cmd_respond_vec(ev, arena_printf("p_%s_%s>", from->name, p->name), v);
+    if (vel && point_velocity(p, mech->N, &v))
+        cmd_respond_vec(ev, arena_printf("v_%s_%s>", p->name, mech->N->name), v);
+    if (acc && point_acceleration(p, mech->N, &v))
+        cmd_respond_vec(ev, arena_printf("a_%s_%s>", p->name, mech->N->name), v);
+}
+
+static int redefine_warn(Eval *ev, Vec *old, const char *name, Loc loc)
+{
+    (void)ev;
+    if (old && ev->cur && ev->cur->op != ':')
+        diag_warning(loc, "'%s' is redefined; use ':=' to redefine on purpose", name);
+    return 1;
+}
+
+static int translate_cmd(Eval *ev, Point *p, Ast *call, const char *m, LowerCtx *lc)
+{
+    int translate = name_eq(m, "Translate"), setpos = name_eq(m, "SetPosition"), posvel = name_eq(m, "SetPositionVelocity");
+    Point *o = cmd_arg_point(ev, call->args[0], lc);
+    Vec *r = cmd_arg_vec(ev, call->args[1], call->text, lc);
+    if (!o || !r)
+        return 0;
+    dims_kind(call->args[1]->loc, val_vector(r), dims_of(0, 1, 0), "a position");
+    if (o == p) {
+        diag_error(call->args[0]->loc, "a point's position from itself is 0>");
+        lc->failed = 1;
+        return 0;
+    }
+    p->from = o;
+    p->pos = r;
+    if (setpos) {
+        respond_point(ev, p, o, 1, 0, 0);
+        return 1;
+    }
+    Vec *vo, *d;
+    if (!point_velocity(o, mech->N, &vo))
+        return cmd_fail(call->args[0]->loc, lc) != NULL;
+    Frame *b = posvel ? shared_frame(p, o) : NULL;
+    if (b) {
+        Vec *w, *c;
+        if (!frame_w(b, mech->N, &w) || !vec_cross(w, r, &c))
+            return cmd_fail(call->name_loc, lc) != NULL;
+        d = c;
+    } else if (!vec_dt(r, mech->N, &d))
+        return cmd_fail(call->name_loc, lc) != NULL;
+    p->v = vec_apply(vec_add(vo, d));
+    p->a = NULL;
+    if (translate) {
+        Vec *ao, *dv;
+        if (!point_acceleration(o, mech->N, &ao) || !vec_dt(d, mech->N, &dv))
+            return cmd_fail(call->name_loc, lc) != NULL;
+        p->a = vec_apply(vec_add(ao, dv));
+    }
+    respond_point(ev, p, o, 1, 1, translate);
+    return 1;
+}
+
+static int set_velocity_cmd(Eval *ev, Point *p, Ast *call, const char *m, LowerCtx *lc)
+{
+    int vel = cmd_has_word(m, "Velocity");
+    int acc = cmd_has_word(m, "Acceleration");
+    if (call->nargs == 3) {
+        diag_error(call->name_loc, "'%s with an explicit frame' is not supported by this version of mgc", call->text);
+        lc->failed = 1;
+        return 0;
+    }
+    Frame *f = cmd_arg_frame(ev, call->args[0], lc);
+    if (!f)
+        return 0;
+    if (!f->newtonian) {
+        diag_error(call->args[0]->loc, "'SetVelocity in a frame other than the Newtonian one' is not supported by this version of mgc");
+        lc->failed = 1;
+        return 0;
+    }
+    Val *v = cmd_arg(ev, call->args[1], lc);
+    if (!v)
+        return 0;
+    if (v->kind == V_POINT) {
+        Point *o = v->p;
+        Frame *b = shared_frame(p, o);
+        if (!b) {
+            diag_error(call->args[1]->loc, "'%s' and '%s' are not both fixed in one frame", p->name, o->name);
+            lc->failed = 1;
+            return 0;
+        }
+        Vec *r, *w, *vo, *c;
+        if (!point_position(p, o, &r) || !frame_w(b, f, &w))
+            return cmd_fail(call->name_loc, lc) != NULL;
+        if (vel) {
+            if (!point_velocity(o, f, &vo) || !vec_cross(w, r, &c))
+                return cmd_fail(call->name_loc, lc) != NULL;
+            redefine_warn(ev, p->v, arena_printf("v_%s_%s>", p->name, f->name), call->name_loc);
+            p->v = vec_add(vo, c);
+            p->a = NULL;
+        }
+        if (acc) {
+            Vec *ao, *alf, *c1, *wr, *c2;
+            if (!point_acceleration(o, f, &ao) || !frame_alf(b, f, &alf) || !vec_cross(alf, r, &c1) ||
+                !vec_cross(w, r, &wr) || !vec_cross(w, wr, &c2))
+                return cmd_fail(call->name_loc, lc) != NULL;
+            p->a = vec_add(vec_add(ao, c1), c2);
+        }
+    } else if (v->kind == V_VECTOR) {
+        if (vel) {
+            redefine_warn(ev, p->v, arena_printf("v_%s_%s>", p->name, f->name), call->name_loc);
+            p->v = v->v;
+            p->a = NULL;
+            if (acc) {
+                Vec *d;
+                if (!vec_dt(v->v, f, &d))
+                    return cmd_fail(call->name_loc, lc) != NULL;
+                p->a = d;
+            }
+        } else
+            p->a = v->v;
+    } else {
+        diag_error(call->args[1]->loc, "%s expects a vector, got %s", call->text, val_kind_name(v->kind));
+        lc->failed = 1;
+        return 0;
+    }
+    respond_point(ev, p, NULL, 0, vel, acc);
+    return 1;
+}
+
+/* ---- forces ---- */
+
+static int angular_cmd(Eval *ev, Frame *b, Ast *call, const char *m, LowerCtx *lc)
+{
+    int vel = cmd_has_word(m, "Velocity"), acc = cmd_has_word(m, "Acceleration");
+    Frame *a = cmd_arg_frame(ev, call->args[0], lc);
+    Vec *w = cmd_arg_vec(ev, call->args[1], call->text, lc);
+    if (!a || !w)
+        return 0;
+    if (b->fixed_in) {
+        diag_error(call->name_loc, "'%s' is fixed in '%s'; orient it with SetRotationMatrix* and constant angles", b->name,
+                   b->fixed_in->name);
+        lc->failed = 1;
+        return 0;
+    }
+    if (b->parent && b->parent != a) {
+        int above = 0;
+        for (Frame *x = b->parent; x; x = x->parent)
+            above |= x == a;
+        if (!above) {
+            diag_error(call->args[0]->loc, "angular velocity of '%s' can only be set relative to a frame above it", b->name);
+            lc->failed = 1;
+            return 0;
+        }
+        /* w_B_P = w_B_A - w_P_A */
+        Vec *wpa;
+        if (vel && !frame_w(b->parent, a, &wpa))
+            return cmd_fail(call->name_loc, lc) != NULL;
+        if (vel)
+            w = vec_sub(w, wpa);
+    } else if (!b->parent) {
+        b->parent = a;         /* an angular velocity without an orientation */
+    }
+    if (vel) {
+        b->w = w;
+        b->alf = NULL;
+        if (acc) {
+            Vec *d;
+            if (!vec_dt(w, b, &d))
+                return cmd_fail(call->name_loc, lc) != NULL;
+            b->alf = d;
+        }
+    } else
+        b->alf = w;
+    Vec *x;
+    if (vel && frame_w(b, a, &x))
+        cmd_respond_vec(ev, arena_printf("w_%s_%s>", b->name, a->name), x);
+    if (acc && frame_alf(b, a, &x))
+        cmd_respond_vec(ev, arena_printf("alf_%s_%s>", b->name, a->name), x);
+    return 1;
+}
+
+/* ---- getters of sets (language.md 7.8) ---- */
+
+/* ---- the handlers of the table (cmd.c) ---- */
+
+Val *cmd_rotate(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
+{
+    if (rotate_cmd(ev, r->f, call, c->name, lc) < 0) {
+        diag_error(call->name_loc, "'%s' is not supported by this version of mgc", call->text);
+        lc->failed = 1;
+    }
+    return NULL;
+}
+
+Val *cmd_rotation_ode(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
+{
+    (void)c;
+    rotation_ode_cmd(ev, r->f, call, lc);
+    return NULL;
+}
+
+Val *cmd_translate(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
+{
+    translate_cmd(ev, r->p, call, c->name, lc);
+    return NULL;
+}
+
+Val *cmd_set_velocity(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
+{
+    set_velocity_cmd(ev, r->p, call, c->name, lc);
+    return NULL;
+}
+
+Val *cmd_angular(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
+{
+    angular_cmd(ev, r->f, call, c->name, lc);
+    return NULL;
+}
