@@ -47,6 +47,12 @@ $(B)/rt/%.o: %.c
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(WARN) $(INC) -MMD -MP -c -o $@ $<
 
+# the drivers of NAME.py and NAME.m (the same for every model) as C strings
+$(B)/rt_text.h: codegen/rt/driver.py codegen/rt/driver.m tools/embed.sh
+	@mkdir -p $(B)
+	sh tools/embed.sh codegen/rt/driver.py codegen/rt/driver.m > $@
+$(B)/codegen/emit_py.o $(B)/codegen/emit_m.o: $(B)/rt_text.h
+
 mgc: $(MGC_OBJ)
 	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) -lgmp -lm
 

@@ -17,6 +17,10 @@ void cg_emit(FILE *f, const Model *m, int no_main, int split_nodes);
 /* NAME.h: the C interface of a NAME.c written with no_main (mgc --no-main) */
 void cg_emit_header(FILE *f, const Model *m);
 
+/* NAME.py, NAME.m (language.md 10.6); no_main and split_nodes are C's */
+void cg_emit_py(FILE *f, const Model *m, int no_main, int split_nodes);
+void cg_emit_m(FILE *f, const Model *m, int no_main, int split_nodes);
+
 /* the program for m in its target language (m->target), and the file extension */
 typedef void (*CgEmitFn)(FILE *f, const Model *m, int no_main, int split_nodes);
 extern const CgEmitFn cg_emitters[LANG_COUNT];

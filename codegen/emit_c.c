@@ -50,24 +50,6 @@ static void c_double(FILE *f, double v)
     }
 }
 
-/* a comment with the script line: keep it on one line and free of comment ends */
-static void comment(FILE *f, const char *indent, const char *src, int line, const char *text)
-{
-    fprintf(f, "%s/* %s:%d", indent, src, line);
-    if (text) {
-        fputs("  ", f);
-        for (const char *p = text; *p; p++) {
-            if (*p == '*' && p[1] == '/')
-                fputs("* /", f), p++;
-            else if (*p == '\n' || *p == '\r')
-                fputc(' ', f);
-            else
-                fputc(*p, f);
-        }
-    }
-    fputs(" */\n", f);
-}
-
 /* A symmetric coefficient matrix of up to LDL_UNROLL_MAX unknowns (a mass matrix) is
  * factored in the C itself: A = L D L^T, unrolled, entries that are zero in the
  * expressions (and the fill-in they imply) skipped.  It is the Cholesky factorization
@@ -284,7 +266,7 @@ static void emit_solve_split(Walk *g, Uses *u, Ex **roots, int nr, int symmetric
             continue;
         const char *id = walk_id(nm->sym, &g->nm);
         const char *text = cse_def(cs, mf, "    ", nm->def, id);
-        comment(mf, "    ", m->source, nm->line, nm->text);
+        walk_comment_to(g, mf, "    ", nm->line, nm->text);
         fprintf(mf, "    const double %s = %s;\n    mg_n[%d] = %s;\n", id, text, nn++, id);
     }
     fclose(mf);
@@ -349,20 +331,10 @@ static void emit_solve_split(Walk *g, Uses *u, Ex **roots, int nr, int symmetric
 
 /* ---- the C emitter: the walk's pieces as C ---- */
 
-static const char *c_elem(CgArr a, int n, int i, int j)
-{
-    switch (a) {
-    case CG_C: return arena_printf("c[%d]", i);
-    case CG_Y: return arena_printf("y[%d]", i);
-    case CG_DY: return arena_printf("dy[%d]", i);
-    case CG_COL: return arena_printf("col[%d]", i);
-    case CG_A: return arena_printf("mg_A[%d]", i * n + j);      /* row-major */
-    case CG_B: return arena_printf("mg_b[%d]", i);
-    case CG_X: return arena_printf("mg_x[%d]", i);
-    case CG_JACM: return arena_printf("jac[%d]", i);
-    }
-    unreachable();
-}
+static const char *const c_arrays[] = {
+    [CG_C] = "c", [CG_Y] = "y", [CG_DY] = "dy", [CG_COL] = "col",
+    [CG_A] = "mg_A", [CG_B] = "mg_b", [CG_X] = "mg_x", [CG_JACM] = "jac",
+};
 
 static void c_fn_begin(Walk *w, CgFn fn)
 {
@@ -382,7 +354,7 @@ static void c_fn_begin(Walk *w, CgFn fn)
         fprintf(f, "static int model_jac(double t, const double *y, double *jac, const double *c)\n{\n");
         break;
     case CG_SOLVE:
-        comment(f, "", m->source, m->imp_line, m->imp_text);
+        walk_comment_to(w, f, "", m->imp_line, m->imp_text);
         fprintf(f, "/* the unknowns x of A x = b:");
         for (int i = 0; i < m->nimp; i++)
             fprintf(f, " x[%d] = %s", i, m->imp_x[i]->name);
@@ -407,41 +379,6 @@ static void c_fn_end(Walk *w, CgFn fn)
 {
     if (fn != CG_SOLVE)             /* c_solve's phase 1 ends model_solve */
         fprintf(w->f, "    return 0;\n}\n\n");
-}
-
-static void c_decl(Walk *w, const char *id, const char *from, const char *note)
-{
-    fprintf(w->f, "    const double %s = %s;", id, from);
-    if (note)
-        fprintf(w->f, "    /* %s */", note);
-    fputc('\n', w->f);
-}
-
-static const char *c_local(void *w, FILE *f, const char *indent, int k, const char *text)
-{
-    (void)w;
-    char *id = arena_printf("mg_z%d", k + 1);
-    fprintf(f, "%sconst double %s = %s;\n", indent, id, text);
-    return id;
-}
-
-static void c_name(Walk *w, const char *id, const char *text)
-{
-    fprintf(w->f, "    const double %s = %s;\n", id, text);
-}
-
-static void c_assign(Walk *w, const char *target, const char *text, int line, const char *note)
-{
-    fprintf(w->f, "    %s = %s;", target, text);
-    if (line)
-        fprintf(w->f, "    /* %s:%d  %s */\n", w->m->source, line, note);
-    else
-        fputc('\n', w->f);
-}
-
-static void c_comment(Walk *w, const char *indent, int line, const char *text)
-{
-    comment(w->f, indent, w->m->source, line, text);
 }
 
 static void c_solve_call(Walk *w, int n)
@@ -479,22 +416,10 @@ static void c_solve(Walk *w, int n, int symmetric, int phase)
 }
 
 static const CgEmitter c_emitter = {
-    .lang = &ex_langs[LANG_C],
-    .reserved = taken,
-    .pi = "MG_PI",
-    .indent = "    ",
-    .elem = c_elem,
-    .fn_begin = c_fn_begin,
-    .fn_end = c_fn_end,
-    .decl = c_decl,
-    .local = c_local,
-    .name = c_name,
-    .assign = c_assign,
-    .comment = c_comment,
-    .solve_call = c_solve_call,
-    .solve = c_solve,
-    .store = c_store,
-    .solve_split = emit_solve_split,
+    .lang = &ex_langs[LANG_C], .reserved = taken, .pi = "MG_PI", .indent = "    ",
+    .array = c_arrays, .open = "[", .close = "]", .base = 0, .flat = 1,
+    .local_kw = "const double ", .end = ";", .com_open = "/* ", .com_close = " */",
+    .fn_begin = c_fn_begin, .fn_end = c_fn_end, .solve_call = c_solve_call, .solve = c_solve, .store = c_store, .solve_split = emit_solve_split,
 };
 
 /* the Jacobian d dy_i / d y_j of an explicit system, symbolically (for --method bdf) */
@@ -513,7 +438,7 @@ static int emit_jac(Walk *g)
     fprintf(g->f, "    for (int i = 0; i < %d; i++)\n        jac[i] = 0.0;\n", n * n);
     for (int k = 0; k < nz; k++) {
         const char *text = cse_expr(cs, g->f, "    ", g->jac[k]);
-        c_assign(g, c_elem(CG_JACM, n, g->jac_at[k], 0), text, 0, NULL);
+        walk_assign(g, walk_elem(g, CG_JACM, g->jac_at[k], 0), text, 0, NULL);
     }
     c_fn_end(g, CG_JAC);
     cse_free(cs);

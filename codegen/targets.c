@@ -3,6 +3,8 @@
 
 const CgEmitFn cg_emitters[LANG_COUNT] = {
     [LANG_C] = cg_emit,
+    [LANG_M] = cg_emit_m,
+    [LANG_PY] = cg_emit_py,
 };
 
 const char *const cg_ext[LANG_COUNT] = {

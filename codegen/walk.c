@@ -1,6 +1,7 @@
 /* codegen/walk.c - the walk of the Model shared by every target.  See walk.h. */
 #include "walk.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -176,16 +177,133 @@ int walk_symmetric(const Model *m)
     return 1;
 }
 
-static const char *elem(Walk *w, CgArr a, int i)
+const char *walk_elem(const Walk *w, CgArr a, int i, int j)
 {
-    return w->em->elem(a, w->m->nimp, i, 0);
+    const CgEmitter *em = w->em;
+    if (a != CG_A)
+        return arena_printf("%s%s%d%s", em->array[a], em->open, i + em->base, em->close);
+    if (em->flat)
+        return arena_printf("%s%s%d%s", em->array[a], em->open, i * w->m->nimp + j + em->base, em->close);
+    return arena_printf("%s%s%d, %d%s", em->array[a], em->open, i + em->base, j + em->base, em->close);
+}
+
+static const char *elem(Walk *w, CgArr a, int i) { return walk_elem(w, a, i, 0); }
+
+const char *walk_double(const Walk *w, double v)
+{
+    const ExLang *l = w->em->lang;
+    if (isnan(v))
+        return l->nan;
+    if (isinf(v))
+        return v > 0 ? l->inf : l->neg_inf;
+    char *b = NULL;
+    for (int digits = 15; digits <= 17; digits++) {     /* the shortest that reads back as v */
+        b = arena_printf("%.*g", digits, v);
+        if (strtod(b, NULL) == v)
+            break;
+    }
+    return strpbrk(b, ".eE") ? b : arena_printf("%s.0", b);
+}
+
+const char *walk_one_line(const char *s)
+{
+    char *r = arena_strdup(s ? s : "");
+    for (char *p = r; *p; p++)
+        if (*p == '\n' || *p == '\r')
+            *p = ' ';
+    return r;
+}
+
+void walk_quantities(Walk *w, CgQuantityFn row)
+{
+    const Model *m = w->orig;
+    for (int i = 0, k = 0; i < m->nconst; i++)
+        if (!m->consts[i].def) {
+            const MConst *c = &m->consts[i];
+            row(w, "Constant", c->sym->name, c->dim, c->has_value ? c->value : NAN, CG_C, k++);
+        }
+    for (int i = 0; i < m->nstate; i++) {
+        const MState *s = &m->states[i];
+        row(w, "Initial Value", s->sym->name, s->dim, s->has_value ? s->value : NAN, CG_Y, i);
+    }
+    row(w, "Initial Time", "tInitial", "s", m->tInitial, CG_C, -1);
+    row(w, "Final Time", "tFinal", "s", m->has_tFinal ? m->tFinal : NAN, CG_C, -1);
+    row(w, "Integration Step", "tStep", "s", m->has_tFinal || m->has_tStep ? m->tStep : NAN, CG_C, -1);
+    row(w, "Absolute Error", "absError", "noUnits", m->absError, CG_C, -1);
+    row(w, "Relative Error", "relError", "noUnits", m->relError, CG_C, -1);
+}
+
+/* ---- statements ---- */
+
+/* s without the comment's end in it, on one line */
+static void comment_text(const Walk *w, FILE *f, const char *s)
+{
+    const char *close = w->em->com_close + strspn(w->em->com_close, " ");
+    size_t n = strlen(close);
+    for (const char *p = s; *p; p++) {
+        if (n && strncmp(p, close, n) == 0) {
+            fputc(*p, f);
+            fputc(' ', f);              /* C: "* /" */
+        } else if (*p == '\n' || *p == '\r') {
+            fputc(' ', f);
+        } else {
+            fputc(*p, f);
+        }
+    }
+}
+
+void walk_comment_to(const Walk *w, FILE *f, const char *indent, int line, const char *text)
+{
+    fprintf(f, "%s%s%s:%d", indent, w->em->com_open, w->m->source, line);
+    if (text) {
+        fputs("  ", f);
+        comment_text(w, f, text);
+    }
+    fprintf(f, "%s\n", w->em->com_close);
+}
+
+void walk_comment(Walk *w, const char *indent, int line, const char *text)
+{
+    walk_comment_to(w, w->f, indent, line, text);
+}
+
+void walk_decl(Walk *w, const char *id, const char *from, const char *note)
+{
+    const CgEmitter *em = w->em;
+    fprintf(w->f, "%s%s%s = %s%s", em->indent, em->local_kw, id, from, em->end);
+    if (note) {
+        fprintf(w->f, "    %s", em->com_open);
+        comment_text(w, w->f, note);
+        fputs(em->com_close, w->f);
+    }
+    fputc('\n', w->f);
+}
+
+void walk_assign(Walk *w, const char *target, const char *text, int line, const char *note)
+{
+    const CgEmitter *em = w->em;
+    fprintf(w->f, "%s%s = %s%s", em->indent, target, text, em->end);
+    if (line) {
+        fprintf(w->f, "    %s%s:%d  ", em->com_open, w->m->source, line);
+        comment_text(w, w->f, note);
+        fputs(em->com_close, w->f);
+    }
+    fputc('\n', w->f);
+}
+
+const char *walk_local(void *ctx, FILE *f, const char *indent, int k, const char *text)
+{
+    const CgEmitter *em = ((Walk *)ctx)->em;
+    char *id = arena_printf("mg_z%d", k + 1);
+    fprintf(f, "%s%s%s = %s%s\n", indent, em->local_kw, id, text, em->end);
+    return id;
 }
 
 /* ---- the parts of a function ---- */
 
 Cse *walk_plan(Walk *w, Uses *u, int n, Ex **roots)
 {
-    Cse *cs = cse_new(w->em->lang, walk_id, &w->nm, w->em->local, w);
+    Cse *cs = cse_new(w->em->lang, walk_id, &w->nm, walk_local, w);
     for (int i = 0; i < w->m->nname; i++)
         if (uses_has(u, w->m->names[i].sym))
             cse_use(cs, w->m->names[i].def);
@@ -202,18 +320,18 @@ void walk_declare(Walk *w, Uses *u, int with_states)
             const MConst *c = &m->consts[i];
             if ((c->def != NULL) != pass || !uses_has(u, c->sym))
                 continue;
-            w->em->decl(w, walk_id(c->sym, &w->nm), elem(w, CG_C, walk_const_index(w, c->sym)), NULL);
+            walk_decl(w, walk_id(c->sym, &w->nm), elem(w, CG_C, walk_const_index(w, c->sym)), NULL);
         }
     for (int i = 0; i < hoist_count(w->hs); i++) {
         Sym *p = hoist_sym(w->hs, i);
         if (!uses_has(u, p))
             continue;
-        w->em->decl(w, walk_id(p, &w->nm), elem(w, CG_C, walk_const_index(w, p)), ex_to_text(hoist_value(w->hs, i)));
+        walk_decl(w, walk_id(p, &w->nm), elem(w, CG_C, walk_const_index(w, p)), ex_to_text(hoist_value(w->hs, i)));
     }
     if (with_states)
         for (int i = 0; i < m->nstate; i++)
             if (uses_has(u, m->states[i].sym))
-                w->em->decl(w, walk_id(m->states[i].sym, &w->nm), elem(w, CG_Y, i), NULL);
+                walk_decl(w, walk_id(m->states[i].sym, &w->nm), elem(w, CG_Y, i), NULL);
 }
 
 void walk_prologue(Walk *w, Uses *u, int with_states, Cse *cs)
@@ -228,7 +346,7 @@ void walk_prologue(Walk *w, Uses *u, int with_states, Cse *cs)
         w->em->solve_call(w, m->nimp);
         for (int i = 0; i < m->nimp; i++)
             if (uses_has(u, m->imp_x[i]))
-                w->em->decl(w, walk_id(m->imp_x[i], &w->nm), elem(w, CG_X, i), NULL);
+                walk_decl(w, walk_id(m->imp_x[i], &w->nm), elem(w, CG_X, i), NULL);
     }
     for (int i = 0; i < m->nname; i++) {
         const MName *n = &m->names[i];
@@ -236,8 +354,8 @@ void walk_prologue(Walk *w, Uses *u, int with_states, Cse *cs)
             continue;
         const char *id = walk_id(n->sym, &w->nm);
         const char *text = cse_def(cs, w->f, in, n->def, id);
-        w->em->comment(w, in, n->line, n->text);
-        w->em->name(w, id, text);
+        walk_comment(w, in, n->line, n->text);
+        walk_decl(w, id, text, NULL);
     }
 }
 
@@ -272,13 +390,13 @@ int walk_derive(Walk *w)
         const MConst *c = &m->consts[i];
         if (c->def || !(uses_has(&u, c->sym) || uses_has(&pu, c->sym)))
             continue;
-        w->em->decl(w, walk_id(c->sym, &w->nm), elem(w, CG_C, walk_const_index(w, c->sym)), NULL);
+        walk_decl(w, walk_id(c->sym, &w->nm), elem(w, CG_C, walk_const_index(w, c->sym)), NULL);
     }
     for (int i = 0; i < m->nconst; i++) {
         const MConst *c = &m->consts[i];
         if (!c->def)
             continue;
-        w->em->comment(w, w->em->indent, c->line, NULL);
+        walk_comment(w, w->em->indent, c->line, NULL);
         w->em->store(w, walk_id(c->sym, &w->nm), elem(w, CG_C, walk_const_index(w, c->sym)),
                      ex_to_code(c->def, lang, walk_id, &w->nm), NULL, uses_has(&u, c->sym) || uses_has(&pu, c->sym));
     }
@@ -386,11 +504,11 @@ int walk_solve(Walk *w)
             if (symmetric && i % n > i / n)
                 continue;
             const char *text = cse_expr(cs, w->f, em->indent, m->imp_A[i]);
-            em->assign(w, em->elem(CG_A, n, i / n, i % n), text, 0, NULL);
+            walk_assign(w, walk_elem(w, CG_A, i / n, i % n), text, 0, NULL);
         }
         for (int i = 0; i < n; i++) {
             const char *text = cse_expr(cs, w->f, em->indent, m->imp_b[i]);
-            em->assign(w, elem(w, CG_B, i), text, 0, NULL);
+            walk_assign(w, elem(w, CG_B, i), text, 0, NULL);
         }
         cse_free(cs);
     }
@@ -418,10 +536,10 @@ int walk_rhs(Walk *w)
         const MState *s = &m->states[i];
         const char *text = cse_expr(cs, w->f, em->indent, s->rate);
         if (s->rate_line) {
-            em->comment(w, em->indent, s->rate_line, s->rate_text);
-            em->assign(w, elem(w, CG_DY, i), text, 0, NULL);
+            walk_comment(w, em->indent, s->rate_line, s->rate_text);
+            walk_assign(w, elem(w, CG_DY, i), text, 0, NULL);
         } else {
-            em->assign(w, elem(w, CG_DY, i), text, s->decl_line, arena_printf("%s'", s->sym->name));
+            walk_assign(w, elem(w, CG_DY, i), text, s->decl_line, arena_printf("%s'", s->sym->name));
         }
     }
     em->fn_end(w, CG_RHS);
@@ -453,7 +571,7 @@ int walk_output(Walk *w)
         for (int j = 0; j < m->lists[i].ncol; j++, k++) {
             const MColumn *c = &m->lists[i].cols[j];
             const char *text = cse_expr(cs, w->f, em->indent, c->expr);
-            em->assign(w, elem(w, CG_COL, k), text, c->line, c->header);
+            walk_assign(w, elem(w, CG_COL, k), text, c->line, c->header);
         }
     em->fn_end(w, CG_OUTPUT);
     cse_free(cs);

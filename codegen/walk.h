@@ -58,21 +58,17 @@ typedef struct CgEmitter {
     const char *const *reserved;    /* identifiers a symbol may not take (mg_, mgrt_ never) */
     const char *pi;                 /* how the target writes pi */
     const char *indent;             /* of a function body */
-    /* element i (j: the column of A, n: A's order) of an array, with the target's index
-     * base and layout */
-    const char *(*elem)(CgArr a, int n, int i, int j);
+    /* how elements of the arrays are written (walk_elem): array[CG_...] names each,
+     * then open, index (from base), close; flat: the matrix A as one row-major index i*n + j,
+     * else as two, "i, j" */
+    const char *const *array;
+    const char *open, *close;
+    int base, flat;
     void (*fn_begin)(Walk *w, CgFn fn);
     void (*fn_end)(Walk *w, CgFn fn);
-    /* a local read from an array element (from: elem's text), with an optional note */
-    void (*decl)(Walk *w, const char *id, const char *from, const char *note);
-    /* the common subexpression number k (cse.h's callback) */
-    const char *(*local)(void *w, FILE *f, const char *indent, int k, const char *text);
-    /* an assigned name: the local id = text */
-    void (*name)(Walk *w, const char *id, const char *text);
-    /* target (elem's text) = text; line > 0: a trailing comment naming the script line and note */
-    void (*assign)(Walk *w, const char *target, const char *text, int line, const char *note);
-    /* a comment naming the script line, and the statement's text (or NULL) */
-    void (*comment)(Walk *w, const char *indent, int line, const char *text);
+    /* statements: a local is local_kw id = value end, an assignment target = value end;
+     * a comment is com_open text com_close (com_close never occurs inside it) */
+    const char *local_kw, *end, *com_open, *com_close;
     /* before the assigned names: get the n unknowns of A x = b (CG_X) */
     void (*solve_call)(Walk *w, int n);
     /* phase 0: before the entries of A and b are assigned; phase 1: after, the solve of
@@ -105,6 +101,8 @@ void walk_free(Walk *w);
 
 const char *walk_id(Sym *s, void *names);      /* SymCNameFn over a Names */
 int  walk_const_index(Walk *w, Sym *s);        /* 0-based place in c, or -1 */
+/* element i of an array (of A: row i, column j) as the target writes it */
+const char *walk_elem(const Walk *w, CgArr a, int i, int j);
 int  walk_count_derived(const Model *m);
 int  walk_count_cols(const Model *m);
 int  walk_symmetric(const Model *m);           /* A of ODE(eqs, unknowns) is symmetric */
@@ -114,6 +112,16 @@ void uses_add(Uses *u, Sym *s);
 void uses_scan(Uses *u, Ex *e);
 void uses_free(Uses *u);
 
+/* the statements every target writes the same way, from the CgEmitter's syntax */
+void walk_comment_to(const Walk *w, FILE *f, const char *indent, int line, const char *text);
+void walk_comment(Walk *w, const char *indent, int line, const char *text);
+/* a local id = from, with an optional trailing note */
+void walk_decl(Walk *w, const char *id, const char *from, const char *note);
+/* target = text; line > 0: a trailing comment naming the script line and note */
+void walk_assign(Walk *w, const char *target, const char *text, int line, const char *note);
+/* the common subexpression number k (cse.h's CseLocalFn; ctx: the Walk) */
+const char *walk_local(void *ctx, FILE *f, const char *indent, int k, const char *text);
+
 /* the common subexpressions of a function that prints the assigned names it uses
  * (in order) and then the n roots */
 Cse *walk_plan(Walk *w, Uses *u, int n, Ex **roots);
@@ -121,6 +129,17 @@ Cse *walk_plan(Walk *w, Uses *u, int n, Ex **roots);
 void walk_declare(Walk *w, Uses *u, int with_states);
 /* walk_declare, the unknowns of A x = b, then the assigned names, in order */
 void walk_prologue(Walk *w, Uses *u, int with_states, Cse *cs);
+
+/* The quantities a run reads, in the order of the quantity tables of 10.4 and 10.6: the
+ * settable constants (arr CG_C, index k), the initial values (CG_Y, index i), then the
+ * integration parameters (index -1); value NAN when the script gives none. */
+typedef void (*CgQuantityFn)(Walk *w, const char *desc, const char *name, const char *unit, double value,
+                             CgArr arr, int index);
+void walk_quantities(Walk *w, CgQuantityFn row);
+/* a double as a literal of the target (%.17g; its spelling of NaN and infinities) */
+const char *walk_double(const Walk *w, double v);
+/* s on one line: line breaks as blanks */
+const char *walk_one_line(const char *s);
 
 /* the functions; each returns 0 when the model has none (nothing written) */
 int walk_derive(Walk *w);

@@ -298,30 +298,59 @@ static int valid_stem(const char *s)
     return 1;
 }
 
-static const char *program_name(Eval *ev, Stmt *ode, const char *out_name, int *c_only)
+/* NAME.m and NAME.py name a MATLAB function and a Python module: an identifier */
+static int identifier(const char *s)
+{
+    if (!(('a' <= *s && *s <= 'z') || ('A' <= *s && *s <= 'Z')))
+        return 0;
+    for (; *s; s++)
+        if (!(('a' <= *s && *s <= 'z') || ('A' <= *s && *s <= 'Z') || ('0' <= *s && *s <= '9') || *s == '_'))
+            return 0;
+    return 1;
+}
+
+/* The stem of NAME (its extension cut off) and the target the extension asks for (10.3);
+ * NULL after an error at loc. */
+static char *program_stem(const char *name, Loc loc, int *c_only, LangId *target)
+{
+    char *s = arena_strdup(name);
+    size_t n = strlen(s);
+    char *dot = strrchr(s, '.');
+    if (dot && name_eq(dot, ".c")) {
+        *c_only = 1;
+        s[n - 2] = 0;
+    } else if (dot && (name_eq(dot, ".m") || name_eq(dot, ".py"))) {
+        *target = name_eq(dot, ".m") ? LANG_M : LANG_PY;
+        *dot = 0;
+        if (!identifier(s)) {
+            diag_error(loc, "'%s' cannot name a %s; use letters, digits and '_'", s,
+                       *target == LANG_M ? "MATLAB function" : "Python module");
+            return NULL;
+        }
+    } else if (dot && (name_eq(dot, ".f") || name_eq(dot, ".for"))) {
+        *dot = 0;
+        diag_warning(loc, "Fortran output is not supported yet; building the C program '%s' instead", s);
+    }
+    return s;
+}
+
+static const char *program_name(Eval *ev, Stmt *ode, const char *out_name, int *c_only, LangId *target)
 {
     *c_only = 0;
+    *target = LANG_C;
     const char *name = ev->opt->base;
     if (ode->stem) {
         if (!valid_stem(ode->stem)) {
             diag_error(ode->stem_loc, "'%s' is not a valid program name (letters, digits, '_', '-' and '.')", ode->stem);
             return NULL;
         }
-        char *s = arena_strdup(ode->stem);
-        size_t n = strlen(s);
-        const char *dot = strrchr(s, '.');
-        if (dot && name_eq(dot, ".c")) {
-            *c_only = 1;
-            s[n - 2] = 0;
-        } else if (dot && (name_eq(dot, ".m") || name_eq(dot, ".f") || name_eq(dot, ".for"))) {
-            const char *lang = name_eq(dot, ".m") ? "MATLAB" : "Fortran";
-            s[dot - s] = 0;
-            diag_warning(ode->stem_loc, "%s output is not supported yet; building the C program '%s' instead", lang, s);
-        }
-        name = s;
+        name = program_stem(ode->stem, ode->stem_loc, c_only, target);
     }
-    if (out_name)
-        name = out_name;
+    if (out_name && name) {         /* -o NAME.m / NAME.py choose the target too */
+        *c_only = 0;
+        *target = LANG_C;
+        name = program_stem(out_name, ode->loc, c_only, target);
+    }
     return name;
 }
 
@@ -333,7 +362,7 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
     m->absError = 1.0E-8;
     m->relError = 1.0E-8;
     m->tInitial = 0;
-    m->name = program_name(ev, ode, out_name, &m->c_only);
+    m->name = program_name(ev, ode, out_name, &m->c_only, &m->target);
     const char *src = ev->opt->path;
     const char *slash = strrchr(src, '/');
     m->source = slash ? slash + 1 : src;

@@ -197,6 +197,17 @@ static int name_is(const char *s, size_t len, const char *name)
     return name[len] == '\0';
 }
 
+const char *unit_entry(int i, double *factor, int dim[UD_N])
+{
+    if (i < 0 || i >= N_UNITS)
+        return NULL;
+    *factor = units[i].factor;
+    dim[UD_M] = units[i].m;
+    dim[UD_L] = units[i].l;
+    dim[UD_T] = units[i].t;
+    return units[i].name;
+}
+
 static const UnitDef *find(const char *s, size_t len)
 {
     for (int i = 0; i < N_UNITS; i++)

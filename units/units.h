@@ -41,6 +41,10 @@ char *udim_str(UDim d, char *buf, size_t n);
  * Returns 1 and fills *out when found. Returns 0 otherwise. */
 int unit_lookup(const char *name, UnitValue *out);
 
+/* Entry i of the table (0, 1, ...): its name, SI factor and integer exponents of kg, m
+ * and s; NULL past the end (for the unit tables of NAME.py and NAME.m). */
+const char *unit_entry(int i, double *factor, int dim[UD_N]);
+
 /* For an unknown name: the message of 9.3, without file position, e.g.
  *   "ambiguous unit 'lb'; write lbm (mass) or lbf (force)"
  *   "unknown unit 'meterz'; did you mean 'meters'?"

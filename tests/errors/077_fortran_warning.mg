@@ -1,4 +1,4 @@
 Variable x'
 x' = -x
 Input x = 1, tFinal = 1
-ODE() decay.m
+ODE() decay.f

@@ -1,0 +1,231 @@
+/* codegen/emit_m.c - the model as NAME.m (language.md 10.6): a MATLAB function file that
+ * runs unchanged in GNU Octave, integrates with ode45 and writes the tables of 10.4.  As
+ * in MotionGenesis's own .m files: the quantity table at the top, mdlDerivatives and
+ * mdlOutputs with Simulink's (t, VAR, u) signature, and an empty EventDetection.  The
+ * functions come from the walk (walk.h); the driver, the same for every model, is
+ * codegen/rt/driver.m (build/rt_text.h). */
+#include "codegen.h"
+
+#include "rt_text.h"
+#include "walk.h"
+
+#include <math.h>
+#include <string.h>
+
+static const char *const m_reserved[] = {
+    "break", "case", "catch", "classdef", "continue", "else", "elseif", "end", "for", "function", "global",
+    "if", "otherwise", "parfor", "persistent", "return", "spmd", "switch", "try", "while", "do", "until",
+    "unwind_protect", "end_try_catch", "endfor", "endif", "endwhile", "endfunction", "endswitch",
+    "t", "VAR", "u", "dy", "col", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh",
+    "tanh", "exp", "log", "log10", "abs", "sign", "min", "max", "floor", "ceil", "round", "fix", "power",
+    "sqrt", "pi", "Inf", "NaN", "zeros", "tril", "rcond", "isfinite", "any", "error", "value", "isterminal",
+    "direction", "mdlDerivatives", "mdlOutputs", "mdlSolve", "mdlDerive", "mdlInitial", "EventDetection",
+    "i", "j", "e", "eps", "ans", "nargin", "nargout", "varargin", "status", NULL};
+
+static const char *const m_arrays[] = {
+    [CG_C] = "u", [CG_Y] = "VAR", [CG_DY] = "dy", [CG_COL] = "col",
+    [CG_A] = "mg_A", [CG_B] = "mg_b", [CG_X] = "mg_x", [CG_JACM] = "jac",
+};
+
+static void m_string(FILE *f, const char *s)
+{
+    fputc('\'', f);
+    for (; s && *s; s++) {
+        if (*s == '\'')
+            fputc('\'', f);
+        fputc(*s, f);
+    }
+    fputc('\'', f);
+}
+
+static void m_fn_begin(Walk *w, CgFn fn)
+{
+    FILE *f = w->f;
+    const Model *m = w->m;
+    switch (fn) {
+    case CG_RHS:
+        fprintf(f, "function dy = mdlDerivatives(t, VAR, u)\n%% the derivatives of the states VAR at t (SI); u: the constants\n");
+        fprintf(f, "dy = zeros(%d, 1);\n", m->nstate);
+        return;
+    case CG_OUTPUT:
+        fprintf(f, "function col = mdlOutputs(t, VAR, u)\n%% every output column of every list, in SI units\n");
+        fprintf(f, "col = zeros(%d, 1);\n", walk_count_cols(m));
+        return;
+    case CG_SOLVE:
+        fprintf(f, "function mg_x = mdlSolve(t, VAR, u)\n%% %s:%d  %s\n%% the unknowns x of A x = b:", m->source, m->imp_line,
+                walk_one_line(m->imp_text));
+        for (int i = 0; i < m->nimp; i++)
+            fprintf(f, " x(%d) = %s", i + 1, m->imp_x[i]->name);
+        fputc('\n', f);
+        return;
+    case CG_DERIVE:
+        fprintf(f, "function u = mdlDerive(u)\n%% the constants defined by expressions of the others%s\n",
+                hoist_count(w->hs) ? ", and the products and sums of constants (mg_k...)" : "");
+        return;
+    case CG_INITIAL:
+        fprintf(f, "function [u, VAR] = mdlInitial(u, VAR)\n%% Input values given as EvaluateToNumber(...), computed at start\n");
+        fprintf(f, "t = %s;\n", walk_double(w, m->tInitial));
+        return;
+    case CG_JAC:
+        return;
+    }
+}
+
+static void m_fn_end(Walk *w, CgFn fn)
+{
+    (void)fn;
+    fprintf(w->f, "end\n\n");
+}
+
+static void m_solve_call(Walk *w, int n)
+{
+    (void)n;
+    fprintf(w->f, "mg_x = mdlSolve(t, VAR, u);\n");
+}
+
+static void m_solve(Walk *w, int n, int symmetric, int phase)
+{
+    FILE *f = w->f;
+    if (phase == 0) {
+        fprintf(f, "mg_A = zeros(%d, %d);\nmg_b = zeros(%d, 1);\n", n, n, n);
+        return;
+    }
+    if (symmetric && n > 1)
+        fprintf(f, "mg_A = tril(mg_A) + tril(mg_A, -1).';    %% symmetric: its lower triangle was computed\n");
+    fprintf(f, "if ~all(isfinite(mg_A(:))) || rcond(mg_A) < 1e-14\n"
+               "    mg_fail(t, VAR, 'singular coefficient matrix in ODE equations');\nend\nmg_x = mg_A \\ mg_b;\n");
+}
+
+static void m_store(Walk *w, const char *id, const char *target, const char *text, const char *note, int used)
+{
+    (void)used;
+    if (id)
+        fprintf(w->f, "%s = %s;\n%s = %s;\n", id, text, target, id);
+    else
+        fprintf(w->f, "%s = %s;    %% %s\n", target, text, note);
+}
+
+static const CgEmitter m_emitter = {
+    .lang = &ex_langs[LANG_M], .reserved = m_reserved, .pi = "pi", .indent = "",
+    .array = m_arrays, .open = "(", .close = ")", .base = 1, .flat = 0,
+    .local_kw = "", .end = ";", .com_open = "% ", .com_close = "",
+    .fn_begin = m_fn_begin, .fn_end = m_fn_end, .solve_call = m_solve_call, .solve = m_solve, .store = m_store, .solve_split = NULL,
+};
+
+/* the quantity table of the help text */
+static void m_quantity_comment(Walk *w, const char *desc, const char *name, const char *unit, double value,
+                               CgArr arr, int index)
+{
+    (void)arr;
+    (void)index;
+    fprintf(w->f, "%%   %-20s %-12s %-24s %s\n", desc, name, isnan(value) ? "(no value: give it)" : walk_double(w, value),
+            unit ? unit : "UNITS");
+}
+
+/* mg.consts, mg.states: {name, SI unit or '' when unknown, value; ...}; mg.params */
+static int m_kind;
+static void m_quantity(Walk *w, const char *desc, const char *name, const char *unit, double value, CgArr arr,
+                       int index)
+{
+    FILE *f = w->f;
+    if ((m_kind < 0) != (index < 0) || (index >= 0 && (int)arr != m_kind))
+        return;
+    fprintf(f, "    ");
+    m_string(f, name);
+    if (index >= 0) {
+        fprintf(f, ", ");
+        m_string(f, unit ? unit : "");
+    }
+    fprintf(f, ", %s;    %% %s\n", walk_double(w, value), desc);
+}
+
+static void m_table(Walk *w, const char *open, int kind)
+{
+    fprintf(w->f, "%s", open);
+    m_kind = kind;
+    walk_quantities(w, m_quantity);
+    fprintf(w->f, "};\n");
+}
+
+static void m_lists(Walk *w)
+{
+    FILE *f = w->f;
+    const Model *m = w->m;
+    fprintf(f, "%% the output lists NAME.1, NAME.2, ...: {OutputPlot, names, units, SI / printed, columns before}\nmg.lists = {\n");
+    for (int i = 0, k = 0; i < m->nlist; i++) {
+        const MList *l = &m->lists[i];
+        fprintf(f, "    %s, {", l->plot ? "true" : "false");
+        for (int j = 0; j < l->ncol; j++) {
+            fputs(j ? ", " : "", f);
+            m_string(f, l->cols[j].header);
+        }
+        fprintf(f, "}, {");
+        for (int j = 0; j < l->ncol; j++) {
+            fputs(j ? ", " : "", f);
+            m_string(f, l->cols[j].unit);
+        }
+        fprintf(f, "}, [");
+        for (int j = 0; j < l->ncol; j++)
+            fprintf(f, "%s%s", j ? ", " : "", walk_double(w, l->cols[j].factor));
+        fprintf(f, "], %d;\n", k);
+        k += l->ncol;
+    }
+    fprintf(f, "};\n");
+}
+
+void cg_emit_m(FILE *f, const Model *orig, int no_main, int split_nodes)
+{
+    (void)no_main;
+    (void)split_nodes;
+    Walk w;
+    walk_init(&w, f, orig, &m_emitter);
+    const Model *m = w.m;
+    char *upper = arena_strdup(m->name);
+    for (char *p = upper; *p; p++)
+        *p = (char)(*p >= 'a' && *p <= 'z' ? *p - 'a' + 'A' : *p);
+    fprintf(f, "function status = %s(varargin)\n", m->name);
+    fprintf(f, "%%%s  the model of %s as a MATLAB/Octave program, generated by mgc.\n", upper, m->source);
+    fprintf(f, "%%   Do not edit: change %s and run mgc again.\n%%\n", m->source);
+    fprintf(f, "%%   %s                integrates with ode45 and writes %s.1, %s.2, ... (language.md 10.4)\n", m->name,
+            m->name, m->name);
+    fprintf(f, "%%   %s('NAME', VALUE, ...)  replaces constants, initial values and integration parameters,\n", m->name);
+    fprintf(f, "%%                  in SI units (a state keeps its marks: 'x''' is x'); 'maxRows', N is the\n");
+    fprintf(f, "%%                  run limit, 'quiet', true prints nothing, 'plot', false draws no plots\n");
+    fprintf(f, "%%   status = %s(...)  0; 1 after a failure of the run; 2 after an error in the arguments\n", m->name);
+    fprintf(f, "%%   GNU Octave: octave --no-gui --eval %s\n%%\n", m->name);
+    fprintf(f, "%%   %-20s %-12s %-24s %s\n", "Description", "Quantity", "Value", "Units");
+    walk_quantities(&w, m_quantity_comment);
+    fprintf(f, "%%\n%%   State vector VAR (SI units):");
+    for (int i = 0; i < m->nstate; i++)
+        fprintf(f, "%s VAR(%d) = %s", i ? "," : "", i + 1, m->states[i].sym->name);
+    fprintf(f, "\nmg.name = ");
+    m_string(f, m->name);
+    fprintf(f, ";\nmg.source = ");
+    m_string(f, m->source);
+    fprintf(f, ";\n%% the constants u(1 ..), then the %d derived ones; the initial values of VAR\n",
+            walk_count_derived(m) + hoist_count(w.hs));
+    m_table(&w, "mg.consts = {\n", CG_C);
+    fprintf(f, "mg.nderived = %d;\n", walk_count_derived(m) + hoist_count(w.hs));
+    m_table(&w, "mg.states = {\n", CG_Y);
+    m_table(&w, "mg.params = {\n", -1);
+    m_lists(&w);
+    int initial = 0;
+    for (int i = 0; i < m->nconst; i++)
+        initial |= m->consts[i].init != NULL;
+    for (int i = 0; i < m->nstate; i++)
+        initial |= m->states[i].init != NULL;
+    fprintf(f, "mg.derive = %s;\nmg.initial = %s;\n", walk_count_derived(m) + hoist_count(w.hs) ? "true" : "false",
+            initial ? "true" : "false");
+    fprintf(f, "status = mg_run(mg, varargin{:});\nif nargout == 0\n    clear status;\nend\nend\n\n");
+    fprintf(f, "function [value, isterminal, direction] = EventDetection(t, VAR, u)\n"
+               "%% Edit to stop the run when value crosses zero: value = t - 5.67 (or a height), isterminal = 1\n"
+               "%% (stop there), direction = 0 (either way), 1 (rising) or -1 (falling).  Empty: no events.\n"
+               "value = [];\nisterminal = [];\ndirection = [];\nend\n\n");
+    walk_derive(&w);
+    walk_initial(&w);
+    walk_solve(&w);
+    walk_rhs(&w);
+    walk_output(&w);
+    fputs(rt_driver_m, f);
+    walk_free(&w);
+}

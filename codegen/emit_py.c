@@ -1,0 +1,253 @@
+/* codegen/emit_py.c - the model as NAME.py (language.md 10.6): a Python 3 program with
+ * NumPy and SciPy that integrates with solve_ivp's DOP853 and writes the tables of 10.4,
+ * and a module whose rhs(t, y, c), output(t, y, c) and default vectors c0, y0 another
+ * program can use.  The functions come from the walk (walk.h); the driver, the same for
+ * every model, is codegen/rt/driver.py (build/rt_text.h). */
+#include "codegen.h"
+
+#include "rt_text.h"
+#include "units.h"
+#include "walk.h"
+
+#include <math.h>
+#include <string.h>
+
+static const char *const py_reserved[] = {
+    "False", "None", "True", "and", "as", "assert", "async", "await", "break", "class", "continue",
+    "def", "del", "elif", "else", "except", "finally", "for", "from", "global", "if", "import", "in",
+    "is", "lambda", "nonlocal", "not", "or", "pass", "raise", "return", "try", "while", "with", "yield",
+    "t", "y", "c", "dy", "col", "math", "os", "sys", "np", "sin", "cos", "tan", "asin", "acos", "atan",
+    "atan2", "sinh", "cosh", "tanh", "exp", "log", "log10", "fabs", "floor", "ceil", "trunc", "sqrt",
+    "pow", "pi", "inf", "nan", "min", "max", "abs", "round", "float", "int", "len", "range", "print",
+    "open", "list", "dict", "str", "sum", "rhs", "output", "derive", "initial", "main", "c0", "y0",
+    "NAME", "SOURCE", "CONSTS", "STATES", "PARAMS", "LISTS", "NDERIVED", "MgRun", "MgFail", NULL};
+
+static const char *const py_arrays[] = {
+    [CG_C] = "c", [CG_Y] = "y", [CG_DY] = "dy", [CG_COL] = "col",
+    [CG_A] = "mg_A", [CG_B] = "mg_b", [CG_X] = "mg_x", [CG_JACM] = "jac",
+};
+
+static void py_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; s && *s; s++) {
+        if (*s == '"' || *s == '\\')
+            fputc('\\', f);
+        fputc(*s, f);
+    }
+    fputc('"', f);
+}
+
+static void py_fn_begin(Walk *w, CgFn fn)
+{
+    FILE *f = w->f;
+    const Model *m = w->m;
+    switch (fn) {
+    case CG_RHS:
+        fprintf(f, "def rhs(t, y, c):\n    \"\"\"dy/dt = f(t, y): the derivatives of the states (SI)\"\"\"\n");
+        fprintf(f, "    dy = [0.0] * %d\n", m->nstate);
+        return;
+    case CG_OUTPUT:
+        fprintf(f, "def output(t, y, c):\n    \"\"\"every output column of every list, in SI units\"\"\"\n");
+        fprintf(f, "    col = [0.0] * %d\n", walk_count_cols(m));
+        return;
+    case CG_SOLVE:
+        fprintf(f, "# %s:%d  %s\n", m->source, m->imp_line, walk_one_line(m->imp_text));
+        fprintf(f, "def model_solve(t, y, c):\n    \"\"\"the unknowns x of A x = b:");
+        for (int i = 0; i < m->nimp; i++)
+            fprintf(f, " x[%d] = %s", i, m->imp_x[i]->name);
+        fprintf(f, "\"\"\"\n");
+        return;
+    case CG_DERIVE:
+        fprintf(f, "def derive(c):\n    \"\"\"the constants defined by expressions of the others%s, into c\"\"\"\n",
+                hoist_count(w->hs) ? ", and the products and sums of constants (mg_k...)" : "");
+        return;
+    case CG_INITIAL:
+        fprintf(f, "def initial(c, y):\n    \"\"\"Input values given as EvaluateToNumber(...), computed at start\"\"\"\n");
+        fprintf(f, "    t = %s\n", walk_double(w, m->tInitial));
+        return;
+    case CG_JAC:
+        return;
+    }
+}
+
+static void py_fn_end(Walk *w, CgFn fn)
+{
+    static const char *const ret[] = {
+        [CG_RHS] = "dy", [CG_OUTPUT] = "col", [CG_SOLVE] = "mg_x", [CG_JAC] = "jac", [CG_DERIVE] = "c", [CG_INITIAL] = "c, y"};
+    fprintf(w->f, "    return %s\n\n\n", ret[fn]);
+}
+
+static void py_solve_call(Walk *w, int n)
+{
+    (void)n;
+    fprintf(w->f, "    mg_x = model_solve(t, y, c)\n");
+}
+
+static void py_solve(Walk *w, int n, int symmetric, int phase)
+{
+    FILE *f = w->f;
+    if (phase == 0) {
+        fprintf(f, "    mg_A = np.zeros((%d, %d))\n    mg_b = np.zeros(%d)\n", n, n, n);
+        return;
+    }
+    if (symmetric && n > 1)
+        fprintf(f, "    mg_A = np.tril(mg_A) + np.tril(mg_A, -1).T    # symmetric: its lower triangle was computed\n");
+    fprintf(f, "    try:\n        mg_x = np.linalg.solve(mg_A, mg_b)\n    except np.linalg.LinAlgError:\n"
+               "        mg_x = None\n"
+               "    if mg_x is None or not np.all(np.isfinite(mg_x)):\n"
+               "        raise MgFail(\"singular coefficient matrix in ODE equations\")\n");
+}
+
+static void py_store(Walk *w, const char *id, const char *target, const char *text, const char *note, int used)
+{
+    (void)used;
+    if (id)
+        fprintf(w->f, "    %s = %s = %s\n", id, target, text);
+    else
+        fprintf(w->f, "    %s = %s    # %s\n", target, text, note);
+}
+
+static const CgEmitter py_emitter = {
+    .lang = &ex_langs[LANG_PY], .reserved = py_reserved, .pi = "pi", .indent = "    ",
+    .array = py_arrays, .open = "[", .close = "]", .base = 0, .flat = 0,
+    .local_kw = "", .end = "", .com_open = "# ", .com_close = "",
+    .fn_begin = py_fn_begin, .fn_end = py_fn_end, .solve_call = py_solve_call, .solve = py_solve, .store = py_store, .solve_split = NULL,
+};
+
+/* the quantity table: a comment line each, then the data the driver reads */
+static void py_quantity_comment(Walk *w, const char *desc, const char *name, const char *unit, double value,
+                                CgArr arr, int index)
+{
+    (void)arr;
+    (void)index;
+    fprintf(w->f, "#   %-20s %-12s %-24s %s\n", desc, name, isnan(value) ? "(no value: --set it)" : walk_double(w, value),
+            unit ? unit : "UNITS");
+}
+
+static void py_quantity(Walk *w, const char *desc, const char *name, const char *unit, double value, CgArr arr,
+                        int index)
+{
+    FILE *f = w->f;
+    if (index < 0) {
+        fprintf(f, "    \"%s\": %s,    # %s (%s)\n", name, walk_double(w, value), desc, unit);
+        return;
+    }
+    fprintf(f, "    (");
+    py_string(f, name);
+    fprintf(f, ", ");
+    if (unit)
+        py_string(f, unit);
+    else
+        fputs("None", f);
+    fprintf(f, ", %s),\n", walk_double(w, value));
+    (void)arr;
+}
+
+/* the quantities of one kind (arr), or the parameters (arr < 0) */
+typedef struct PyPick { CgQuantityFn row; int arr; } PyPick;
+static PyPick pick;
+static void py_pick(Walk *w, const char *desc, const char *name, const char *unit, double value, CgArr arr, int index)
+{
+    if ((pick.arr < 0) == (index < 0) && (index < 0 || (int)arr == pick.arr))
+        pick.row(w, desc, name, unit, value, arr, index);
+}
+
+static void quantities(Walk *w, const char *open, int arr, const char *close)
+{
+    fputs(open, w->f);
+    pick = (PyPick){py_quantity, arr};
+    walk_quantities(w, py_pick);
+    fputs(close, w->f);
+}
+
+static void py_lists(Walk *w)
+{
+    FILE *f = w->f;
+    const Model *m = w->m;
+    fprintf(f, "# the output lists, NAME.1, NAME.2, ...: (OutputPlot, column names, units, SI / printed, first column)\nLISTS = [\n");
+    for (int i = 0, k = 0; i < m->nlist; i++) {
+        const MList *l = &m->lists[i];
+        fprintf(f, "    (%s, [", l->plot ? "True" : "False");
+        for (int j = 0; j < l->ncol; j++) {
+            fputs(j ? ", " : "", f);
+            py_string(f, l->cols[j].header);
+        }
+        fprintf(f, "], [");
+        for (int j = 0; j < l->ncol; j++) {
+            fputs(j ? ", " : "", f);
+            py_string(f, l->cols[j].unit);
+        }
+        fprintf(f, "], [");
+        for (int j = 0; j < l->ncol; j++)
+            fprintf(f, "%s%s", j ? ", " : "", walk_double(w, l->cols[j].factor));
+        fprintf(f, "], %d),\n", k);
+        k += l->ncol;
+    }
+    fprintf(f, "]\n\n");
+}
+
+static void py_units(Walk *w)
+{
+    FILE *f = w->f;
+    double factor;
+    int d[UD_N];
+    const char *name;
+    fprintf(f, "# the units --set accepts (language.md 9.3): name -> (SI factor, exponents of kg, m, s)\nMG_UNITS = {\n");
+    int i = 0;
+    for (; (name = unit_entry(i, &factor, d)); i++) {
+        char *low = arena_strdup(name);
+        for (char *p = low; *p; p++)
+            *p = (char)(*p >= 'A' && *p <= 'Z' ? *p - 'A' + 'a' : *p);
+        fprintf(f, "%s\"%s\": (%s, %d, %d, %d),%s", i % 3 ? " " : "    ", low, walk_double(w, factor), d[UD_M], d[UD_L],
+                d[UD_T], i % 3 == 2 ? "\n" : "");
+    }
+    fprintf(f, "%s}\n\n", i % 3 ? "\n" : "");
+}
+
+void cg_emit_py(FILE *f, const Model *orig, int no_main, int split_nodes)
+{
+    (void)no_main;
+    (void)split_nodes;
+    Walk w;
+    walk_init(&w, f, orig, &py_emitter);
+    const Model *m = w.m;
+    fprintf(f, "#!/usr/bin/env python3\n");
+    fprintf(f, "\"\"\"%s.py - generated by mgc from %s; do not edit: change %s and run mgc again.\n\n", m->name, m->source,
+            m->source);
+    fprintf(f, "Run it:     python3 %s.py [--set NAME=VALUE [unit]] [-q] [--out DIR] [--no-plot] [--max-rows N]\n", m->name);
+    fprintf(f, "            writes %s.1, %s.2, ... (the tables of language.md 10.4); needs NumPy and SciPy,\n", m->name, m->name);
+    fprintf(f, "            and matplotlib for the plots of OutputPlot lists.\n");
+    fprintf(f, "Import it:  from %s import rhs, output, c0, y0    # dy = rhs(t, y, c0), all SI\n\n", m->name);
+    fprintf(f, "State vector (y[i], SI units):\n");
+    for (int i = 0; i < m->nstate; i++)
+        fprintf(f, "    y[%d] = %s\n", i, m->states[i].sym->name);
+    fprintf(f, "\"\"\"\nimport math\nimport os\nimport sys\n\nimport numpy as np\n");
+    fprintf(f, "from math import (sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, log10, fabs,\n"
+               "                  floor, ceil, trunc, sqrt, pow, pi, inf, nan)\n\n");
+    fprintf(f, "NAME = ");
+    py_string(f, m->name);
+    fprintf(f, "\nSOURCE = ");
+    py_string(f, m->source);
+    fprintf(f, "\n\n# The quantities of %s, SI values (--set replaces them):\n", m->source);
+    fprintf(f, "#   %-20s %-12s %-24s %s\n", "Description", "Quantity", "Value", "Units");
+    walk_quantities(&w, py_quantity_comment);
+    fprintf(f, "\n# the constants (c[0 .. %d]; then the derived ones), as (name, SI unit or None when unknown, value)\n",
+            orig->nconst - walk_count_derived(orig) - 1);
+    quantities(&w, "CONSTS = [\n", CG_C, "]\n");
+    fprintf(f, "NDERIVED = %d    # c[len(CONSTS) ..]: computed by derive(c)\n", walk_count_derived(m) + hoist_count(w.hs));
+    fprintf(f, "# the initial values of the states (y[0 .. %d])\n", m->nstate - 1);
+    quantities(&w, "STATES = [\n", CG_Y, "]\n");
+    quantities(&w, "PARAMS = {\n", -1, "}\n\n");
+    py_lists(&w);
+    py_units(&w);
+    if (!walk_derive(&w))
+        fprintf(f, "derive = None\n\n\n");
+    if (!walk_initial(&w))
+        fprintf(f, "initial = None\n\n\n");
+    walk_solve(&w);
+    walk_rhs(&w);
+    walk_output(&w);
+    fputs(rt_driver_py, f);
+    walk_free(&w);
+}

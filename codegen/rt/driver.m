@@ -1,0 +1,300 @@
+% ---- the driver: the same for every model (mgc's codegen/rt/driver.m) ----
+
+function status = mg_run(mg, varargin)
+% one run: name-value overrides (SI), checks, ode45 between the print times, the tables
+u = [mg_column(mg.consts, 3); NaN(mg.nderived, 1)];
+VAR = mg_column(mg.states, 3);
+p = cell2struct(mg.params(:, 2), mg.params(:, 1), 1);
+maxRows = 1e7;
+quiet = false;
+doplot = true;
+status = 2;
+if mod(numel(varargin), 2) ~= 0
+    mg_error(mg, 'arguments come in pairs: NAME, VALUE (in SI units)');
+    return;
+end
+for k = 1:2:numel(varargin)
+    name = varargin{k};
+    value = varargin{k + 1};
+    if ~ischar(name)
+        mg_error(mg, sprintf('argument %d must be a name', k));
+        return;
+    end
+    if ~(isnumeric(value) || islogical(value)) || ~isscalar(value) || ~isreal(value) || ~isfinite(value)
+        mg_error(mg, sprintf('''%s'' needs a finite number (SI units)', name));
+        return;
+    end
+    ic = find(strcmpi(name, mg.consts(:, 1)), 1);
+    is = find(strcmpi(name, mg.states(:, 1)), 1);
+    ip = find(strcmpi(strrep(lower(name), 'integstp', 'tstep'), mg.params(:, 1)), 1);
+    if ~isempty(ic)
+        u(ic) = value;
+    elseif ~isempty(is)
+        VAR(is) = value;
+    elseif ~isempty(ip)
+        p.(mg.params{ip, 1}) = double(value);
+    elseif strcmpi(name, 'maxRows') && value >= 1 && value == round(value)
+        maxRows = value;
+    elseif strcmpi(name, 'quiet')
+        quiet = logical(value);
+    elseif strcmpi(name, 'plot')
+        doplot = logical(value);
+    else
+        mg_error(mg, sprintf('''%s'' is not a constant, a state or an integration parameter of %s', name, mg.name));
+        return;
+    end
+end
+% the values still missing (language.md 10.5)
+names = [mg.consts(:, 1); mg.states(:, 1); {'tFinal'}];
+dims = [mg.consts(:, 2); mg.states(:, 2); {'s'}];
+gone = find(isnan([u(1:size(mg.consts, 1)); VAR; p.tFinal]));
+if ~isempty(gone)
+    text = '';
+    for k = gone(:)'
+        dim = dims{k};
+        if isempty(dim)
+            dim = 'unknown unit';
+        end
+        text = [text, sprintf('%s%s (%s)', repmat(', ', 1, ~isempty(text)), names{k}, dim)];
+    end
+    mg_error(mg, sprintf('no value for %s; give each as a name-value argument in SI units (''NAME'', VALUE)', text));
+    return;
+end
+if ~(p.tFinal > p.tInitial)
+    mg_error(mg, sprintf('tFinal (%g s) must be greater than tInitial (%g s)', p.tFinal, p.tInitial));
+    return;
+end
+if isnan(p.tStep)
+    p.tStep = (p.tFinal - p.tInitial) / 100;
+end
+if ~(p.tStep > 0)
+    mg_error(mg, sprintf('tStep (%g s) must be greater than 0', p.tStep));
+    return;
+end
+if ~(p.absError > 0)
+    mg_error(mg, sprintf('absError (%g) must be greater than 0', p.absError));
+    return;
+end
+if ~(p.relError >= 0)
+    mg_error(mg, sprintf('relError (%g) must not be negative', p.relError));
+    return;
+end
+rows = ceil((p.tFinal - p.tInitial) / p.tStep - 1e-7) + 1;
+if rows > maxRows
+    mg_error(mg, sprintf('tFinal and tStep give %E rows; the limit is %d (raise it with ''maxRows'', N)', rows, maxRows));
+    return;
+end
+% the print times of 10.4
+times = p.tInitial + (0:rows - 1)' * p.tStep;
+times = times(times < p.tFinal - 1e-7 * p.tStep);
+times(end + 1) = p.tFinal;
+status = 1;
+try
+    if mg.derive
+        u = mdlDerive(u);
+    end
+    if mg.initial
+        [u, VAR] = mdlInitial(u, VAR);
+        if mg.derive
+            u = mdlDerive(u);
+        end
+    end
+catch err
+    mg_report(mg, err, p.tInitial, VAR);
+    return;
+end
+% the tables
+fids = zeros(1, size(mg.lists, 1));
+for k = 1:numel(fids)
+    file = sprintf('%s.%d', mg.name, k);
+    fids(k) = fopen(file, 'w');
+    if fids(k) < 0
+        mg_error(mg, sprintf('cannot create ''%s''', file));
+        fclose_all(fids(1:k - 1));
+        status = 2;
+        return;
+    end
+    [line3, line4] = mg_header(mg.lists{k, 2}, mg.lists{k, 3});
+    fprintf(fids(k), '%% FILE: %s\n%%\n%s\n%s\n\n', file, line3, line4);
+    if k == 1 && ~quiet
+        fprintf('%s\n%s\n\n', line3, line4);
+    end
+end
+plotted = cell(1, numel(fids));
+[value, isterminal, direction] = EventDetection(p.tInitial, VAR, u);
+opts = odeset('RelTol', p.relError, 'AbsTol', p.absError, 'MaxStep', p.tStep);
+if ~isempty(value)
+    opts = odeset(opts, 'Events', @(t, y) EventDetection(t, y, u));
+end
+f = @(t, y) mdlDerivatives(t, y, u);
+done = 0;                               % rows written
+chunk = 50;                             % print intervals per call of ode45
+status = 0;
+try
+    mdlDerivatives(times(1), VAR, u);  % the derivatives at tInitial, for the first row
+    plotted = mg_rows(mg, fids, quiet, plotted, times(1), VAR', u);
+    done = 1;
+    while done < numel(times) && status == 0
+        span = times(done:min(done + chunk, numel(times)));
+        if isempty(VAR)
+            T = span;
+            Y = zeros(numel(span), 0);
+            TE = [];
+        elseif isempty(value)
+            [T, Y] = ode45(f, span, VAR, opts);
+            TE = [];
+        else
+            [T, Y, TE] = ode45(f, span, VAR, opts);
+        end
+        if numel(span) == 2 && numel(T) > 2  % two times: ode45 returns its steps
+            keep = T == span(end);
+            T = T(keep);
+            Y = Y(keep, :);
+        else
+            T = T(2:end);
+            Y = Y(2:end, :);
+        end
+        bad = find(any(~isfinite(Y), 2) | any(imag(Y) ~= 0, 2), 1);
+        if ~isempty(bad)
+            T = T(1:bad - 1);
+            Y = Y(1:bad - 1, :);
+        end
+        if ~isempty(T)
+            plotted = mg_rows(mg, fids, quiet, plotted, T, Y, u);
+            VAR = Y(end, :)';
+            done = done + numel(T);
+        end
+        if ~isempty(TE)
+            fprintf(2, '%s: note: EventDetection stopped the run at t = %E\n', mg.name, TE(end));
+            break;
+        elseif ~isempty(bad)
+            mg_report(mg, struct('identifier', '', 'message', 'the state is not finite (NaN, Inf or complex)'), ...
+                      span(min(numel(T) + 2, end)), VAR);
+            status = 1;
+        elseif numel(T) < numel(span) - 1
+            mg_report(mg, struct('identifier', '', 'message', 'the integrator could not meet the tolerances'), ...
+                      span(numel(T) + 1), VAR);
+            status = 1;
+        end
+    end
+catch err
+    mg_report(mg, err, times(min(done + 1, end)), VAR);
+    status = 1;
+end
+fclose_all(fids);
+if status == 0 && doplot
+    mg_plots(mg, plotted);
+end
+end
+
+function fclose_all(fids)
+for k = 1:numel(fids)
+    fclose(fids(k));
+end
+end
+
+function v = mg_column(cells, k)
+v = zeros(size(cells, 1), 1);
+for i = 1:size(cells, 1)
+    v(i) = cells{i, k};
+end
+end
+
+function plotted = mg_rows(mg, fids, quiet, plotted, T, Y, u)
+% the rows of every table at the times T (states Y, one row each)
+for i = 1:numel(T)
+    col = mdlOutputs(T(i), Y(i, :)', u);
+    for k = 1:numel(fids)
+        first = mg.lists{k, 5};
+        factors = mg.lists{k, 4};
+        vals = col(first + 1:first + numel(factors)) ./ factors(:);
+        line = [sprintf(' %- 14.6E', vals), sprintf('\n')];
+        fprintf(fids(k), '%s', line);
+        if k == 1 && ~quiet
+            fprintf('%s', line);
+        end
+        if mg.lists{k, 1}
+            plotted{k}(end + 1, :) = vals';
+        end
+    end
+end
+end
+
+function [line3, line4] = mg_header(names, units)
+% lines 3 and 4 of a table (language.md 10.4)
+a = '%';
+b = '%';
+start = 1;
+for k = 1:numel(names)
+    [a, ea] = mg_place(a, start, names{k});
+    [b, eb] = mg_place(b, start, ['(', units{k}, ')']);
+    start = max(1 + 15 * k, max(ea, eb) + 2);
+end
+line3 = deblank(a);
+line4 = deblank(b);
+end
+
+function [line, last] = mg_place(line, at, text)
+% text centred in its 15-character field starting at character at (0: the '%')
+n = numel(text);
+pos = at + floor((15 - n) / 2) * (n <= 15);
+if numel(line) < pos + n
+    line(end + 1:pos + n) = ' ';
+end
+line(pos + 1:pos + n) = text;
+last = pos + n - 1;
+end
+
+function mg_error(mg, text)
+fprintf(2, '%s: error: %s\n', mg.name, text);
+end
+
+function mg_fail(t, VAR, reason)
+% a failure of the model at t (a singular matrix): reported with the state by mg_report
+error('mgc:fail', '%s', reason);
+end
+
+function mg_report(mg, err, t, VAR)
+reason = err.message;
+if ~strcmp(err.identifier, 'mgc:fail') && ~isempty(err.identifier)
+    reason = sprintf('%s (%s)', reason, err.identifier);
+end
+fprintf(2, '%s: error at t = %E: %s\n', mg.name, t, reason);
+text = '';
+for i = 1:numel(VAR)
+    text = [text, sprintf('%s %s = %E', repmat(',', 1, i > 1), mg.states{i, 1}, real(VAR(i)))];
+end
+fprintf(2, '%s: state:%s\n', mg.name, text);
+end
+
+function mg_plots(mg, plotted)
+lists = find([mg.lists{:, 1}]);
+if isempty(lists)
+    return;
+end
+if exist('OCTAVE_VERSION', 'builtin')
+    shown = ~isempty(getenv('DISPLAY')) || ispc() || ismac();
+else
+    shown = usejava('awt');
+end
+if ~shown
+    fprintf(2, '%s: note: no display; the OutputPlot lists are not drawn (their data: %s)\n', mg.name, ...
+            strjoin(arrayfun(@(k) sprintf('%s.%d', mg.name, k), lists, 'UniformOutput', false), ', '));
+    return;
+end
+for k = lists
+    names = mg.lists{k, 2};
+    units = mg.lists{k, 3};
+    data = plotted{k};
+    figure('Name', sprintf('%s.%d', mg.name, k));
+    plot(data(:, 1), data(:, 2:end));
+    xlabel(sprintf('%s (%s)', names{1}, units{1}));
+    labels = cellfun(@(n, u) sprintf('%s (%s)', n, u), names(2:end), units(2:end), 'UniformOutput', false);
+    if numel(labels) == 1
+        ylabel(labels{1});
+    else
+        legend(labels);
+    end
+    grid on;
+end
+end

@@ -1,0 +1,479 @@
+# ---- the driver: the same for every model (mgc's codegen/rt/driver.py) ----
+
+class MgFail(Exception):
+    """A run-time failure of the model (a singular matrix, a domain error)."""
+
+
+def mg_sign(x):
+    return 1.0 if x > 0 else -1.0 if x < 0 else 0.0
+
+
+def mg_round(x):
+    return math.copysign(math.floor(abs(x) + 0.5), x)
+
+
+def mg_unit_parse(text):
+    """A unit expression of language.md 9.2 -> (factor to SI, {M, L, T: Fraction})."""
+    from fractions import Fraction
+    s = text.replace(" ", "").replace("\t", "")
+    pos = [0]
+
+    def bad():
+        raise ValueError("malformed unit '%s'" % text)
+
+    def peek():
+        return s[pos[0]] if pos[0] < len(s) else ""
+
+    def number():
+        k = pos[0]
+        while pos[0] < len(s) and (s[pos[0]].isdigit() or s[pos[0]] == "."):
+            pos[0] += 1
+        if k == pos[0]:
+            bad()
+        return float(s[k:pos[0]])
+
+    def exponent():
+        if peek() == "(":
+            pos[0] += 1
+            sign = 1
+            if peek() in "+-":
+                sign = -1 if peek() == "-" else 1
+                pos[0] += 1
+            p = Fraction(number()).limit_denominator(1000)
+            if peek() == "/":
+                pos[0] += 1
+                p /= Fraction(number()).limit_denominator(1000)
+            if peek() != ")":
+                bad()
+            pos[0] += 1
+            return sign * p
+        sign = 1
+        if peek() in "+-":
+            sign = -1 if peek() == "-" else 1
+            pos[0] += 1
+        return sign * Fraction(number()).limit_denominator(1000)
+
+    def primary():
+        if peek() == "(":
+            pos[0] += 1
+            v = product()
+            if peek() != ")":
+                bad()
+            pos[0] += 1
+        elif peek().isdigit():
+            v = (number(), {})
+        else:
+            k = pos[0]
+            while pos[0] < len(s) and (s[pos[0]].isalnum() or s[pos[0]] == "_"):
+                pos[0] += 1
+            name = s[k:pos[0]]
+            if not name:
+                bad()
+            u = MG_UNITS.get(name.lower())
+            if u is None:
+                raise ValueError("unknown unit '%s'" % name)
+            v = (u[0], {"M": Fraction(u[1]), "L": Fraction(u[2]), "T": Fraction(u[3])})
+        if peek() == "^":
+            pos[0] += 1
+            p = exponent()
+            v = (v[0] ** float(p), {k: e * p for k, e in v[1].items()})
+        return v
+
+    def product():
+        f, d = primary()
+        while peek() in ("*", "/") and peek():
+            op = peek()
+            pos[0] += 1
+            g, e = primary()
+            sg = 1 if op == "*" else -1
+            f = f * g if sg > 0 else f / g
+            for k, x in e.items():
+                d[k] = d.get(k, 0) + sg * x
+        return f, d
+
+    if not s:
+        bad()
+    v = product()
+    if pos[0] != len(s):
+        bad()
+    return v[0], {k: x for k, x in v[1].items() if x != 0}
+
+
+class MgRun:
+    """One run: the values after --set, the options, the open tables."""
+
+    def __init__(self):
+        self.name = NAME
+        self.c = [v for (_, _, v) in CONSTS] + [nan] * NDERIVED
+        self.y = [v for (_, _, v) in STATES]
+        self.p = dict(PARAMS)
+        self.quiet = False
+        self.no_plot = False
+        self.out = None
+        self.max_rows = 10000000
+
+    def error(self, msg, status=2):
+        sys.stdout.flush()
+        sys.stderr.write("%s: error: %s\n" % (self.name, msg))
+        return status
+
+    def targets(self):
+        for i, (n, d, _) in enumerate(CONSTS):
+            yield n, d, False, ("c", i)
+        for i, (n, d, _) in enumerate(STATES):
+            yield n, d, False, ("y", i)
+        for n, k in (("tInitial", "tInitial"), ("tFinal", "tFinal"), ("tStep", "tStep"),
+                     ("integStp", "tStep"), ("absError", "absError"), ("relError", "relError")):
+            yield n, "s" if k.startswith("t") else "noUnits", k.endswith("Error"), ("p", k)
+
+    def set(self, text, nxt):
+        """--set TEXT [NEXT]: returns (status, used NEXT)."""
+        if "=" not in text or not text.split("=", 1)[0].strip():
+            return self.error("--set expects NAME=VALUE [unit], not '%s'" % text), False
+        name, value = (x.strip() for x in text.split("=", 1))
+        for tname, dim, unitless, slot in self.targets():
+            if tname.lower() == name.lower():
+                break
+        else:
+            return self.error("--set: '%s' is not a constant, a state or an integration parameter of %s"
+                              % (name, self.name)), False
+        parts = value.split(None, 1)
+        number = parts[0] if parts else ""
+        unit = parts[1].strip() if len(parts) > 1 else ""
+        try:
+            v = float(number)
+            if not math.isfinite(v) or number.lower().lstrip("+-") in ("inf", "infinity", "nan"):
+                raise ValueError
+        except ValueError:
+            return self.error("--set %s: '%s' is not a number" % (tname, number)), False
+        used = False
+        if not unit and nxt is not None and not nxt.startswith("-"):
+            try:
+                mg_unit_parse(nxt)
+                unit, used = nxt, True
+            except ValueError:
+                pass
+        if unit:
+            shown = unit.replace(" ", "")
+            try:
+                f, d = mg_unit_parse(unit)
+            except ValueError as e:
+                return self.error("--set %s: %s" % (tname, e)), False
+            if unitless:
+                return self.error("--set %s: %s takes no unit, not '%s'" % (tname, tname, shown)), False
+            if dim is not None and mg_unit_parse(dim)[1] != d:
+                return self.error("--set %s: unit '%s' does not match the dimension of '%s' (%s)"
+                                  % (tname, shown, tname, dim)), False
+            v *= f
+        kind, k = slot
+        if kind == "c":
+            self.c[k] = v
+        elif kind == "y":
+            self.y[k] = v
+        else:
+            self.p[k] = v
+        return 0, used
+
+    def options(self, argv):
+        i = 0
+        while i < len(argv):
+            a = argv[i]
+            val = None
+            key = a.split("=", 1)[0] if a.startswith("--") else a
+            if key in ("--out", "--set", "--max-rows"):
+                if "=" in a:
+                    val = a.split("=", 1)[1]
+                elif i + 1 < len(argv):
+                    i += 1
+                    val = argv[i]
+                else:
+                    what = {"--out": "a directory", "--set": "NAME=VALUE [unit]", "--max-rows": "a number"}[key]
+                    return self.error("%s needs %s" % (key, what))
+            if a in ("-q", "--quiet"):
+                self.quiet = True
+            elif a == "--no-plot":
+                self.no_plot = True
+            elif a in ("-h", "--help"):
+                self.help()
+                sys.exit(0)
+            elif key == "--out":
+                if not val:
+                    return self.error("--out needs a directory")
+                self.out = val
+            elif key == "--max-rows":
+                if not val.isdigit() or int(val) < 1:
+                    return self.error("--max-rows takes a whole number of rows (1 or more), not '%s'" % val)
+                self.max_rows = int(val)
+            elif key == "--set":
+                rc, used = self.set(val, argv[i + 1] if i + 1 < len(argv) else None)
+                if rc:
+                    return rc
+                i += used
+            elif a.startswith("-"):
+                return self.error("unknown option '%s'; see --help" % a)
+            else:
+                return self.error("unexpected argument '%s'; see --help" % a)
+            i += 1
+        return 0
+
+    def help(self):
+        print("usage: python3 %s.py [-q] [--no-plot] [--out DIR] [--max-rows N] [--set NAME=VALUE [unit]]..."
+              % self.name)
+        print("  the model of %s, generated by mgc; writes %s.1 ... (language.md 10.4)\n" % (SOURCE, self.name))
+        print("  -q                       print nothing on standard output")
+        print("  --no-plot                do not draw the OutputPlot lists")
+        print("  --out DIR                write the files into DIR")
+        print("  --max-rows N             the largest number of rows a file may get (default 10000000)")
+        print("  --set NAME=VALUE [unit]  replace a constant, an initial value or an integration parameter\n")
+        for title, rows in (("constants (SI)", CONSTS), ("initial values (SI)", STATES)):
+            print("%s:" % title)
+            for n, d, v in rows or [("(none)", None, None)]:
+                print("  %-10s = %s  %s" % (n, "(no value)" if v is None or v != v else "%.15g" % v, d or ""))
+            print()
+
+    def missing(self):
+        names = [(n, d) for (n, d, _), v in zip(CONSTS, self.c) if v != v]
+        names += [(n, d) for (n, d, _), v in zip(STATES, self.y) if v != v]
+        if self.p["tFinal"] != self.p["tFinal"]:
+            names.append(("tFinal", "s"))
+        if not names:
+            return 0
+        return self.error("no value for %s; give each with --set NAME=VALUE [unit]"
+                          % ", ".join("%s (%s)" % (n, d or "unknown unit") for n, d in names))
+
+    def check(self):
+        p = self.p
+        if not p["tFinal"] > p["tInitial"]:
+            return self.error("tFinal (%g s) must be greater than tInitial (%g s)" % (p["tFinal"], p["tInitial"]))
+        if p["tStep"] != p["tStep"]:
+            p["tStep"] = (p["tFinal"] - p["tInitial"]) / 100.0
+        if not p["tStep"] > 0:
+            return self.error("tStep (%g s) must be greater than 0" % p["tStep"])
+        if not p["absError"] > 0:
+            return self.error("absError (%g) must be greater than 0" % p["absError"])
+        if not p["relError"] >= 0:
+            return self.error("relError (%g) must not be negative" % p["relError"])
+        rows = math.ceil((p["tFinal"] - p["tInitial"]) / p["tStep"] - 1e-7) + 1
+        if rows > self.max_rows:
+            return self.error("tFinal and tStep give %E rows; the limit is %d (raise it with --max-rows N)"
+                              % (rows, self.max_rows))
+        return 0
+
+    def fail(self, t, y, reason):
+        sys.stdout.flush()
+        sys.stderr.write("%s: error at t = %E: %s\n" % (self.name, t, reason))
+        sys.stderr.write("%s: state:%s\n" % (self.name, ",".join(
+            " %s = %E" % (n, v) for (n, _, _), v in zip(STATES, y))))
+        return 1
+
+    def derive(self):
+        try:
+            if derive:
+                derive(self.c)
+            if initial:
+                initial(self.c, self.y)
+                if derive:
+                    derive(self.c)
+        except (MgFail, ArithmeticError, ValueError) as e:
+            return self.fail(self.p["tInitial"], self.y, mg_reason(e))
+        return 0
+
+    def open(self):
+        d = self.out or "."
+        try:
+            if self.out:
+                os.makedirs(self.out, exist_ok=True)
+        except OSError as e:
+            return self.error("cannot create directory '%s': %s" % (self.out, e.strerror))
+        self.files = []
+        for k, (plot, names, units, factors, first) in enumerate(LISTS):
+            path = os.path.join(d, "%s.%d" % (self.name, k + 1)) if self.out else "%s.%d" % (self.name, k + 1)
+            try:
+                f = open(path, "w")
+            except OSError as e:
+                return self.error("cannot create '%s': %s" % (path, e.strerror))
+            l3, l4 = mg_header(names, units)
+            f.write("%% FILE: %s.%d\n%%\n%s\n%s\n\n" % (self.name, k + 1, l3, l4))
+            if k == 0 and not self.quiet:
+                self.screen("%s\n%s\n\n" % (l3, l4))
+            self.files.append(f)
+        self.rows = [[] for _ in LISTS]
+        return 0
+
+    def screen(self, text):
+        if self.quiet:
+            return
+        try:
+            sys.stdout.write(text)
+        except BrokenPipeError:             # a closed standard output only ends the screen rows
+            self.quiet = True
+            try:
+                sys.stdout = open(os.devnull, "w")
+            except OSError:
+                pass
+
+    def row(self, t, y):
+        try:
+            col = output(t, y, self.c)
+        except (MgFail, ArithmeticError, ValueError) as e:
+            return self.fail(t, y, mg_reason(e))
+        for k, (plot, names, units, factors, first) in enumerate(LISTS):
+            vals = [col[first + j] / factors[j] for j in range(len(names))]
+            line = "".join(" %- 14.6E" % v for v in vals) + "\n"
+            self.files[k].write(line)
+            if plot:
+                self.rows[k].append(vals)
+            if k == 0:
+                self.screen(line)
+        return 0
+
+    def integrate(self):
+        from scipy.integrate import DOP853
+        p = self.p
+        t0, tf, dt = p["tInitial"], p["tFinal"], p["tStep"]
+        c = self.c
+        state = {"t": t0, "y": list(self.y)}
+
+        def f(t, y):
+            state["t"], state["y"] = t, y
+            return rhs(t, y, c)
+
+        y = np.array(self.y, dtype=float)
+        try:
+            if len(y):
+                f(t0, y)                    # the derivatives at tInitial, for the first row
+        except (MgFail, ArithmeticError, ValueError) as e:
+            return self.fail(t0, y, mg_reason(e))
+        rc = self.row(t0, y)
+        if rc or not len(y):
+            for i in range(1, 1 << 62):
+                if rc:
+                    return rc
+                tout = t0 + i * dt
+                if not tout < tf - 1e-7 * dt:
+                    return self.row(tf, y)
+                rc = self.row(tout, y)
+        solver = DOP853(f, t0, y, tf, rtol=p["relError"], atol=p["absError"], max_step=dt)
+        i = 1
+        while True:
+            tout = t0 + i * dt
+            last = not tout < tf - 1e-7 * dt
+            if last:
+                tout = tf
+            try:
+                while solver.t < tout and solver.status == "running":
+                    msg = solver.step()
+                    if solver.status == "failed":
+                        return self.fail(solver.t, solver.y, msg or "the integrator failed")
+                    if not np.all(np.isfinite(solver.y)):
+                        return self.fail(solver.t, solver.y, "the state is not finite (NaN or Inf)")
+                yout = solver.y if solver.t == tout else solver.dense_output()(tout)
+            except (MgFail, ArithmeticError, ValueError) as e:
+                return self.fail(state["t"], state["y"], mg_reason(e))
+            rc = self.row(tout, yout)
+            if rc or last:
+                return rc
+            i += 1
+
+    def close(self):
+        for f in self.files:
+            try:
+                f.close()
+            except OSError as e:
+                return self.error("cannot write '%s': %s" % (f.name, e.strerror), 1)
+        return 0
+
+    def plots(self):
+        todo = [k for k, l in enumerate(LISTS) if l[0]]
+        if self.no_plot or not todo:
+            return
+        try:
+            import matplotlib
+            matplotlib.use("Agg")
+            import matplotlib.pyplot as plt
+        except ImportError:
+            sys.stderr.write("%s: note: matplotlib is not installed; %s not drawn\n" % (self.name, ", ".join(
+                "%s.%d.png" % (self.name, k + 1) for k in todo)))
+            return
+        for k in todo:
+            plot, names, units, factors, first = LISTS[k]
+            data = np.array(self.rows[k])
+            fig, ax = plt.subplots()
+            for j in range(1, len(names)):
+                ax.plot(data[:, 0], data[:, j], label="%s (%s)" % (names[j], units[j]))
+            ax.set_xlabel("%s (%s)" % (names[0], units[0]))
+            if len(names) == 2:
+                ax.set_ylabel("%s (%s)" % (names[1], units[1]))
+            elif len(names) > 2:
+                ax.legend()
+            ax.grid(True)
+            name = "%s.%d.png" % (self.name, k + 1)
+            fig.savefig(os.path.join(self.out, name) if self.out else name)
+            plt.close(fig)
+
+
+def mg_reason(e):
+    if isinstance(e, MgFail):
+        return str(e)
+    return "%s (%s)" % ("domain error" if isinstance(e, ValueError) else "arithmetic error", e)
+
+
+def mg_header(names, units):
+    """Lines 3 and 4 of a table (language.md 10.4)."""
+    a, b = ["%"], ["%"]
+    start, last = 1, [0, 0]
+
+    def place(line, at, text):
+        pos = at + ((15 - len(text)) // 2 if len(text) <= 15 else 0)
+        if len(line) < pos + len(text):
+            line.extend(" " * (pos + len(text) - len(line)))
+        line[pos:pos + len(text)] = list(text)
+        return pos + len(text) - 1
+
+    for k in range(len(names)):
+        ea = place(a, start, names[k])
+        eb = place(b, start, "(" + units[k] + ")")
+        e = max(ea, eb)
+        start = max(1 + 15 * (k + 1), e + 2)
+    return "".join(a).rstrip(), "".join(b).rstrip()
+
+
+def mg_defaults():
+    """The default vectors: c with the derived constants computed (NaN while a value is
+    missing), and y."""
+    c = [v for (_, _, v) in CONSTS] + [nan] * NDERIVED
+    y = [v for (_, _, v) in STATES]
+    if all(v == v for v in c[:len(CONSTS)] + y):
+        try:
+            if derive:
+                derive(c)
+            if initial:
+                initial(c, y)
+                if derive:
+                    derive(c)
+        except (MgFail, ArithmeticError, ValueError):
+            pass
+    return c, y
+
+
+c0, y0 = mg_defaults()
+
+
+def main(argv):
+    r = MgRun()
+    rc = r.options(argv) or r.missing() or r.check() or r.derive() or r.open()
+    if rc:
+        return rc
+    rc = r.integrate()
+    rc = r.close() or rc
+    if rc == 0:
+        r.plots()
+    try:
+        sys.stdout.flush()
+    except BrokenPipeError:
+        pass
+    return rc
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

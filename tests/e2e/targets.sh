@@ -1,0 +1,43 @@
+#!/bin/sh
+# tests/e2e/targets.sh - NAME.m under GNU Octave and NAME.py under /usr/bin/python3 write the
+# tables of the C program (language.md 10.6): for every script of inputs/ with an ODE, the
+# same header lines, rows and print times, and values within 1e-5 of each column's largest
+# (or of the C program's own integration error, lib/tables_agree.py); each file is run
+# with the options of the C run (-q, no plots).
+set -u
+top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
+mgc=${MGC:-$top/mgc}
+py=/usr/bin/python3
+command -v octave >/dev/null 2>&1 || { echo "octave is not installed (make deps)"; exit 77; }
+$py -c "import numpy, scipy" 2>/dev/null || { echo "python3-numpy and python3-scipy are not installed (make deps)"; exit 77; }
+fail=0; n=0
+for f in "$top"/inputs/*.mg; do
+    b=$(basename "$f" .mg)
+    mkdir -p "$b" && cd "$b" || exit 1
+    if ! "$mgc" "$f" >/dev/null 2>mgc.err; then echo "FAIL $b: mgc"; cat mgc.err; fail=1; cd ..; continue; fi
+    prog=$(ls -F | sed -n 's/\*$//p' | head -1)
+    if [ -z "$prog" ]; then cd ..; continue; fi     # no ODE statement: no program
+    n=$((n+1))
+    ./"$prog" -q --no-plot >/dev/null 2>c.err || { echo "FAIL $b: the C program"; cat c.err; fail=1; cd ..; continue; }
+    rel=$(sed -n 's/.*relError = \([^,]*\).*/\1/p' "$prog.c" | head -1)
+    "$mgc" -o "$prog.m" "$f" 2>/dev/null && "$mgc" -o "$prog.py" "$f" 2>/dev/null || { echo "FAIL $b: mgc -o"; fail=1; cd ..; continue; }
+    tight_rel=$($py -c "print(max(float('${rel:-1e-8}') / 1000, 1e-15))")
+    abs=$(sed -n 's/.*\.absError = \([^,]*\).*/\1/p' "$prog.c" | head -1)
+    tight_abs=$($py -c "print(max(float('${abs:-1e-8}') / 1000, 1e-17))")
+    ./"$prog" -q --no-plot --out tight --set relError="$tight_rel" --set absError="$tight_abs" >/dev/null 2>&1
+    mkdir -p m py && cp "$prog.m" m/ && cp "$prog.py" py/
+    (cd py && $py "$prog.py" -q --no-plot >out 2>err; echo $? >rc) &
+    (cd m && octave --no-gui --norc --eval "exit($prog('quiet', true, 'plot', false))" >out 2>err; echo $? >rc)
+    wait
+    for k in $(ls | grep -E "^$prog\.[0-9]+\$"); do
+        for t in m py; do
+            if [ "$(cat $t/rc)" != 0 ]; then echo "FAIL $b $t: exit $(cat $t/rc)"; tail -5 $t/err; fail=1; continue; fi
+            r=$($py "$top/tests/e2e/lib/tables_agree.py" "$k" "$t/$k" "tight/$k" "${abs:-1e-8}") || fail=1
+            echo "$b: $t/$k $r"
+        done
+    done
+    cd ..
+done
+echo "$n scripts with an ODE, each in C, Octave and Python"
+[ $n -gt 0 ] && exit $fail
+exit 1

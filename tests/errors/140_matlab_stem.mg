@@ -1,0 +1,4 @@
+Variable x'
+x' = -x
+Input x = 1, tFinal = 1
+ODE() my-pend.m
