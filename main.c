@@ -260,6 +260,7 @@ int main(int argc, char **argv)
                 unlink(arena_printf("%s.c", r.model->name));
         }
     }
+    ex_subst_defs_free();
     arena_free_all();
     return status;
 }

@@ -14,6 +14,8 @@
  *                           states; "mgc_ns=..." and, WITH_ABA, "aba_ns=... ratio=..." (the
  *                           two alternate batch by batch; ratio is the median of the
  *                           batch ratios)
+ *   harness dump [K]        K random states (default 10), each as two lines: y and mgc's dy
+ *                           (%.17g), the same states in every harness build
  *   harness run-mgc ARGS    the generated program itself (mgrt_main with its model)
  *   harness run-aba ARGS    (WITH_ABA) the same program with the articulated-body rhs, so
  *                           CVODE, tolerances and output files are identical
@@ -275,6 +277,23 @@ int main(int argc, char **argv)
         return worst <= 1e-10 ? 0 : 1;
     }
 #endif
-    fprintf(stderr, "usage: harness check [K] | time [EVALS] | run-mgc ARGS | run-aba ARGS\n");
+    if (strcmp(mode, "dump") == 0) {
+        /* K random states (the same sequence in every harness) and mgc's dy, %.17g */
+        int K = argc > 2 ? atoi(argv[2]) : 10;
+        double *y = malloc((size_t)ns * sizeof *y), *d = malloc((size_t)ns * sizeof *d);
+        for (int k = 0; k < K; k++) {
+            random_state(y);
+            if (model_rhs(0, y, d, c) != 0) {
+                fprintf(stderr, "harness: rhs failed at state %d\n", k);
+                return 1;
+            }
+            for (int i = 0; i < ns; i++)
+                printf("%.17g%c", y[i], i + 1 < ns ? ' ' : '\n');
+            for (int i = 0; i < ns; i++)
+                printf("%.17g%c", d[i], i + 1 < ns ? ' ' : '\n');
+        }
+        return 0;
+    }
+    fprintf(stderr, "usage: harness check [K] | time [EVALS] | dump [K] | run-mgc ARGS | run-aba ARGS\n");
     return 2;
 }

@@ -869,9 +869,10 @@ static int linear_system(Ex **eqs, Loc *locs, int n, Unknown *u, Ex **A, Ex **b)
     Sym **xs = xmalloc((size_t)n * sizeof *xs);
     for (int k = 0; k < n; k++)
         xs[k] = u[k].sym;
+    LinSplit *ls = ex_linear_split_begin(n, xs);      /* one memo for all the rows */
     for (int i = 0; i < n; i++) {
         /* one pass finds the coefficients of a visibly linear equation */
-        if (ex_linear_split(eqs[i], n, xs, A + i * n, &b[i])) {
+        if (ex_linear_split_next(ls, eqs[i], A + i * n, &b[i])) {
             b[i] = ex_neg(b[i]);
             continue;
         }
@@ -884,6 +885,7 @@ static int linear_system(Ex **eqs, Loc *locs, int n, Unknown *u, Ex **A, Ex **b)
                 Ex *dd = ex_diff(a, u[k].sym);
                 if (!ex_is_zero(dd) && !expr_is_zero_numeric(dd, 3)) {
                     diag_error(locs[i], "equation %d is not linear in '%s'", i + 1, u[k].sym->name);
+                    ex_linear_split_end(ls);
                     free(xs);
                     return 0;
                 }
@@ -892,6 +894,7 @@ static int linear_system(Ex **eqs, Loc *locs, int n, Unknown *u, Ex **A, Ex **b)
         }
         b[i] = ex_neg(ex_subst(eqs[i], zero_unknowns, &z));
     }
+    ex_linear_split_end(ls);
     free(xs);
     return 1;
 }
@@ -1176,6 +1179,7 @@ static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
         Ent *e = u[i].e;
         for (int k = u[i].k + 1; k <= e->order; k++) {
             e->def[k] = NULL;
+            ex_defs_changed();
             Ex *d = ev_apply_defs(ev, ex_dt(ev_apply_defs(ev, e->def[k - 1])));
             define_deriv(ev, e, k, d, s, ':', u[i].loc);
         }

@@ -50,7 +50,7 @@ static Ex *defs_map(Sym *s, void *ctx)
 
 Ex *ev_apply_defs(Eval *ev, Ex *e)
 {
-    return ex_subst(e, defs_map, ev);
+    return ex_subst_defs(e, defs_map, ev);      /* memo valid until a definition changes */
 }
 
 /* values of constants with numbers, for constant expressions */

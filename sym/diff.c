@@ -330,6 +330,7 @@ static void map_free(Map *m)
 
 typedef struct Rewriter {
     Map memo;
+    Map *shared;                /* ex_subst_defs: the memo kept between calls, else &memo */
     SubstFn map;
     void *ctx;
     int expand;                 /* multiply products of sums out */
@@ -345,7 +346,8 @@ static Ex *rewrite_op(void *w, Ex *e) { return rewrite(w, e); }
 
 static Ex *rewrite(Rewriter *w, Ex *e)
 {
-    Ex *r = map_get(&w->memo, e->id);
+    Map *memo = w->shared ? w->shared : &w->memo;
+    Ex *r = map_get(memo, e->id);
     if (r)
         return r;
     switch (e->kind) {
@@ -363,13 +365,15 @@ static Ex *rewrite(Rewriter *w, Ex *e)
         int n = e->u.add.n;
         Ex **v = xmalloc((size_t)(n + 1) * sizeof *v);
         Num *c = xmalloc((size_t)(n + 1) * sizeof *c);
+        int same = 1;
         for (int i = 0; i < n; i++) {
             v[i] = rewrite(w, e->u.add.terms[i]);
             c[i] = e->u.add.coefs[i];
+            same &= v[i] == e->u.add.terms[i];
         }
         v[n] = ex_one;
         c[n] = e->u.add.coef;
-        r = ex_lincomb(n + 1, v, c);
+        r = same ? e : ex_lincomb(n + 1, v, c);     /* unchanged terms: e itself */
         free(v);
         free(c);
         break;
@@ -388,16 +392,46 @@ static Ex *rewrite(Rewriter *w, Ex *e)
         r = ex_map_operands(e, rewrite_op, w);
         break;
     }
-    map_put(&w->memo, e->id, r);
+    map_put(w->shared ? w->shared : &w->memo, e->id, r);   /* the nested calls may have grown it */
     return r;
 }
 
 Ex *ex_subst(Ex *e, SubstFn map, void *ctx)
 {
-    Rewriter w = {{0}, map, ctx, 0, 0};
+    Rewriter w = {{0}, NULL, map, ctx, 0, 0};
     Ex *r = rewrite(&w, e);
     map_free(&w.memo);
     return r;
+}
+
+/* One memo for every call with the same map and context until ex_defs_changed(): applying
+ * the definitions again to expressions that already had them applied (the equations of
+ * motion are applied when formed, when read by name and when ODE takes them) costs a
+ * look-up instead of a walk of the whole expression.  Calls may nest (map may call this). */
+static Map defs_memo;
+static int defs_gen;
+static SubstFn defs_fn;
+static void *defs_ctx;
+
+Ex *ex_subst_defs(Ex *e, SubstFn map, void *ctx)
+{
+    if (defs_gen != generation || defs_fn != map || defs_ctx != ctx) {
+        map_free(&defs_memo);
+        defs_memo = (Map){0};
+        defs_gen = generation;
+        defs_fn = map;
+        defs_ctx = ctx;
+    }
+    Rewriter w = {{0}, &defs_memo, map, ctx, 0, 0};
+    return rewrite(&w, e);
+}
+
+void ex_subst_defs_free(void)
+{
+    map_free(&defs_memo);
+    defs_memo = (Map){0};
+    defs_fn = NULL;
+    defs_ctx = NULL;
 }
 
 typedef struct SubstN { int n; Sym **syms; Ex **vals; } SubstN;
@@ -419,7 +453,7 @@ Ex *ex_subst_n(Ex *e, int n, Sym **syms, Ex **vals)
 
 Ex *ex_explicit(Ex *e)
 {
-    Rewriter w = {{0}, NULL, NULL, 0, 1};
+    Rewriter w = {{0}, NULL, NULL, NULL, 0, 1};
     Ex *r = rewrite(&w, e);
     map_free(&w.memo);
     return r;
@@ -455,7 +489,7 @@ static Ex *expand_mul(Ex *a, Ex *b)
 
 Ex *ex_expand(Ex *e)
 {
-    Rewriter w = {{0}, NULL, NULL, 1, 0};
+    Rewriter w = {{0}, NULL, NULL, NULL, 1, 0};
     Ex *r = rewrite(&w, e);
     map_free(&w.memo);
     return r;
@@ -907,22 +941,30 @@ static LinRes *lin_split(LinCtx *c, Ex *e)
             free(ts);
             return r;
         }
+        /* coefficient * term goes to ex_lincomb as the pair: a scaled sum is not built */
         Ex **v = xmalloc((size_t)(nt + 1) * sizeof *v);
+        Num *cv = xmalloc((size_t)(nt + 1) * sizeof *cv);
         int nv = 0;
-        v[nv++] = ex_num(e->u.add.coef);
-        for (int i = 0; i < nt; i++)
-            v[nv++] = ex_mul(ex_num(e->u.add.coefs[i]), ts[i]->dep ? ts[i]->b : e->u.add.terms[i]);
+        v[nv] = ex_one;
+        cv[nv++] = e->u.add.coef;
+        for (int i = 0; i < nt; i++) {
+            v[nv] = ts[i]->dep ? ts[i]->b : e->u.add.terms[i];
+            cv[nv++] = e->u.add.coefs[i];
+        }
         r->dep = 1;
-        r->b = ex_addv(nv, v);
+        r->b = ex_lincomb(nv, v, cv);
         r->a = arena_alloc((size_t)c->n * sizeof *r->a);
         for (int k = 0; k < c->n; k++) {
             nv = 0;
             for (int i = 0; i < nt; i++)
-                if (ts[i]->dep && ts[i]->a[k])
-                    v[nv++] = ex_mul(ex_num(e->u.add.coefs[i]), ts[i]->a[k]);
-            r->a[k] = nv ? ex_addv(nv, v) : NULL;
+                if (ts[i]->dep && ts[i]->a[k]) {
+                    v[nv] = ts[i]->a[k];
+                    cv[nv++] = e->u.add.coefs[i];
+                }
+            r->a[k] = nv ? ex_lincomb(nv, v, cv) : NULL;
         }
         free(v);
+        free(cv);
         free(ts);
         return r;
     }
@@ -983,17 +1025,38 @@ static LinRes *lin_split(LinCtx *c, Ex *e)
     return r;
 }
 
+struct LinSplit { LinCtx c; };
+
+LinSplit *ex_linear_split_begin(int n, Sym **x)
+{
+    LinSplit *s = xcalloc(1, sizeof *s);
+    s->c.n = n;
+    s->c.x = x;
+    return s;
+}
+
+int ex_linear_split_next(LinSplit *s, Ex *e, Ex **a, Ex **b)
+{
+    LinRes *r = lin_split(&s->c, e);
+    if (!r->ok)
+        return 0;
+    for (int k = 0; k < s->c.n; k++)
+        a[k] = r->dep && r->a[k] ? r->a[k] : ex_zero;
+    *b = r->b;
+    return 1;
+}
+
+void ex_linear_split_end(LinSplit *s)
+{
+    free(s->c.ids);
+    free(s->c.res);
+    free(s);
+}
+
 int ex_linear_split(Ex *e, int n, Sym **x, Ex **a, Ex **b)
 {
-    LinCtx c = {n, x, NULL, NULL, 0, 0};
-    LinRes *r = lin_split(&c, e);
-    int ok = r->ok;
-    if (ok) {
-        for (int k = 0; k < n; k++)
-            a[k] = r->dep && r->a[k] ? r->a[k] : ex_zero;
-        *b = r->b;
-    }
-    free(c.ids);
-    free(c.res);
+    LinSplit *s = ex_linear_split_begin(n, x);
+    int ok = ex_linear_split_next(s, e, a, b);
+    ex_linear_split_end(s);
     return ok;
 }

@@ -364,9 +364,13 @@ Ex *ex_map_operands(Ex *e, Ex *(*f)(void *ctx, Ex *op), void *ctx)
     if (n == 0)
         return e;
     Ex **v = xmalloc((size_t)n * sizeof *v);
-    for (int i = 0; i < n; i++)
+    int same = 1;
+    for (int i = 0; i < n; i++) {
         v[i] = f(ctx, ops[i]);
-    Ex *r = ex_rebuild(e, v);
+        same &= v[i] == ops[i];
+    }
+    /* nodes are canonical: the same operands rebuild e itself, so it is not rebuilt */
+    Ex *r = same ? e : ex_rebuild(e, v);
     free(v);
     return r;
 }

@@ -166,6 +166,10 @@ void ex_defs_changed(void);                  /* invalidates memos that looked th
 typedef Ex *(*SubstFn)(Sym *s, void *ctx);
 Ex  *ex_subst(Ex *e, SubstFn map, void *ctx);
 Ex  *ex_subst_n(Ex *e, int n, Sym **syms, Ex **vals);   /* syms[i] -> vals[i], simultaneously */
+/* ex_subst for a map that reads only definitions: its memo is kept between calls with the
+ * same map and ctx until ex_defs_changed() (so every change of a definition must call it) */
+Ex  *ex_subst_defs(Ex *e, SubstFn map, void *ctx);
+void ex_subst_defs_free(void);
 Ex  *ex_explicit(Ex *e);                     /* every assigned name replaced by its definition */
 Ex  *ex_expand(Ex *e);                       /* products of sums and integer powers (<= 16) of sums multiplied out */
 
@@ -188,6 +192,12 @@ int  expr_is_zero_numeric_signed(Ex *e, int trials);
  * assigned names); returns 0 when e is not visibly linear (a product of unknowns, an
  * unknown inside a function): ask ex_diff then */
 int  ex_linear_split(Ex *e, int n, Sym **x, Ex **a, Ex **b);
+/* the same for several expressions in the same unknowns, with one memo: the subexpressions
+ * they share (the rows of a mass matrix share most of theirs) are split once */
+typedef struct LinSplit LinSplit;
+LinSplit *ex_linear_split_begin(int n, Sym **x);
+int  ex_linear_split_next(LinSplit *s, Ex *e, Ex **a, Ex **b);
+void ex_linear_split_end(LinSplit *s);
 
 /* linear in x: e = a*x + b with a, b free of x; returns 0 if not linear */
 int  ex_linear(Ex *e, Sym *x, Ex **a, Ex **b);
