@@ -186,6 +186,16 @@ int idset_add(IdSet *v, int id)
     return 1;
 }
 
+int idset_has(const IdSet *v, int id)
+{
+    if (!v->cap)
+        return 0;
+    for (size_t j = ((size_t)id * 2654435761u) & (v->cap - 1); v->ids[j]; j = (j + 1) & (v->cap - 1))
+        if (v->ids[j] == id)
+            return 1;
+    return 0;
+}
+
 void idset_free(IdSet *v)
 {
     free(v->ids);

@@ -44,6 +44,7 @@ void vec_push(PtrVec *a, void *p);
  * the id is new.  malloc'ed; idset_free releases it. */
 typedef struct IdSet { int *ids; size_t cap, n; } IdSet;
 int  idset_add(IdSet *s, int id);
+int  idset_has(const IdSet *s, int id);
 void idset_free(IdSet *s);
 
 int  name_eq(const char *a, const char *b);      /* case-insensitive equality */

@@ -16,6 +16,7 @@ typedef struct Build {
     PtrVec names;           /* Ent* of assigned quantities used, dependency order */
     PtrVec consts;          /* Ent* of constants used */
     IdSet seen;             /* nodes collect() has visited */
+    IdSet used, cused;      /* symbols (ids) of the names in names, of the constants in consts */
 } Build;
 
 static int lowest_defined(Ent *e)
@@ -185,15 +186,13 @@ static void use_sym(Build *b, Sym *s)
     if (!e)
         return;
     if (s->kind == SYM_NAME) {
-        for (int i = 0; i < b->names.n; i++)
-            if (b->names.v[i] == e)
-                return;
+        if (!idset_add(&b->used, s->id))
+            return;
         collect(b, e->def[0]);          /* what it needs comes first */
         vec_push(&b->names, e);
     } else if (s->kind == SYM_CONST) {
-        for (int i = 0; i < b->consts.n; i++)
-            if (b->consts.v[i] == e)
-                return;
+        if (!idset_add(&b->cused, s->id))
+            return;
         if (e->cdef)
             collect(b, e->cdef);
         vec_push(&b->consts, e);
@@ -327,7 +326,7 @@ static const char *program_name(Eval *ev, Stmt *ode, const char *out_name, int *
 
 Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
 {
-    Build b = {ev, NULL, {0}, {0}, {0}, {0}};
+    Build b = {ev, NULL, {0}, {0}, {0}, {0}, {0}, {0}};
     Model *m = arena_alloc(sizeof *m);
     b.m = m;
     m->absError = 1.0E-8;
@@ -476,10 +475,7 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
     m->consts = arena_alloc((size_t)(b.consts.n + 1) * sizeof *m->consts);
     for (int i = 0; i < ev->ents.n; i++) {
         Ent *e = ev->ents.v[i];
-        int used = 0;
-        for (int j = 0; j < b.consts.n && !used; j++)
-            used = b.consts.v[j] == e;
-        if (!used)
+        if (!e->d[0] || e->d[0]->kind != SYM_CONST || !idset_has(&b.cused, e->d[0]->id))
             continue;
         MConst *c = &m->consts[m->nconst++];
         c->sym = e->d[0];
@@ -505,6 +501,8 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
         }
     }
     idset_free(&b.seen);
+    idset_free(&b.used);
+    idset_free(&b.cused);
     return m->name ? m : NULL;
 }
 

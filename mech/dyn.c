@@ -103,18 +103,69 @@ int point_acceleration(Point *p, Frame *f, Vec **out)
 
 /* ---- forces and torques ---- */
 
+/* Forces and torques are records per (on, from), found through a hash of the two ids
+ * (slots hold index + 1 in mech->forces / mech->torques; arena tables grown at load 1/2),
+ * so a model with thousands of bodies does not scan the list per AddForce. */
+static size_t pair_hash(int a, int b)
+{
+    uint64_t h = (uint64_t)(unsigned)a * 0x9e3779b97f4a7c15u ^ (uint64_t)(unsigned)b * 0xc2b2ae3d27d4eb4fu;
+    return (size_t)(h ^ (h >> 31));
+}
+
+static int force_key(int i, int *a, int *b)
+{
+    Force *f = mech->forces.v[i];
+    *a = f->on->id;
+    *b = f->from ? f->from->id : 0;
+    return i;
+}
+
+static int torque_key(int i, int *a, int *b)
+{
+    Torque *t = mech->torques.v[i];
+    *a = t->on->id;
+    *b = t->from ? t->from->id : 0;
+    return i;
+}
+
+/* the slot of (a, b): holds index + 1 of its record, or 0 where a new one goes */
+static int *rec_slot(int **slot, size_t *cap, int n, int (*key)(int, int *, int *), int a, int b)
+{
+    if (2 * ((size_t)n + 1) > *cap) {
+        size_t nc = *cap ? 2 * *cap : 64;
+        int *ns = arena_alloc(nc * sizeof *ns);
+        for (int i = 0; i < n; i++) {
+            int ka, kb;
+            key(i, &ka, &kb);
+            size_t j = pair_hash(ka, kb) & (nc - 1);
+            while (ns[j])
+                j = (j + 1) & (nc - 1);
+            ns[j] = i + 1;
+        }
+        *slot = ns;
+        *cap = nc;
+    }
+    size_t j = pair_hash(a, b) & (*cap - 1);
+    for (; (*slot)[j]; j = (j + 1) & (*cap - 1)) {
+        int ka, kb;
+        key((*slot)[j] - 1, &ka, &kb);
+        if (ka == a && kb == b)
+            break;
+    }
+    return &(*slot)[j];
+}
+
 static Force *force_rec(Point *on, Point *from)
 {
-    for (int i = 0; i < mech->forces.n; i++) {
-        Force *f = mech->forces.v[i];
-        if (f->on == on && f->from == from)
-            return f;
-    }
+    int *sl = rec_slot(&mech->fslot, &mech->fcap, mech->forces.n, force_key, on->id, from ? from->id : 0);
+    if (*sl)
+        return mech->forces.v[*sl - 1];
     Force *f = arena_alloc(sizeof *f);
     f->on = on;
     f->from = from;
     f->F = vec_zero();
     vec_push(&mech->forces, f);
+    *sl = mech->forces.n;
     return f;
 }
 
@@ -131,16 +182,15 @@ Vec *point_force(Point *p, Point *from)
 
 static Torque *torque_rec(Frame *on, Frame *from)
 {
-    for (int i = 0; i < mech->torques.n; i++) {
-        Torque *t = mech->torques.v[i];
-        if (t->on == on && t->from == from)
-            return t;
-    }
+    int *sl = rec_slot(&mech->tslot, &mech->tcap, mech->torques.n, torque_key, on->id, from ? from->id : 0);
+    if (*sl)
+        return mech->torques.v[*sl - 1];
     Torque *t = arena_alloc(sizeof *t);
     t->on = on;
     t->from = from;
     t->T = vec_zero();
     vec_push(&mech->torques, t);
+    *sl = mech->torques.n;
     return t;
 }
 

@@ -58,6 +58,8 @@ typedef struct Torque { Frame *on, *from; Vec *T; } Torque;
 typedef struct Mech {
     Frame *N;
     PtrVec frames, points, forces, torques;
+    int *fslot, *tslot;                 /* forces/torques by (on, from): index + 1, hashed */
+    size_t fcap, tcap;
     int next_id;
     Ex *(*apply)(Ex *e, void *ctx);     /* the current definitions (eval's ev_apply_defs) */
     void *apply_ctx;
