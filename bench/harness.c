@@ -3,8 +3,12 @@
  * The generated NAME.c is #included, with its main() renamed, so that its static
  * model_rhs, model_consts[] and model are reachable:
  *
- *   cc -O2 -std=c11 -D_DEFAULT_SOURCE -Iruntime -Ibench -DMODEL_C='"NAME.c"' [-DWITH_ABA] \
- *      bench/harness.c [bench/aba_pendcart.c] build/libmgrt.a -lsundials_cvode -lsundials_nvecserial -lm
+ *   cc -O2 -std=c11 -D_DEFAULT_SOURCE -Iruntime -Ibench -DMODEL_C='"NAME.c"' [-DWITH_ABA | -DWITH_ABA3D] \
+ *      bench/harness.c [bench/aba_pendcart.c | bench/aba_chain3d.c] build/libmgrt.a \
+ *      -lsundials_cvode -lsundials_nvecserial -lm
+ *
+ * WITH_ABA: the pendulum on a cart (bench/aba_pendcart.c); WITH_ABA3D: the 3-D chain
+ * (bench/aba_chain3d.c, states q1..qn, q1'..qn', constants mB, L, a, g and the inertia).
  *
  *   harness check [K]       (WITH_ABA) K random states (default 1000): mgc's dy against the
  *                           articulated-body dy; prints the largest difference relative to
@@ -34,8 +38,12 @@
 #include <string.h>
 #include <time.h>
 
-#ifdef WITH_ABA
+#ifdef WITH_ABA3D
+#include "aba_chain3d.h"
+#define HAVE_ABA 1
+#elif defined(WITH_ABA)
 #include "aba_pendcart.h"
+#define HAVE_ABA 1
 #endif
 
 enum { NSTATES = 256, BATCHES = 31 };
@@ -89,7 +97,7 @@ static void random_state(double *y)
     }
 }
 
-#ifdef WITH_ABA
+#if defined(WITH_ABA) && !defined(WITH_ABA3D)
 static int n_links;
 /* where the ABA's parameters are in model_consts: mc, g, then m and L (shared) or
  * m1..mn and L1..Ln (pendcartd) */
@@ -169,6 +177,50 @@ static int aba_rhs(double t, const double *y, double *dy, const double *c)
 }
 #endif
 
+#ifdef WITH_ABA3D
+static int n_bodies;
+static int ix3[10];                 /* mB, L, a, g, Ixx, Iyy, Izz, Ixy, Iyz, Izx in model_consts */
+
+static void aba_setup(void)
+{
+    static const char *const names[10] = {"mB", "L", "a", "g", "Ixx", "Iyy", "Izz", "Ixy", "Iyz", "Izx"};
+    int ns = model.nstate;
+    if (ns < 2 || ns % 2) {
+        fprintf(stderr, "harness: %d states is not a 3-D chain\n", ns);
+        exit(2);
+    }
+    n_bodies = ns / 2;
+    for (int i = 0; i < ns; i++) {
+        char want[32];
+        snprintf(want, sizeof want, "q%d%s", i % n_bodies + 1, i >= n_bodies ? "'" : "");
+        if (strcmp(model.states[i].name, want) != 0) {
+            fprintf(stderr, "harness: state %d is '%s', expected '%s'\n", i, model.states[i].name, want);
+            exit(2);
+        }
+    }
+    for (int k = 0; k < 10; k++) {
+        ix3[k] = -1;
+        for (int i = 0; i < model.nconst; i++)
+            if (strcmp(model.consts[i].name, names[k]) == 0)
+                ix3[k] = i;
+        if (ix3[k] < 0 && k < 4 && k != 2) {
+            fprintf(stderr, "harness: the model has no constant '%s'\n", names[k]);
+            exit(2);
+        }
+    }
+}
+
+static int aba_rhs(double t, const double *y, double *dy, const double *c)
+{
+    (void)t;
+    /* a constant that does not enter the equations (a for one body about X) is absent */
+#define C3(k) (ix3[k] >= 0 ? c[ix3[k]] : 0.0)
+    Chain3dParams p = {C3(0), C3(1), C3(2), C3(3), C3(4), C3(5), C3(6), C3(7), C3(8), C3(9)};
+#undef C3
+    return aba_chain3d(n_bodies, &p, y, dy);
+}
+#endif
+
 typedef int (*RhsFn)(double, const double *, double *, const double *);
 
 static volatile double sink;
@@ -201,7 +253,7 @@ int main(int argc, char **argv)
 
     if (strcmp(mode, "run-mgc") == 0)
         return mgrt_main(argc - 1, argv + 1, &model);
-#ifdef WITH_ABA
+#ifdef HAVE_ABA
     aba_setup();
     if (strcmp(mode, "run-aba") == 0) {
         mgrt_model m = model;
@@ -225,12 +277,12 @@ int main(int argc, char **argv)
         double tm[BATCHES], ta[BATCHES], ratio[BATCHES];
         double *dy = calloc((size_t)ns, sizeof *dy);
         warm_up(model_rhs, Y, c, dy);
-#ifdef WITH_ABA
+#ifdef HAVE_ABA
         warm_up(aba_rhs, Y, c, dy);
 #endif
         for (int b = 0; b < BATCHES; b++) {
             tm[b] = time_batch(model_rhs, Y, c, dy, per);
-#ifdef WITH_ABA
+#ifdef HAVE_ABA
             ta[b] = time_batch(aba_rhs, Y, c, dy, per);
             ratio[b] = tm[b] / ta[b];
 #else
@@ -241,14 +293,14 @@ int main(int argc, char **argv)
         qsort(ta, BATCHES, sizeof *ta, cmp_double);
         qsort(ratio, BATCHES, sizeof *ratio, cmp_double);
         printf("mgc_ns=%.1f", tm[BATCHES / 2]);
-#ifdef WITH_ABA
+#ifdef HAVE_ABA
         printf(" aba_ns=%.1f ratio=%.3f", ta[BATCHES / 2], ratio[BATCHES / 2]);
 #endif
         printf(" evals=%ld\n", per * BATCHES);
         free(dy);
         return 0;
     }
-#ifdef WITH_ABA
+#ifdef HAVE_ABA
     if (strcmp(mode, "check") == 0) {
         int K = argc > 2 ? atoi(argv[2]) : 1000;
         double *y = malloc((size_t)ns * sizeof *y), *d1 = malloc((size_t)ns * sizeof *d1),

@@ -1,10 +1,32 @@
 /* codegen/walk.c - the walk of the Model shared by every target.  See walk.h. */
 #include "walk.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 /* ---- identifiers for symbols ---- */
+
+/* The identifiers are found by hash (symbol id, identifier text), not by a scan of the
+ * list per printed symbol: a model of a thousand bodies prints 10^5 of them. */
+static size_t sym_hash(const Sym *s) { return (size_t)((uint64_t)(unsigned)s->id * 0x9e3779b97f4a7c15u >> 17); }
+static size_t id_hash(const char *id) { return (size_t)hash_bytes(id, strlen(id), 1469598103934665603u); }
+
+static int *sym_slot(Names *nm, const Sym *s)
+{
+    size_t j = sym_hash(s) & (nm->scap - 1);
+    while (nm->sslot[j] && nm->syms[nm->sslot[j] - 1] != s)
+        j = (j + 1) & (nm->scap - 1);
+    return &nm->sslot[j];
+}
+
+static int *id_slot(Names *nm, const char *id)
+{
+    size_t j = id_hash(id) & (nm->scap - 1);
+    while (nm->islot[j] && strcmp(nm->ids[nm->islot[j] - 1], id) != 0)
+        j = (j + 1) & (nm->scap - 1);
+    return &nm->islot[j];
+}
 
 static int id_taken(Names *nm, const char *id)
 {
@@ -13,10 +35,7 @@ static int id_taken(Names *nm, const char *id)
             return 1;
     if (strncmp(id, "mgrt_", 5) == 0 || strncmp(id, "mg_", 3) == 0)
         return 1;
-    for (int i = 0; i < nm->n; i++)
-        if (strcmp(nm->ids[i], id) == 0)
-            return 1;
-    return 0;
+    return nm->scap && *id_slot(nm, id);
 }
 
 static void names_add(Names *nm, Sym *s, char *id)
@@ -29,6 +48,28 @@ static void names_add(Names *nm, Sym *s, char *id)
     nm->syms[nm->n] = s;
     nm->ids[nm->n] = id;
     nm->n++;
+    if (2 * (size_t)nm->n > nm->scap) {
+        free(nm->sslot);
+        free(nm->islot);
+        nm->scap = nm->scap ? 2 * nm->scap : 64;
+        while (2 * (size_t)nm->n > nm->scap)
+            nm->scap *= 2;
+        nm->sslot = xcalloc(nm->scap, sizeof *nm->sslot);
+        nm->islot = xcalloc(nm->scap, sizeof *nm->islot);
+        for (int i = 0; i < nm->n; i++) {
+            int *p = sym_slot(nm, nm->syms[i]), *q = id_slot(nm, nm->ids[i]);
+            if (!*p)
+                *p = i + 1;             /* the first of a symbol or identifier counts */
+            if (!*q)
+                *q = i + 1;
+        }
+        return;
+    }
+    int *p = sym_slot(nm, s), *q = id_slot(nm, id);
+    if (!*p)
+        *p = nm->n;
+    if (!*q)
+        *q = nm->n;
 }
 
 /* x'' -> x_dd, then a '_' appended until the identifier is free */
@@ -39,9 +80,11 @@ const char *walk_id(Sym *s, void *ctx)
         return nm->pi;
     if (s->kind == SYM_T)
         return "t";
-    for (int i = 0; i < nm->n; i++)
-        if (nm->syms[i] == s)
-            return nm->ids[i];
+    if (nm->scap) {
+        int k = *sym_slot(nm, s);
+        if (k)
+            return nm->ids[k - 1];
+    }
     char buf[512];
     size_t k = 0;
     for (const char *p = s->name; *p && k + 3 < sizeof buf; p++) {
@@ -65,17 +108,11 @@ const char *walk_id(Sym *s, void *ctx)
 
 /* ---- which symbols an expression uses (through assigned names) ---- */
 
-int uses_has(Uses *u, Sym *s)
-{
-    for (int i = 0; i < u->n; i++)
-        if (u->v[i] == s)
-            return 1;
-    return 0;
-}
+int uses_has(Uses *u, Sym *s) { return idset_has(&u->syms, s->id); }
 
 void uses_add(Uses *u, Sym *s)
 {
-    if (uses_has(u, s))
+    if (!idset_add(&u->syms, s->id))
         return;
     if (u->n == u->cap) {
         u->cap = u->cap ? 2 * u->cap : 32;
@@ -88,6 +125,7 @@ void uses_free(Uses *u)
 {
     free(u->v);
     idset_free(&u->seen);
+    idset_free(&u->syms);
 }
 
 void uses_scan(Uses *u, Ex *e)
@@ -537,9 +575,12 @@ void walk_init(Walk *w, FILE *f, const Model *m, const CgEmitter *em)
     for (int i = 0; i < m->nconst; i++)
         if (m->consts[i].init)
             hoist_exclude(w->hs, m->consts[i].sym);
-    w->m = hoisted(w, m);
-    jacobian(w, m);
-    if (hoist_saved(w->hs) < HOIST_MIN_SAVED || m->nimp) {
+    /* ODE(eqs, unknowns) keeps its constants (above): no hoisted model to discard */
+    if (!m->nimp) {
+        w->m = hoisted(w, m);
+        jacobian(w, m);
+    }
+    if (m->nimp || hoist_saved(w->hs) < HOIST_MIN_SAVED) {
         /* a small model reads better with its constants where the script has them */
         hoist_free(w->hs);
         free(w->jac);
@@ -564,4 +605,6 @@ void walk_free(Walk *w)
     free(w->jac_at);
     free(w->nm.syms);
     free(w->nm.ids);
+    free(w->nm.sslot);
+    free(w->nm.islot);
 }

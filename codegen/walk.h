@@ -46,10 +46,12 @@ typedef struct Names {
     Sym **syms;
     char **ids;
     int n, cap;
+    int *sslot, *islot;             /* index + 1 hashed by symbol id and by identifier */
+    size_t scap;
 } Names;
 
 /* the symbols a function reads; m: the (hoisted) model whose name definitions count */
-typedef struct Uses { Sym **v; int n, cap; int sign; IdSet seen; const Model *m; } Uses;
+typedef struct Uses { Sym **v; int n, cap; int sign; IdSet seen; const Model *m; IdSet syms; } Uses;
 
 typedef struct Walk Walk;
 
