@@ -16,7 +16,8 @@
 #   own for every link: constants m1..mn (0.5 + 0.05*(i mod 5) kg) and L1..Ln
 #   (0.4 + 0.05*(i mod 3) m) instead of one m and one L.
 # chain3d: n rigid bodies B1..Bn, each with mass mB and a full inertia matrix about Bicm
-#   (three moments and three products), revolute joints alternately about X and Y
+#   (three moments and three products; a physical one: the moments satisfy the triangle
+#   inequality, which Simbody checks -- Iyy was 0.025 before issue 18, above Ixx + Izz), revolute joints alternately about X and Y
 #   (Bi.RotateX(B(i-1), qi) for odd i, RotateY for even i; B0 = N); Bio is at the tip of
 #   B(i-1) (Bio.Translate(B(i-1)o, -L*B(i-1)z>)), Bicm at Bio + (a*Bix> - L/2*Biz>);
 #   gravity -g*Nz>, Kane.
@@ -131,7 +132,7 @@ BEGIN {
         print "NewtonianFrame N"
         decl("RigidBody ", "B", "")
         print "Constant  mB = 1 kg, L = 0.4 m, a = 0.02 m, g = 9.81 m/s^2"
-        print "Constant  Ixx = 0.02 kg*m^2, Iyy = 0.025 kg*m^2, Izz = 0.004 kg*m^2"
+        print "Constant  Ixx = 0.02 kg*m^2, Iyy = 0.022 kg*m^2, Izz = 0.004 kg*m^2"
         print "Constant  Ixy = 0.001 kg*m^2, Iyz = 0.0005 kg*m^2, Izx = 0.0008 kg*m^2"
         for (i = 1; i <= n; i += 10) {
             s = ""

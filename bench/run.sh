@@ -23,7 +23,9 @@ INC=$ROOT/runtime
 CC=${CC:-cc}
 SUNLIBS="-lsundials_cvode -lsundials_nvecserial -lm"
 NS=${BENCH_NS:-"1 2 4 6 8 12 20 50"}
-MODELS=${BENCH_MODELS:-"scripts solve kane lagrange chain3d orbit"}
+NS_CHAIN=${BENCH_NS_CHAIN:-"1 2 4 6 8 12 20 50 100 1000"}     # chain3d; the caps stop it
+NS_DISTINCT=${BENCH_NS_DISTINCT:-"4 8 20 30 40 50 100"}          # pendcartd
+MODELS=${BENCH_MODELS:-"scripts solve kane lagrange distinct chain3d orbit"}
 DERIVE_LIMIT=${BENCH_DERIVE_LIMIT:-60}     # s per mgc run
 MEM_LIMIT=${BENCH_MEM_LIMIT:-2048}         # MB of address space per mgc run
 GCC_LIMIT=${BENCH_GCC_LIMIT:-300}          # s per compile
@@ -51,6 +53,12 @@ mkdir -p "$W/bin"
 # ---- tools ----------------------------------------------------------------------------
 $CC -O2 -std=c11 -D_DEFAULT_SOURCE -o "$W/bin/timeit" "$BENCH/timeit.c" || exit 2
 TIMEIT=$W/bin/timeit
+# Simbody (Debian libsimbody-dev) builds the 3-D chain through its API: bench/simbody_chain3d.cpp
+SIMBODY=""
+if [ -e /usr/include/simbody/Simbody.h ] && command -v "${CXX:-g++}" >/dev/null 2>&1; then
+    "${CXX:-g++}" -O2 -std=c++14 -I/usr/include/simbody -o "$W/bin/simbody_chain3d" "$BENCH/simbody_chain3d.cpp" \
+        -lSimTKsimbody -lSimTKmath -lSimTKcommon && SIMBODY=$W/bin/simbody_chain3d
+fi
 
 # "median_s=... maxrss_mb=... status=..." -> one field
 field() { printf '%s\n' "$1" | tr ' ' '\n' | sed -n "s/^$2=//p"; }
@@ -85,7 +93,8 @@ row() {
     model=$1; n=$2; form=${3:-}
     case $model in
     kane|lagrange) name=pendcart_${model}_$n; gen="pendcart $n $model ${form:-auto}"; aba=1 ;;
-    chain3d)       name=chain3d_$n; gen="chain3d $n ${form:-auto}"; aba=0 ;;
+    distinct)      name=pendcartd_kane_$n; gen="pendcartd $n kane ${form:-auto}"; aba=1 ;;
+    chain3d)       name=chain3d_$n; gen="chain3d $n ${form:-auto}"; aba=3 ;;
     esac
     [ -n "$form" ] && name=${name}_$form
     key=$model${form:+-$form}.$n
@@ -125,6 +134,7 @@ row() {
     printf '#define MODEL_C "%s/%s.c"\n#include "%s/harness.c"\n' "$d" "$name" "$BENCH" >"$d/h_$name.c"
     hdef=""; abasrc=""
     [ $aba = 1 ] && { hdef="-DWITH_ABA"; abasrc="$BENCH/aba_pendcart.c"; }
+    [ $aba = 3 ] && { hdef="-DWITH_ABA3D"; abasrc="$BENCH/aba_chain3d.c"; }
     if [ "$size" -le $BIG_C ]; then
         out=$(cd "$d" && $TIMEIT -n 1 -t "$GCC_LIMIT" -q -- $CC -O2 -std=c11 -D_DEFAULT_SOURCE -I"$INC" -c -o "$name.o" "$name.c")
         if [ "$(field "$out" status)" = 0 ] && awk -v t="$(field "$out" median_s)" 'BEGIN { exit !(t < 3) }'; then
@@ -148,7 +158,7 @@ row() {
 
     # correctness against the articulated body, then ns per right-hand side
     chk="-"
-    if [ $aba = 1 ]; then
+    if [ $aba != 0 ]; then
         c=$("$d/h_$name" check 1000)
         chk=$(field "$c" maxerr)
         case $c in *FAIL*|'') echo "bench: $name: mgc's right-hand side differs from the articulated body's: $c" >&2; put fail 1 ;; esac
@@ -158,9 +168,24 @@ row() {
     ns_mgc=$(field "$tm" mgc_ns)
     put "$key.ns" "$ns_mgc"
     ns_aba=-; ratio=-
-    if [ $aba = 1 ]; then
+    if [ $aba != 0 ]; then
         ns_aba=$(field "$tm" aba_ns); ratio=$(field "$tm" ratio)
         put "$key.ratio" "$ratio"
+    fi
+
+    # Simbody on the same chain: its accelerations against mgc's at 100 states, and its
+    # time per forward-dynamics evaluation
+    sb=-; sbr=-
+    if [ "$model" = chain3d ] && [ -n "$SIMBODY" ]; then
+        c=$("$d/h_$name" dump 100 | "$SIMBODY" "$n" check)
+        case $c in *FAIL*|'') echo "bench: $name: Simbody's accelerations differ from mgc's: $c" >&2; put fail 1 ;; esac
+        sbe=$(field "$c" simbody_maxerr)
+        sbt=$("$SIMBODY" "$n" time $((evals / 5)))
+        sb=$(field "$sbt" simbody_ns)
+        put "$key.simbody" "$sb"
+        sbr=$(calc 'a/b' "$ns_mgc" "$sb")
+        put "$key.sbratio" "$sbr"
+        chk="$chk/$sbe"
     fi
 
     # CVODE: 10 simulated seconds, the generated program's main (harness run-mgc is
@@ -169,7 +194,7 @@ row() {
     out=$(cd "$d/run-mgc" && $TIMEIT -n 3 -t "$RUN_LIMIT" -q -- ../h_$name run-mgc -q --no-plot)
     cv=$(field "$out" median_s); [ "$(field "$out" status)" = 0 ] || cv="fail($(field "$out" status))"
     cva=-
-    if [ $aba = 1 ]; then
+    if [ $aba != 0 ]; then
         out=$(cd "$d/run-aba" && $TIMEIT -n 3 -t "$RUN_LIMIT" -q -- ../h_$name run-aba -q --no-plot)
         cva=$(field "$out" median_s); [ "$(field "$out" status)" = 0 ] || cva="fail($(field "$out" status))"
     fi
@@ -187,10 +212,11 @@ row() {
         fi
     fi
 
-    printf '%4s %-2s %9.1f %7.1f %8.1f %9s %8s %7.2f%-1s %10.1f %8s %7s %8s %8s %9s %8s\n' \
-        "$n" "$fm" "$(calc 'a*1000' "$t_derive")" "$rss" "$(calc 'a/1024' "$size")" "$nops" \
+    printf '%4s %-2s %-5s %9.1f %7.1f %8.1f %9s %8s %7.2f%-1s %10.1f %8s %7s %9s %7s %8s %8s %9s %8s\n' \
+        "$n" "$fm" dense "$(calc 'a*1000' "$t_derive")" "$rss" "$(calc 'a/1024' "$size")" "$nops" \
         "$( [ "$lu" -gt 0 ] && echo "+$lu" || echo "-")" "$t_gcc" "$gmark" "$ns_mgc" "$ns_aba" \
         "$( [ "$ratio" = - ] && echo - || calc 'a' "$ratio" | awk '{printf "%.2f", $1}')" \
+        "$sb" "$( [ "$sbr" = - ] && echo - || printf '%.3g' "$sbr")" \
         "$(printf '%s' "$cv" | awk '{ if ($1+0 == $1) printf "%.3f", $1; else print $1 }')" \
         "$(printf '%s' "$cva" | awk '{ if ($1+0 == $1) printf "%.3f", $1; else print $1 }')" \
         "$chk" "$sp"
@@ -199,15 +225,15 @@ row() {
 
 header() {
     echo "$1"
-    printf '%4s %-2s %9s %7s %8s %9s %8s %8s %10s %8s %7s %8s %8s %9s %8s\n' \
-        n fm derive_ms rss_MB C_KB rhs_ops +LU gcc_s ns/rhs ABA_ns mgc/ABA cvode_s ABAcv_s check sympy_s
+    printf '%4s %-2s %-5s %9s %7s %8s %9s %8s %8s %10s %8s %7s %9s %7s %8s %8s %9s %8s\n' \
+        n fm path derive_ms rss_MB C_KB rhs_ops +LU gcc_s ns/rhs ABA_ns mgc/ABA simbody_ns mgc/sb cvode_s ABAcv_s check sympy_s
 }
 
 table() {
-    model=$1; title=$2; shift 2
+    model=$1; title=$2; ns=${3:-$NS}
     header "$title"
     failed_at=""
-    for n in $NS; do
+    for n in $ns; do
         if [ -n "$failed_at" ]; then
             printf '%4s     skipped: n = %s already failed or was skipped\n' "$n" "$failed_at"
             continue
@@ -253,8 +279,10 @@ kane)
     table kane "planar n-link pendulum on a cart, Kane (S = Solve for n <= 2, O = ODE(Kane, x'', q1'', ...))" ;;
 lagrange)
     table lagrange "planar n-link pendulum on a cart, Lagrange (the same forms)" ;;
+distinct)
+    table distinct "pendulum on a cart with a mass and a length per link (m1..mn, L1..Ln), Kane" "$NS_DISTINCT" ;;
 chain3d)
-    table chain3d "3-D chain of n rigid bodies, full inertia, revolute joints about X and Y in turn (Kane)" ;;
+    table chain3d "3-D chain of n rigid bodies, full inertia, revolute joints about X and Y in turn (Kane)" "$NS_CHAIN" ;;
 orbit)
     echo "orbit: ./orbit -q --no-plot --set tFinal=4800 hours (100 orbits) against bench/orbit_hand.c"
     d=$W/orbit
@@ -293,7 +321,7 @@ verdict() { # text value limit [unit]
 maxratio() { # model n-limit
     for n in $NS; do [ "$n" -le "$2" ] && get "$1.$n.ratio"; done | awk 'NF { if ($1 > m) m = $1 } END { if (m) print m }'
 }
-echo "goals (from this run)"
+echo "goals of issue 8 (from this run)"
 verdict "derive+emit, Kane n = 20 [s]" "$(get kane.20.derive)" 0.05
 verdict "derive+emit, Kane n = 50 [s]" "$(get kane.50.derive)" 0.5
 for n in 20 50; do
@@ -309,6 +337,19 @@ verdict "RHS mgc/ABA, Kane, worst n <= 8 (stretch)" "$(maxratio kane 8)" 1.0
 verdict "RHS mgc/ABA, Kane, n = 20" "$(get kane.20.ratio)" 1.5
 verdict "RHS mgc/ABA, Lagrange, worst n <= 8" "$(maxratio lagrange 8)" 1.2
 verdict "RHS mgc/ABA, Lagrange, n = 20" "$(get lagrange.20.ratio)" 1.5
+echo "goals of issue 18 (dense path; the recursive path is not in mgc yet)"
+verdict "derive+emit, pendcartd Kane n = 50 [s]" "$(get distinct.50.derive)" 0.5
+verdict "peak RSS of mgc, pendcartd Kane n = 50 [MB]" "$(get distinct.50.rss)" 200
+verdict "derive+emit, chain3d n = 20, dense [s]" "$(get chain3d.20.derive)" 1
+for n in 20 50 100; do
+    for mo in kane chain3d; do
+        verdict "RHS mgc/ABA, $mo n = $n" "$(get $mo.$n.ratio)" 1.2
+    done
+done
+for n in $NS_CHAIN; do
+    r=$(get chain3d.$n.sbratio)
+    [ -n "$r" ] && verdict "RHS mgc/Simbody, chain3d n = $n" "$r" 0.5
+done
 a=$(get orbit.mgc); b=$(get orbit.hand)
 [ -n "$a" ] && verdict "orbit end to end, mgc / hand-written C" "$(calc 'a/b' "$a" "$b")" 1.1 || verdict "orbit end to end, mgc / hand-written C" "" 1.1
 for n in 1 2 4 6 8 12 20; do
