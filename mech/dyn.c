@@ -552,15 +552,19 @@ int set_dynamics_moment(ObjSet *s, Point *o, Vec **out)
 
 /* ---- Kane's method ---- */
 
-/* every derivative of a variable in v must be a speed (or defined) */
-static int check_speeds(Ex *e, int nu, Sym **u, Sym **bad)
+/* every derivative of a variable in v must be a speed (or defined); seen: the nodes already
+ * checked (a velocity is a DAG that shares most of its nodes, a walk of its tree is not
+ * linear in its size) */
+static int check_speeds(Ex *e, int nu, Sym **u, Sym **bad, IdSet *seen)
 {
+    if (e->kind == EX_NUM || !idset_add(seen, e->id))
+        return 1;
     switch (e->kind) {
     case EX_NUM: return 1;
     case EX_SYM: {
         Sym *s = e->u.sym;
         if (s->kind == SYM_NAME && s->def)
-            return check_speeds(s->def, nu, u, bad);
+            return check_speeds(s->def, nu, u, bad, seen);
         if (s->kind != SYM_VAR || s->order < 1)
             return 1;
         for (int i = 0; i < nu; i++)
@@ -572,18 +576,18 @@ static int check_speeds(Ex *e, int nu, Sym **u, Sym **bad)
     }
     case EX_ADD:
         for (int i = 0; i < e->u.add.n; i++)
-            if (!check_speeds(e->u.add.terms[i], nu, u, bad))
+            if (!check_speeds(e->u.add.terms[i], nu, u, bad, seen))
                 return 0;
         return 1;
     case EX_MUL:
         for (int i = 0; i < e->u.mul.n; i++)
-            if (!check_speeds(e->u.mul.bases[i], nu, u, bad))
+            if (!check_speeds(e->u.mul.bases[i], nu, u, bad, seen))
                 return 0;
         return 1;
-    case EX_POW: return check_speeds(e->u.pow.base, nu, u, bad) && check_speeds(e->u.pow.exp, nu, u, bad);
+    case EX_POW: return check_speeds(e->u.pow.base, nu, u, bad, seen) && check_speeds(e->u.pow.exp, nu, u, bad, seen);
     case EX_FN:
         for (int i = 0; i < e->u.fn.n; i++)
-            if (!check_speeds(e->u.fn.args[i], nu, u, bad))
+            if (!check_speeds(e->u.fn.args[i], nu, u, bad, seen))
                 return 0;
         return 1;
     }
@@ -592,12 +596,16 @@ static int check_speeds(Ex *e, int nu, Sym **u, Sym **bad)
 
 static int velocity_in_speeds(Point *p, Vec *v, int nu, Sym **u)
 {
+    IdSet seen = {0};
     for (int i = 0; i < v->n; i++) {
         Sym *bad;
-        if (!check_speeds(v->t[i].c, nu, u, &bad))
+        if (!check_speeds(v->t[i].c, nu, u, &bad, &seen)) {
+            idset_free(&seen);
             return mech_fail("velocity of '%s' in '%s' contains '%s', which is neither a generalized speed nor defined; "
                              "add %s = u1 or SetGeneralizedSpeed(%s)", p->name, mech->N->name, bad->name, bad->name, bad->name);
+        }
     }
+    idset_free(&seen);
     return 1;
 }
 
