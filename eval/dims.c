@@ -17,7 +17,7 @@
 
 typedef struct Dim { int known; int any; UDim d; } Dim;   /* any: the literal 0 */
 
-typedef enum SiteKind { S_SUM, S_DEF, S_EQ, S_KIND, S_UNIT, S_ANGLE, S_SAME, S_POW } SiteKind;
+typedef enum SiteKind { S_SUM, S_DEF, S_EQ, S_KIND, S_UNIT, S_ANGLE, S_SAME, S_POW, S_EXPECT } SiteKind;
 
 typedef struct Site {
     SiteKind kind;
@@ -28,7 +28,10 @@ typedef struct Site {
     int k;
     UDim want;                  /* S_KIND, S_UNIT */
     const char *what;           /* S_KIND: "a mass"; S_UNIT: the unit text */
-    const char *name;           /* S_UNIT: the quantity's name */
+    const char *name;           /* S_UNIT: the quantity's name; S_EXPECT: " for 'k'" or "" */
+    const char *desc;           /* S_EXPECT: "a stiffness" */
+    int fixed;                  /* S_EXPECT: the argument's dimension is got, not a's */
+    UDim got;
 } Site;
 
 static PtrVec sites;
@@ -124,6 +127,25 @@ void dims_same(Loc loc, const char *fn, Val *a, const char *ta, Val *b, const ch
     s->a = a;
     s->b = b;
     s->name = arena_printf("%s\t%s", ta, tb);
+}
+
+/* a command argument or Input parameter with its proper dimension (language.md 9.6):
+ * `AddForceSpring expects a stiffness (kg/s^2) for 'k', not kg*m/s^2`; v NULL: the
+ * dimension is got (a unit written in the script) */
+void dims_expect(Loc loc, Val *v, const UDim *got, UDim want, const char *who, const char *desc, const char *arg)
+{
+    if (mode == UNITS_OFF || (!v && !got))
+        return;
+    Site *s = site(S_EXPECT, loc);
+    s->a = v;
+    if (!v) {
+        s->fixed = 1;
+        s->got = *got;
+    }
+    s->want = want;
+    s->what = who;
+    s->desc = desc;
+    s->name = arg ? arena_printf(" for '%s'", arg) : "";
 }
 
 /* base ^ exponent: with a dimensioned base the exponent must be a number */
@@ -385,6 +407,12 @@ void dims_check(Eval *ev)
             Dim d = val_dim(s->a);
             if (d.known && !d.any && !udim_eq(d.d, s->want))
                 report(s->loc, "%s must be %s, not %s", s->what, udim_is_none(s->want) ? "dimensionless" : dstr(s->want), dstr(d.d));
+            break;
+        }
+        case S_EXPECT: {
+            Dim d = s->fixed ? known(s->got) : val_dim(s->a);
+            if (d.known && !d.any && !udim_eq(d.d, s->want))
+                report(s->loc, "%s expects %s (%s)%s, not %s", s->what, s->desc, dstr(s->want), s->name, dstr(d.d));
             break;
         }
         case S_ANGLE: {

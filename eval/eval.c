@@ -248,14 +248,16 @@ static void declare_constant(Eval *ev, AstItem *it)
         return;
     }
     if (t.range) {
-        if (it->value) {
-            diag_error(it->eq_loc, "a range of constants cannot be given a value");
-            return;
-        }
         char **names;
         int n = range_names(t.range, t.name->text, &names);
-        for (int i = 0; i < n; i++)
-            ev_declare(ev, names[i], t.name->loc, E_CONST);
+        if (it->value)          /* k1, k2 are failed names: their later uses are not reported */
+            diag_error(it->eq_loc, "a range of constants cannot be given a value");
+        for (int i = 0; i < n; i++) {
+            if (it->value)
+                mark_failed(ev, names[i], t.name->loc);
+            else
+                ev_declare(ev, names[i], t.name->loc, E_CONST);
+        }
         return;
     }
     LowerCtx lc = {0};
@@ -374,6 +376,12 @@ static void input_list(Eval *ev, Stmt *s)
             ev->saw_tfinal = 1;
             ev->tfinal_loc = it->loc;
         }
+        /* the time parameters are times (language.md 9.6): `tFinal expects a time (s), not m` */
+        static const char *const tpar[] = {"tInitial", "tFinal", "tStep", "integStp"};
+        UnitValue u;
+        for (int k = 0; k < 4; k++)
+            if (name_eq(n->text, tpar[k]) && it->unit && unit_parse(ast_source_raw(it->unit->loc), &u, NULL, 0))
+                dims_expect(it->unit->loc, NULL, &u.dim, udim_base(UD_T), tpar[k], "a time", NULL);
         InputItem *in = arena_alloc(sizeof *in);
         in->item = it;
         in->stmt = s;
@@ -470,6 +478,7 @@ static void assign_array(Eval *ev, Stmt *s, Ast *n, Val *v)
     int per_element = (r->kind == AST_METHOD || r->kind == AST_CALL) &&
                       (name_eq(r->text, "GetDynamicsKane") || name_eq(r->text, "GetKaneDynamics") ||
                        name_eq(r->text, "GetDynamicsLagrange"));
+    e->method = !per_element ? 0 : name_eq(r->text, "GetDynamicsLagrange") ? 'L' : 'K';
     if (!per_element) {
         ev_respond(ev, e->name, v);
         return;
@@ -569,6 +578,12 @@ static void assign(Eval *ev, Stmt *s)
             if (!v) {
                 if (!old)
                     mark_failed(ev, n->text, n->loc);
+                return;
+            }
+            /* an assigned name takes the type of its expression (language.md 0.7): an array,
+             * or a matrix (0.9), kept as an E_ARRAY whose value is the matrix */
+            if (v->kind == V_MATRIX && v->cols > 1) {
+                assign_array(ev, s, n, v);
                 return;
             }
             if (v->kind == V_ARRAY || (v->kind == V_MATRIX && v->cols == 1)) {
@@ -715,6 +730,17 @@ static int resolve_unknown(Eval *ev, Ast *a, Unknown *u)
     }
     if (e->kind == E_FAILED)
         return 0;
+    if (e->kind == E_VAR && marks > e->order && marks <= MAX_ORDER) {
+        /* a derivative above the declared order (language.md 1.4), reported once (Diagnostics) */
+        if (marks > e->failed_order) {
+            char q[MAX_ORDER + 1];
+            memset(q, '\'', (size_t)marks);
+            q[marks] = 0;
+            diag_error(a->loc, "'%s%s' is not declared; declare Variable %s%s", e->name, q, e->name, q);
+            e->failed_order = marks;
+        }
+        return 0;
+    }
     if ((e->kind != E_VAR && e->kind != E_SPEC) || marks > e->order || marks > MAX_ORDER) {
         diag_error(a->loc, "'%s' cannot be solved for: it is not a variable, a derivative or a specified quantity",
                    ast_source_text(a->loc));
@@ -1089,10 +1115,10 @@ static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
         return;
     }
     if (ev->opt->check && !dt) {
-        Sym **qdd = arena_alloc((size_t)n * sizeof *qdd);
+        Sym **xs = arena_alloc((size_t)n * sizeof *xs);
         for (int i = 0; i < n; i++)
-            qdd[i] = u[i].sym;
-        ev_check_solve(ev, qdd, x, n, call->name_loc);
+            xs[i] = u[i].sym;
+        ev_check_solve(ev, call->args[0], xs, x, n);
     }
     for (int i = 0; i < n; i++) {
         Ent *e = u[i].e;
@@ -1165,7 +1191,7 @@ static void expr_stmt(Eval *ev, Stmt *s)
                 LowerCtx lc = {0};
                 Ex *v = ev_lower(ev, a->args[i], &lc);
                 if (v)
-                    respond(ev, ast_source_text(a->args[i]->loc), v);
+                    ev_respond_expr(ev, ast_source_text(a->args[i]->loc), val_scalar(v));
             }
             return;
         }
@@ -1180,7 +1206,7 @@ static void expr_stmt(Eval *ev, Stmt *s)
     LowerCtx lc = {0};
     Val *v = a->kind == AST_METHOD ? ev_method(ev, a, &lc, 1) : ev_value(ev, a, &lc);
     if (v && !lc.failed)
-        ev_respond(ev, ast_source_text(a->loc), v);
+        ev_respond_expr(ev, ast_source_text(a->loc), v);
 }
 
 static void save_stmt(Eval *ev, Stmt *s)

@@ -60,6 +60,8 @@ typedef struct Ent {
     int created;                /* a name a declaration created (No, Bcm): reserved */
     int imp_order;              /* the derivative that ODE(eqs, ...) solves for, or -1 */
     int unsolved;               /* an unknown of a Solve that failed (reported there) */
+    int method;                 /* ARRAY: 'K' from GetDynamicsKane, 'L' from GetDynamicsLagrange (--check) */
+    int failed_order;           /* VAR: derivatives above the declared order up to this one were reported */
     int solved;                 /* defined by Solve or SolveDt (a dependent quantity) */
 } Ent;
 
@@ -130,6 +132,7 @@ char *val_text(Val *v);
 Val *ev_method(Eval *ev, Ast *a, LowerCtx *lc, int stmt);
 Val *ev_mech_call(Eval *ev, Ast *a, LowerCtx *lc, int stmt, int *handled);
 void ev_respond(Eval *ev, const char *name, Val *v);
+void ev_respond_expr(Eval *ev, const char *text, Val *v);   /* Echo, a lone expression */
 int  ev_assign_mech(Eval *ev, Stmt *s, Ast *lhs, int *handled);
 Ent *ev_declare_mech(Eval *ev, Keyword kw, AstItem *it);
 int  ev_solve_exprs(Eval *ev, Stmt *s, Ex **eqs, Loc *locs, int n, Ast **unknowns, Loc where);
@@ -150,6 +153,7 @@ void dims_unit(Loc loc, Val *v, UDim want, const char *unit, const char *name);
 void dims_angle(Loc loc, Val *v, const char *text);
 void dims_same(Loc loc, const char *fn, Val *a, const char *ta, Val *b, const char *tb);
 void dims_pow(Loc loc, Val *base, Val *exp, const char *text);
+void dims_expect(Loc loc, Val *v, const UDim *got, UDim want, const char *who, const char *desc, const char *arg);
 void dims_check(Eval *ev);
 UDim dims_of(int mass, int length, int time);
 const char *dims_header(Val *v);
@@ -158,7 +162,8 @@ const char *dims_header(Val *v);
 void ev_input_dims(Eval *ev);
 
 /* mgc --check (check.c) */
-void ev_check_solve(Eval *ev, Sym **qdd, Ex **sol, int n, Loc where);
+void ev_check_solve(Eval *ev, Ast *eqs, Sym **x, Ex **sol, int n);
+void ev_check_system(Eval *ev, Ast *eqs, Sym **x, Ex **A, Ex **b, int n);
 void ev_check_finish(Eval *ev);
 Model *ev_build_model(Eval *ev, Stmt *ode, const char *name);
 

@@ -363,7 +363,22 @@ Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
             lc->failed = 1;
             return NULL;
         }
-    diag_error(a->name_loc, "'%s' is not declared", f);
+    /* language.md, "Diagnostics": an unknown function, with the did-you-mean hint */
+    static const char *const other_fns[] = {
+        "sinDegrees", "cosDegrees", "tanDegrees", "asinDegrees", "acosDegrees", "atanDegrees", "atan2Degrees",
+        "sqrt", "Squared", "Dt", "D", "Explicit", "Expand", "Factor", "FactorQuadratic", "EvaluateToNumber",
+        "EvaluateAtInput", "Dot", "Cross", "Express", "GetMagnitude", "GetMagnitudeSquared", "GetUnitVector",
+        "GetAngleBetweenUnitVectors", "GetAngleBetweenVectors", "Solve", "SolveDt", "Echo", "Constrain",
+        "SetGeneralizedSpeed", "SetGeneralizedSpeeds", "SetGeneralizedCoordinate", "SetGeneralizedCoordinates",
+    };
+    enum { NOTHER = sizeof other_fns / sizeof other_fns[0] };
+    const char *cands[FN_COUNT + NOTHER];
+    int nc = 0;
+    for (int i = 0; i < FN_COUNT; i++)
+        cands[nc++] = fn_name((FnId)i);
+    for (int i = 0; i < NOTHER; i++)
+        cands[nc++] = other_fns[i];
+    diag_error(a->name_loc, "'%s' is not a function%s", f, diag_hint(f, cands, nc));
     lc->failed = 1;
     return NULL;
 }
@@ -411,7 +426,10 @@ Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc)
             int k = marks < MAX_ORDER ? marks : MAX_ORDER;
             memset(q, '\'', (size_t)k);
             q[k] = 0;
-            diag_error(a->loc, "'%s%s' is not declared; declare Variable %s%s", e->name, q, e->name, q);
+            if (marks > e->failed_order)    /* reported once; later uses are silent (Diagnostics) */
+                diag_error(a->loc, "'%s%s' is not declared; declare Variable %s%s", e->name, q, e->name, q);
+            if (marks > e->failed_order)
+                e->failed_order = marks;
             lc->failed = 1;
             return NULL;
         }
@@ -424,7 +442,7 @@ Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc)
     case E_FRAME: case E_POINT: case E_ARRAY: case E_VEC: case E_DYAD:
         diag_error(a->loc, "'%s' is %s; a scalar is expected here", e->name,
                    e->kind == E_FRAME ? "a frame" : e->kind == E_POINT ? (e->particle ? "a particle" : "a point")
-                   : e->kind == E_ARRAY ? "an array" : e->kind == E_VEC ? "a vector" : "a dyadic");
+                   : e->kind == E_ARRAY ? (e->val && e->val->kind == V_MATRIX ? "a matrix" : "an array") : e->kind == E_VEC ? "a vector" : "a dyadic");
         lc->failed = 1;
         return NULL;
     case E_FAILED:

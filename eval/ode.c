@@ -338,6 +338,8 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
         int n = ev_implicit_system(ev, ode, &m->imp_x, &m->imp_A, &m->imp_b);
         if (n < 0)
             return NULL;
+        if (ev->opt->check)
+            ev_check_system(ev, ode->args[0], m->imp_x, m->imp_A, m->imp_b, n);
         m->nimp = n;
         m->imp_line = ode->line;
         m->imp_text = ast_source_raw(ode->loc);

@@ -99,6 +99,45 @@ void ev_respond(Eval *ev, const char *name, Val *v)
         tr_response(ev, name, val_text(v));
 }
 
+/* language.md 0.7, 11.2: Echo(KE) and a lone KE print the definitions of the assigned names
+ * the expression mentions, one level deep (the names inside a definition stay names) */
+static Ex *open_name(Sym *s, void *ctx)
+{
+    (void)ctx;
+    return s->kind == SYM_NAME && s->def ? s->def : NULL;
+}
+
+static Ex *open_names(Ex *e, void *ctx)
+{
+    return ex_subst(e, open_name, ctx);
+}
+
+static Val *val_open_names(Val *v)
+{
+    switch (v->kind) {
+    case V_SCALAR: return val_scalar(open_names(v->s, NULL));
+    case V_VECTOR: return val_vector(vec_map(v->v, open_names, NULL));
+    case V_MATRIX: case V_ARRAY: {
+        Val *r = arena_alloc(sizeof *r);
+        *r = *v;
+        int n = v->kind == V_MATRIX ? v->rows * v->cols : v->rows;
+        r->el = arena_alloc((size_t)(n + 1) * sizeof *r->el);
+        for (int i = 0; i < n; i++)
+            r->el[i] = v->el[i] ? val_open_names(v->el[i]) : NULL;
+        return r;
+    }
+    case V_DYADIC: case V_FRAME: case V_POINT: case V_SET:
+        return v;
+    }
+    return v;
+}
+
+void ev_respond_expr(Eval *ev, const char *text, Val *v)
+{
+    if (ev->want_tr)
+        ev_respond(ev, text, val_open_names(v));
+}
+
 /* the current definitions applied to a stored value */
 static Val *val_apply(Eval *ev, Val *v)
 {
@@ -286,6 +325,12 @@ static Val *scalar_or_object(Eval *ev, Ast *a, LowerCtx *lc)
         v->ent = e;
         return v;
     }
+    if (e && e->kind == E_ARRAY && e->val->kind == V_MATRIX) {
+        Val *v = val_matrix(e->val->rows, e->val->cols);
+        for (int i = 0; i < e->val->rows * e->val->cols; i++)
+            v->el[i] = val_apply(ev, e->val->el[i]);
+        return v;
+    }
     if (e && e->kind == E_ARRAY) {
         for (int i = 0; i < e->val->rows; i++)
             if (!e->val->el[i]) {
@@ -442,7 +487,7 @@ static Val *index_expr(Eval *ev, Ast *a, LowerCtx *lc)
             lc->failed = 1;
             return NULL;
         }
-        if (e && e->kind == E_ARRAY) {
+        if (e && e->kind == E_ARRAY && e->val->kind != V_MATRIX) {
             int i;
             if (a->nargs != 1 || !index_value(ev, a->args[0], &i, lc)) {
                 if (a->nargs != 1) {

@@ -83,8 +83,14 @@ int point_velocity(Point *p, Frame *f, Vec **out)
 
 int point_acceleration(Point *p, Frame *f, Vec **out)
 {
-    if (!f->newtonian)
-        return mech_fail("'acceleration in a frame other than the Newtonian one' is not supported by this version of mgc");
+    if (!f->newtonian) {
+        /* a_P_A> = Dt(v_P_A>, A) (language.md 4.2) */
+        Vec *v;
+        if (!point_velocity(p, f, &v) || !vec_dt(v, f, out))
+            return 0;
+        *out = vec_apply(*out);
+        return 1;
+    }
     if (p->a) {
         *out = vec_apply(p->a);
         return 1;
@@ -656,6 +662,89 @@ int kane_dynamics(int nu, Sym **u, Ex ***out)
         K[r] = ex_addv(Kt[r].n, (Ex **)Kt[r].v);
         res[r] = apply(ex_sub(K[r], F[r]));
     }
+    *out = res;
+    return 1;
+}
+
+/* Gibbs-Appell's equations, for mgc --check: the partial derivatives of the Gibbs
+ * function S = sum m*a.a/2 (+ alf.I.alf/2 + alf.(w x I.w) per body) with respect to the
+ * accelerations ud[r] = u_r', minus the generalized forces formed with the partial
+ * accelerations da/du_r' and dalf/du_r' (not with partial velocities, as Kane's are). */
+int appell_dynamics(int nu, Sym **ud, Ex ***out)
+{
+    ObjSet *s = system_all();
+    PtrVec *Kt = arena_alloc((size_t)nu * sizeof *Kt);
+    for (int i = 0; i < s->n; i++) {
+        MObj *o = &s->v[i];
+        Ex *m;
+        Vec *acc;
+        if (!obj_mass(o, &m) || !point_acceleration(obj_point(o), mech->N, &acc))
+            return 0;
+        Vec *ma = vec_scale(acc, m);
+        Vec *alf = NULL, *e = NULL;
+        if (o->b && (!frame_alf(o->b, mech->N, &alf) || !euler_terms(o->b, &e)))
+            return 0;
+        for (int r = 0; r < nu; r++) {
+            Ex *d;
+            Vec *pa = vec_diff(acc, ud[r]);
+            if (!vec_is_zero(pa)) {
+                if (!vec_dot(ma, pa, &d))
+                    return 0;
+                vec_push(&Kt[r], d);
+            }
+            if (alf) {
+                Vec *pw = vec_diff(alf, ud[r]);
+                if (!vec_is_zero(pw)) {
+                    if (!vec_dot(e, pw, &d))
+                        return 0;
+                    vec_push(&Kt[r], d);
+                }
+            }
+        }
+    }
+    for (int i = 0; i < mech->forces.n; i++) {
+        Force *f = mech->forces.v[i];
+        if (vec_is_zero(f->F))
+            continue;
+        Vec *FF = vec_apply(f->F);
+        for (int side = 0; side < 2; side++) {
+            Point *at = side ? f->from : f->on;
+            Vec *a;
+            if (!at)
+                continue;
+            if (!point_acceleration(at, mech->N, &a))
+                return 0;
+            for (int r = 0; r < nu; r++) {
+                Ex *d;
+                if (!vec_dot(FF, vec_diff(a, ud[r]), &d))
+                    return 0;
+                vec_push(&Kt[r], side ? d : ex_neg(d));
+            }
+        }
+    }
+    for (int i = 0; i < mech->torques.n; i++) {
+        Torque *t = mech->torques.v[i];
+        if (vec_is_zero(t->T))
+            continue;
+        Vec *T = vec_apply(t->T);
+        for (int side = 0; side < 2; side++) {
+            Frame *on = side ? t->from : t->on;
+            Vec *alf;
+            if (!on)
+                continue;
+            if (!frame_alf(on, mech->N, &alf))
+                return 0;
+            for (int r = 0; r < nu; r++) {
+                Ex *d;
+                if (!vec_dot(T, vec_diff(alf, ud[r]), &d))
+                    return 0;
+                vec_push(&Kt[r], side ? d : ex_neg(d));
+            }
+        }
+    }
+    Ex **res = arena_alloc((size_t)nu * sizeof *res);
+    for (int r = 0; r < nu; r++)
+        res[r] = apply(ex_addv(Kt[r].n, (Ex **)Kt[r].v));
     *out = res;
     return 1;
 }

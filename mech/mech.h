@@ -137,6 +137,9 @@ ObjSet *system_all(void);
 
 /* Kane's and Lagrange's methods: nu speeds, nq coordinates (with their derivative syms) */
 int  kane_dynamics(int nu, Sym **u, Ex ***out);
+/* Gibbs-Appell's equations in the accelerations ud[r] (the speeds' derivatives), formed
+ * with partial accelerations: an independent derivation for mgc --check */
+int  appell_dynamics(int nu, Sym **ud, Ex ***out);
 /* Lag[j] = Dt(D(K, qj')) - D(K, qj) + D(U, qj) - Qj (language.md 7.3), formed as
  * sum m*a . D(v, qj') (+ bodies' Euler terms . D(w, qj')) + D(U, qj) - Qj: the same
  * quantity (d'Alembert), at Kane's cost.  Fails if K depends on a variable that is not a

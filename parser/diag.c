@@ -1,6 +1,7 @@
 /* parser/diag.c - see diag.h. */
 #include "diag.h"
 
+#include <ctype.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -140,4 +141,57 @@ void diag_flush_deferred(void)
     free(deferred);
     deferred = NULL;
     ndeferred = capdeferred = 0;
+}
+
+/* optimal string alignment distance, case ignored, capped at 3 */
+static int edit_distance(const char *a, const char *b)
+{
+    size_t n = strlen(a), m = strlen(b);
+    if (n > 64 || m > 64 || (n > m ? n - m : m - n) > 2)
+        return 3;
+    int d[65][65];
+    for (size_t i = 0; i <= n; i++)
+        d[i][0] = (int)i;
+    for (size_t j = 0; j <= m; j++)
+        d[0][j] = (int)j;
+    for (size_t i = 1; i <= n; i++)
+        for (size_t j = 1; j <= m; j++) {
+            int ca = tolower((unsigned char)a[i - 1]), cb = tolower((unsigned char)b[j - 1]);
+            int v = d[i - 1][j - 1] + (ca != cb);
+            if (d[i - 1][j] + 1 < v)
+                v = d[i - 1][j] + 1;
+            if (d[i][j - 1] + 1 < v)
+                v = d[i][j - 1] + 1;
+            if (i > 1 && j > 1 && ca == tolower((unsigned char)b[j - 2]) &&
+                tolower((unsigned char)a[i - 2]) == cb && d[i - 2][j - 2] + 1 < v)
+                v = d[i - 2][j - 2] + 1;
+            d[i][j] = v;
+        }
+    return d[n][m] < 3 ? d[n][m] : 3;
+}
+
+const char *diag_nearest(const char *word, const char *const *cands, int n)
+{
+    const char *best = NULL;
+    int bd = 3;
+    for (int i = 0; i < n; i++) {
+        if (!cands[i])
+            continue;
+        int d = edit_distance(word, cands[i]);
+        if (d == 0)
+            return NULL;
+        if (2 * d > (int)strlen(word))
+            continue;                   /* 'foo' is not a misspelt 'cos' */
+        if (d < bd) {
+            bd = d;
+            best = cands[i];
+        }
+    }
+    return best;
+}
+
+const char *diag_hint(const char *word, const char *const *cands, int n)
+{
+    const char *c = diag_nearest(word, cands, n);
+    return c ? arena_printf("; did you mean '%s'?", c) : "";
 }

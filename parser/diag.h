@@ -28,6 +28,14 @@ void diag_note(Loc loc, const char *fmt, ...) MG_PRINTF(2, 3);
 void diag_defer(Loc loc, int warn, const char *fmt, ...) MG_PRINTF(3, 4);
 void diag_flush_deferred(void);
 
+/* The did-you-mean hint (language.md, "Diagnostics"): the first of the n candidates
+ * nearest to word within two edits (insertions, deletions, substitutions and swaps of
+ * neighbours), case ignored, and within half the word's length (not 'cos' for 'foo');
+ * NULL if none is that near or word is one of them. */
+const char *diag_nearest(const char *word, const char *const *cands, int n);
+/* "; did you mean 'X'?" for diag_nearest's answer, or "" */
+const char *diag_hint(const char *word, const char *const *cands, int n);
+
 int  diag_error_count(void);
 int  diag_too_many(void);           /* mgc stops after 20 errors */
 

@@ -4,6 +4,7 @@
  * eval/ gives it meaning (or the "not supported by this version" error).
  * Actions only call ast_* constructors. */
 %code top {
+#include <ctype.h>
 #include <stdio.h>
 #include <string.h>
 }
@@ -325,6 +326,35 @@ static int expects(const yysymbol_kind_t *v, int n, const char *name)
     return 0;
 }
 
+/* A statement that starts with two names (`Inptu phi = 30 deg`, `RigidFrme R`) is a
+ * misspelt or unknown statement keyword (language.md, "Diagnostics"): one error at the
+ * first name, with the did-you-mean hint. loc is the second name. */
+static int unknown_statement(const char *src, Loc loc)
+{
+    int p = loc.off;
+    while (p > 0 && (src[p - 1] == ' ' || src[p - 1] == '\t'))
+        p--;
+    if (p == loc.off)
+        return 0;
+    int e = p;
+    while (p > 0 && (isalnum((unsigned char)src[p - 1]) || src[p - 1] == '_'))
+        p--;
+    if (p == e || !isalpha((unsigned char)src[p]))
+        return 0;
+    int b = p;
+    while (b > 0 && (src[b - 1] == ' ' || src[b - 1] == '\t'))
+        b--;
+    if (b > 0 && src[b - 1] != '\n' && src[b - 1] != '\r' && src[b - 1] != ';')
+        return 0;
+    char *word = arena_strndup(src + p, (size_t)(e - p));
+    const char *kws[KW_COUNT];
+    for (int k = 1; k < KW_COUNT; k++)
+        kws[k - 1] = kw_name((Keyword)k);
+    Loc at = {loc.line, loc.col - (loc.off - p), p, e};
+    diag_error(at, "unknown statement '%s'%s", word, diag_hint(word, kws, KW_COUNT - 1));
+    return 1;
+}
+
 static int yyreport_syntax_error(const yypcontext_t *yyctx, void *scanner, ParseCtx *ctx)
 {
     (void)scanner;
@@ -354,6 +384,8 @@ static int yyreport_syntax_error(const yypcontext_t *yyctx, void *scanner, Parse
     }
     if ((tok == YYSYMBOL_NAME || tok == YYSYMBOL_NUM || tok == YYSYMBOL_VNAME || tok == YYSYMBOL_DNAME)
         && (expects(exp, n, "'+'") || expects(exp, n, "end of line"))) {
+        if (tok == YYSYMBOL_NAME && unknown_statement(src, loc))
+            return 0;
         diag_error(loc, "expected an operator before '%.*s'", len, src + loc.off);
         return 0;
     }

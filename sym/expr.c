@@ -922,6 +922,8 @@ Ex *ex_pow(Ex *x, Ex *y)
             divzero = 1;
             return ex_float(INFINITY, NULL);
         }
+        if (x->kind == EX_NUM && num_is_zero(x->u.num))
+            return x;                       /* 0^k = 0 for k > 0: sqrt(0) is 0 */
         Acc a = {num_int(1), 0, 0, NULL};
         mul_factor(&a, x, k);
         return mul_build(&a);

@@ -1,0 +1,5 @@
+Variable phi', x'
+Solve(phi' + x, phi'')
+w = phi''
+Zero = x'' + phi
+Solve(Zero, x'')
