@@ -35,7 +35,8 @@ int cmd_ensure_mech(Eval *ev)
 
 Val *cmd_fail(Loc loc, LowerCtx *lc)
 {
-    diag_error(loc, "%s", mech->err);
+    if (!mech->err_silent)
+        diag_error(loc, "%s", mech->err);
     lc->failed = 1;
     return NULL;
 }
@@ -101,6 +102,28 @@ Ex *cmd_arg_scalar(Eval *ev, Ast *a, const char *cmd, LowerCtx *lc)
 {
     Val *v = cmd_arg_of(ev, a, V_SCALAR, cmd, lc);
     return v ? v->s : NULL;
+}
+
+/* `800 N/m`, `1 kg*m^2` as a command argument: the SI value of the number; its unit is
+ * checked against want at once (language.md 9.6), the value itself is a plain number */
+Ex *cmd_unit_arg(Eval *ev, Ast *a, UDim want, const char *cmd, const char *desc, LowerCtx *lc)
+{
+    Ex *v = ev_lower(ev, a->a, lc);
+    if (!v)
+        return NULL;
+    double x;
+    if (!ev_literal(v) || !ev_numeric(ev, v, &x, NULL)) {
+        diag_error(a->unit->loc, "a unit may only follow a numeric value");
+        lc->failed = 1;
+        return NULL;
+    }
+    UnitValue u;
+    if (!ev_unit(ev, a->unit, &u)) {
+        lc->failed = 1;
+        return NULL;
+    }
+    dims_expect(a->loc, NULL, &u.dim, want, cmd, desc, NULL);
+    return u.factor == 1 ? v : ex_float(x * u.factor, NULL);
 }
 
 Frame *cmd_arg_frame(Eval *ev, Ast *a, LowerCtx *lc)
@@ -297,12 +320,23 @@ const char *cmd_receivers_text(unsigned recv)
 /* a receiver the command does not take (c->why says what it needs), or a name that is no command */
 static Val *not_a_command(Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
 {
-    if (r->kind == V_SET)
-        diag_error(a->name_loc, "'%s' is not a command of System", a->text);
-    else if (c && c->why)
+    if (c && c->why && r->kind != V_SET)
         diag_error(a->a->loc, "'%s' is %s; %s", cmd_val_name(r, a->a), cmd_object_desc(r), arena_printf(c->why, a->text));
-    else
+    else if (c || ev_is_later_cmd(a->text))
         diag_error(a->name_loc, "'%s' is not supported by this version of mgc", c ? c->name : a->text);
+    else {
+        /* language.md, "Diagnostics": an unknown command, with the nearest command of this receiver */
+        unsigned cls = cmd_receiver_class(r);
+        PtrVec names = {0};
+        for (const Cmd *t = cmd_table; t->name; t++)
+            if (t->kind == CMD_METHOD && (t->recv & cls))
+                vec_push(&names, (void *)t->name);
+        const char *hint = diag_hint(a->text, (const char *const *)names.v, names.n);
+        if (r->kind == V_SET)
+            diag_error(a->name_loc, "'%s' is not a command of System%s", a->text, hint);
+        else
+            diag_error(a->name_loc, "'%s' is not a command of '%s'%s", a->text, cmd_val_name(r, a->a), hint);
+    }
     lc->failed = 1;
     return NULL;
 }

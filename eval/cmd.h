@@ -78,6 +78,7 @@ const char *cmd_object_desc(Val *v);
 const char *cmd_val_name(Val *v, Ast *a);
 Val *cmd_arg(Eval *ev, Ast *a, LowerCtx *lc);
 Val *cmd_arg_of(Eval *ev, Ast *a, VKind want, const char *cmd, LowerCtx *lc);
+Ex  *cmd_unit_arg(Eval *ev, Ast *a, UDim want, const char *cmd, const char *desc, LowerCtx *lc);
 Vec *cmd_arg_vec(Eval *ev, Ast *a, const char *cmd, LowerCtx *lc);
 Ex *cmd_arg_scalar(Eval *ev, Ast *a, const char *cmd, LowerCtx *lc);
 Frame *cmd_arg_frame(Eval *ev, Ast *a, LowerCtx *lc);

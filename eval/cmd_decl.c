@@ -156,8 +156,13 @@ int ev_assign_mech(Eval *ev, Stmt *s, Ast *lhs, int *handled)
         return 0;
     }
     Val *v = ev_value(ev, s->rhs, &lc);
-    if (!v)
+    if (!v) {
+        /* H> = (a failed expression): H> is a failed name, its later uses are not reported */
+        const char *full = arena_printf("%s%s", name, lhs->suffix == 1 ? ">" : ">>");
+        if (!strchr(name, '_') && !ev_lookup(ev, full))
+            ev_declare(ev, full, lhs->loc, E_FAILED);
         return 0;
+    }
     int want = lhs->suffix == 1 ? V_VECTOR : V_DYADIC;
     if ((int)v->kind != want) {
         diag_error(s->op_loc, "cannot assign %s to the %s name '%s%s'", val_kind_name(v->kind), want == V_VECTOR ? "vector" : "dyadic",

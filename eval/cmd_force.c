@@ -52,7 +52,7 @@ static int add_force_cmd(Eval *ev, Val *r, Ast *call, LowerCtx *lc)
     Vec *F = cmd_arg_vec(ev, call->args[call->nargs - 1], "AddForce", lc);
     if (!F)
         return 0;
-    dims_kind(call->args[call->nargs - 1]->loc, val_vector(F), dims_of(1, 1, -2), "a force");
+    dims_expect(call->args[call->nargs - 1]->loc, val_vector(F), NULL, dims_of(1, 1, -2), "AddForce", "a force", NULL);
     add_force(p, o, F);
     cmd_respond_vec(ev, o ? arena_printf("Force_%s_%s>", p->name, o->name) : arena_printf("Force_%s>", p->name), point_force(p, o));
     return 1;
@@ -69,9 +69,16 @@ static int spring_damper_cmd(Eval *ev, Val *r, Ast *call, int damper, LowerCtx *
     }
     Point *p = force_point(r);
     Point *o = cmd_arg_point(ev, call->args[0], lc);
-    Ex *k = cmd_arg_scalar(ev, call->args[1], call->text, lc);
+    /* language.md 9.6: `AddForceSpring expects a stiffness (kg/s^2) for 'k', not kg*m/s^2` */
+    const char *cmd = damper ? "AddForceDamper" : "AddForceSpring";
+    const char *desc = damper ? "a damping coefficient" : "a stiffness";
+    UDim want = damper ? dims_of(1, 0, -1) : dims_of(1, 0, -2);
+    Ast *ka = call->args[1];
+    Ex *k = ka->kind == AST_UNIT ? cmd_unit_arg(ev, ka, want, cmd, desc, lc) : cmd_arg_scalar(ev, ka, call->text, lc);
     if (!o || !k)
         return 0;
+    if (ka->kind != AST_UNIT)
+        dims_expect(ka->loc, val_scalar(k), NULL, want, cmd, desc, ast_source_text(ka->loc));
     Vec *F;
     if (damper) {
         Vec *vp, *vo;
@@ -83,8 +90,14 @@ static int spring_damper_cmd(Eval *ev, Val *r, Ast *call, int damper, LowerCtx *
         if (!point_position(p, o, &r2))
             return cmd_fail(call->name_loc, lc) != NULL;
         Ex *Ln = ex_zero;
-        if (call->nargs == 3 && !(Ln = cmd_arg_scalar(ev, call->args[2], call->text, lc)))
+        Ast *la = call->nargs == 3 ? call->args[2] : NULL;
+        if (la && la->kind == AST_UNIT && !(Ln = cmd_unit_arg(ev, la, dims_of(0, 1, 0), cmd, "a length", lc)))
             return 0;
+        if (la && la->kind != AST_UNIT && !(Ln = cmd_arg_scalar(ev, la, call->text, lc)))
+            return 0;
+        if (la && la->kind != AST_UNIT)
+            dims_expect(call->args[2]->loc, val_scalar(Ln), NULL, dims_of(0, 1, 0), "AddForceSpring", "a length",
+                        ast_source_text(call->args[2]->loc));
         if (ex_is_zero(Ln))
             F = vec_scale(r2, ex_neg(k));
         else {
@@ -103,6 +116,7 @@ static int gravity_cmd(Eval *ev, Val *r, Ast *call, LowerCtx *lc)
     Vec *g = cmd_arg_vec(ev, call->args[0], "AddForceGravity", lc);
     if (!g)
         return 0;
+    dims_expect(call->args[0]->loc, val_vector(g), NULL, dims_of(0, 1, -2), "AddForceGravity", "an acceleration", NULL);
     ObjSet one = {0}, *s = r->set;
     MObj o;
     if (r->kind == V_POINT || r->kind == V_FRAME) {
@@ -121,7 +135,8 @@ static int gravity_cmd(Eval *ev, Val *r, Ast *call, LowerCtx *lc)
         Ex *m = x->p ? x->p->mass : x->b->mass;
         const char *name = x->p ? x->p->name : x->b->name;
         if (!m) {
-            diag_error(call->name_loc, "'%s' has no mass; use %s.SetMass(...) first", name, name);
+            if (!(x->p ? x->p->mass_failed : x->b->mass_failed))
+                diag_error(call->name_loc, "'%s' has no mass; use %s.SetMass(...) first", name, name);
             lc->failed = 1;
             return 0;
         }
@@ -145,7 +160,7 @@ static int add_torque_cmd(Eval *ev, Val *r, Ast *call, LowerCtx *lc)
     Vec *T = cmd_arg_vec(ev, call->args[call->nargs - 1], "AddTorque", lc);
     if (!T)
         return 0;
-    dims_kind(call->args[call->nargs - 1]->loc, val_vector(T), dims_of(1, 2, -2), "a torque");
+    dims_expect(call->args[call->nargs - 1]->loc, val_vector(T), NULL, dims_of(1, 2, -2), "AddTorque", "a torque", NULL);
     add_torque(r->f, a, T);
     cmd_respond_vec(ev, a ? arena_printf("Torque_%s_%s>", r->f->name, a->name) : arena_printf("Torque_%s>", r->f->name),
                 frame_torque(r->f, a));

@@ -41,7 +41,8 @@ Val *cmd_set_getter(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
         one->v[0] = (MObj){r->p, NULL};
         s = one;
         if (name_eq(m, "GetDynamics") && !r->p->mass) {
-            diag_error(call->a->loc, "'%s' has no mass; use %s.SetMass(...) first", r->p->name, r->p->name);
+            if (!r->p->mass_failed)
+                diag_error(call->a->loc, "'%s' has no mass; use %s.SetMass(...) first", r->p->name, r->p->name);
             lc->failed = 1;
             return NULL;
         }

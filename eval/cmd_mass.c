@@ -89,6 +89,10 @@ static int set_mass_cmd(Eval *ev, Val *r, Ast *call, LowerCtx *lc)
         return 0;
     }
     Ex *m = mass_arg(ev, call->args[0], lc);
+    if (r->kind == V_POINT)             /* a failed SetMass: Bob's mass is failed, not Bob (Diagnostics) */
+        r->p->mass_failed = !m;
+    else
+        r->f->mass_failed = !m;
     if (!m)
         return 0;
     if (m->kind == EX_NUM && num_sign(m->u.num) < 0)
@@ -140,6 +144,7 @@ static int set_inertia_cmd(Eval *ev, Val *r, Ast *call, int with_mass, LowerCtx 
             return 0;
         }
         Ex *m = mass_arg(ev, call->args[k++], lc);
+        b->mass_failed = !m;
         if (!m)
             return 0;
         b->mass = m;
@@ -175,9 +180,14 @@ static int set_inertia_cmd(Eval *ev, Val *r, Ast *call, int with_mass, LowerCtx 
         I = v->d;
     } else if (n == 3 || n == 6) {
         Ex *m[6];
-        for (int i = 0; i < n; i++)
-            if (!(m[i] = mass_arg(ev, call->args[k + i], lc)))
+        for (int i = 0; i < n; i++) {
+            Ast *mi = call->args[k + i];     /* a moment written with its unit: 1 kg*m^2 */
+            m[i] = mi->kind == AST_UNIT ? cmd_unit_arg(ev, mi, dims_of(1, 2, 0), with_mass ? "SetMassInertia" : "SetInertia",
+                                                       "a moment of inertia", lc)
+                                        : mass_arg(ev, mi, lc);
+            if (!m[i])
                 return 0;
+        }
         I = inertia_dyad(in, m, n);
     } else {
         diag_error(call->name_loc, "SetInertia expects 3 or 6 moments, or one dyadic");
@@ -194,7 +204,8 @@ static int set_inertia_cmd(Eval *ev, Val *r, Ast *call, int with_mass, LowerCtx 
         Vec *rr;
         Ex *rdot;
         if (!b->mass) {
-            diag_error(call->name_loc, "'%s' has no mass; use %s.SetMass(...) first", b->name, b->name);
+            if (!b->mass_failed)
+                diag_error(call->name_loc, "'%s' has no mass; use %s.SetMass(...) first", b->name, b->name);
             lc->failed = 1;
             return 0;
         }

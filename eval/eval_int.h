@@ -118,6 +118,7 @@ Ex *ev_apply_defs(Eval *ev, Ex *e);
 int ev_numeric(Eval *ev, Ex *e, double *out, const char **missing);
 Ex *ev_subst_one(Ex *e, Sym *s, Ex *v);
 int ev_is_ignored_cmd(const char *name);
+int ev_is_later_cmd(const char *name);     /* a LATER command (language.md, "Diagnostics") */
 int ev_literal(Ex *e);                  /* only numbers, pi and functions of them */
 
 Ex *ev_lower_number(Ast *a);

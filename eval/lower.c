@@ -134,6 +134,14 @@ static const char *const known_cmds[] = {
     "AddTorqueDamper", "AddForceInverseSquare", "AddForceLinearActuator", "SetDt",
     "GetForceSpringPotentialEnergy", "GetGeneralizedMomentum", "GetInertiaMatrix", NULL};
 
+int ev_is_later_cmd(const char *name)
+{
+    for (int i = 0; known_cmds[i]; i++)
+        if (name_eq(name, known_cmds[i]))
+            return 1;
+    return 0;
+}
+
 int ev_is_ignored_cmd(const char *name)
 {
     for (int i = 0; ignored_cmds[i]; i++)
@@ -274,22 +282,26 @@ Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
             lc->failed = 1;
             return NULL;
         }
-    /* language.md, "Diagnostics": an unknown function, with the did-you-mean hint */
+    /* language.md, "Diagnostics": an unknown function, with the did-you-mean hint among the
+     * functions of section 8 and the commands written without a receiver */
     static const char *const other_fns[] = {
         "sinDegrees", "cosDegrees", "tanDegrees", "asinDegrees", "acosDegrees", "atanDegrees", "atan2Degrees",
-        "sqrt", "Squared", "Dt", "D", "Explicit", "Expand", "Factor", "FactorQuadratic", "EvaluateToNumber",
-        "EvaluateAtInput", "Dot", "Cross", "Express", "GetMagnitude", "GetMagnitudeSquared", "GetUnitVector",
-        "GetAngleBetweenUnitVectors", "GetAngleBetweenVectors", "Solve", "SolveDt", "Echo", "Constrain",
-        "SetGeneralizedSpeed", "SetGeneralizedSpeeds", "SetGeneralizedCoordinate", "SetGeneralizedCoordinates",
+        "Solve", "SolveDt", "Echo", "Constrain",
     };
     enum { NOTHER = sizeof other_fns / sizeof other_fns[0] };
-    const char *cands[FN_COUNT + NOTHER];
+    int ntab = 0;
+    for (const Cmd *t = cmd_table; t->name; t++)
+        ntab++;
+    const char **cands = arena_alloc((size_t)(FN_COUNT + NOTHER + ntab) * sizeof *cands);
     int nc = 0;
     for (int i = 0; i < FN_COUNT; i++)
         cands[nc++] = fn_name((FnId)i);
     for (int i = 0; i < NOTHER; i++)
         cands[nc++] = other_fns[i];
-    diag_error(a->name_loc, "'%s' is not a function%s", f, diag_hint(f, cands, nc));
+    for (const Cmd *t = cmd_table; t->name; t++)
+        if (t->kind != CMD_METHOD)
+            cands[nc++] = t->name;
+    diag_error(a->name_loc, "'%s' is not a function%s", f, diag_hint(f, (const char *const *)cands, nc));
     lc->failed = 1;
     return NULL;
 }

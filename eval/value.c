@@ -174,7 +174,8 @@ static int need_newtonian(Ast *a, LowerCtx *lc)
 
 static Val *mech_error(Loc loc, LowerCtx *lc)
 {
-    diag_error(loc, "%s", mech->err);
+    if (!mech->err_silent)      /* follows from a reported error (a failed SetMass) */
+        diag_error(loc, "%s", mech->err);
     lc->failed = 1;
     return NULL;
 }

@@ -183,8 +183,11 @@ static const char *obj_name(MObj *o) { return o->p ? o->p->name : o->b->name; }
 static int obj_mass(MObj *o, Ex **m)
 {
     Ex *x = o->p ? o->p->mass : o->b->mass;
-    if (!x)
-        return mech_fail("'%s' has no mass; use %s.SetMass(...) first", obj_name(o), obj_name(o));
+    if (!x) {
+        mech_fail("'%s' has no mass; use %s.SetMass(...) first", obj_name(o), obj_name(o));
+        mech->err_silent = o->p ? o->p->mass_failed : o->b->mass_failed;
+        return 0;
+    }
     *m = apply(x);
     return 1;
 }

@@ -33,6 +33,7 @@ struct Frame {
     Vec *alf;                   /* alf_this_parent>, NULL: derived as Dt(w, parent) */
     Point *origin, *cm;
     Ex *mass;
+    int mass_failed;            /* a SetMass that failed: its absence is not reported again */
     Dyad *inertia;              /* about cm */
     int declared_line;
     void *user;
@@ -44,6 +45,7 @@ struct Point {
     Frame *fixed_in;            /* Point P(B), Bo, Bcm, No */
     int particle;
     Ex *mass;
+    int mass_failed;            /* a SetMass that failed: its absence is not reported again */
     Point *from;                /* p_from_this> = pos */
     Vec *pos;
     Vec *v;                     /* v_this_N> when set */
@@ -62,6 +64,7 @@ typedef struct Mech {
     Ex *(*apply)(Ex *e, void *ctx);     /* the current definitions (eval's ev_apply_defs) */
     void *apply_ctx;
     char err[512];                      /* the last error message */
+    int err_silent;                     /* it follows from an error already reported (a failed SetMass) */
 } Mech;
 
 extern Mech *mech;

@@ -24,6 +24,7 @@ int mech_fail(const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(mech->err, sizeof mech->err, fmt, ap);
     va_end(ap);
+    mech->err_silent = 0;
     return 0;
 }
 
