@@ -445,8 +445,10 @@ static int power_torque(Frame *on, Vec *T, void *ctx)
 
 int set_power(ObjSet *s, Ex **out)
 {
+    /* an action-reaction pair inside the set does work: Dot(F>, v_P_N> - v_O_N>) (language.md 7.8),
+     * so pairs are not cancelled as they are for the resultant */
     Acc a = {NULL, ex_zero, NULL, NULL};
-    if (!each_force(s, 1, power_force, power_torque, &a))
+    if (!each_force(s, 0, power_force, power_torque, &a))
         return 0;
     *out = a.s;
     return 1;

@@ -52,6 +52,19 @@ b = Mx + 1
 MG
 "$MGC" bad.mg > /dev/null 2> err.txt && { echo "FAIL: bad.mg accepted"; fail=1; }
 grep -q "^bad.mg:2:5: error: index \[3,1\] is past the end of a 2x2 matrix$" err.txt || { echo "FAIL: past the end"; cat err.txt; fail=1; }
+# a moment of inertia written with its unit (issue 14, point 8): SI value, no diagnostics
+cat > mi.mg <<'MG'
+NewtonianFrame N
+RigidBody B
+Variable q''
+B.SetMassInertia( mB = 2 kg, 1 kg*m^2, 2 kg*m^2, 30000 g*cm^2 )
+B.RotateZ( N, q )
+Bcm.Translate( No, 0> )
+H = Dot( B.GetAngularMomentum(Bcm), Bz> )
+MG
+"$MGC" --echo mi.mg > out.txt 2> err.txt || { echo "FAIL: mi.mg"; cat err.txt; fail=1; }
+[ -s err.txt ] && { echo "FAIL: mi.mg diagnostics"; cat err.txt; fail=1; }
+grep -qxF -- "-> (14) H = 0.003*q'" out.txt || { echo "FAIL: 30000 g*cm^2 is not 0.003 kg*m^2"; grep -- '->' out.txt; fail=1; }
 # the zero magnitude in a table with a unit: every row 0
 cat > z.mg <<'MG'
 NewtonianFrame N
