@@ -364,9 +364,13 @@ Ex *ex_map_operands(Ex *e, Ex *(*f)(void *ctx, Ex *op), void *ctx)
     if (n == 0)
         return e;
     Ex **v = xmalloc((size_t)n * sizeof *v);
-    for (int i = 0; i < n; i++)
+    int same = 1;
+    for (int i = 0; i < n; i++) {
         v[i] = f(ctx, ops[i]);
-    Ex *r = ex_rebuild(e, v);
+        same &= v[i] == ops[i];
+    }
+    /* nodes are canonical: the same operands rebuild e itself, so it is not rebuilt */
+    Ex *r = same ? e : ex_rebuild(e, v);
     free(v);
     return r;
 }
@@ -950,23 +954,24 @@ Ex *ex_div(Ex *x, Ex *y)
 /* {==== functions ==== */
 
 static const char *const fn_names[] = {
-#define FN(id, name, cname, arity) name,
+#define FN(id, name, cname, mname, pyname, arity) name,
 #include "fn_list.h"
 #undef FN
 };
-static const char *const fn_cnames[] = {
-#define FN(id, name, cname, arity) cname,
+static const char *const fn_lnames[][LANG_COUNT] = {
+#define FN(id, name, cname, mname, pyname, arity) {cname, mname, pyname},
 #include "fn_list.h"
 #undef FN
 };
 static const int fn_arities[] = {
-#define FN(id, name, cname, arity) arity,
+#define FN(id, name, cname, mname, pyname, arity) arity,
 #include "fn_list.h"
 #undef FN
 };
 
 const char *fn_name(FnId fn) { return fn_names[fn]; }
-const char *fn_cname(FnId fn) { return fn_cnames[fn]; }
+const char *fn_cname(FnId fn) { return fn_lnames[fn][LANG_C]; }
+const char *fn_lang_name(FnId fn, LangId lang) { return fn_lnames[fn][lang]; }
 int fn_arity(FnId fn) { return fn_arities[fn]; }
 
 int fn_lookup(const char *name)
