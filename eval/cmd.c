@@ -58,6 +58,13 @@ const char *cmd_object_desc(Val *v)
         return v->f->body ? "a rigid body" : "a frame";
     if (v->kind == V_POINT)
         return v->p->particle ? "a particle" : "a point";
+    if (v->ent && v->kind == V_SCALAR)     /* a quantity's name where an object is meant (0.2) */
+        switch (v->ent->kind) {
+        case E_CONST: return "a constant";
+        case E_VAR: return "a variable";
+        case E_SPEC: return "a specified";
+        case E_NAME: case E_FAILED: case E_FRAME: case E_POINT: case E_ARRAY: case E_VEC: case E_DYAD: break;
+        }
     return val_kind_name(v->kind);
 }
 
@@ -67,6 +74,8 @@ const char *cmd_val_name(Val *v, Ast *a)
         return v->f->name;
     if (v->kind == V_POINT)
         return v->p->name;
+    if (v->ent)
+        return v->ent->name;
     return ast_source_text(a->loc);
 }
 
@@ -79,7 +88,7 @@ Val *cmd_arg(Eval *ev, Ast *a, LowerCtx *lc)
  * vector of the wrong kind, objects are named by what they are */
 Val *cmd_arg_of(Eval *ev, Ast *a, VKind want, const char *cmd, LowerCtx *lc)
 {
-    Val *v = cmd_arg(ev, a, lc);
+    Val *v = want == V_FRAME || want == V_POINT ? ev_object_value(ev, a, lc) : cmd_arg(ev, a, lc);
     if (!v || v->kind == want)
         return v;
     if (want == V_FRAME || want == V_POINT)
@@ -314,7 +323,7 @@ Val *ev_method(Eval *ev, Ast *a, LowerCtx *lc, int stmt)
     cmd_ensure_mech(ev);
     if (!(c && (c->flags & CMD_NO_N)) && !cmd_need_N(a->loc, lc))
         return NULL;
-    Val *r = ev_value(ev, a->a, lc);
+    Val *r = ev_object_value(ev, a->a, lc);
     if (!r)
         return NULL;
     if (r->kind == V_SET && r->set->n < 0) {

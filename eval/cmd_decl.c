@@ -122,8 +122,7 @@ Ent *ev_declare_mech(Eval *ev, Keyword kw, AstItem *it)
 
 static Ent *obj_ent(Eval *ev, const char *name)
 {
-    Ent *e = ev_lookup(ev, name);
-    return e && (e->kind == E_FRAME || e->kind == E_POINT) ? e : NULL;
+    return ev_lookup_in(ev, name, 1);
 }
 
 static int split_objects(Eval *ev, const char *s, Ent **x, Ent **y)

@@ -18,7 +18,7 @@ Val *cmd_system(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
     ObjSet *s = arena_alloc(sizeof *s);
     s->v = arena_alloc((size_t)a->nargs * sizeof *s->v);
     for (int i = 0; i < a->nargs; i++) {
-        Val *v = cmd_arg(ev, a->args[i], lc);
+        Val *v = ev_object_value(ev, a->args[i], lc);
         if (!v)
             return NULL;
         if (v->kind == V_POINT && v->p->particle)

@@ -36,7 +36,7 @@ static int add_force_cmd(Eval *ev, Val *r, Ast *call, LowerCtx *lc)
     }
     Point *p = force_point(r), *o = NULL;
     if (call->nargs == 2) {
-        Val *ov = cmd_arg(ev, call->args[0], lc);
+        Val *ov = ev_object_value(ev, call->args[0], lc);
         if (!ov)
             return 0;
         if (ov->kind == V_POINT)

@@ -315,7 +315,7 @@ static int set_velocity_cmd(Eval *ev, Point *p, Ast *call, const char *m, LowerC
         lc->failed = 1;
         return 0;
     }
-    Val *v = cmd_arg(ev, call->args[1], lc);
+    Val *v = ev_object_value(ev, call->args[1], lc);
     if (!v)
         return 0;
     if (v->kind == V_POINT) {

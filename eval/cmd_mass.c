@@ -43,7 +43,7 @@ static Ex *mass_arg(Eval *ev, Ast *a, LowerCtx *lc)
             }
             f = u.factor;
         }
-        Ent *e = ev_lookup(ev, n->text);
+        Ent *e = ev_lookup_in(ev, n->text, 0);
         if (e && e->kind != E_CONST) {
             diag_error(n->loc, "'%s' is already declared (as '%s' at line %d)", n->text, e->name, e->loc.line);
             lc->failed = 1;
@@ -65,7 +65,7 @@ static Ex *mass_arg(Eval *ev, Ast *a, LowerCtx *lc)
         }
         return ex_sym(e->d[0]);
     }
-    if (a->kind == AST_NAME && !a->suffix && !ev_lookup(ev, a->text) && !name_eq(a->text, "pi") && !name_eq(a->text, "t")) {
+    if (a->kind == AST_NAME && !a->suffix && !ev_lookup_in(ev, a->text, 0) && !name_eq(a->text, "pi") && !name_eq(a->text, "t")) {
         Ent *e = ev_declare(ev, a->text, a->loc, E_CONST);
         if (!e) {
             lc->failed = 1;
@@ -148,14 +148,14 @@ static int set_inertia_cmd(Eval *ev, Val *r, Ast *call, int with_mass, LowerCtx 
     Point *about = b->cm;
     Frame *in = b;
     if (k < call->nargs && call->args[k]->kind == AST_NAME && !call->args[k]->suffix) {
-        Ent *e = ev_lookup(ev, call->args[k]->text);
+        Ent *e = ev_lookup_in(ev, call->args[k]->text, 1);
         if (e && e->kind == E_POINT) {
             about = e->point;
             k++;
         }
     }
     if (k < call->nargs && call->args[k]->kind == AST_NAME && !call->args[k]->suffix) {
-        Ent *e = ev_lookup(ev, call->args[k]->text);
+        Ent *e = ev_lookup_in(ev, call->args[k]->text, 1);
         if (e && e->kind == E_FRAME) {
             in = e->frame;
             k++;

@@ -10,14 +10,34 @@
 
 /* ---- symbol table ---- */
 
-Ent *ev_lookup(Eval *ev, const char *name)
+/* the two namespaces of language.md 0.2: objects (frames, bodies, particles, points) and
+ * quantities (everything else), each case-insensitive; a name may be declared once in each */
+int ev_is_object_kind(EntKind k) { return k == E_FRAME || k == E_POINT; }
+
+Ent *ev_lookup_in(Eval *ev, const char *name, int objects)
 {
     if (!ev->tabcap)
         return NULL;
     for (size_t j = hash_name(name) & (ev->tabcap - 1); ev->tab[j]; j = (j + 1) & (ev->tabcap - 1))
-        if (name_eq(ev->tab[j]->name, name))
+        if (name_eq(ev->tab[j]->name, name) && ev_is_object_kind(ev->tab[j]->kind) == objects)
             return ev->tab[j];
     return NULL;
+}
+
+/* a name where a quantity is meant; an object of that name when there is no quantity (the
+ * caller then says "'G' is a point; a scalar is expected here") */
+Ent *ev_lookup(Eval *ev, const char *name)
+{
+    Ent *e = ev_lookup_in(ev, name, 0);
+    return e ? e : ev_lookup_in(ev, name, 1);
+}
+
+/* a name where an object is meant: before '.', an object argument, the object part of Bx>
+ * and w_B_N>; a quantity of that name when there is no object */
+Ent *ev_lookup_obj(Eval *ev, const char *name)
+{
+    Ent *e = ev_lookup_in(ev, name, 1);
+    return e ? e : ev_lookup_in(ev, name, 0);
 }
 
 static void tab_insert(Eval *ev, Ent *e)
@@ -42,13 +62,15 @@ static void tab_insert(Eval *ev, Ent *e)
     ev->tabn++;
 }
 
-static const char *const reserved[] = {"t", "pi", "System", "Newtonian", NULL};
+/* reserved in both namespaces, then among quantities only (0.3: RigidFrame T is valid) */
+static const char *const reserved[] = {"System", "Newtonian", "t", "pi", NULL};
+enum { RESERVED_BOTH = 2 };
 
-int ev_reserved(Eval *ev, const char *name, Loc loc)
+int ev_reserved_in(Eval *ev, const char *name, Loc loc, int objects)
 {
     (void)ev;
     int bad = kw_lookup(name) != KW_NONE;
-    for (int i = 0; reserved[i] && !bad; i++)
+    for (int i = 0; reserved[i] && !bad && (!objects || i < RESERVED_BOTH); i++)
         bad = name_eq(name, reserved[i]);
     if (bad) {
         const char *spelt = name;
@@ -63,12 +85,15 @@ int ev_reserved(Eval *ev, const char *name, Loc loc)
     return 0;
 }
 
+int ev_reserved(Eval *ev, const char *name, Loc loc) { return ev_reserved_in(ev, name, loc, 0); }
+
 /* A new entity; reports a clash with an existing one (and returns NULL). */
 Ent *ev_declare(Eval *ev, const char *name, Loc loc, EntKind kind)
 {
-    if (ev_reserved(ev, name, loc))
+    int objects = ev_is_object_kind(kind);
+    if (ev_reserved_in(ev, name, loc, objects))
         return NULL;
-    Ent *old = ev_lookup(ev, name);
+    Ent *old = ev_lookup_in(ev, name, objects);
     if (old) {
         if (old->kind == E_FAILED) {
             old->kind = kind;
@@ -105,7 +130,7 @@ Ent *ev_declare(Eval *ev, const char *name, Loc loc, EntKind kind)
 /* mark a name that a failed statement would have defined */
 static void mark_failed(Eval *ev, const char *name, Loc loc)
 {
-    if (!ev_lookup(ev, name)) {
+    if (!ev_lookup_in(ev, name, 0)) {
         Ent *e = ev_declare(ev, name, loc, E_FAILED);
         (void)e;
     }
@@ -479,7 +504,7 @@ static void keyword_stmt(Eval *ev, Stmt *s)
 
 static void assign_array(Eval *ev, Stmt *s, Ast *n, Val *v)
 {
-    Ent *e = ev_lookup(ev, n->text);
+    Ent *e = ev_lookup_in(ev, n->text, 0);
     if (e && e->kind != E_ARRAY && e->kind != E_FAILED) {
         diag_error(n->loc, "'%s' is already declared (as '%s' at line %d)", n->text, e->name, e->loc.line);
         return;
@@ -527,7 +552,7 @@ static void assign_element(Eval *ev, Stmt *s, Ast *lhs)
         return;
     }
     Val *v = ev_value(ev, s->rhs, &lc);
-    Ent *e = ev_lookup(ev, n->text);
+    Ent *e = ev_lookup_in(ev, n->text, 0);
     if (!v) {
         if (!e)
             mark_failed(ev, n->text, n->loc);
@@ -572,7 +597,7 @@ static Stmt *compound_assign(Eval *ev, Stmt *s)
     Ast *lhs = s->lhs;
     Ast *n = lhs->kind == AST_INDEX ? lhs->a : lhs;
     Ent *e = n->kind != AST_NAME ? NULL
-             : ev_lookup(ev, n->suffix ? arena_printf("%s%s", n->text, n->suffix == 1 ? ">" : ">>") : n->text);
+             : ev_lookup_in(ev, n->suffix ? arena_printf("%s%s", n->text, n->suffix == 1 ? ">" : ">>") : n->text, 0);
     int ok = 0;
     if (e && lhs->kind == AST_INDEX && e->kind == E_ARRAY && lhs->nargs == 1) {
         LowerCtx lc = {0};
@@ -630,7 +655,7 @@ static void assign(Eval *ev, Stmt *s)
             return;
     }
     if (!marks) {
-        Ent *old = ev_lookup(ev, n->text);
+        Ent *old = ev_lookup_in(ev, n->text, 0);
         if (!old || old->kind == E_ARRAY || old->kind == E_FAILED) {
             LowerCtx lc = {0};
             Val *v = ev_value(ev, s->rhs, &lc);
@@ -675,7 +700,7 @@ static void assign(Eval *ev, Stmt *s)
     }
     if (ev_reserved(ev, n->text, n->loc))
         return;
-    Ent *e = ev_lookup(ev, n->text);
+    Ent *e = ev_lookup_in(ev, n->text, 0);
     LowerCtx lc = {0};
     Ex *v = ev_lower(ev, s->rhs, &lc);
     if (!v) {

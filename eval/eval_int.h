@@ -98,7 +98,11 @@ typedef struct Eval {
 } Eval;
 
 /* symbol table */
-Ent *ev_lookup(Eval *ev, const char *name);
+int  ev_is_object_kind(EntKind k);
+Ent *ev_lookup_in(Eval *ev, const char *name, int objects);    /* in one namespace (0.2) */
+Ent *ev_lookup(Eval *ev, const char *name);                     /* a quantity, else an object */
+Ent *ev_lookup_obj(Eval *ev, const char *name);                 /* an object, else a quantity */
+int  ev_reserved_in(Eval *ev, const char *name, Loc loc, int objects);
 Ent *ev_declare(Eval *ev, const char *name, Loc loc, EntKind kind);
 int  ev_reserved(Eval *ev, const char *name, Loc loc);
 Sym *ev_deriv_sym(Ent *e, int k);
@@ -126,6 +130,7 @@ Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc);
 
 /* values */
 Val *ev_value(Eval *ev, Ast *a, LowerCtx *lc);
+Val *ev_object_value(Eval *ev, Ast *a, LowerCtx *lc);   /* an expression where an object is meant (0.2) */
 Val *val_scalar(Ex *s);
 Val *val_vector(Vec *v);
 const char *val_kind_name(VKind k);

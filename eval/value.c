@@ -113,8 +113,7 @@ static Val *val_apply(Eval *ev, Val *v)
 
 static Ent *object(Eval *ev, const char *name)
 {
-    Ent *e = ev_lookup(ev, name);
-    return e && (e->kind == E_FRAME || e->kind == E_POINT) ? e : NULL;
+    return ev_lookup_in(ev, name, 1);
 }
 
 static Frame *frame_named(Eval *ev, const char *name)
@@ -254,6 +253,8 @@ static Val *vector_name(Eval *ev, Ast *a, LowerCtx *lc)
     return NULL;
 }
 
+static Val *named_value(Eval *ev, Ast *a, Ent *e, LowerCtx *lc);
+
 static Val *scalar_or_object(Eval *ev, Ast *a, LowerCtx *lc)
 {
     const char *s = a->text;
@@ -271,7 +272,42 @@ static Val *scalar_or_object(Eval *ev, Ast *a, LowerCtx *lc)
         v->f = mech->N;
         return v;
     }
-    Ent *e = ev_lookup(ev, s);
+    /* a name here is a quantity (0.2); t and pi are quantities, an object T does not hide them */
+    Ent *e = name_eq(s, "t") || name_eq(s, "pi") ? NULL : ev_lookup(ev, s);
+    if (e && ev_is_object_kind(e->kind)) {
+        diag_error(a->loc, "'%s' is %s; a scalar is expected here", e->name,
+                   e->kind == E_FRAME ? (e->body ? "a rigid body" : "a frame") : e->particle ? "a particle" : "a point");
+        lc->failed = 1;
+        return NULL;
+    }
+    return named_value(ev, a, e, lc);
+}
+
+/* an expression where an object is meant (language.md 0.2): a bare name is first looked up
+ * among the objects */
+Val *ev_object_value(Eval *ev, Ast *a, LowerCtx *lc)
+{
+    if (a->kind == AST_NAME && !a->suffix && !name_eq(a->text, "System") && !name_eq(a->text, "Newtonian")) {
+        Ent *e = object(ev, a->text);
+        if (e)
+            return named_value(ev, a, e, lc);
+        e = ev_lookup_in(ev, a->text, 0);
+        Val *v = ev_value(ev, a, lc);
+        if (v && e && v->kind == V_SCALAR) {     /* its entity names it in a wrong-kind message */
+            Val *named = arena_alloc(sizeof *named);
+            *named = *v;
+            named->ent = e;
+            return named;
+        }
+        return v;
+    }
+    return ev_value(ev, a, lc);
+}
+
+/* the value of the entity e that the name a found (NULL: none) */
+static Val *named_value(Eval *ev, Ast *a, Ent *e, LowerCtx *lc)
+{
+    const char *s = a->text;
     if (e && e->kind == E_FRAME) {
         Val *v = arena_alloc(sizeof *v);
         v->kind = V_FRAME;
