@@ -134,6 +134,14 @@ static const char *const known_cmds[] = {
     "AddTorqueDamper", "AddForceInverseSquare", "AddForceLinearActuator", "SetDt",
     "GetForceSpringPotentialEnergy", "GetGeneralizedMomentum", "GetInertiaMatrix", NULL};
 
+int ev_is_later_cmd(const char *name)
+{
+    for (int i = 0; known_cmds[i]; i++)
+        if (name_eq(name, known_cmds[i]))
+            return 1;
+    return 0;
+}
+
 int ev_is_ignored_cmd(const char *name)
 {
     for (int i = 0; ignored_cmds[i]; i++)
@@ -274,7 +282,26 @@ Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
             lc->failed = 1;
             return NULL;
         }
-    diag_error(a->name_loc, "'%s' is not declared", f);
+    /* language.md, "Diagnostics": an unknown function, with the did-you-mean hint among the
+     * functions of section 8 and the commands written without a receiver */
+    static const char *const other_fns[] = {
+        "sinDegrees", "cosDegrees", "tanDegrees", "asinDegrees", "acosDegrees", "atanDegrees", "atan2Degrees",
+        "Solve", "SolveDt", "Echo", "Constrain",
+    };
+    enum { NOTHER = sizeof other_fns / sizeof other_fns[0] };
+    int ntab = 0;
+    for (const Cmd *t = cmd_table; t->name; t++)
+        ntab++;
+    const char **cands = arena_alloc((size_t)(FN_COUNT + NOTHER + ntab) * sizeof *cands);
+    int nc = 0;
+    for (int i = 0; i < FN_COUNT; i++)
+        cands[nc++] = fn_name((FnId)i);
+    for (int i = 0; i < NOTHER; i++)
+        cands[nc++] = other_fns[i];
+    for (const Cmd *t = cmd_table; t->name; t++)
+        if (t->kind != CMD_METHOD)
+            cands[nc++] = t->name;
+    diag_error(a->name_loc, "'%s' is not a function%s", f, diag_hint(f, (const char *const *)cands, nc));
     lc->failed = 1;
     return NULL;
 }
@@ -322,7 +349,10 @@ Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc)
             int k = marks < MAX_ORDER ? marks : MAX_ORDER;
             memset(q, '\'', (size_t)k);
             q[k] = 0;
-            diag_error(a->loc, "'%s%s' is not declared; declare Variable %s%s", e->name, q, e->name, q);
+            if (marks > e->failed_order)    /* reported once; later uses are silent (Diagnostics) */
+                diag_error(a->loc, "'%s%s' is not declared; declare Variable %s%s", e->name, q, e->name, q);
+            if (marks > e->failed_order)
+                e->failed_order = marks;
             lc->failed = 1;
             return NULL;
         }
@@ -335,7 +365,7 @@ Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc)
     case E_FRAME: case E_POINT: case E_ARRAY: case E_VEC: case E_DYAD:
         diag_error(a->loc, "'%s' is %s; a scalar is expected here", e->name,
                    e->kind == E_FRAME ? "a frame" : e->kind == E_POINT ? (e->particle ? "a particle" : "a point")
-                   : e->kind == E_ARRAY ? "an array" : e->kind == E_VEC ? "a vector" : "a dyadic");
+                   : e->kind == E_ARRAY ? (e->val && e->val->kind == V_MATRIX ? "a matrix" : "an array") : e->kind == E_VEC ? "a vector" : "a dyadic");
         lc->failed = 1;
         return NULL;
     case E_FAILED:

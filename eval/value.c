@@ -99,6 +99,45 @@ void ev_respond(Eval *ev, const char *name, Val *v)
         tr_response(ev, name, val_text(v));
 }
 
+/* language.md 0.7, 11.2: Echo(KE) and a lone KE print the definitions of the assigned names
+ * the expression mentions, one level deep (the names inside a definition stay names) */
+static Ex *open_name(Sym *s, void *ctx)
+{
+    (void)ctx;
+    return s->kind == SYM_NAME && s->def ? s->def : NULL;
+}
+
+static Ex *open_names(Ex *e, void *ctx)
+{
+    return ex_subst(e, open_name, ctx);
+}
+
+static Val *val_open_names(Val *v)
+{
+    switch (v->kind) {
+    case V_SCALAR: return val_scalar(open_names(v->s, NULL));
+    case V_VECTOR: return val_vector(vec_map(v->v, open_names, NULL));
+    case V_MATRIX: case V_ARRAY: {
+        Val *r = arena_alloc(sizeof *r);
+        *r = *v;
+        int n = v->kind == V_MATRIX ? v->rows * v->cols : v->rows;
+        r->el = arena_alloc((size_t)(n + 1) * sizeof *r->el);
+        for (int i = 0; i < n; i++)
+            r->el[i] = v->el[i] ? val_open_names(v->el[i]) : NULL;
+        return r;
+    }
+    case V_DYADIC: case V_FRAME: case V_POINT: case V_SET:
+        return v;
+    }
+    return v;
+}
+
+void ev_respond_expr(Eval *ev, const char *text, Val *v)
+{
+    if (ev->want_tr)
+        ev_respond(ev, text, val_open_names(v));
+}
+
 /* the current definitions applied to a stored value */
 static Val *val_apply(Eval *ev, Val *v)
 {
@@ -113,8 +152,7 @@ static Val *val_apply(Eval *ev, Val *v)
 
 static Ent *object(Eval *ev, const char *name)
 {
-    Ent *e = ev_lookup(ev, name);
-    return e && (e->kind == E_FRAME || e->kind == E_POINT) ? e : NULL;
+    return ev_lookup_in(ev, name, 1);
 }
 
 static Frame *frame_named(Eval *ev, const char *name)
@@ -135,7 +173,8 @@ static int need_newtonian(Ast *a, LowerCtx *lc)
 
 static Val *mech_error(Loc loc, LowerCtx *lc)
 {
-    diag_error(loc, "%s", mech->err);
+    if (!mech->err_silent)      /* follows from a reported error (a failed SetMass) */
+        diag_error(loc, "%s", mech->err);
     lc->failed = 1;
     return NULL;
 }
@@ -254,6 +293,8 @@ static Val *vector_name(Eval *ev, Ast *a, LowerCtx *lc)
     return NULL;
 }
 
+static Val *named_value(Eval *ev, Ast *a, Ent *e, LowerCtx *lc);
+
 static Val *scalar_or_object(Eval *ev, Ast *a, LowerCtx *lc)
 {
     const char *s = a->text;
@@ -271,7 +312,42 @@ static Val *scalar_or_object(Eval *ev, Ast *a, LowerCtx *lc)
         v->f = mech->N;
         return v;
     }
-    Ent *e = ev_lookup(ev, s);
+    /* a name here is a quantity (0.2); t and pi are quantities, an object T does not hide them */
+    Ent *e = name_eq(s, "t") || name_eq(s, "pi") ? NULL : ev_lookup(ev, s);
+    if (e && ev_is_object_kind(e->kind)) {
+        diag_error(a->loc, "'%s' is %s; a scalar is expected here", e->name,
+                   e->kind == E_FRAME ? (e->body ? "a rigid body" : "a frame") : e->particle ? "a particle" : "a point");
+        lc->failed = 1;
+        return NULL;
+    }
+    return named_value(ev, a, e, lc);
+}
+
+/* an expression where an object is meant (language.md 0.2): a bare name is first looked up
+ * among the objects */
+Val *ev_object_value(Eval *ev, Ast *a, LowerCtx *lc)
+{
+    if (a->kind == AST_NAME && !a->suffix && !name_eq(a->text, "System") && !name_eq(a->text, "Newtonian")) {
+        Ent *e = object(ev, a->text);
+        if (e)
+            return named_value(ev, a, e, lc);
+        e = ev_lookup_in(ev, a->text, 0);
+        Val *v = ev_value(ev, a, lc);
+        if (v && e && v->kind == V_SCALAR) {     /* its entity names it in a wrong-kind message */
+            Val *named = arena_alloc(sizeof *named);
+            *named = *v;
+            named->ent = e;
+            return named;
+        }
+        return v;
+    }
+    return ev_value(ev, a, lc);
+}
+
+/* the value of the entity e that the name a found (NULL: none) */
+static Val *named_value(Eval *ev, Ast *a, Ent *e, LowerCtx *lc)
+{
+    const char *s = a->text;
     if (e && e->kind == E_FRAME) {
         Val *v = arena_alloc(sizeof *v);
         v->kind = V_FRAME;
@@ -284,6 +360,12 @@ static Val *scalar_or_object(Eval *ev, Ast *a, LowerCtx *lc)
         v->kind = V_POINT;
         v->p = e->point;
         v->ent = e;
+        return v;
+    }
+    if (e && e->kind == E_ARRAY && e->val->kind == V_MATRIX) {
+        Val *v = val_matrix(e->val->rows, e->val->cols);
+        for (int i = 0; i < e->val->rows * e->val->cols; i++)
+            v->el[i] = val_apply(ev, e->val->el[i]);
         return v;
     }
     if (e && e->kind == E_ARRAY) {
@@ -442,7 +524,7 @@ static Val *index_expr(Eval *ev, Ast *a, LowerCtx *lc)
             lc->failed = 1;
             return NULL;
         }
-        if (e && e->kind == E_ARRAY) {
+        if (e && e->kind == E_ARRAY && e->val->kind != V_MATRIX) {
             int i;
             if (a->nargs != 1 || !index_value(ev, a->args[0], &i, lc)) {
                 if (a->nargs != 1) {

@@ -84,8 +84,14 @@ int point_velocity(Point *p, Frame *f, Vec **out)
 
 int point_acceleration(Point *p, Frame *f, Vec **out)
 {
-    if (!f->newtonian)
-        return mech_fail("'acceleration in a frame other than the Newtonian one' is not supported by this version of mgc");
+    if (!f->newtonian) {
+        /* a_P_A> = Dt(v_P_A>, A) (language.md 4.2) */
+        Vec *v;
+        if (!point_velocity(p, f, &v) || !vec_dt(v, f, out))
+            return 0;
+        *out = vec_apply(*out);
+        return 1;
+    }
     if (p->a) {
         *out = vec_apply(p->a);
         return 1;
@@ -227,8 +233,11 @@ static const char *obj_name(MObj *o) { return o->p ? o->p->name : o->b->name; }
 static int obj_mass(MObj *o, Ex **m)
 {
     Ex *x = o->p ? o->p->mass : o->b->mass;
-    if (!x)
-        return mech_fail("'%s' has no mass; use %s.SetMass(...) first", obj_name(o), obj_name(o));
+    if (!x) {
+        mech_fail("'%s' has no mass; use %s.SetMass(...) first", obj_name(o), obj_name(o));
+        mech->err_silent = o->p ? o->p->mass_failed : o->b->mass_failed;
+        return 0;
+    }
     *m = apply(x);
     return 1;
 }
@@ -486,8 +495,10 @@ static int power_torque(Frame *on, Vec *T, void *ctx)
 
 int set_power(ObjSet *s, Ex **out)
 {
+    /* an action-reaction pair inside the set does work: Dot(F>, v_P_N> - v_O_N>) (language.md 7.8),
+     * so pairs are not cancelled as they are for the resultant */
     Acc a = {NULL, ex_zero, NULL, NULL};
-    if (!each_force(s, 1, power_force, power_torque, &a))
+    if (!each_force(s, 0, power_force, power_torque, &a))
         return 0;
     *out = a.s;
     return 1;
@@ -811,6 +822,89 @@ int kane_dynamics(int nu, Sym **u, Ex ***out)
 done:
     ktab_free(&kt);
     return ok;
+}
+
+/* Gibbs-Appell's equations, for mgc --check: the partial derivatives of the Gibbs
+ * function S = sum m*a.a/2 (+ alf.I.alf/2 + alf.(w x I.w) per body) with respect to the
+ * accelerations ud[r] = u_r', minus the generalized forces formed with the partial
+ * accelerations da/du_r' and dalf/du_r' (not with partial velocities, as Kane's are). */
+int appell_dynamics(int nu, Sym **ud, Ex ***out)
+{
+    ObjSet *s = system_all();
+    PtrVec *Kt = arena_alloc((size_t)nu * sizeof *Kt);
+    for (int i = 0; i < s->n; i++) {
+        MObj *o = &s->v[i];
+        Ex *m;
+        Vec *acc;
+        if (!obj_mass(o, &m) || !point_acceleration(obj_point(o), mech->N, &acc))
+            return 0;
+        Vec *ma = vec_scale(acc, m);
+        Vec *alf = NULL, *e = NULL;
+        if (o->b && (!frame_alf(o->b, mech->N, &alf) || !euler_terms(o->b, &e)))
+            return 0;
+        for (int r = 0; r < nu; r++) {
+            Ex *d;
+            Vec *pa = vec_diff(acc, ud[r]);
+            if (!vec_is_zero(pa)) {
+                if (!vec_dot(ma, pa, &d))
+                    return 0;
+                vec_push(&Kt[r], d);
+            }
+            if (alf) {
+                Vec *pw = vec_diff(alf, ud[r]);
+                if (!vec_is_zero(pw)) {
+                    if (!vec_dot(e, pw, &d))
+                        return 0;
+                    vec_push(&Kt[r], d);
+                }
+            }
+        }
+    }
+    for (int i = 0; i < mech->forces.n; i++) {
+        Force *f = mech->forces.v[i];
+        if (vec_is_zero(f->F))
+            continue;
+        Vec *FF = vec_apply(f->F);
+        for (int side = 0; side < 2; side++) {
+            Point *at = side ? f->from : f->on;
+            Vec *a;
+            if (!at)
+                continue;
+            if (!point_acceleration(at, mech->N, &a))
+                return 0;
+            for (int r = 0; r < nu; r++) {
+                Ex *d;
+                if (!vec_dot(FF, vec_diff(a, ud[r]), &d))
+                    return 0;
+                vec_push(&Kt[r], side ? d : ex_neg(d));
+            }
+        }
+    }
+    for (int i = 0; i < mech->torques.n; i++) {
+        Torque *t = mech->torques.v[i];
+        if (vec_is_zero(t->T))
+            continue;
+        Vec *T = vec_apply(t->T);
+        for (int side = 0; side < 2; side++) {
+            Frame *on = side ? t->from : t->on;
+            Vec *alf;
+            if (!on)
+                continue;
+            if (!frame_alf(on, mech->N, &alf))
+                return 0;
+            for (int r = 0; r < nu; r++) {
+                Ex *d;
+                if (!vec_dot(T, vec_diff(alf, ud[r]), &d))
+                    return 0;
+                vec_push(&Kt[r], side ? d : ex_neg(d));
+            }
+        }
+    }
+    Ex **res = arena_alloc((size_t)nu * sizeof *res);
+    for (int r = 0; r < nu; r++)
+        res[r] = apply(ex_addv(Kt[r].n, (Ex **)Kt[r].v));
+    *out = res;
+    return 1;
 }
 
 /* ---- Lagrange's method ---- */
