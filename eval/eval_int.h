@@ -60,6 +60,8 @@ typedef struct Ent {
     int created;                /* a name a declaration created (No, Bcm): reserved */
     int imp_order;              /* the derivative that ODE(eqs, ...) solves for, or -1 */
     int unsolved;               /* an unknown of a Solve that failed (reported there) */
+    int method;                 /* ARRAY: 'K' from GetDynamicsKane, 'L' from GetDynamicsLagrange (--check) */
+    int failed_order;           /* VAR: derivatives above the declared order up to this one were reported */
     int solved;                 /* defined by Solve or SolveDt (a dependent quantity) */
     int sign;                   /* Constant b+ ('+': not negative), k- ('-': not positive), or 0 */
 } Ent;
@@ -98,7 +100,11 @@ typedef struct Eval {
 } Eval;
 
 /* symbol table */
-Ent *ev_lookup(Eval *ev, const char *name);
+int  ev_is_object_kind(EntKind k);
+Ent *ev_lookup_in(Eval *ev, const char *name, int objects);    /* in one namespace (0.2) */
+Ent *ev_lookup(Eval *ev, const char *name);                     /* a quantity, else an object */
+Ent *ev_lookup_obj(Eval *ev, const char *name);                 /* an object, else a quantity */
+int  ev_reserved_in(Eval *ev, const char *name, Loc loc, int objects);
 Ent *ev_declare(Eval *ev, const char *name, Loc loc, EntKind kind);
 int  ev_reserved(Eval *ev, const char *name, Loc loc);
 Sym *ev_deriv_sym(Ent *e, int k);
@@ -116,6 +122,7 @@ Ex *ev_apply_defs(Eval *ev, Ex *e);
 int ev_numeric(Eval *ev, Ex *e, double *out, const char **missing);
 Ex *ev_subst_one(Ex *e, Sym *s, Ex *v);
 int ev_is_ignored_cmd(const char *name);
+int ev_is_later_cmd(const char *name);     /* a LATER command (language.md, "Diagnostics") */
 int ev_literal(Ex *e);                  /* only numbers, pi and functions of them */
 
 Ex *ev_lower_number(Ast *a);
@@ -126,6 +133,7 @@ Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc);
 
 /* values */
 Val *ev_value(Eval *ev, Ast *a, LowerCtx *lc);
+Val *ev_object_value(Eval *ev, Ast *a, LowerCtx *lc);   /* an expression where an object is meant (0.2) */
 Val *val_scalar(Ex *s);
 Val *val_vector(Vec *v);
 const char *val_kind_name(VKind k);
@@ -133,6 +141,7 @@ char *val_text(Val *v);
 Val *ev_method(Eval *ev, Ast *a, LowerCtx *lc, int stmt);
 Val *ev_mech_call(Eval *ev, Ast *a, LowerCtx *lc, int stmt, int *handled);
 void ev_respond(Eval *ev, const char *name, Val *v);
+void ev_respond_expr(Eval *ev, const char *text, Val *v);   /* Echo, a lone expression */
 int  ev_assign_mech(Eval *ev, Stmt *s, Ast *lhs, int *handled);
 Ent *ev_declare_mech(Eval *ev, Keyword kw, AstItem *it);
 int  ev_solve_exprs(Eval *ev, Stmt *s, Ex **eqs, Loc *locs, int n, Ast **unknowns, Loc where);
@@ -153,6 +162,7 @@ void dims_unit(Loc loc, Val *v, UDim want, const char *unit, const char *name);
 void dims_angle(Loc loc, Val *v, const char *text);
 void dims_same(Loc loc, const char *fn, Val *a, const char *ta, Val *b, const char *tb);
 void dims_pow(Loc loc, Val *base, Val *exp, const char *text);
+void dims_expect(Loc loc, Val *v, const UDim *got, UDim want, const char *who, const char *desc, const char *arg);
 void dims_check(Eval *ev);
 UDim dims_of(int mass, int length, int time);
 const char *dims_header(Val *v);
@@ -161,7 +171,8 @@ const char *dims_header(Val *v);
 void ev_input_dims(Eval *ev);
 
 /* mgc --check (check.c) */
-void ev_check_solve(Eval *ev, Sym **qdd, Ex **sol, int n, Loc where);
+void ev_check_solve(Eval *ev, Ast *eqs, Sym **x, Ex **sol, int n);
+void ev_check_system(Eval *ev, Ast *eqs, Sym **x, Ex **A, Ex **b, int n);
 void ev_check_finish(Eval *ev);
 Model *ev_build_model(Eval *ev, Stmt *ode, const char *name);
 

@@ -33,6 +33,7 @@ struct Frame {
     Vec *alf;                   /* alf_this_parent>, NULL: derived as Dt(w, parent) */
     Point *origin, *cm;
     Ex *mass;
+    int mass_failed;            /* a SetMass that failed: its absence is not reported again */
     Dyad *inertia;              /* about cm */
     int declared_line;
     void *user;
@@ -44,6 +45,7 @@ struct Point {
     Frame *fixed_in;            /* Point P(B), Bo, Bcm, No */
     int particle;
     Ex *mass;
+    int mass_failed;            /* a SetMass that failed: its absence is not reported again */
     Point *from;                /* p_from_this> = pos */
     Vec *pos;
     Vec *v;                     /* v_this_N> when set */
@@ -58,10 +60,13 @@ typedef struct Torque { Frame *on, *from; Vec *T; } Torque;
 typedef struct Mech {
     Frame *N;
     PtrVec frames, points, forces, torques;
+    int *fslot, *tslot;                 /* forces/torques by (on, from): index + 1, hashed */
+    size_t fcap, tcap;
     int next_id;
     Ex *(*apply)(Ex *e, void *ctx);     /* the current definitions (eval's ev_apply_defs) */
     void *apply_ctx;
     char err[512];                      /* the last error message */
+    int err_silent;                     /* it follows from an error already reported (a failed SetMass) */
 } Mech;
 
 extern Mech *mech;
@@ -137,6 +142,9 @@ ObjSet *system_all(void);
 
 /* Kane's and Lagrange's methods: nu speeds, nq coordinates (with their derivative syms) */
 int  kane_dynamics(int nu, Sym **u, Ex ***out);
+/* Gibbs-Appell's equations in the accelerations ud[r] (the speeds' derivatives), formed
+ * with partial accelerations: an independent derivation for mgc --check */
+int  appell_dynamics(int nu, Sym **ud, Ex ***out);
 /* Lag[j] = Dt(D(K, qj')) - D(K, qj) + D(U, qj) - Qj (language.md 7.3), formed as
  * sum m*a . D(v, qj') (+ bodies' Euler terms . D(w, qj')) + D(U, qj) - Qj: the same
  * quantity (d'Alembert), at Kane's cost.  Fails if K depends on a variable that is not a

@@ -364,9 +364,13 @@ Ex *ex_map_operands(Ex *e, Ex *(*f)(void *ctx, Ex *op), void *ctx)
     if (n == 0)
         return e;
     Ex **v = xmalloc((size_t)n * sizeof *v);
-    for (int i = 0; i < n; i++)
+    int same = 1;
+    for (int i = 0; i < n; i++) {
         v[i] = f(ctx, ops[i]);
-    Ex *r = ex_rebuild(e, v);
+        same &= v[i] == ops[i];
+    }
+    /* nodes are canonical: the same operands rebuild e itself, so it is not rebuilt */
+    Ex *r = same ? e : ex_rebuild(e, v);
     free(v);
     return r;
 }
@@ -922,6 +926,8 @@ Ex *ex_pow(Ex *x, Ex *y)
             divzero = 1;
             return ex_float(INFINITY, NULL);
         }
+        if (x->kind == EX_NUM && num_is_zero(x->u.num))
+            return x;                       /* 0^k = 0 for k > 0: sqrt(0) is 0 */
         Acc a = {num_int(1), 0, 0, NULL};
         mul_factor(&a, x, k);
         return mul_build(&a);
