@@ -286,6 +286,8 @@ static void declare_constant(Eval *ev, AstItem *it)
             f = u.factor;
             e->dim_known = 1;
             e->dim = u.dim;
+            e->in_unit = ast_source_text(it->unit->loc);
+            e->in_factor = f;
         }
         if (!isfinite(x)) {
             diag_error(it->value->loc, "number out of range");
@@ -1182,9 +1184,198 @@ static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
     }
 }
 
+/* {==== Animate( A, O {, X} ) (11.2) ==== */
+static Ast *a_name(const char *text, int suffix, Loc loc)
+{
+    Ast *n = ast_new(AST_NAME, loc);
+    n->text = text;
+    n->suffix = suffix;
+    return n;
+}
+
+static Ast *a_call(const char *f, Ast *x, Ast *y, Loc loc)
+{
+    Ast *c = ast_new(AST_CALL, loc);
+    c->text = f;
+    c->name_loc = loc;
+    ast_add_arg(c, x);
+    ast_add_arg(c, y);
+    return c;
+}
+
+static void animate_col(Stmt *st, const char **names, const char **units, Ast *expr, const char *name, const char *unit)
+{
+    AstItem *it = arena_alloc(sizeof *it);
+    it->loc = st->loc;
+    it->target = expr;
+    it->comma_before = 1;
+    names[st->nitems] = name;
+    units[st->nitems] = unit;
+    AstItem **v = arena_alloc((size_t)(st->nitems + 1) * sizeof *v);
+    if (st->nitems)
+        memcpy(v, st->items, (size_t)st->nitems * sizeof *v);
+    v[st->nitems++] = it;
+    st->items = v;
+}
+
+/* One output list for X: t, the position of X's origin (X itself for a point) from O in A's
+ * basis, and for a body or frame A_X[i,j] = Dot(Ai>, Xj>) row by row. */
+static int animate_list(Eval *ev, Stmt *s, Ent *A, Ent *O, Ent *X, Loc loc)
+{
+    static const char *const xyz[3] = {"x", "y", "z"};
+    Stmt *st = arena_alloc(sizeof *st);
+    *st = *s;
+    st->items = NULL;
+    st->nitems = 0;
+    OutList *o = arena_alloc(sizeof *o);
+    o->stmt = st;
+    o->animate = 1;
+    o->names = arena_alloc(13 * sizeof *o->names);
+    o->units = arena_alloc(13 * sizeof *o->units);
+    animate_col(st, o->names, o->units, a_name("t", 0, loc), "t", "sec");
+    const char *xo = X->kind == E_FRAME ? arena_printf("%so", X->name) : X->name;
+    for (int i = 0; i < 3; i++) {
+        Ast *pos = ast_new(AST_METHOD, loc);
+        pos->text = "GetPosition";
+        pos->name_loc = loc;
+        pos->a = a_name(xo, 0, loc);
+        ast_add_arg(pos, a_name(O->name, 0, loc));
+        animate_col(st, o->names, o->units, a_call("Dot", pos, a_name(arena_printf("%s%s", A->name, xyz[i]), 1, loc), loc),
+                    arena_printf("P_%s_%s[%d]", O->name, xo, i + 1), "m");
+    }
+    if (X->kind == E_FRAME)
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                animate_col(st, o->names, o->units,
+                            a_call("Dot", a_name(arena_printf("%s%s", A->name, xyz[i]), 1, loc),
+                                   a_name(arena_printf("%s%s", X->name, xyz[j]), 1, loc), loc),
+                            arena_printf("%s_%s[%d,%d]", A->name, X->name, i + 1, j + 1), "noUnits");
+    /* what the ODE statement will compute must be known here: one message, not one per column */
+    for (int j = 1; j < st->nitems; j++) {
+        LowerCtx lc = {0};
+        if (!ev_value(ev, st->items[j]->target, &lc) || lc.failed)
+            return 0;
+    }
+    vec_push(&ev->outlists, o);
+    return 1;
+}
+
+static void animate_stmt(Eval *ev, Stmt *s, Ast *a)
+{
+    Ent *ent[256];
+    int n = a->nargs;
+    if (n < 2 || n > 256) {
+        diag_error(a->name_loc, "Animate expects a frame, a point and the objects to animate: Animate(N, No, A, B)");
+        return;
+    }
+    for (int i = 0; i < n; i++) {
+        Ast *x = a->args[i];
+        Ent *e = x->kind == AST_NAME && !x->suffix ? ev_lookup(ev, x->text) : NULL;
+        if (e && e->kind == E_FAILED)
+            return;
+        int want_frame = i == 0, want_point = i == 1;
+        if (!e || (want_frame && e->kind != E_FRAME) || (want_point && e->kind != E_POINT) ||
+            (i >= 2 && e->kind != E_FRAME && e->kind != E_POINT)) {
+            diag_error(x->loc, "Animate expects %s, not '%s'",
+                       want_frame ? "a frame or body first" : want_point ? "a point second" : "bodies, frames, particles or points",
+                       ast_source_text(x->loc));
+            return;
+        }
+        ent[i] = e;
+    }
+    ev->animate = 1;
+    if (n > 2) {
+        for (int i = 2; i < n; i++)
+            if (!animate_list(ev, s, ent[0], ent[1], ent[i], a->args[i]->loc))
+                return;
+        return;
+    }
+    /* every body, then every frame other than A, then every particle and declared point */
+    for (int pass = 0; pass < 3; pass++)
+        for (int i = 0; i < ev->ents.n; i++) {
+            Ent *e = ev->ents.v[i];
+            if ((pass == 0 && e->kind == E_FRAME && e->body) ||
+                (pass == 1 && e->kind == E_FRAME && !e->body && e != ent[0]) ||
+                (pass == 2 && e->kind == E_POINT && !e->created) ) {
+                if (!animate_list(ev, s, ent[0], ent[1], e, a->loc))
+                    return;
+            }
+        }
+}
+/* }==== */
+
+/* SolveSetInput( eqs, x1 = guess1 [unit], ... ) (10.7): each guess is an Input item; the
+ * equations are solved for the names when the program starts (ode.c builds the system). */
+static void setinput_stmt(Eval *ev, Stmt *s, Ast *a)
+{
+    if (a->nargs < 2) {
+        diag_error(a->name_loc, "SolveSetInput expects equations and 'name = guess' items");
+        return;
+    }
+    PtrVec eqs = {0}, locs = {0};
+    if (!equations(ev, a->args[0], &eqs, &locs))
+        return;
+    int n = a->nargs - 1, bad = 0;
+    SetInputStmt *si = arena_alloc(sizeof *si);
+    si->stmt = s;
+    si->n = n;
+    si->eqs = (Ex **)eqs.v;
+    si->x = arena_alloc((size_t)n * sizeof *si->x);
+    for (int i = 0; i < n; i++) {
+        Ast *g = a->args[i + 1];
+        Ast *t = g->kind == AST_EQ ? g->a : g;
+        Ast *nm = t->kind == AST_MARK ? t->a : t;
+        if (g->kind != AST_EQ || g->op != '=' || nm->kind != AST_NAME || nm->suffix) {
+            diag_error(g->loc, "SolveSetInput expects 'name = guess' after the equations");
+            bad = 1;
+            continue;
+        }
+        Ent *e = ev_lookup(ev, nm->text);
+        if (e && e->kind == E_FAILED) {
+            bad = 1;
+            continue;
+        }
+        if (!e || !((e->kind == E_CONST && !e->cdef && t->kind != AST_MARK) || (e->kind == E_VAR && t->marks < e->order))) {
+            diag_error(t->loc, "'%s' cannot be solved by SolveSetInput: it is not a state or a constant that takes an Input value",
+                       ast_source_text(t->loc));
+            bad = 1;
+            continue;
+        }
+        for (int j = 0; j < i; j++)
+            if (si->x[j] && name_eq(ast_source_text(si->x[j]->loc), ast_source_text(t->loc))) {
+                diag_error(t->loc, "'%s' is listed twice", ast_source_text(t->loc));
+                bad = 1;
+            }
+        si->x[i] = t;
+        /* the guess: as `Input x = guess [unit]` */
+        AstItem *it = arena_alloc(sizeof *it);
+        it->loc = g->loc;
+        it->target = t;
+        it->value = g->b->kind == AST_UNIT ? g->b->a : g->b;
+        it->unit = g->b->kind == AST_UNIT ? g->b->unit : NULL;
+        it->eq_loc = g->name_loc;
+        it->comma_before = 1;
+        InputItem *in = arena_alloc(sizeof *in);
+        in->item = it;
+        in->stmt = s;
+        vec_push(&ev->inputs, in);
+    }
+    if (eqs.n != n) {
+        diag_error(a->name_loc, "SolveSetInput expects as many equations as unknowns: %d equation%s, %d unknown%s",
+                   eqs.n, eqs.n == 1 ? "" : "s", n, n == 1 ? "" : "s");
+        bad = 1;
+    }
+    if (!bad)
+        vec_push(&ev->setinputs, si);
+}
+
 static void expr_stmt(Eval *ev, Stmt *s)
 {
     Ast *a = s->rhs;
+    if (a->kind == AST_NAME && !a->suffix && name_eq(a->text, "Animate") && !ev_lookup(ev, a->text)) {
+        diag_error(a->loc, "Animate expects a frame, a point and the objects to animate: Animate(N, No, A, B)");
+        return;
+    }
     if (a->kind == AST_NAME && ev_is_ignored_cmd(a->text)) {
         diag_warning(a->loc, "'%s' is ignored by mgc", a->text);
         return;
@@ -1196,6 +1387,14 @@ static void expr_stmt(Eval *ev, Stmt *s)
         }
         if (ev_is_ignored_cmd(a->text)) {
             diag_warning(a->name_loc, "'%s' is ignored by mgc", a->text);
+            return;
+        }
+        if (name_eq(a->text, "Animate")) {
+            animate_stmt(ev, s, a);
+            return;
+        }
+        if (name_eq(a->text, "SolveSetInput")) {
+            setinput_stmt(ev, s, a);
             return;
         }
         if (name_eq(a->text, "Solve") || name_eq(a->text, "SolveDt")) {
@@ -1305,10 +1504,6 @@ static void exec(Eval *ev, Stmt *s)
     case ST_ASSIGN: assign(ev, s); return;
     case ST_EXPR: expr_stmt(ev, s); return;
     case ST_ODE:
-        if (ev->ode) {
-            diag_error(s->kw_loc, "only one ODE statement per file is supported");
-            return;
-        }
         ev->ode = s;
         return;
     case ST_SAVE: save_stmt(ev, s); return;
@@ -1349,6 +1544,36 @@ static const char *first_undefined(Eval *ev)
     return NULL;
 }
 
+/* The program of several runs: named after the file (or -o NAME), each run's tables named by
+ * its ODE statement; two runs may not write the same tables. */
+static ModelRuns *program_runs(Eval *ev)
+{
+    ModelRuns *p = arena_alloc(sizeof *p);
+    p->name = ev->opt->out_name ? ev->opt->out_name : ev->opt->base;
+    p->source = ((Model *)ev->runs.v[0])->source;
+    p->nrun = ev->runs.n;
+    p->runs = (Model **)ev->runs.v;
+    int lines[64], nl = 0, bad = 0;
+    for (int i = 0; i < ev->prog->nstmts && nl < 64; i++)
+        if (ev->prog->stmts[i]->kind == ST_ODE)
+            lines[nl++] = ev->prog->stmts[i]->line;
+    for (int i = 0; i < p->nrun; i++) {
+        p->c_only |= p->runs[i]->c_only;
+        for (int j = 0; j < i; j++)
+            if (strcmp(p->runs[i]->name, p->runs[j]->name) == 0 && !bad) {
+                Stmt *s = NULL;
+                for (int k = 0, n = 0; k < ev->prog->nstmts; k++)
+                    if (ev->prog->stmts[k]->kind == ST_ODE && n++ == i)
+                        s = ev->prog->stmts[k];
+                diag_error(s->stem ? s->stem_loc : s->kw_loc,
+                           "the ODE statement at line %d already writes '%s'; give each run its own NAME",
+                           j < nl ? lines[j] : 0, p->runs[i]->name);
+                bad = 1;
+            }
+    }
+    return bad ? NULL : p;
+}
+
 EvalResult eval_program(Program *prog, const EvalOptions *opt)
 {
     Eval ev = {0};
@@ -1361,13 +1586,20 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     ev.want_tr = opt->echo;
     for (int i = 0; i < prog->nstmts; i++)
         ev.want_tr |= prog->stmts[i]->kind == ST_SAVE;                /* a new model: mech_init on first use */
+    int last_ode = -1;
+    for (int i = 0; i < prog->nstmts; i++)
+        if (prog->stmts[i]->kind == ST_ODE)
+            last_ode = i;
     for (int i = 0; i < prog->nstmts && !diag_too_many(); i++) {
         Stmt *s = prog->stmts[i];
         tr_echo_through(&ev, s->line);
         ev.silent = s->silent;
         ev.cur = s;
-        if (ev.ode && s->kind == ST_ODE) {
-            diag_error(s->kw_loc, "only one ODE statement per file is supported");
+        if (s->kind == ST_ODE && i < last_ode) {
+            /* an ODE statement before the last one: a run of the model as it stands (10.3) */
+            Model *m = ev_build_model(&ev, s, NULL);
+            if (m)
+                vec_push(&ev.runs, m);
             continue;
         }
         if (ev.ode && s->kind != ST_SAVE && s->kind != ST_QUIT) {
@@ -1381,7 +1613,7 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     tr_finish(&ev);
     ev.silent = 0;
 
-    EvalResult res = {NULL, 0};
+    EvalResult res = {NULL, NULL, 0};
     Stmt *ode = ev.ode;
     Stmt implicit = {0};
     if (!ode && !diag_too_many() && ev.saw_tfinal) {
@@ -1395,12 +1627,21 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
                          u ? u : "?");
         }
     }
-    if (ode && !diag_too_many())
-        res.model = ev_build_model(&ev, ode, opt->out_name);
+    if (ode && !diag_too_many()) {
+        int multi = ev.runs.n > 0 || (ode->stem && strchr(ode->stem, '/'));
+        res.model = ev_build_model(&ev, ode, multi ? NULL : opt->out_name);
+        if (multi && res.model) {
+            vec_push(&ev.runs, res.model);
+            res.model = NULL;
+            res.runs = program_runs(&ev);
+        }
+    }
     if (opt->check)
         ev_check_finish(&ev);
-    if (!res.model)
+    if (!res.model && !res.runs)
         ev_input_dims(&ev);
+    for (int i = 0; res.runs && i < res.runs->nrun; i++)
+        ev_model_dims(&ev, res.runs->runs[i]);
     dims_check(&ev);
     diag_flush_deferred();
     if (opt->echo)

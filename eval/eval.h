@@ -19,7 +19,8 @@ typedef struct EvalOptions {
 } EvalOptions;
 
 typedef struct EvalResult {
-    Model *model;               /* NULL for a derivation (no ODE) */
+    Model *model;               /* NULL for a derivation (no ODE), and with runs */
+    ModelRuns *runs;            /* several ODE statements (10.3), else NULL */
     int errors;
 } EvalResult;
 

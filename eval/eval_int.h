@@ -62,10 +62,16 @@ typedef struct Ent {
     int unsolved;               /* an unknown of a Solve that failed (reported there) */
     int solved;                 /* defined by Solve or SolveDt (a dependent quantity) */
     int sign;                   /* Constant b+ ('+': not negative), k- ('-': not positive), or 0 */
+    const char *in_unit;        /* the unit the constant's value was last given in, or NULL */
+    double in_factor;
 } Ent;
 
 typedef struct InputItem { AstItem *item; Stmt *stmt; } InputItem;
-typedef struct OutList { Stmt *stmt; int plot; } OutList;
+/* one SolveSetInput statement: its equations as they stood there, and the unknowns' names */
+typedef struct SetInputStmt { Stmt *stmt; int n; Ex **eqs; Ast **x; } SetInputStmt;
+/* an Output or OutputPlot list; or one list of an Animate statement (11.2), whose columns
+ * have the names and units given here instead of their text */
+typedef struct OutList { Stmt *stmt; int plot; int animate; const char **names, **units; } OutList;
 
 typedef struct Eval {
     const EvalOptions *opt;
@@ -77,7 +83,11 @@ typedef struct Eval {
     /* Input and Output lists, resolved at the ODE statement */
     PtrVec inputs;              /* InputItem* */
     PtrVec outlists;            /* OutList* */
-    Stmt *ode;                  /* the ODE statement, once seen */
+    PtrVec setinputs;           /* SetInputStmt*, in script order */
+    Stmt *ode;                  /* the (last) ODE statement, once seen */
+    int animate;                /* an Animate statement was seen: NAME.in is always written */
+    PtrVec runs;                /* Model* of the ODE statements before the last one (10.3) */
+    PtrVec novalue;             /* Sym* already warned about: "'k' has no value" (once per name) */
     int after_ode_warned;
     Loc tfinal_loc;
     int saw_tfinal;
@@ -164,5 +174,6 @@ void ev_input_dims(Eval *ev);
 void ev_check_solve(Eval *ev, Sym **qdd, Ex **sol, int n, Loc where);
 void ev_check_finish(Eval *ev);
 Model *ev_build_model(Eval *ev, Stmt *ode, const char *name);
+void ev_model_dims(Eval *ev, Model *m);     /* the SI dimensions of its constants and states, again */
 
 #endif

@@ -126,7 +126,7 @@ Ex *ev_lower_number(Ast *a)
     return ex_float(a->num, t);
 }
 
-static const char *const ignored_cmds[] = {"Help", "Animate", "Plot", "SetWorkingDirectory", "Run", NULL};
+static const char *const ignored_cmds[] = {"Help", "Plot", "SetWorkingDirectory", "Run", NULL};
 
 /* Commands and functions of language.md that this version does not build. */
 static const char *const known_cmds[] = {

@@ -14,6 +14,8 @@ typedef struct MConst {
     int line;                   /* declaration line */
     Ex *init;                   /* Input k = EvaluateToNumber(expr): computed at start */
     int sign;                   /* Constant b+ ('+'), k- ('-'), or 0 */
+    const char *in_unit;        /* the unit the script gave its value in (NAME.in), NULL: none */
+    double in_factor;           /* its SI factor (1 without a unit) */
 } MConst;
 
 typedef struct MState {
@@ -26,6 +28,8 @@ typedef struct MState {
     const char *rate_text;      /* that statement as written, for the comment in the C */
     Ex *init;                   /* Input x = EvaluateToNumber(expr): computed at start */
     int decl_line;              /* the variable's declaration */
+    const char *in_unit;        /* the unit of its Input value (NAME.in), NULL: none */
+    double in_factor;
 } MState;
 
 typedef struct MName {          /* an assigned quantity the program computes */
@@ -49,6 +53,16 @@ typedef struct MList {
     MColumn *cols;
 } MList;
 
+/* SolveSetInput( eqs, x1 = guess1, ... ) (language.md 10.7): eqs = 0 solved at the start of
+ * each run for the initial values or constants x (states' and constants' symbols) */
+typedef struct MSetInput {
+    int n;
+    Ex **eqs;                   /* in constants, states and t */
+    Sym **x;
+    int line;                   /* the (last) SolveSetInput statement */
+    const char *text;
+} MSetInput;
+
 typedef struct Model {
     const char *name;           /* program stem */
     const char *source;         /* script base name ("orbit.mg") */
@@ -63,6 +77,9 @@ typedef struct Model {
     MList *lists;
     double tInitial, tFinal, tStep, absError, relError;
     int has_tFinal, has_tStep;
+    const char *param_unit[3];  /* units the script gave tInitial, tFinal, tStep in (NULL: none) */
+    double param_factor[3];
+    int record;                 /* the script has an Animate statement: NAME.in is always written */
     /* ODE(eqs, unknowns): A x = b, solved numerically at every evaluation */
     int nimp;
     Sym **imp_x;                /* the unknowns (highest derivatives, algebraic variables) */
@@ -70,6 +87,18 @@ typedef struct Model {
     Ex **imp_b;
     int imp_line;
     const char *imp_text;
+    MSetInput *setinput;        /* NULL when the script has no SolveSetInput before this ODE */
 } Model;
+
+/* A script of several ODE statements (language.md 10.3), or one whose NAME holds a directory:
+ * one program, named after the file, that performs the runs in order.  Each run's model has
+ * the NAME of its ODE statement as its name (the stem of its tables). */
+typedef struct ModelRuns {
+    const char *name;           /* program stem: the file's base name, or -o NAME */
+    const char *source;
+    int c_only;
+    int nrun;
+    Model **runs;
+} ModelRuns;
 
 #endif

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct Init { Ent *e; int k; double v; Ex *init; } Init;
+typedef struct Init { Ent *e; int k; double v; Ex *init; const char *unit; double factor; } Init;
 
 typedef struct Build {
     Eval *ev;
@@ -88,6 +88,11 @@ static void input_item(Build *b, InputItem *in)
         }
         x *= f;
         Model *m = b->m;
+        if (param <= 3) {
+            int slot = param == 3 ? 2 : param;
+            m->param_unit[slot] = has_unit ? ast_source_text(it->unit->loc) : NULL;
+            m->param_factor[slot] = f;
+        }
         switch (param) {
         case 0: m->tInitial = x; break;
         case 1: m->tFinal = x; m->has_tFinal = 1; break;
@@ -122,6 +127,8 @@ static void input_item(Build *b, InputItem *in)
         e->has_value = 1;
         e->value = x * f;
         e->init = init;
+        e->in_unit = has_unit ? ast_source_text(it->unit->loc) : NULL;
+        e->in_factor = f;
         if (init && ex_depends_on(init, e->d[0])) {
             diag_error(it->value->loc, "the Input value of '%s' depends on itself", e->name);
             return;
@@ -149,11 +156,13 @@ static void input_item(Build *b, InputItem *in)
             if (old->e == e && old->k == marks) {
                 old->v = x * f;
                 old->init = init;
+                old->unit = has_unit ? ast_source_text(it->unit->loc) : NULL;
+                old->factor = f;
                 return;
             }
         }
         Init *in2 = arena_alloc(sizeof *in2);
-        *in2 = (Init){e, marks, x * f, init};
+        *in2 = (Init){e, marks, x * f, init, has_unit ? ast_source_text(it->unit->loc) : NULL, f};
         vec_push(&b->inits, in2);
         if (has_unit) {
             UDim d = udim_mul(u.dim, udim_pow(udim_base(UD_T), marks, 1));
@@ -226,9 +235,101 @@ static void collect(Build *b, Ex *e)
     }
 }
 
+/* ---- SolveSetInput (10.7) ---- */
+
+/* Does e use anything but constants, states, t and pi?  Returns the first such symbol. */
+static Sym *foreign_sym(Model *m, Ex *e, IdSet *seen)
+{
+    if (e->kind == EX_NUM || !idset_add(seen, e->id))
+        return NULL;
+    if (e->kind == EX_SYM) {
+        Sym *s = e->u.sym;
+        if (s->kind == SYM_CONST || s->kind == SYM_PI || s == sym_t())
+            return NULL;
+        for (int i = 0; i < m->nstate; i++)
+            if (m->states[i].sym == s)
+                return NULL;
+        return s;
+    }
+    Ex *pair[2];
+    Ex *const *ops;
+    int n = ex_operands(e, pair, &ops);
+    for (int i = 0; i < n; i++) {
+        Sym *f = foreign_sym(m, ops[i], seen);
+        if (f)
+            return f;
+    }
+    return NULL;
+}
+
+/* The SolveSetInput statements before this ODE, as one system: a statement whose unknowns
+ * a later one lists again is replaced by that one. */
+static void set_input_system(Build *b, Stmt *ode)
+{
+    Eval *ev = b->ev;
+    Model *m = b->m;
+    int nsi = ev->setinputs.n;
+    if (!nsi)
+        return;
+    MSetInput *si = arena_alloc(sizeof *si);
+    int cap = 0;
+    for (int k = 0; k < nsi; k++)
+        cap += ((SetInputStmt *)ev->setinputs.v[k])->n;
+    si->eqs = arena_alloc((size_t)cap * sizeof *si->eqs);
+    si->x = arena_alloc((size_t)cap * sizeof *si->x);
+    for (int k = 0; k < nsi; k++) {
+        SetInputStmt *st = ev->setinputs.v[k];
+        Sym **xs = arena_alloc((size_t)st->n * sizeof *xs);
+        int ok = 1;
+        for (int i = 0; i < st->n; i++) {
+            Ast *t = st->x[i];
+            Ast *nm = t->kind == AST_MARK ? t->a : t;
+            Ent *e = ev_lookup(ev, nm->text);
+            xs[i] = e->kind == E_CONST ? e->d[0] : ev_deriv_sym(e, t->kind == AST_MARK ? t->marks : 0);
+            int state = e->kind == E_CONST;
+            for (int j = 0; j < m->nstate && !state; j++)
+                state = m->states[j].sym == xs[i];
+            if (!state) {
+                diag_error(t->loc, "'%s' cannot be solved by SolveSetInput: it is not a state or a constant that takes an Input value",
+                           xs[i]->name);
+                ok = 0;
+            }
+        }
+        if (!ok)
+            continue;
+        int later = 0;
+        for (int l = k + 1; l < nsi && !later; l++) {
+            SetInputStmt *o = ev->setinputs.v[l];
+            for (int i = 0; i < st->n && !later; i++)
+                for (int j = 0; j < o->n && !later; j++)
+                    later = name_eq(ast_source_text(st->x[i]->loc), ast_source_text(o->x[j]->loc));
+        }
+        if (later)
+            continue;
+        for (int i = 0; i < st->n; i++) {
+            Ex *eq = ev_apply_defs(ev, ex_explicit(st->eqs[i]));
+            IdSet seen = {0};
+            Sym *f = foreign_sym(m, eq, &seen);
+            idset_free(&seen);
+            if (f) {
+                diag_error(st->stmt->loc, "SolveSetInput's equations may use only constants, states and t, not '%s'", f->name);
+                return;
+            }
+            si->eqs[si->n] = eq;
+            si->x[si->n++] = xs[i];
+            collect(b, eq);
+        }
+        si->line = st->stmt->line;
+        si->text = ast_source_raw(st->stmt->loc);
+    }
+    (void)ode;
+    if (si->n)
+        m->setinput = si;
+}
+
 /* ---- Output ---- */
 
-static void add_column(Build *b, MList *l, Ast *target, AstUnit *unit, int line)
+static void add_column(Build *b, MList *l, Ast *target, AstUnit *unit, int line, const char *name, const char *uname)
 {
     Eval *ev = b->ev;
     LowerCtx lc = {0};
@@ -248,8 +349,8 @@ static void add_column(Build *b, MList *l, Ast *target, AstUnit *unit, int line)
     l->cols = xrealloc(l->cols, (size_t)(l->ncol + 1) * sizeof *l->cols);
     MColumn *c = &l->cols[l->ncol++];
     c->expr = v;
-    c->header = ast_source_text(target->loc);
-    c->unit = utext ? utext : dims_header(val_scalar(v));
+    c->header = name ? name : ast_source_text(target->loc);
+    c->unit = uname ? uname : utext ? utext : dims_header(val_scalar(v));
     if (unit)
         dims_unit(unit->loc, val_scalar(v), u.dim, utext, c->header);
     c->factor = f;
@@ -261,9 +362,20 @@ static void output_lists(Build *b)
 {
     Eval *ev = b->ev;
     Model *m = b->m;
+    /* Output and OutputPlot lists first, then the lists of Animate (11.2) */
+    for (int pass = 0; pass < 2; pass++)
     for (int i = 0; i < ev->outlists.n; i++) {
         OutList *o = ev->outlists.v[i];
+        if (o->animate != pass)
+            continue;
         MList l = {o->plot, 0, NULL};
+        if (o->animate) {
+            for (int j = 0; j < o->stmt->nitems; j++)
+                add_column(b, &l, o->stmt->items[j]->target, NULL, o->stmt->line, o->names[j], o->units[j]);
+            m->lists = xrealloc(m->lists, (size_t)(m->nlist + 1) * sizeof *m->lists);
+            m->lists[m->nlist++] = l;
+            continue;
+        }
         for (int j = 0; j < o->stmt->nitems; j++) {
             AstItem *it = o->stmt->items[j];
             if (!it->comma_before)
@@ -273,14 +385,14 @@ static void output_lists(Build *b)
                 UnitValue u;
                 if (!unit_lookup(it->unit->name, &u) && ev_lookup(ev, it->unit->name)) {
                     diag_warning(it->unit->loc, "missing ',' between output columns");
-                    add_column(b, &l, it->target, NULL, o->stmt->line);
+                    add_column(b, &l, it->target, NULL, o->stmt->line, NULL, NULL);
                     Ast *n = ast_new(AST_NAME, it->unit->loc);
                     n->text = it->unit->name;
-                    add_column(b, &l, n, NULL, o->stmt->line);
+                    add_column(b, &l, n, NULL, o->stmt->line, NULL, NULL);
                     continue;
                 }
             }
-            add_column(b, &l, it->target, it->unit, o->stmt->line);
+            add_column(b, &l, it->target, it->unit, o->stmt->line, NULL, NULL);
         }
         m->lists = xrealloc(m->lists, (size_t)(m->nlist + 1) * sizeof *m->lists);
         m->lists[m->nlist++] = l;
@@ -293,8 +405,29 @@ static int valid_stem(const char *s)
         return 0;
     for (; *s; s++)
         if (!(('a' <= *s && *s <= 'z') || ('A' <= *s && *s <= 'Z') || ('0' <= *s && *s <= '9') ||
-              *s == '_' || *s == '-' || *s == '.'))
+              *s == '_' || *s == '-' || *s == '.' || *s == '/'))
             return 0;
+    return 1;
+}
+
+/* `correct/Data`: a relative directory before the stem (10.3); no absolute path, no '..' */
+static int relative_path(const char *s)
+{
+    if (*s == '/')
+        return 0;
+    for (const char *p = s; *p; p++)
+        if (p[0] == '.' && p[1] == '.' && (p == s || p[-1] == '/') && (p[2] == '/' || p[2] == 0))
+            return 0;
+    size_t n = strlen(s);
+    return n && s[n - 1] != '/' && !strstr(s, "//");
+}
+
+static int no_warned(Eval *ev, Sym *s)
+{
+    for (int i = 0; i < ev->novalue.n; i++)
+        if (ev->novalue.v[i] == s)
+            return 0;
+    vec_push(&ev->novalue, s);
     return 1;
 }
 
@@ -303,6 +436,10 @@ static const char *program_name(Eval *ev, Stmt *ode, const char *out_name, int *
     *c_only = 0;
     const char *name = ev->opt->base;
     if (ode->stem) {
+        if (strchr(ode->stem, '/') && !relative_path(ode->stem)) {
+            diag_error(ode->stem_loc, "ODE name '%s' must be a relative path without '..'", ode->stem);
+            return NULL;
+        }
         if (!valid_stem(ode->stem)) {
             diag_error(ode->stem_loc, "'%s' is not a valid program name (letters, digits, '_', '-' and '.')", ode->stem);
             return NULL;
@@ -334,6 +471,7 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
     m->relError = 1.0E-8;
     m->tInitial = 0;
     m->name = program_name(ev, ode, out_name, &m->c_only);
+    m->param_factor[0] = m->param_factor[1] = m->param_factor[2] = 1;
     const char *src = ev->opt->path;
     const char *slash = strrchr(src, '/');
     m->source = slash ? slash + 1 : src;
@@ -406,16 +544,21 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
                     st->has_value = 1;
                     st->value = in->v;
                     st->init = in->init;
+                    st->in_unit = in->unit;
+                    st->in_factor = in->factor;
                 }
             }
-            if (!st->has_value)
+            if (!st->has_value && no_warned(ev, st->sym))
                 diag_warning(e->loc, "'%s' has no value; the program needs --set %s=VALUE", st->sym->name, st->sym->name);
             collect(&b, st->rate);
         }
     }
-    output_lists(&b);
-    if (!ev->outlists.n) {
-        /* no Output at all: t and every state, in SI units */
+    set_input_system(&b, ode);
+    int nout = 0;
+    for (int i = 0; i < ev->outlists.n; i++)
+        nout += !((OutList *)ev->outlists.v[i])->animate;
+    if (!nout) {
+        /* no Output at all: t and every state, in SI units (Animate's lists follow it) */
         MList l = {0, 0, NULL};
         l.cols = xmalloc((size_t)(m->nstate + 1) * sizeof *l.cols);
         l.cols[l.ncol++] = (MColumn){ex_sym(sym_t()), "t", "s", 1, 0};
@@ -425,6 +568,8 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
         m->lists = xmalloc(sizeof *m->lists);
         m->lists[m->nlist++] = l;
     }
+    output_lists(&b);
+    m->record = ev->animate;
     for (int i = 0; i < m->nlist; i++)
         arena_track(m->lists[i].cols);
     arena_track(m->lists);
@@ -488,13 +633,26 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
         c->def = e->cdef;
         c->init = e->init;
         c->sign = e->sign;
+        c->in_unit = e->in_unit;
+        c->in_factor = e->in_unit ? e->in_factor : 1;
         c->line = e->loc.line;
+        if (!e->has_value && !e->cdef && no_warned(ev, e->d[0]))
+            diag_warning(e->loc, "'%s' has no value; the program needs --set %s=VALUE", e->name, e->name);
+    }
+    ev_model_dims(ev, m);
+    idset_free(&b.seen);
+    return m->name ? m : NULL;
+}
+
+void ev_model_dims(Eval *ev, Model *m)
+{
+    (void)ev;
+    for (int i = 0; i < m->nconst; i++) {
+        Ent *e = m->consts[i].sym->user;
         if (e->dim_known) {
             char buf[64];
-            c->dim = arena_strdup(udim_str(e->dim, buf, sizeof buf));
+            m->consts[i].dim = arena_strdup(udim_str(e->dim, buf, sizeof buf));
         }
-        if (!e->has_value && !e->cdef)
-            diag_warning(e->loc, "'%s' has no value; the program needs --set %s=VALUE", e->name, e->name);
     }
     for (int i = 0; i < m->nstate; i++) {
         Ent *e = m->states[i].sym->user;
@@ -504,8 +662,6 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
             m->states[i].dim = arena_strdup(udim_str(d, buf, sizeof buf));
         }
     }
-    idset_free(&b.seen);
-    return m->name ? m : NULL;
 }
 
 /* Without an ODE statement the Input units still give the variables their

@@ -247,7 +247,7 @@ stem
     | stem stem_tok
     ;
 
-stem_tok: NAME | NUM | DOT | '-' ;
+stem_tok: NAME | NUM | DOT | '-' | '/' ;
 
 expr
     : expr '+' expr         { $$ = ast_bin('+', $1, $3); }

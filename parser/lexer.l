@@ -170,7 +170,7 @@ NUMBER  ({D}+(\.{D}*)?{EXP}?|\.{D}+{EXP}?)
 {ID}                        { return id_token(yyextra, yylval, yytext, (int)yyleng, 0); }
 "'"+                        { yylval->tok.num = (double)yyleng; return tok(yyextra, QUOTES); }
 ">"+                        { diag_error(*yylloc, "'>' must follow a name directly (vector suffix)"); return tok(yyextra, LEXERR); }
-"."/{L}                     { return tok(yyextra, DOT); }
+"."/({L}|[./])              { return tok(yyextra, DOT); }
 "("                         {
                                 if (++yyextra->parens > 10000) {
                                     if (yyextra->parens == 10001)

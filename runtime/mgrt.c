@@ -14,6 +14,8 @@
 
 /* mgrt_fail() and its state are in mgrt_fail.c, so that embedded models need no CVODE. */
 
+static void *xcalloc(size_t n, size_t size);
+
 void mgrt_errorf(const mgrt_run *r, const char *fmt, ...)
 {
     va_list ap;
@@ -249,29 +251,95 @@ static int initial_values(mgrt_run *r)
     return 1;
 }
 
-/* Fill c[nconst ..] from the settable constants. 0, or 1 after reporting the failure. */
-static int derive_constants(mgrt_run *r)
+/* c[nconst ..] from the settable constants: 0, or 1 after reporting the failure. */
+static int derive_only(mgrt_run *r)
 {
     const mgrt_model *m = r->model;
     if (m->derive == NULL)
-        return initial_values(r);
+        return 0;
     mgrt_reset_fail();
-    int rc = m->derive(r->c);
-    if (rc >= 0 && m->initial) {
-        /* constants computed at start by EvaluateToNumber may be used by expression
-         * constants (and the mg_k parameters): those are computed again after them */
-        if (initial_values(r) != 0)
-            return 1;
-        mgrt_reset_fail();
-        rc = m->derive(r->c);
-        if (rc >= 0)
-            return 0;
-    } else if (rc >= 0) {
-        return initial_values(r);
-    }
+    if (m->derive(r->c) >= 0)
+        return 0;
     mgrt_report_failure(r, r->tInitial, r->y0,
                         mgrt_fail_pending() ? mgrt_fail_text() : "the derived constants could not be computed");
     return 1;
+}
+
+/* {==== SolveSetInput (language.md 10.7) ==== */
+static double *set_slot(mgrt_run *r, int slot)
+{
+    return slot < r->model->nconst ? &r->c[slot] : &r->y0[slot - r->model->nconst];
+}
+
+static const char *slot_name(const mgrt_run *r, int slot)
+{
+    const mgrt_model *m = r->model;
+    return slot < m->nconst ? m->consts[slot].name : m->states[slot - m->nconst].name;
+}
+
+/* Newton's method with the model's Jacobian, from the values after --set and the Inputs:
+ * until every residual is below 1e-12 (1 + its equation's largest term), at most 50 steps.
+ * 0, or 1 after the error (nothing has been written). */
+static int solve_set_input(mgrt_run *r)
+{
+    const mgrt_setinput *si = r->model->setinput;
+    if (si == NULL || si->n == 0)
+        return 0;
+    int n = si->n, rc = 1;
+    double *f = xcalloc((size_t)n, sizeof *f), *mag = xcalloc((size_t)n, sizeof *mag);
+    double *J = xcalloc((size_t)(n * n), sizeof *J);
+    for (int it = 0;; it++) {
+        mgrt_reset_fail();
+        if (si->eval(r->c, r->y0, f, J, mag) < 0) {
+            mgrt_errorf(r, "SolveSetInput: %s", mgrt_fail_pending() ? mgrt_fail_text() : "the equations could not be evaluated");
+            break;
+        }
+        double worst = 0;
+        int done = 1;
+        for (int i = 0; i < n; i++) {
+            double a = fabs(f[i]);
+            if (!(a <= 1e-12 * (1 + mag[i])))
+                done = 0;
+            if (!(a <= worst))
+                worst = a;
+        }
+        if (done) {
+            rc = 0;
+            break;
+        }
+        if (it == 50 || !isfinite(worst) || mgrt_lu_solve(n, J, f) != 0) {
+            fflush(stdout);
+            fprintf(stderr, "%s: error: SolveSetInput did not converge: residual %.1E after %d iteration%s (",
+                    r->name, worst, it, it == 1 ? "" : "s");
+            for (int j = 0; j < n; j++)
+                fprintf(stderr, "%s%s = %g", j ? ", " : "", slot_name(r, si->slots[j]), *set_slot(r, si->slots[j]));
+            fprintf(stderr, ")%s\n", it < 50 && isfinite(worst) ? "; the Jacobian is singular there" : "");
+            break;
+        }
+        for (int j = 0; j < n; j++)
+            *set_slot(r, si->slots[j]) -= f[j];
+        if (derive_only(r) != 0)
+            break;
+    }
+    free(f);
+    free(mag);
+    free(J);
+    return rc;
+}
+/* }==== */
+
+/* The values a run starts from: derived constants, SolveSetInput, the Input values computed
+ * at start, and the derived constants again (expression constants may use those).
+ * 0, or 1 after reporting the failure. */
+static int start_values(mgrt_run *r)
+{
+    if (derive_only(r) != 0 || solve_set_input(r) != 0)
+        return 1;
+    if (r->model->initial == NULL)
+        return 0;
+    if (initial_values(r) != 0)
+        return 1;
+    return derive_only(r);
 }
 
 static void *xcalloc(size_t n, size_t size)
@@ -327,6 +395,29 @@ static void run_free(mgrt_run *r)
     free(r->c);
 }
 
+/* Integrate one run and write its files: 0, 1 (failure reported) or 2 (I/O error). */
+static int perform(mgrt_run *r)
+{
+    int rc = start_values(r);
+    if (rc == 0) {
+        struct sigaction old[NSTOP];
+        catch_stop_signals(old);
+        rc = mgrt_out_open(r);
+        if (rc == 0 && (r->record || (r->model->record && r->model->record->always)))
+            rc = mgrt_out_record(r);
+        if (rc == 0)
+            rc = mgrt_integrate(r);
+        int crc = mgrt_out_close(r);
+        if (rc == 0)
+            rc = crc;
+        restore_stop_signals(old);
+        if (rc == 0)
+            mgrt_out_plots(r);
+    }
+    fflush(stdout);
+    return rc;
+}
+
 int mgrt_main(int argc, char **argv, const mgrt_model *model)
 {
     mgrt_run r;
@@ -341,27 +432,94 @@ int mgrt_main(int argc, char **argv, const mgrt_model *model)
         run_free(&r);
         return 0;
     }
+    if (rc == 0 && r.only_run && strcmp(r.only_run, r.name) != 0) {
+        mgrt_errorf(&r, "--run: there is no run '%s'; the program performs '%s'", r.only_run, r.name);
+        rc = 2;
+    }
     if (rc == 0 && report_missing(&r))
         rc = 2;
     if (rc == 0)
         rc = check_parameters(&r);
     if (rc == 0)
-        rc = derive_constants(&r);
-    if (rc == 0) {
-        struct sigaction old[NSTOP];
-        catch_stop_signals(old);
-        rc = mgrt_out_open(&r);
-        if (rc == 0)
-            rc = mgrt_integrate(&r);
-        int crc = mgrt_out_close(&r);
-        if (rc == 0)
-            rc = crc;
-        restore_stop_signals(old);
-        if (rc == 0)
-            mgrt_out_plots(&r);
-    }
-    fflush(stdout);
+        rc = perform(&r);
     run_free(&r);
+    mgrt_reset_fail();
+    return rc;
+}
+
+/* A program of several ODE statements (language.md 10.3): every run in order, or the one of
+ * --run NAME.  The options apply to every run; a --set must name something of at least one run.
+ * Missing values and the parameters of every run are checked before any run writes a file. */
+int mgrt_main_runs(int argc, char **argv, const char *program, int nrun, const mgrt_model *const *runs)
+{
+    mgrt_run *r = xcalloc((size_t)nrun, sizeof *r);
+    int rc = 0, only = -1;
+
+    mgrt_reset_fail();
+    for (int i = 0; i < nrun; i++) {
+        run_init(&r[i], runs[i]);
+        r[i].lenient = 1;
+        r[i].set_unknown = xcalloc((size_t)argc, 1);
+    }
+    for (int i = 0; i < nrun && rc == 0; i++)
+        rc = mgrt_opts_parse(&r[i], argc, argv);
+    mgrt_run prog = r[0];
+    prog.name = program;            /* messages about the whole program */
+    for (int a = 1; a < argc && rc == 0; a++) {
+        int all = 1;
+        for (int i = 0; i < nrun; i++)
+            all &= r[i].set_unknown[a];
+        if (all) {
+            char buf[256];
+            const char *text = strncmp(argv[a], "--set=", 6) == 0 ? argv[a] + 6 : argv[a];
+            mgrt_errorf(&prog, "--set: '%s' is not a constant, a state or an integration parameter of %s",
+                        mgrt_set_name(text, buf, sizeof buf), program);
+            rc = 2;
+        }
+    }
+    if (rc == 0 && r[0].help) {
+        printf("%s performs %d runs, one for each ODE statement of %s, in this order:\n", program, nrun,
+               runs[0]->source ? runs[0]->source : program);
+        for (int i = 0; i < nrun; i++)
+            printf("  %s\n", runs[i]->name);
+        printf("(--run NAME performs one of them; every other option applies to every run)\n\n");
+        for (int i = 0; i < nrun; i++) {
+            if (i)
+                printf("\n");
+            print_help(&r[i]);
+        }
+        fflush(stdout);
+        goto done;
+    }
+    if (rc == 0 && r[0].only_run) {
+        for (int i = 0; i < nrun; i++)
+            if (strcmp(r[0].only_run, runs[i]->name) == 0)
+                only = i;
+        if (only < 0) {
+            fflush(stdout);
+            fprintf(stderr, "%s: error: --run: there is no run '%s'; the runs are ", program, r[0].only_run);
+            for (int i = 0; i < nrun; i++)
+                fprintf(stderr, "%s%s", i ? ", " : "", runs[i]->name);
+            fputc('\n', stderr);
+            rc = 2;
+        }
+    }
+    for (int i = 0; i < nrun && rc == 0; i++)
+        if (only < 0 || only == i) {
+            if (report_missing(&r[i]))
+                rc = 2;
+            else
+                rc = check_parameters(&r[i]);
+        }
+    for (int i = 0; i < nrun && rc == 0; i++)
+        if (only < 0 || only == i)
+            rc = perform(&r[i]);
+done:
+    for (int i = 0; i < nrun; i++) {
+        free(r[i].set_unknown);
+        run_free(&r[i]);
+    }
+    free(r);
     mgrt_reset_fail();
     return rc;
 }

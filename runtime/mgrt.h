@@ -118,4 +118,9 @@ int mgrt_linear_solve(int n, double *A, double *b, double *ref, int symmetric);
  * status (0 success, 1 integration failure, 2 usage error or missing values). */
 int mgrt_main(int argc, char **argv, const mgrt_model *model);
 
+/* The same for a script of several ODE statements (language.md 10.3): one program, named
+ * `program`, that performs the runs in order (each model's name is its ODE statement's NAME,
+ * which may hold a relative directory), or only the one of `--run NAME`. */
+int mgrt_main_runs(int argc, char **argv, const char *program, int nrun, const mgrt_model *const *runs);
+
 #endif

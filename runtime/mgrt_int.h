@@ -31,6 +31,12 @@ typedef struct mgrt_run {
     int flush_rows;             /* --flush: every row to the files as it is written */
     int method;                 /* MGRT_ADAMS or MGRT_BDF */
     const char *outdir;         /* --out DIR, or NULL for the current directory */
+    const char *only_run;       /* --run NAME, or NULL for every run */
+    int record;                 /* --record: also write NAME.in */
+    /* a program of several runs (10.3): a --set of a name that this run does not have is
+     * not an error here (another run may have it); set_unknown[i] marks argv[i] */
+    int lenient;
+    unsigned char *set_unknown;
 
     /* values, SI, after --set */
     double *c;                  /* nconst + nderived constants */
@@ -63,6 +69,7 @@ void mgrt_report_failure(mgrt_run *r, double t, const double *y, const char *rea
 void mgrt_errorf(const mgrt_run *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 /* mgrt_opts.c: 0, or 2 after printing the error */
+const char *mgrt_set_name(const char *text, char *buf, size_t n);   /* the NAME of --set NAME=VALUE */
 int  mgrt_opts_parse(mgrt_run *r, int argc, char **argv);
 
 /* mgrt_out.c */
@@ -73,6 +80,7 @@ int  mgrt_out_flush(mgrt_run *r);          /* 0, or 2 after printing a write err
 int  mgrt_out_flush_due(mgrt_run *r);      /* the same, when rows have waited FLUSH_INTERVAL */
 int  mgrt_out_close(mgrt_run *r);          /* 0, or 2 after printing a write error */
 void mgrt_out_plots(mgrt_run *r);          /* runs gnuplot, or prints the note */
+int  mgrt_out_record(mgrt_run *r);         /* NAME.in (10.4): 0, or 2 after printing the error */
 
 /* the signal (SIGINT, SIGTERM, SIGHUP) that asked the run to stop, or 0; set by mgrt_main's
  * handler, read by the right-hand side and the print loop, which stop the run as a failure

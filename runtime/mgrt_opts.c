@@ -82,7 +82,7 @@ static void squeeze(const char *in, char *out, size_t n)
 }
 
 /* `--set TEXT [NEXT]`: TEXT is NAME=VALUE[ unit]. *used_next is set when NEXT was the unit. */
-static int apply_set(mgrt_run *r, const char *text, const char *next, int *used_next)
+static int apply_set(mgrt_run *r, const char *text, const char *next, int *used_next, unsigned char *unknown)
 {
     char *buf = strdup(text);
     char *eq = buf ? strchr(buf, '=') : NULL;
@@ -107,10 +107,15 @@ static int apply_set(mgrt_run *r, const char *text, const char *next, int *used_
         mgrt_errorf(r, "--set expects NAME=VALUE [unit], not '%s'", text);
         goto done;
     }
+    double ignored;
     if (!find_target(r, name, &t)) {
-        mgrt_errorf(r, "--set: '%s' is not a constant, a state or an integration parameter of %s",
-                    name, r->name);
-        goto done;
+        if (!r->lenient) {
+            mgrt_errorf(r, "--set: '%s' is not a constant, a state or an integration parameter of %s",
+                        name, r->name);
+            goto done;
+        }
+        *unknown = 1;       /* the value and its unit are still checked */
+        t = (Target){name, NULL, 0, &ignored, 0};
     }
 
     /* the value: a plain number, up to the first blank */
@@ -163,6 +168,17 @@ done:
     return rc;
 }
 
+/* The NAME of `--set NAME=VALUE`, blanks trimmed, into buf. */
+const char *mgrt_set_name(const char *text, char *buf, size_t n)
+{
+    size_t len = strcspn(text, "=");
+    if (len >= n)
+        len = n - 1;
+    memcpy(buf, text, len);
+    buf[len] = '\0';
+    return trim(buf);
+}
+
 /* `--opt VALUE` or `--opt=VALUE`: returns the value, advancing *i, or NULL (error printed). */
 static const char *opt_value(mgrt_run *r, int argc, char **argv, int *i, const char *opt, const char *what)
 {
@@ -211,6 +227,12 @@ int mgrt_opts_parse(mgrt_run *r, int argc, char **argv)
                 return 2;
             }
             r->outdir = v;
+        } else if (strcmp(a, "--record") == 0) {
+            r->record = 1;
+        } else if (is_opt(a, "--run")) {
+            if ((v = opt_value(r, argc, argv, &i, "--run", "the NAME of an ODE statement")) == NULL)
+                return 2;
+            r->only_run = v;
         } else if (is_opt(a, "--method")) {
             if ((v = opt_value(r, argc, argv, &i, "--method", "adams or bdf")) == NULL)
                 return 2;
@@ -226,8 +248,11 @@ int mgrt_opts_parse(mgrt_run *r, int argc, char **argv)
             int used_next;
             if ((v = opt_value(r, argc, argv, &i, "--set", "NAME=VALUE [unit]")) == NULL)
                 return 2;
-            if (apply_set(r, v, i + 1 < argc ? argv[i + 1] : NULL, &used_next))
+            unsigned char unknown = 0;
+            if (apply_set(r, v, i + 1 < argc ? argv[i + 1] : NULL, &used_next, &unknown))
                 return 2;
+            if (r->set_unknown)
+                r->set_unknown[i] = unknown;
             i += used_next;
         } else if (a[0] == '-') {
             mgrt_errorf(r, "unknown option '%s'; see --help", a);

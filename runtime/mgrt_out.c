@@ -422,6 +422,18 @@ int mgrt_out_open(mgrt_run *r)
         mgrt_errorf(r, "cannot create directory '%s': %s", r->outdir, strerror(errno));
         return 2;
     }
+    const char *slash = strrchr(r->name, '/');
+    if (slash) {
+        /* ODE() correct/Data: the run's directory, below --out DIR (10.3) */
+        char *dir = r->outdir ? str_printf("%s/%.*s", r->outdir, (int)(slash - r->name), r->name)
+                              : str_printf("%.*s", (int)(slash - r->name), r->name);
+        int bad = make_dirs(dir) != 0;
+        if (bad)
+            mgrt_errorf(r, "cannot create directory '%s': %s", dir, strerror(errno));
+        free(dir);
+        if (bad)
+            return 2;
+    }
     for (int k = 0; k < m->nlist; k++) {
         const mgrt_list *l = &m->lists[k];
         char *line3, *line4;
@@ -463,6 +475,74 @@ int mgrt_out_open(mgrt_run *r)
     }
     return 0;
 }
+
+/* {==== NAME.in, the record of the inputs (language.md 10.4) ==== */
+typedef struct RecItem { const char *name, *unit; double value; } RecItem;
+
+static int rec_cmp(const void *a, const void *b)
+{
+    return strcasecmp(((const RecItem *)a)->name, ((const RecItem *)b)->name);
+}
+
+static void rec_line(FILE *f, const char *desc, const char *name, const char *unit, double value)
+{
+    fprintf(f, "%-21s%-21s%-16s|  %.15g\n", desc, name, unit, value);
+}
+
+int mgrt_out_record(mgrt_run *r)
+{
+    const mgrt_model *m = r->model;
+    const mgrt_record *rec = m->record;
+    static const char dashes[] = "----------------------------------------------------------";
+    char *path = r->outdir ? str_printf("%s/%s.in", r->outdir, r->name) : str_printf("%s.in", r->name);
+    FILE *f = fopen(path, "w");
+    if (f == NULL) {
+        mgrt_errorf(r, "cannot create '%s': %s", path, strerror(errno));
+        free(path);
+        return 2;
+    }
+    fprintf(f, "File: %s.in\n%s+------------------\n", r->name, dashes);
+    fprintf(f, "%-21s%-21s%-16s| Value\n%s|------------------\n", "Description", "Quantity", "Units", dashes);
+    int n = m->nconst > m->nstate ? m->nconst : m->nstate;
+    RecItem *it = calloc((size_t)(n ? n : 1), sizeof *it);
+    if (it == NULL) {
+        fprintf(stderr, "mgrt: out of memory\n");
+        abort();
+    }
+    for (int pass = 0; pass < 2; pass++) {
+        int cnt = pass ? m->nstate : m->nconst;
+        for (int i = 0; i < cnt; i++) {
+            const char *unit = rec ? (pass ? rec->state_units[i] : rec->const_units[i]) : NULL;
+            double factor = rec ? (pass ? rec->state_factors[i] : rec->const_factors[i]) : 1.0;
+            it[i].name = pass ? m->states[i].name : m->consts[i].name;
+            it[i].unit = unit ? unit : "UNITS";
+            it[i].value = (pass ? r->y0[i] : r->c[i]) / factor;
+        }
+        qsort(it, (size_t)cnt, sizeof *it, rec_cmp);
+        for (int i = 0; i < cnt; i++)
+            rec_line(f, pass ? "Initial Value" : "Constant", it[i].name, it[i].unit, it[i].value);
+    }
+    free(it);
+    static const char *const pdesc[] = {"Initial Time", "Final Time", "Integration Step"};
+    static const char *const pname[] = {"tInitial", "tFinal", "tStep"};
+    const double pv[] = {r->tInitial, r->tFinal, r->tStep};
+    fputc('\n', f);
+    for (int i = 0; i < 3; i++) {
+        const char *unit = rec && rec->param_units[i] ? rec->param_units[i] : "sec";
+        rec_line(f, pdesc[i], pname[i], unit, pv[i] / (rec && rec->param_units[i] ? rec->param_factors[i] : 1.0));
+    }
+    rec_line(f, "Absolute Error", "absError", "", r->absError);
+    rec_line(f, "Relative Error", "relError", "", r->relError);
+    fprintf(f, "%s+------------------\n", dashes);
+    int bad = ferror(f);
+    if (fclose(f) != 0)
+        bad = 1;
+    if (bad)
+        mgrt_errorf(r, "cannot write '%s': %s", path, strerror(errno));
+    free(path);
+    return bad ? 2 : 0;
+}
+/* }==== */
 
 /* Which list and column an index of cols[] belongs to, for messages. */
 static void column_name(const mgrt_run *r, int i, char *buf, size_t n)

@@ -1,1 +1,3 @@
 Animate
+Plot
+SetWorkingDirectory C:\Users\me  % a path
