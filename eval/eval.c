@@ -1553,21 +1553,15 @@ static ModelRuns *program_runs(Eval *ev)
     p->source = ((Model *)ev->runs.v[0])->source;
     p->nrun = ev->runs.n;
     p->runs = (Model **)ev->runs.v;
-    int lines[64], nl = 0, bad = 0;
-    for (int i = 0; i < ev->prog->nstmts && nl < 64; i++)
-        if (ev->prog->stmts[i]->kind == ST_ODE)
-            lines[nl++] = ev->prog->stmts[i]->line;
+    int bad = 0;
     for (int i = 0; i < p->nrun; i++) {
         p->c_only |= p->runs[i]->c_only;
         for (int j = 0; j < i; j++)
             if (strcmp(p->runs[i]->name, p->runs[j]->name) == 0 && !bad) {
-                Stmt *s = NULL;
-                for (int k = 0, n = 0; k < ev->prog->nstmts; k++)
-                    if (ev->prog->stmts[k]->kind == ST_ODE && n++ == i)
-                        s = ev->prog->stmts[k];
+                Stmt *s = ev->run_stmts.v[i];
                 diag_error(s->stem ? s->stem_loc : s->kw_loc,
                            "the ODE statement at line %d already writes '%s'; give each run its own NAME",
-                           j < nl ? lines[j] : 0, p->runs[i]->name);
+                           ((Stmt *)ev->run_stmts.v[j])->line, p->runs[i]->name);
                 bad = 1;
             }
     }
@@ -1598,8 +1592,10 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
         if (s->kind == ST_ODE && i < last_ode) {
             /* an ODE statement before the last one: a run of the model as it stands (10.3) */
             Model *m = ev_build_model(&ev, s, NULL);
-            if (m)
+            if (m) {
                 vec_push(&ev.runs, m);
+                vec_push(&ev.run_stmts, s);
+            }
             continue;
         }
         if (ev.ode && s->kind != ST_SAVE && s->kind != ST_QUIT) {
@@ -1632,6 +1628,7 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
         res.model = ev_build_model(&ev, ode, multi ? NULL : opt->out_name);
         if (multi && res.model) {
             vec_push(&ev.runs, res.model);
+            vec_push(&ev.run_stmts, ode);
             res.model = NULL;
             res.runs = program_runs(&ev);
         }

@@ -87,6 +87,7 @@ typedef struct Eval {
     Stmt *ode;                  /* the (last) ODE statement, once seen */
     int animate;                /* an Animate statement was seen: NAME.in is always written */
     PtrVec runs;                /* Model* of the ODE statements before the last one (10.3) */
+    PtrVec run_stmts;           /* their ODE statements */
     PtrVec novalue;             /* Sym* already warned about: "'k' has no value" (once per name) */
     int after_ode_warned;
     Loc tfinal_loc;
