@@ -143,16 +143,18 @@ static int build(const char *name)
     return 0;
 }
 
-static int write_file(const Model *m, const char *ext, int no_main, int split)
+static int write_file(const Model *m, const char *ext, int no_main, int split, const ModelRuns *runs)
 {
-    char *path = arena_printf("%s.%s", m->name, ext);
+    char *path = arena_printf("%s.%s", runs ? runs->name : m->name, ext);
     char *tmp = arena_printf("%s.tmp%ld", path, (long)getpid());
     FILE *f = fopen(tmp, "w");
     if (!f) {
         fprintf(stderr, "mgc: error: cannot write '%s': %s\n", path, strerror(errno));
         return 2;
     }
-    if (ext[0] == 'h')
+    if (runs)
+        cg_emit_runs(f, runs, split);
+    else if (ext[0] == 'h')
         cg_emit_header(f, m);
     else
         cg_emitters[m->target](f, m, no_main, split);
@@ -255,10 +257,26 @@ int main(int argc, char **argv)
     int status = 0;
     if (r.errors)
         status = 1;
-    else if (r.model && !check_only) {
-        status = write_file(r.model, cg_ext[r.model->target], no_main, split);
+    else if (r.runs && !check_only) {
+        /* several ODE statements (language.md 10.3): one C program named after the file */
+        for (int i = 0; i < r.runs->nrun && !status; i++)
+            if (r.runs->runs[i]->target != LANG_C || no_main) {
+                fprintf(stderr, "mgc: error: %s: a script with several ODE statements (or a NAME with a directory) "
+                                "builds one C program; %s is not supported for it\n",
+                        file, no_main ? "--no-main" : "MATLAB or Python output");
+                status = 2;
+            }
+        if (!status)
+            status = write_file(NULL, "c", 0, split, r.runs);
+        if (!status && !no_build && !r.runs->c_only) {
+            status = build(r.runs->name);
+            if (status)
+                unlink(arena_printf("%s.c", r.runs->name));
+        }
+    } else if (r.model && !check_only) {
+        status = write_file(r.model, cg_ext[r.model->target], no_main, split, NULL);
         if (!status && no_main)
-            status = write_file(r.model, "h", 1, split);
+            status = write_file(r.model, "h", 1, split, NULL);
         if (!status && !no_build && !r.model->c_only && r.model->target == LANG_C) {
             status = build(r.model->name);
             if (status)                     /* no .c file and no program after an error */

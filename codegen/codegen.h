@@ -14,6 +14,8 @@
  * functions (CG_SPLIT_DEFAULT; 0: never). */
 enum { CG_SPLIT_DEFAULT = 3000 };
 void cg_emit(FILE *f, const Model *m, int no_main, int split_nodes);
+/* A program of several ODE statements (language.md 10.3): one C file that performs every run */
+void cg_emit_runs(FILE *f, const ModelRuns *p, int split_nodes);
 /* NAME.h: the C interface of a NAME.c written with no_main (mgc --no-main) */
 void cg_emit_header(FILE *f, const Model *m);
 

@@ -51,6 +51,16 @@ static void c_double(FILE *f, double v)
 }
 
 /* a comment with the script line: keep it on one line and free of comment ends */
+/* The names of one model's functions and tables: model_rhs, model_consts, ..., list1_names and
+ * the table `model`; in a program of several runs (language.md 10.3) run1_rhs, ...,
+ * run1_list1_names and run1_model, one set per run (cg_emit_runs). */
+static const char *P = "model", *LP = "", *S = "model";
+
+static const char *fname(const char *what)
+{
+    return arena_printf("%s_%s", P, what);
+}
+
 static void comment(FILE *f, const char *indent, const char *src, int line, const char *text)
 {
     fprintf(f, "%s/* %s:%d", indent, src, line);
@@ -314,8 +324,8 @@ static void emit_solve_split(Walk *g, Uses *u, Ex **roots, int nr, int symmetric
     for (int p = 0; p < nparts; p++) {
         Uses *pu = uses.v[p];
         fprintf(f, "/* part %d of %d of model_solve's coefficient matrix and right-hand side */\n", p + 1, nparts);
-        fprintf(f, "static void model_solve_part%d(double t, const double *y, const double *c, const double *mg_n,\n"
-                   "                              double *mg_z, double *mg_A, double *mg_b)\n{\n", p + 1);
+        fprintf(f, "static void %s_solve_part%d(double t, const double *y, const double *c, const double *mg_n,\n"
+                   "                              double *mg_z, double *mg_A, double *mg_b)\n{\n", P, p + 1);
         fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n    (void)mg_n;\n    (void)mg_z;\n    (void)mg_A;\n    (void)mg_b;\n");
         walk_declare(g, pu, 1);
         for (int i = 0, j = 0; i < m->nname; i++)
@@ -341,7 +351,7 @@ static void emit_solve_split(Walk *g, Uses *u, Ex **roots, int nr, int symmetric
     if (symmetric && n > 1)
         fprintf(f, "    /* symmetric: the lower triangle (libmgrt copies it to the upper one if needed) */\n");
     for (int p = 0; p < nparts; p++)
-        fprintf(f, "    model_solve_part%d(t, y, c, mg_n, mg_z, mg_A, mg_b);\n", p + 1);
+        fprintf(f, "    %s_solve_part%d(t, y, c, mg_n, mg_z, mg_A, mg_b);\n", P, p + 1);
     cse_free(cs);
     free(um.v);
     idset_free(&um.seen);
@@ -371,31 +381,31 @@ static void c_fn_begin(Walk *w, CgFn fn)
     switch (fn) {
     case CG_RHS:
         fprintf(f, "/* the right-hand side: dy = f(t, y) */\n");
-        fprintf(f, "static int model_rhs(double t, const double *y, double *dy, const double *c)\n{\n");
+        fprintf(f, "static int %s_rhs(double t, const double *y, double *dy, const double *c)\n{\n", P);
         break;
     case CG_OUTPUT:
         fprintf(f, "/* the output columns of every list, in SI units */\n");
-        fprintf(f, "static int model_output(double t, const double *y, const double *c, double *col)\n{\n");
+        fprintf(f, "static int %s_output(double t, const double *y, const double *c, double *col)\n{\n", P);
         break;
     case CG_JAC:
         fprintf(f, "/* the Jacobian of the right-hand side, column-major: jac[i + j*%d] = d dy[i] / d y[j] */\n", m->nstate);
-        fprintf(f, "static int model_jac(double t, const double *y, double *jac, const double *c)\n{\n");
+        fprintf(f, "static int %s_jac(double t, const double *y, double *jac, const double *c)\n{\n", P);
         break;
     case CG_SOLVE:
         comment(f, "", m->source, m->imp_line, m->imp_text);
         fprintf(f, "/* the unknowns x of A x = b:");
         for (int i = 0; i < m->nimp; i++)
             fprintf(f, " x[%d] = %s", i, m->imp_x[i]->name);
-        fprintf(f, " */\nstatic int model_solve(double t, const double *y, const double *c, double *mg_x)\n{\n");
+        fprintf(f, " */\nstatic int %s_solve(double t, const double *y, const double *c, double *mg_x)\n{\n", P);
         break;
     case CG_DERIVE:
         fprintf(f, "/* constants defined by expressions of the others%s */\n",
                 hoist_count(w->hs) ? ", and the products and sums of constants the functions below use (mg_k...)" : "");
-        fprintf(f, "static int model_derive(double *c)\n{\n");
+        fprintf(f, "static int %s_derive(double *c)\n{\n", P);
         return;
     case CG_INITIAL:
         fprintf(f, "/* Input values given as EvaluateToNumber(...): computed at start */\n");
-        fprintf(f, "static int model_initial(double *c, double *y)\n{\n    const double t = ");
+        fprintf(f, "static int %s_initial(double *c, double *y)\n{\n    const double t = ", P);
         c_double(f, m->tInitial);
         fprintf(f, ";\n    (void)t;\n    (void)c;\n    (void)y;\n");
         return;
@@ -447,7 +457,7 @@ static void c_comment(Walk *w, const char *indent, int line, const char *text)
 static void c_solve_call(Walk *w, int n)
 {
     fprintf(w->f, "    double mg_x[%d];\n", n);
-    fprintf(w->f, "    if (model_solve(t, y, c, mg_x) < 0)\n        return -1;\n");
+    fprintf(w->f, "    if (%s_solve(t, y, c, mg_x) < 0)\n        return -1;\n", P);
 }
 
 static void c_store(Walk *w, const char *id, const char *target, const char *text, const char *note, int used)
@@ -577,36 +587,196 @@ void cg_emit_header(FILE *f, const Model *m)
     fprintf(f, "const mgrt_model *%s_model(void);\n\n#endif\n", p);
 }
 
-void cg_emit(FILE *f, const Model *orig, int no_main, int split_nodes)
+/* SolveSetInput (language.md 10.7): the residuals of its equations, the largest magnitude of
+ * each one's terms, and their Jacobian with respect to the unknowns, for libmgrt's Newton's method */
+static int emit_setinput(Walk *g, int nset)
+{
+    const MSetInput *si = g->orig->setinput;
+    FILE *f = g->f;
+    if (!si || !si->n)
+        return 0;
+    int n = si->n, nr = 0;
+    int *nterm = xcalloc((size_t)n, sizeof *nterm);
+    int cap = n * n;
+    for (int i = 0; i < n; i++)
+        cap += si->eqs[i]->kind == EX_ADD ? si->eqs[i]->u.add.n + 1 : 1;
+    Ex **roots = xcalloc((size_t)cap, sizeof *roots);
+    for (int i = 0; i < n; i++) {
+        Ex *e = si->eqs[i];
+        if (e->kind == EX_ADD) {
+            for (int k = 0; k < e->u.add.n; k++)
+                roots[nr++] = ex_mul(ex_num(e->u.add.coefs[k]), e->u.add.terms[k]);
+            if (!num_is_zero(e->u.add.coef))
+                roots[nr++] = ex_num(e->u.add.coef);
+            nterm[i] = nr;
+        } else {
+            roots[nr++] = e;
+            nterm[i] = nr;
+        }
+    }
+    int nt = nr;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++)
+            roots[nr++] = ex_diff(si->eqs[i], si->x[j]);
+    Uses u = {.m = g->m};
+    for (int k = 0; k < nr; k++)
+        uses_scan(&u, roots[k]);
+    comment(f, "", g->m->source, si->line, si->text);
+    fprintf(f, "/* SolveSetInput: mg_f = the equations, mg_mag = the largest of each one's terms, mg_J[i*%d + j] =\n"
+               " * d mg_f[i] / d x[j], with x:", n);
+    for (int j = 0; j < n; j++)
+        fprintf(f, " %s", si->x[j]->name);
+    fprintf(f, " */\nstatic int %s_setinput(const double *c, const double *y, double *mg_f, double *mg_J, double *mg_mag)\n{\n", P);
+    fprintf(f, "    const double t = ");
+    c_double(f, g->m->tInitial);
+    fprintf(f, ";\n    (void)t;\n    (void)y;\n    (void)c;\n");
+    Cse *cs = walk_plan(g, &u, nr, roots);
+    walk_prologue(g, &u, 1, cs);
+    for (int k = 0; k < nt; k++)
+        fprintf(f, "    const double mg_t%d = %s;\n", k + 1, cse_expr(cs, f, "    ", roots[k]));
+    for (int i = 0, k = 0; i < n; i++) {
+        fprintf(f, "    mg_f[%d] =", i);
+        for (int q = k; q < nterm[i]; q++)
+            fprintf(f, "%s mg_t%d", q > k ? " +" : "", q + 1);
+        fprintf(f, ";\n    mg_mag[%d] = ", i);
+        for (int q = k; q < nterm[i] - 1; q++)
+            fprintf(f, "fmax(fabs(mg_t%d), ", q + 1);
+        fprintf(f, "fabs(mg_t%d)", nterm[i]);
+        for (int q = k; q < nterm[i] - 1; q++)
+            fputc(')', f);
+        fprintf(f, ";\n");
+        k = nterm[i];
+    }
+    for (int k = nt; k < nr; k++) {
+        const char *text = cse_expr(cs, f, "    ", roots[k]);
+        fprintf(f, "    mg_J[%d] = %s;\n", k - nt, text);
+    }
+    fprintf(f, "    return 0;\n}\n\n");
+    fprintf(f, "static const int %s_setinput_slots[] = {", P);
+    for (int j = 0; j < n; j++) {
+        int slot = walk_const_index(g, si->x[j]);
+        for (int i = 0; slot < 0 && i < g->m->nstate; i++)
+            if (g->m->states[i].sym == si->x[j])
+                slot = nset + i;
+        fprintf(f, "%s%d", j ? ", " : "", slot);
+    }
+    fprintf(f, "};\nstatic const mgrt_setinput %s_setinput_system = {%d, %s_setinput_slots, %s_setinput};\n\n", P, n, P, P);
+    cse_free(cs);
+    uses_free(&u);
+    free(roots);
+    free(nterm);
+    return 1;
+}
+
+/* NAME.in (10.4): the unit the script gave each value in, with its factor */
+static void emit_record(FILE *f, const Model *m, int nset)
+{
+    fprintf(f, "/* for NAME.in (--record%s): the units the script gave the values in */\n", m->record ? "; Animate: always" : "");
+    fprintf(f, "static const char *const %s_const_units[] = {", P);
+    int k = 0;
+    for (int i = 0; i < m->nconst; i++)
+        if (!m->consts[i].def) {
+            fputs(k++ ? ", " : "", f);
+            if (m->consts[i].in_unit)
+                c_string(f, m->consts[i].in_unit);
+            else
+                fputs("NULL", f);
+        }
+    fprintf(f, "%s};\nstatic const double %s_const_factors[] = {", nset ? "" : "NULL", P);
+    k = 0;
+    for (int i = 0; i < m->nconst; i++)
+        if (!m->consts[i].def) {
+            fputs(k++ ? ", " : "", f);
+            c_double(f, m->consts[i].in_unit ? m->consts[i].in_factor : 1.0);
+        }
+    fprintf(f, "%s};\nstatic const char *const %s_state_units[] = {", nset ? "" : "1.0", P);
+    for (int i = 0; i < m->nstate; i++) {
+        fputs(i ? ", " : "", f);
+        if (m->states[i].in_unit)
+            c_string(f, m->states[i].in_unit);
+        else
+            fputs("NULL", f);
+    }
+    fprintf(f, "%s};\nstatic const double %s_state_factors[] = {", m->nstate ? "" : "NULL", P);
+    for (int i = 0; i < m->nstate; i++) {
+        fputs(i ? ", " : "", f);
+        c_double(f, m->states[i].in_unit ? m->states[i].in_factor : 1.0);
+    }
+    fprintf(f, "%s};\nstatic const char *const %s_param_units[] = {", m->nstate ? "" : "1.0", P);
+    for (int i = 0; i < 3; i++) {
+        fputs(i ? ", " : "", f);
+        if (m->param_unit[i])
+            c_string(f, m->param_unit[i]);
+        else
+            fputs("NULL", f);
+    }
+    fprintf(f, "};\nstatic const double %s_param_factors[] = {", P);
+    for (int i = 0; i < 3; i++) {
+        fputs(i ? ", " : "", f);
+        c_double(f, m->param_unit[i] ? m->param_factor[i] : 1.0);
+    }
+    fprintf(f, "};\nstatic const mgrt_record %s_record = {%d, %s_const_units, %s_const_factors, %s_state_units,\n"
+               "    %s_state_factors, %s_param_units, %s_param_factors};\n\n", P, m->record, P, P, P, P, P, P);
+}
+
+static void scan_model(Uses *all, const Model *m, Hoist *hs)
+{
+    int np = hs ? hoist_count(hs) : 0;
+    for (int i = 0; i < m->nstate; i++)
+        uses_scan(all, m->states[i].rate);
+    for (int i = 0; i < m->nlist; i++)
+        for (int j = 0; j < m->lists[i].ncol; j++)
+            uses_scan(all, m->lists[i].cols[j].expr);
+    for (int i = 0; i < m->nconst; i++)
+        if (m->consts[i].def)
+            uses_scan(all, m->consts[i].def);
+    for (int i = 0; i < m->nimp * m->nimp; i++)
+        uses_scan(all, m->imp_A[i]);
+    for (int i = 0; i < m->nimp; i++)
+        uses_scan(all, m->imp_b[i]);
+    for (int i = 0; i < np; i++)
+        uses_scan(all, hoist_value(hs, i));
+    for (int i = 0; m->setinput && i < m->setinput->n; i++)
+        uses_scan(all, m->setinput->eqs[i]);
+}
+
+static void emit_head(FILE *f, const char *name, const char *source, int nrun, const Model *const *runs, int sign)
+{
+    fprintf(f, "/* %s.c - generated by mgc from %s; do not edit: change %s and run mgc again.\n", name, source, source);
+    for (int r = 0; r < nrun; r++) {
+        const Model *m = runs[r];
+        if (nrun > 1)
+            fprintf(f, " *\n * Run %d, %s (state vector y[i], SI units):\n", r + 1, m->name);
+        else
+            fprintf(f, " *\n * State vector (y[i], SI units):\n");
+        for (int i = 0; i < m->nstate; i++)
+            fprintf(f, " *   y[%d] = %s\n", i, m->states[i].sym->name);
+    }
+    fprintf(f, " */\n#include <math.h>\n#include <stddef.h>\n\n#include \"mgrt.h\"\n\n#define MG_PI 3.14159265358979323846\n\n");
+    if (sign)
+        fprintf(f, "static double mg_sign(double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; }\n\n");
+}
+
+/* Does the program need mg_sign?  Hoisting (hoist.h) only moves subexpressions between the
+ * functions, so the model as eval gave it tells. */
+static int uses_sign(const Model *orig)
+{
+    Uses all = {.m = orig};
+    scan_model(&all, orig, NULL);
+    int sign = all.sign;
+    free(all.v);
+    idset_free(&all.seen);
+    return sign;
+}
+
+/* One model's functions and tables, ending with its mgrt_model S. */
+static void emit_run(FILE *f, const Model *orig, int split_nodes, int *nset_out)
 {
     Walk g;
     walk_init(&g, f, orig, &c_emitter);
     g.split_nodes = split_nodes;
     const Model *m = g.m;
     int np = hoist_count(g.hs);
-    Uses all = {.m = m};
-    for (int i = 0; i < m->nstate; i++)
-        uses_scan(&all, m->states[i].rate);
-    for (int i = 0; i < m->nlist; i++)
-        for (int j = 0; j < m->lists[i].ncol; j++)
-            uses_scan(&all, m->lists[i].cols[j].expr);
-    for (int i = 0; i < m->nconst; i++)
-        if (m->consts[i].def)
-            uses_scan(&all, m->consts[i].def);
-    for (int i = 0; i < m->nimp * m->nimp; i++)
-        uses_scan(&all, m->imp_A[i]);
-    for (int i = 0; i < m->nimp; i++)
-        uses_scan(&all, m->imp_b[i]);
-    for (int i = 0; i < np; i++)
-        uses_scan(&all, hoist_value(g.hs, i));
-
-    fprintf(f, "/* %s.c - generated by mgc from %s; do not edit: change %s and run mgc again.\n", m->name, m->source, m->source);
-    fprintf(f, " *\n * State vector (y[i], SI units):\n");
-    for (int i = 0; i < m->nstate; i++)
-        fprintf(f, " *   y[%d] = %s\n", i, m->states[i].sym->name);
-    fprintf(f, " */\n#include <math.h>\n#include <stddef.h>\n\n#include \"mgrt.h\"\n\n#define MG_PI 3.14159265358979323846\n\n");
-    if (all.sign)
-        fprintf(f, "static double mg_sign(double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; }\n\n");
 
     /* constants: settable ones first, then those defined by expressions */
     int nset = 0, nderived = 0;
@@ -614,7 +784,7 @@ void cg_emit(FILE *f, const Model *orig, int no_main, int split_nodes)
         nset += m->consts[i].def == NULL;
     nderived = m->nconst - nset;
     fprintf(f, "/* constants (SI units): the script's values, which --set may replace */\n");
-    fprintf(f, "static const mgrt_var model_consts[] = {\n");
+    fprintf(f, "static const mgrt_var %s_consts[] = {\n", P);
     for (int i = 0; i < m->nconst; i++) {
         const MConst *c = &m->consts[i];
         if (c->def)
@@ -638,7 +808,7 @@ void cg_emit(FILE *f, const Model *orig, int no_main, int split_nodes)
         nsigned += m->consts[i].def == NULL && m->consts[i].sign;
     if (nsigned) {
         fprintf(f, "/* Constant b+ (1: not negative), k- (-1: not positive): --set refuses the wrong sign */\n");
-        fprintf(f, "static const signed char model_const_signs[] = {");
+        fprintf(f, "static const signed char %s_const_signs[] = {", P);
         for (int i = 0, k = 0; i < m->nconst; i++)
             if (!m->consts[i].def)
                 fprintf(f, "%s%d", k++ ? ", " : "", m->consts[i].sign == '+' ? 1 : m->consts[i].sign == '-' ? -1 : 0);
@@ -646,7 +816,7 @@ void cg_emit(FILE *f, const Model *orig, int no_main, int split_nodes)
     }
 
     fprintf(f, "/* initial values of the states (SI units) */\n");
-    fprintf(f, "static const mgrt_var model_states[] = {\n");
+    fprintf(f, "static const mgrt_var %s_states[] = {\n", P);
     for (int i = 0; i < m->nstate; i++) {
         const MState *s = &m->states[i];
         fprintf(f, "    {");
@@ -664,8 +834,10 @@ void cg_emit(FILE *f, const Model *orig, int no_main, int split_nodes)
         fprintf(f, "    {NULL, NULL, 0.0}\n");
     fprintf(f, "};\n\n");
 
+    emit_record(f, orig, nset);
     walk_derive(&g);
     int has_initial = walk_initial(&g);
+    int has_setinput = emit_setinput(&g, nset);
     walk_solve(&g);
     walk_rhs(&g);
     int has_jac = emit_jac(&g);
@@ -675,44 +847,44 @@ void cg_emit(FILE *f, const Model *orig, int no_main, int split_nodes)
     int k = 0;
     for (int i = 0; i < m->nlist; i++) {
         const MList *l = &m->lists[i];
-        fprintf(f, "static const char *const list%d_names[] = {", i + 1);
+        fprintf(f, "static const char *const %slist%d_names[] = {", LP, i + 1);
         for (int j = 0; j < l->ncol; j++) {
             fputs(j ? ", " : "", f);
             c_string(f, l->cols[j].header);
         }
-        fprintf(f, "};\nstatic const char *const list%d_units[] = {", i + 1);
+        fprintf(f, "};\nstatic const char *const %slist%d_units[] = {", LP, i + 1);
         for (int j = 0; j < l->ncol; j++) {
             fputs(j ? ", " : "", f);
             c_string(f, l->cols[j].unit);
         }
-        fprintf(f, "};\nstatic const double list%d_factors[] = {", i + 1);
+        fprintf(f, "};\nstatic const double %slist%d_factors[] = {", LP, i + 1);
         for (int j = 0; j < l->ncol; j++) {
             fputs(j ? ", " : "", f);
             c_double(f, l->cols[j].factor);
         }
         fprintf(f, "};\n");
     }
-    fprintf(f, "static const mgrt_list model_lists[] = {\n");
+    fprintf(f, "static const mgrt_list %s_lists[] = {\n", P);
     for (int i = 0; i < m->nlist; i++) {
-        fprintf(f, "    {%d, %d, %d, list%d_names, list%d_units, list%d_factors},\n", m->lists[i].ncol, k,
-                m->lists[i].plot, i + 1, i + 1, i + 1);
+        fprintf(f, "    {%d, %d, %d, %slist%d_names, %slist%d_units, %slist%d_factors},\n", m->lists[i].ncol, k,
+                m->lists[i].plot, LP, i + 1, LP, i + 1, LP, i + 1);
         k += m->lists[i].ncol;
     }
     fprintf(f, "};\n\n");
 
-    fprintf(f, "static const mgrt_model model = {\n");
+    fprintf(f, "static const mgrt_model %s = {\n", S);
     fprintf(f, "    .name = ");
     c_string(f, m->name);
     fprintf(f, ",\n    .source = ");
     c_string(f, m->source);
-    fprintf(f, ",\n    .nconst = %d,\n    .consts = model_consts,\n", nset);
+    fprintf(f, ",\n    .nconst = %d,\n    .consts = %s_consts,\n", nset, P);
     if (nsigned)
-        fprintf(f, "    .const_signs = model_const_signs,\n");
-    fprintf(f, "    .nderived = %d,\n    .derive = %s,\n", nderived + np, nderived + np ? "model_derive" : "NULL");
-    fprintf(f, "    .nstate = %d,\n    .states = model_states,\n", m->nstate);
-    fprintf(f, "    .rhs = model_rhs,\n    .jac = %s,\n", has_jac ? "model_jac" : "NULL");
-    fprintf(f, "    .ncols = %d,\n    .output = model_output,\n", k);
-    fprintf(f, "    .nlist = %d,\n    .lists = model_lists,\n", m->nlist);
+        fprintf(f, "    .const_signs = %s_const_signs,\n", P);
+    fprintf(f, "    .nderived = %d,\n    .derive = %s,\n", nderived + np, nderived + np ? fname("derive") : "NULL");
+    fprintf(f, "    .nstate = %d,\n    .states = %s_states,\n", m->nstate, P);
+    fprintf(f, "    .rhs = %s_rhs,\n    .jac = %s,\n", P, has_jac ? fname("jac") : "NULL");
+    fprintf(f, "    .ncols = %d,\n    .output = %s_output,\n", k, P);
+    fprintf(f, "    .nlist = %d,\n    .lists = %s_lists,\n", m->nlist, P);
     fprintf(f, "    .tInitial = ");
     c_double(f, m->tInitial);
     fprintf(f, ",\n    .tFinal = ");
@@ -723,8 +895,21 @@ void cg_emit(FILE *f, const Model *orig, int no_main, int split_nodes)
     c_double(f, m->absError);
     fprintf(f, ",\n    .relError = ");
     c_double(f, m->relError);
-    fprintf(f, ",\n    .initial = %s", has_initial ? "model_initial" : "NULL");
+    fprintf(f, ",\n    .initial = %s", has_initial ? fname("initial") : "NULL");
+    if (has_setinput)
+        fprintf(f, ",\n    .setinput = &%s_setinput_system", P);
+    fprintf(f, ",\n    .record = &%s_record", P);
     fprintf(f, ",\n};\n\n");
+    *nset_out = nset;
+    walk_free(&g);
+}
+
+void cg_emit(FILE *f, const Model *orig, int no_main, int split_nodes)
+{
+    const Model *m = orig;
+    int nset;
+    emit_head(f, m->name, m->source, 1, &orig, uses_sign(orig));
+    emit_run(f, orig, split_nodes, &nset);
     if (!no_main) {
         fprintf(f, "int main(int argc, char **argv)\n{\n    return mgrt_main(argc, argv, &model);\n}\n");
     } else {
@@ -745,7 +930,43 @@ void cg_emit(FILE *f, const Model *orig, int no_main, int split_nodes)
         fprintf(f, "int %s_output(double t, const double *y, const double *c, double *col)\n{\n    return model_output(t, y, c, col);\n}\n\n", p);
         fprintf(f, "const mgrt_model *%s_model(void)\n{\n    return &model;\n}\n", p);
     }
-    free(all.v);
-    idset_free(&all.seen);
-    walk_free(&g);
+}
+
+/* A program of several runs (10.3): each model with its own prefix run1, run2, ..., and the
+ * table of runs that mgrt_main_runs performs in order. */
+void cg_emit_runs(FILE *f, const ModelRuns *p, int split_nodes)
+{
+    int sign = 0, nset;
+    for (int r = 0; r < p->nrun; r++)
+        sign |= uses_sign(p->runs[r]);
+    emit_head(f, p->name, p->source, p->nrun, (const Model *const *)p->runs, sign);
+    for (int r = 0; r < p->nrun; r++) {
+        const Model *m = p->runs[r];
+        /* the names of this run's definitions, as they stood at its ODE statement */
+        Ex **saved = xcalloc((size_t)m->nname + 1, sizeof *saved);
+        for (int i = 0; i < m->nname; i++) {
+            saved[i] = m->names[i].sym->def;
+            m->names[i].sym->def = m->names[i].def;
+        }
+        ex_defs_changed();
+        char *pfx = arena_printf("run%d", r + 1);
+        P = pfx;
+        LP = arena_printf("%s_", pfx);
+        S = arena_printf("%s_model", pfx);
+        fprintf(f, "/* {==== run %d: ODE() %s (%s:%d) ==== */\n\n", r + 1, m->name, m->source, m->ode_line);
+        emit_run(f, m, split_nodes, &nset);
+        fprintf(f, "/* }==== */\n\n");
+        for (int i = 0; i < m->nname; i++)
+            m->names[i].sym->def = saved[i];
+        ex_defs_changed();
+        free(saved);
+    }
+    P = S = "model";
+    LP = "";
+    fprintf(f, "static const mgrt_model *const runs[] = {");
+    for (int r = 0; r < p->nrun; r++)
+        fprintf(f, "%s&run%d_model", r ? ", " : "", r + 1);
+    fprintf(f, "};\n\nint main(int argc, char **argv)\n{\n    return mgrt_main_runs(argc, argv, ");
+    c_string(f, p->name);
+    fprintf(f, ", %d, runs);\n}\n", p->nrun);
 }

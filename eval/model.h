@@ -66,6 +66,7 @@ typedef struct MSetInput {
 typedef struct Model {
     const char *name;           /* program stem */
     const char *source;         /* script base name ("orbit.mg") */
+    int ode_line;               /* its ODE statement (0: none written) */
     int c_only;                 /* ODE() NAME.c: write the C file only */
     LangId target;              /* the program's language: NAME.c (LANG_C), NAME.m, NAME.py */
     int nconst;

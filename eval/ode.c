@@ -472,6 +472,7 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
     m->tInitial = 0;
     m->name = program_name(ev, ode, out_name, &m->c_only);
     m->param_factor[0] = m->param_factor[1] = m->param_factor[2] = 1;
+    m->ode_line = ode->line;
     const char *src = ev->opt->path;
     const char *slash = strrchr(src, '/');
     m->source = slash ? slash + 1 : src;

@@ -28,6 +28,16 @@ static const mgrt_var model_states[] = {
     {"theta'", "1/s", 8.3333333333333331e-05},
 };
 
+/* for NAME.in (--record): the units the script gave the values in */
+static const char *const model_const_units[] = {"N*m^2/kg^2", "kg", "kg"};
+static const double model_const_factors[] = {1.0, 1.0, 1.0};
+static const char *const model_state_units[] = {"km", "degrees", "km/hour", "rad/hour"};
+static const double model_state_factors[] = {1000.0, 0.017453292519943295, 0.27777777777777779, 0.00027777777777777778};
+static const char *const model_param_units[] = {NULL, "hours", "hours"};
+static const double model_param_factors[] = {1.0, 3600.0, 3600.0};
+static const mgrt_record model_record = {0, model_const_units, model_const_factors, model_state_units,
+    model_state_factors, model_param_units, model_param_factors};
+
 /* the right-hand side: dy = f(t, y) */
 static int model_rhs(double t, const double *y, double *dy, const double *c)
 {
@@ -136,6 +146,7 @@ static const mgrt_model model = {
     .absError = 9.9999999999999995e-08,
     .relError = 1e-08,
     .initial = NULL,
+    .record = &model_record,
 };
 
 int main(int argc, char **argv)
