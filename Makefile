@@ -11,7 +11,7 @@ WARN      = -std=c11 -D_DEFAULT_SOURCE -Wall -Wextra -Werror -Wswitch-enum
 GENWARN   = -std=c11 -D_DEFAULT_SOURCE -Wno-unused-function -Wno-sign-compare
 INC       = -Ibase -Iparser -Isym -Iunits -Imech -Ieval -Icodegen -Iruntime -Ibuild
 SUNLIBS   = -lsundials_cvode -lsundials_nvecserial -lm
-DEPS      = flex bison libsundials-dev libgmp-dev gnuplot-nox
+DEPS      = flex bison libsundials-dev libgmp-dev gnuplot-nox octave python3-numpy python3-scipy python3-matplotlib
 B         = build
 
 MGC_SRC   = $(wildcard base/*.c parser/*.c sym/*.c units/*.c mech/*.c eval/*.c codegen/*.c) main.c

@@ -52,11 +52,12 @@ static void m_fn_begin(Walk *w, CgFn fn)
         fprintf(f, "col = zeros(%d, 1);\n", walk_count_cols(m));
         return;
     case CG_SOLVE:
-        fprintf(f, "function mg_x = mdlSolve(t, VAR, u)\n%% %s:%d  %s\n%% the unknowns x of A x = b:", m->source, m->imp_line,
-                walk_one_line(m->imp_text));
+        fprintf(f, "function mg_x = mdlSolve(t, VAR, u)\n%% %s:%d  %s\n%% the unknowns x of A x = b:", m->source,
+                m->imp_line, walk_one_line(m->imp_text));
         for (int i = 0; i < m->nimp; i++)
             fprintf(f, " x(%d) = %s", i + 1, m->imp_x[i]->name);
-        fputc('\n', f);
+        fprintf(f, "\n%% (mdlSolve([], [], []) forgets the rows' scales, before a run)\npersistent mg_ref\n"
+                   "if isempty(t)\n    mg_ref = [];\n    mg_x = [];\n    return;\nend\n");
         return;
     case CG_DERIVE:
         fprintf(f, "function u = mdlDerive(u)\n%% the constants defined by expressions of the others%s\n",
@@ -92,7 +93,9 @@ static void m_solve(Walk *w, int n, int symmetric, int phase)
     }
     if (symmetric && n > 1)
         fprintf(f, "mg_A = tril(mg_A) + tril(mg_A, -1).';    %% symmetric: its lower triangle was computed\n");
-    fprintf(f, "if ~all(isfinite(mg_A(:))) || rcond(mg_A) < 1e-14\n"
+    /* singular as in the C: the rows scaled by their largest entries at the first call */
+    fprintf(f, "if isempty(mg_ref)\n    mg_ref = max(max(abs(mg_A), [], 2), 1e-300);\nend\n");
+    fprintf(f, "if ~all(isfinite(mg_A(:))) || ~(abs(det(diag(1 ./ mg_ref) * mg_A)) > 1e-10)\n"
                "    mg_fail(t, VAR, 'singular coefficient matrix in ODE equations');\nend\nmg_x = mg_A \\ mg_b;\n");
 }
 
@@ -139,9 +142,13 @@ static void m_quantity(Walk *w, const char *desc, const char *name, const char *
     fprintf(f, ", %s;    %% %s\n", walk_double(w, value), desc);
 }
 
-static void m_table(Walk *w, const char *open, int kind)
+static void m_table(Walk *w, const char *open, int kind, int rows)
 {
-    fprintf(w->f, "%s", open);
+    if (!rows) {                /* 0 x 3: mg.consts(:, 1) must still work */
+        fprintf(w->f, "%scell(0, 3);\n", open);
+        return;
+    }
+    fprintf(w->f, "%s{\n", open);
     m_kind = kind;
     walk_quantities(w, m_quantity);
     fprintf(w->f, "};\n");
@@ -204,18 +211,18 @@ void cg_emit_m(FILE *f, const Model *orig, int no_main, int split_nodes)
     m_string(f, m->source);
     fprintf(f, ";\n%% the constants u(1 ..), then the %d derived ones; the initial values of VAR\n",
             walk_count_derived(m) + hoist_count(w.hs));
-    m_table(&w, "mg.consts = {\n", CG_C);
+    m_table(&w, "mg.consts = ", CG_C, m->nconst - walk_count_derived(m));
     fprintf(f, "mg.nderived = %d;\n", walk_count_derived(m) + hoist_count(w.hs));
-    m_table(&w, "mg.states = {\n", CG_Y);
-    m_table(&w, "mg.params = {\n", -1);
+    m_table(&w, "mg.states = ", CG_Y, m->nstate);
+    m_table(&w, "mg.params = ", -1, 5);
     m_lists(&w);
     int initial = 0;
     for (int i = 0; i < m->nconst; i++)
         initial |= m->consts[i].init != NULL;
     for (int i = 0; i < m->nstate; i++)
         initial |= m->states[i].init != NULL;
-    fprintf(f, "mg.derive = %s;\nmg.initial = %s;\n", walk_count_derived(m) + hoist_count(w.hs) ? "true" : "false",
-            initial ? "true" : "false");
+    fprintf(f, "mg.derive = %s;\nmg.initial = %s;\nmg.solve = %s;\n", walk_count_derived(m) + hoist_count(w.hs) ? "true" : "false",
+            initial ? "true" : "false", m->nimp ? "true" : "false");
     fprintf(f, "status = mg_run(mg, varargin{:});\nif nargout == 0\n    clear status;\nend\nend\n\n");
     fprintf(f, "function [value, isterminal, direction] = EventDetection(t, VAR, u)\n"
                "%% Edit to stop the run when value crosses zero: value = t - 5.67 (or a height), isterminal = 1\n"

@@ -93,10 +93,12 @@ static void py_solve(Walk *w, int n, int symmetric, int phase)
     }
     if (symmetric && n > 1)
         fprintf(f, "    mg_A = np.tril(mg_A) + np.tril(mg_A, -1).T    # symmetric: its lower triangle was computed\n");
-    fprintf(f, "    try:\n        mg_x = np.linalg.solve(mg_A, mg_b)\n    except np.linalg.LinAlgError:\n"
-               "        mg_x = None\n"
-               "    if mg_x is None or not np.all(np.isfinite(mg_x)):\n"
-               "        raise MgFail(\"singular coefficient matrix in ODE equations\")\n");
+    /* singular as in the C: the rows scaled by their largest entries at the first call */
+    fprintf(f, "    mg_ref = MG_REF.get(\"A\")\n    if mg_ref is None:\n"
+               "        mg_ref = MG_REF[\"A\"] = np.maximum(np.abs(mg_A).max(axis=1), 1e-300)\n"
+               "    if not (np.all(np.isfinite(mg_A)) and abs(np.linalg.det(mg_A / mg_ref[:, None])) > 1e-10):\n"
+               "        raise MgFail(\"singular coefficient matrix in ODE equations\")\n"
+               "    mg_x = np.linalg.solve(mg_A, mg_b)\n");
 }
 
 static void py_store(Walk *w, const char *id, const char *target, const char *text, const char *note, int used)

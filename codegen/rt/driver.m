@@ -127,15 +127,22 @@ if ~isempty(value)
     opts = odeset(opts, 'Events', @(t, y) EventDetection(t, y, u));
 end
 f = @(t, y) mdlDerivatives(t, y, u);
-done = 0;                               % rows written
+if mg.solve
+    mdlSolve([], [], []);               % a new run: the rows' scales of A x = b at its first solve
+end
 chunk = 50;                             % print intervals per call of ode45
 status = 0;
 try
     mdlDerivatives(times(1), VAR, u);  % the derivatives at tInitial, for the first row
     plotted = mg_rows(mg, fids, quiet, plotted, times(1), VAR', u);
-    done = 1;
-    while done < numel(times) && status == 0
-        span = times(done:min(done + chunk, numel(times)));
+catch err
+    mg_report(mg, err, times(1), VAR);
+    status = 1;
+end
+done = 1;
+while done < numel(times) && status == 0
+    span = times(done:min(done + chunk, numel(times)));
+    try
         if isempty(VAR)
             T = span;
             Y = zeros(numel(span), 0);
@@ -146,40 +153,45 @@ try
         else
             [T, Y, TE] = ode45(f, span, VAR, opts);
         end
-        if numel(span) == 2 && numel(T) > 2  % two times: ode45 returns its steps
-            keep = T == span(end);
-            T = T(keep);
-            Y = Y(keep, :);
-        else
-            T = T(2:end);
-            Y = Y(2:end, :);
+    catch err
+        if chunk > 1                    % again one print interval at a time: the rows up to the failure
+            chunk = 1;
+            continue;
         end
-        bad = find(any(~isfinite(Y), 2) | any(imag(Y) ~= 0, 2), 1);
-        if ~isempty(bad)
-            T = T(1:bad - 1);
-            Y = Y(1:bad - 1, :);
-        end
-        if ~isempty(T)
-            plotted = mg_rows(mg, fids, quiet, plotted, T, Y, u);
-            VAR = Y(end, :)';
-            done = done + numel(T);
-        end
-        if ~isempty(TE)
-            fprintf(2, '%s: note: EventDetection stopped the run at t = %E\n', mg.name, TE(end));
-            break;
-        elseif ~isempty(bad)
-            mg_report(mg, struct('identifier', '', 'message', 'the state is not finite (NaN, Inf or complex)'), ...
-                      span(min(numel(T) + 2, end)), VAR);
-            status = 1;
-        elseif numel(T) < numel(span) - 1
-            mg_report(mg, struct('identifier', '', 'message', 'the integrator could not meet the tolerances'), ...
-                      span(numel(T) + 1), VAR);
-            status = 1;
-        end
+        mg_report(mg, err, span(1), VAR);
+        status = 1;
+        break;
     end
-catch err
-    mg_report(mg, err, times(min(done + 1, end)), VAR);
-    status = 1;
+    if numel(span) == 2 && numel(T) > 2  % two times: ode45 returns its steps
+        keep = T == span(end);
+        T = T(keep);
+        Y = Y(keep, :);
+    else
+        T = T(2:end);
+        Y = Y(2:end, :);
+    end
+    bad = find(any(~isfinite(Y), 2) | any(imag(Y) ~= 0, 2), 1);
+    if ~isempty(bad)
+        T = T(1:bad - 1);
+        Y = Y(1:bad - 1, :);
+    end
+    if ~isempty(T)
+        plotted = mg_rows(mg, fids, quiet, plotted, T, Y, u);
+        VAR = Y(end, :)';
+        done = done + numel(T);
+    end
+    if ~isempty(TE)
+        fprintf(2, '%s: note: EventDetection stopped the run at t = %E\n', mg.name, TE(end));
+        break;
+    elseif ~isempty(bad)
+        mg_report(mg, struct('identifier', '', 'message', 'the state is not finite (NaN, Inf or complex)'), ...
+                  span(min(numel(T) + 2, end)), VAR);
+        status = 1;
+    elseif numel(T) < numel(span) - 1
+        mg_report(mg, struct('identifier', '', 'message', 'the integrator could not meet the tolerances'), ...
+                  span(numel(T) + 1), VAR);
+        status = 1;
+    end
 end
 fclose_all(fids);
 if status == 0 && doplot
@@ -250,13 +262,19 @@ fprintf(2, '%s: error: %s\n', mg.name, text);
 end
 
 function mg_fail(t, VAR, reason)
-% a failure of the model at t (a singular matrix): reported with the state by mg_report
-error('mgc:fail', '%s', reason);
+% a failure of the model at t (a singular matrix): mg_report prints it with t and the state
+error('mgc:fail', '%s', [sprintf('%.17g ', t, VAR), '|', reason]);
 end
 
 function mg_report(mg, err, t, VAR)
 reason = err.message;
-if ~strcmp(err.identifier, 'mgc:fail') && ~isempty(err.identifier)
+if strcmp(err.identifier, 'mgc:fail')
+    bar = find(reason == '|', 1);
+    v = sscanf(reason(1:bar - 1), '%f');
+    t = v(1);
+    VAR = v(2:end);
+    reason = reason(bar + 1:end);
+elseif ~isempty(err.identifier)
     reason = sprintf('%s (%s)', reason, err.identifier);
 end
 fprintf(2, '%s: error at t = %E: %s\n', mg.name, t, reason);

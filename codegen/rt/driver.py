@@ -4,6 +4,9 @@ class MgFail(Exception):
     """A run-time failure of the model (a singular matrix, a domain error)."""
 
 
+MG_REF = {}     # the scales of the rows of A x = b at the first solve of a run
+
+
 def mg_sign(x):
     return 1.0 if x > 0 else -1.0 if x < 0 else 0.0
 
@@ -104,6 +107,7 @@ class MgRun:
 
     def __init__(self):
         self.name = NAME
+        MG_REF.clear()
         self.c = [v for (_, _, v) in CONSTS] + [nan] * NDERIVED
         self.y = [v for (_, _, v) in STATES]
         self.p = dict(PARAMS)
