@@ -367,12 +367,15 @@ static void output_lists(Build *b)
         OutList *o = ev->outlists.v[i];
         if (o->animate != pass)
             continue;
+        diag_mute(o->seen);
+        o->seen = 1;
         MList l = {o->plot, 0, NULL};
         if (o->animate) {
             for (int j = 0; j < o->stmt->nitems; j++)
                 add_column(b, &l, o->stmt->items[j]->target, NULL, o->stmt->line, o->names[j], o->units[j]);
             m->lists = xrealloc(m->lists, (size_t)(m->nlist + 1) * sizeof *m->lists);
             m->lists[m->nlist++] = l;
+            diag_mute(0);
             continue;
         }
         for (int j = 0; j < o->stmt->nitems; j++) {
@@ -395,6 +398,7 @@ static void output_lists(Build *b)
         }
         m->lists = xrealloc(m->lists, (size_t)(m->nlist + 1) * sizeof *m->lists);
         m->lists[m->nlist++] = l;
+        diag_mute(0);
     }
 }
 
@@ -501,8 +505,13 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
         for (int i = 0; i < n; i++)
             collect(&b, m->imp_b[i]);
     }
-    for (int i = 0; i < ev->inputs.n; i++)
-        input_item(&b, ev->inputs.v[i]);
+    for (int i = 0; i < ev->inputs.n; i++) {
+        InputItem *in = ev->inputs.v[i];
+        diag_mute(in->seen);            /* an earlier ODE statement reported its errors */
+        input_item(&b, in);
+        diag_mute(0);
+        in->seen = 1;
+    }
 
     /* states: order 0 of every variable first (declaration order), then order 1, ... */
     int maxorder = 0;

@@ -13,6 +13,7 @@ static const char *filename = "";
 static const char *source = "";
 static size_t source_len;
 static int nerrors;
+static int muted;
 
 enum { MAX_ERRORS = 20 };
 
@@ -62,9 +63,11 @@ static void report(Loc loc, const char *kind, const char *fmt, va_list ap)
     excerpt(loc);
 }
 
+void diag_mute(int on) { muted = on; }
+
 void diag_error(Loc loc, const char *fmt, ...)
 {
-    if (nerrors >= MAX_ERRORS)
+    if (nerrors >= MAX_ERRORS || muted)
         return;
     va_list ap;
     va_start(ap, fmt);
@@ -76,6 +79,8 @@ void diag_error(Loc loc, const char *fmt, ...)
 
 void diag_warning(Loc loc, const char *fmt, ...)
 {
+    if (muted)
+        return;
     va_list ap;
     va_start(ap, fmt);
     report(loc, "warning", fmt, ap);
@@ -96,6 +101,8 @@ static int ndeferred, capdeferred;
 
 void diag_defer(Loc loc, int warn, const char *fmt, ...)
 {
+    if (muted)
+        return;
     if (ndeferred == capdeferred) {
         capdeferred = capdeferred ? 2 * capdeferred : 16;
         deferred = xrealloc(deferred, (size_t)capdeferred * sizeof *deferred);
@@ -128,6 +135,9 @@ void diag_flush_deferred(void)
     int noted = 0;
     for (int i = 0; i < ndeferred; i++) {
         Deferred *d = &deferred[i];
+        const Deferred *p = i ? &deferred[i - 1] : NULL;
+        if (p && p->loc.off == d->loc.off && p->loc.end == d->loc.end && p->warn == d->warn && !strcmp(p->msg, d->msg))
+            continue;               /* the same check made twice (two ODE statements read one Output list) */
         if (d->warn) {
             diag_warning(d->loc, "%s", d->msg);
         } else {

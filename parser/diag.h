@@ -26,6 +26,9 @@ void diag_note(Loc loc, const char *fmt, ...) MG_PRINTF(2, 3);
  * they are queued here and printed by diag_flush_deferred(). warn != 0 makes
  * them warnings. */
 void diag_defer(Loc loc, int warn, const char *fmt, ...) MG_PRINTF(3, 4);
+/* on: diag_error, diag_warning and diag_defer report nothing (a statement that an earlier
+ * ODE statement already checked, language.md 10.3, is read again for the next run) */
+void diag_mute(int on);
 void diag_flush_deferred(void);
 
 /* The did-you-mean hint (language.md, "Diagnostics"): the first of the n candidates

@@ -107,4 +107,19 @@ EOF2
 check "an absolute ODE name: exit 1" test $? -eq 1
 check "  ... with the message of 10.3" has err.txt "bad.mg:4:7: error: ODE name '/tmp/abs' must be a relative path without '..'"
 cd ..
+# a statement before two ODE statements is checked once: one message, not one per run
+mkdir -p once && cd once || exit 1
+cat > once.mg <<'EOF2'
+Variable x''
+x'' = -x
+Input x = 1 m, x'' = 3, tFinal = 1
+Output x kg
+ODE() a
+ODE() b
+EOF2
+"$mgc" once.mg 2>err.txt
+check "the Input error once" test "$(grep -c "error: 'x''' is not a state" err.txt)" -eq 1
+check "the unit error of the Output list once" test "$(grep -c "error: unit 'kg' does not match" err.txt)" -eq 1
+check "the missing x' once" test "$(grep -c "warning: 'x'' has no value" err.txt)" -eq 1
+cd ..
 exit $fail
