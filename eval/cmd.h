@@ -91,6 +91,8 @@ ObjSet *cmd_as_set(Val *r, Ast *recv, const char *what, LowerCtx *lc);
 
 /* ---- handlers, by family ---- */
 /* cmd_kin.c */
+int cmd_set_angular(Eval *ev, Frame *b, Frame *a, Vec *w, int vel, int acc, Loc at, Loc loc, const char *redefined,
+                    LowerCtx *lc);
 CmdFn cmd_rotate, cmd_rotation_ode, cmd_translate, cmd_set_velocity, cmd_angular;
 /* cmd_mass.c */
 CmdFn cmd_set_mass, cmd_set_inertia;

@@ -227,22 +227,9 @@ int ev_assign_mech(Eval *ev, Stmt *s, Ast *lhs, int *handled)
                 return 1;
             }
             if ((name_eq(prefix, "w") || name_eq(prefix, "alf")) && x->kind == E_FRAME && y->kind == E_FRAME) {
-                Frame *b = x->frame, *a = y->frame;
-                if (!b->parent)
-                    b->parent = a;
-                if (b->parent != a) {
-                    diag_error(lhs->loc, "angular velocity of '%s' can only be set relative to a frame above it", b->name);
-                    return 0;
-                }
-                if (name_eq(prefix, "w")) {
-                    if (b->w && !b->oriented && redef)
-                        diag_warning(lhs->loc, "'%s' is redefined; use ':=' to redefine on purpose", full);
-                    b->w = v->v;
-                    b->alf = NULL;
-                } else
-                    b->alf = v->v;
-                cmd_respond_vec(ev, full, v->v);
-                return 1;
+                /* B.SetAngularVelocity(A, ...) or B.SetAngularAcceleration(A, ...) (3.5) */
+                int vel = name_eq(prefix, "w");
+                return cmd_set_angular(ev, x->frame, y->frame, v->v, vel, !vel, lhs->loc, lhs->loc, redef ? full : NULL, &lc);
             }
         }
     }

@@ -367,34 +367,49 @@ static int set_velocity_cmd(Eval *ev, Point *p, Ast *call, const char *m, LowerC
 
 /* ---- forces ---- */
 
-static int angular_cmd(Eval *ev, Frame *b, Ast *call, const char *m, LowerCtx *lc)
+/* w_B_A> (vel), alf_B_A> (acc only) or both (vel and acc: alf = Dt(w>, B)) set to w, for A
+ * B's parent or a frame above it (language.md 3.2's re-set rule): B.SetAngular*(A, w>) and the
+ * assignments w_B_A> = w>, alf_B_A> = alf> of 3.5.  at: where A is written; loc: the statement.
+ * redefined: the name to warn about when an angular velocity set before (not by a Rotate) is
+ * set again with '=' (0.7), or NULL. */
+int cmd_set_angular(Eval *ev, Frame *b, Frame *a, Vec *w, int vel, int acc, Loc at, Loc loc, const char *redefined,
+                    LowerCtx *lc)
 {
-    int vel = cmd_has_word(m, "Velocity"), acc = cmd_has_word(m, "Acceleration");
-    Frame *a = cmd_arg_frame(ev, call->args[0], lc);
-    Vec *w = cmd_arg_vec(ev, call->args[1], call->text, lc);
-    if (!a || !w)
-        return 0;
     if (b->fixed_in) {
-        diag_error(call->name_loc, "'%s' is fixed in '%s'; orient it with SetRotationMatrix* and constant angles", b->name,
-                   b->fixed_in->name);
+        diag_error(loc, "'%s' is fixed in '%s'; orient it with SetRotationMatrix* and constant angles", b->name, b->fixed_in->name);
         lc->failed = 1;
         return 0;
     }
+    if (b == a) {
+        diag_error(at, "angular velocity of '%s' can only be set relative to a frame above it", b->name);
+        lc->failed = 1;
+        return 0;
+    }
+    if (redefined && vel && b->w && !b->oriented)
+        diag_warning(loc, "'%s' is redefined; use ':=' to redefine on purpose", redefined);
     if (b->parent && b->parent != a) {
         int above = 0;
         for (Frame *x = b->parent; x; x = x->parent)
             above |= x == a;
         if (!above) {
-            diag_error(call->args[0]->loc, "angular velocity of '%s' can only be set relative to a frame above it", b->name);
+            diag_error(at, "angular velocity of '%s' can only be set relative to a frame above it", b->name);
             lc->failed = 1;
             return 0;
         }
-        /* w_B_P = w_B_A - w_P_A */
-        Vec *wpa;
-        if (vel && !frame_w(b->parent, a, &wpa))
-            return cmd_fail(call->name_loc, lc) != NULL;
-        if (vel)
+        Frame *p = b->parent;
+        if (vel) {
+            /* w_B_P = w_B_A - w_P_A */
+            Vec *wpa;
+            if (!frame_w(p, a, &wpa))
+                return cmd_fail(loc, lc) != NULL;
             w = vec_sub(w, wpa);
+        } else {
+            /* alf_B_P = alf_B_A - alf_P_A - w_P_A x w_B_P */
+            Vec *apa, *wpa, *wbp, *c;
+            if (!frame_alf(p, a, &apa) || !frame_w(p, a, &wpa) || !frame_w(b, p, &wbp) || !vec_cross(wpa, wbp, &c))
+                return cmd_fail(loc, lc) != NULL;
+            w = vec_sub(vec_sub(w, apa), c);
+        }
     } else if (!b->parent) {
         b->parent = a;         /* an angular velocity without an orientation */
     }
@@ -404,7 +419,7 @@ static int angular_cmd(Eval *ev, Frame *b, Ast *call, const char *m, LowerCtx *l
         if (acc) {
             Vec *d;
             if (!vec_dt(w, b, &d))
-                return cmd_fail(call->name_loc, lc) != NULL;
+                return cmd_fail(loc, lc) != NULL;
             b->alf = d;
         }
     } else
@@ -417,7 +432,15 @@ static int angular_cmd(Eval *ev, Frame *b, Ast *call, const char *m, LowerCtx *l
     return 1;
 }
 
-/* ---- getters of sets (language.md 7.8) ---- */
+static int angular_cmd(Eval *ev, Frame *b, Ast *call, const char *m, LowerCtx *lc)
+{
+    int vel = cmd_has_word(m, "Velocity"), acc = cmd_has_word(m, "Acceleration");
+    Frame *a = cmd_arg_frame(ev, call->args[0], lc);
+    Vec *w = cmd_arg_vec(ev, call->args[1], call->text, lc);
+    if (!a || !w)
+        return 0;
+    return cmd_set_angular(ev, b, a, w, vel, acc, call->args[0]->loc, call->name_loc, NULL, lc);
+}
 
 /* ---- the handlers of the table (cmd.c) ---- */
 

@@ -8,8 +8,40 @@
 #include <strings.h>
 
 
-/* a mass or inertia argument: name = value [unit], a bare name (declared if
- * new), or an expression */
+/* J = 0.25*mWheel*R^2 as a mass or inertia argument: an expression constant (language.md 2, 1.3) */
+static Ex *expression_constant(Eval *ev, Ast *n, Ex *v, AstUnit *unit, LowerCtx *lc)
+{
+    if (unit) {
+        diag_error(unit->loc, "a unit may only follow a numeric value");
+        lc->failed = 1;
+        return NULL;
+    }
+    Ent *e = ev_lookup_in(ev, n->text, 0);
+    if (e && e->kind != E_CONST) {
+        diag_error(n->loc, "'%s' is already declared (as '%s' at line %d)", n->text, e->name, e->loc.line);
+        lc->failed = 1;
+        return NULL;
+    }
+    if (e && (e->has_value || (e->cdef && e->cdef != v)))
+        diag_warning(n->loc, "'%s' is redefined (first given at line %d)", e->name, e->loc.line);
+    if (!e)
+        e = ev_declare(ev, n->text, n->loc, E_CONST);
+    if (!e) {
+        lc->failed = 1;
+        return NULL;
+    }
+    if (ex_depends_on(v, e->d[0])) {
+        diag_error(n->loc, "'%s' is defined by itself", e->name);
+        lc->failed = 1;
+        return NULL;
+    }
+    e->has_value = 0;
+    e->cdef = v;
+    return ex_sym(e->d[0]);
+}
+
+/* a mass or inertia argument: name = value [unit], name = expression (an expression
+ * constant), a bare name (declared if new), or an expression */
 static Ex *mass_arg(Eval *ev, Ast *a, LowerCtx *lc)
 {
     if (a->kind == AST_EQ) {
@@ -29,7 +61,9 @@ static Ex *mass_arg(Eval *ev, Ast *a, LowerCtx *lc)
         if (!v)
             return NULL;
         double x = 0;
-        if (!ev_literal(v) || !ev_numeric(ev, v, &x, NULL)) {
+        if (!ev_literal(v))
+            return expression_constant(ev, n, v, unit, lc);
+        if (!ev_numeric(ev, v, &x, NULL)) {
             diag_error(val->loc, "a numeric value is expected after '='");
             lc->failed = 1;
             return NULL;

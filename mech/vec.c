@@ -320,6 +320,20 @@ int frame_alf(Frame *b, Frame *a, Vec **out)
         *out = vec_apply(b->alf);
         return 1;
     }
+    /* a given alf_B_P> (P the parent) composes with the frames above P:
+     * alf_B_A> = alf_B_P> + alf_P_A> + w_P_A> x w_B_P> */
+    if (b->alf && b->w && b->parent) {
+        int above = 0;
+        for (Frame *x = b->parent->parent; x && !above; x = x->parent)
+            above = x == a;
+        if (above) {
+            Vec *ap, *wp, *c;
+            if (!frame_alf(b->parent, a, &ap) || !frame_w(b->parent, a, &wp) || !vec_cross(wp, b->w, &c))
+                return 0;
+            *out = vec_apply(vec_add(vec_add(b->alf, ap), c));
+            return 1;
+        }
+    }
     Vec *w;
     if (!frame_w(b, a, &w))
         return 0;
