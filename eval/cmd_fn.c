@@ -255,7 +255,12 @@ Ex *cmd_sqrt(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
         lc->failed = 1;
         return NULL;
     }
-    return ex_pow(args[0], sq ? ex_rat(1, 2) : ex_int(2));
+    Ex *x = args[0];
+    int sg;
+    if (sq && x->kind == EX_MUL && x->u.mul.n == 1 && num_is_one(x->u.mul.coef) &&
+        num_eq(x->u.mul.exps[0], num_int(2)) && (sg = ev_const_sign(x->u.mul.bases[0])) != 0)
+        return sg > 0 ? x->u.mul.bases[0] : ex_neg(x->u.mul.bases[0]);  /* Constant b+: sqrt(b^2) is b (1.3) */
+    return ex_pow(x, sq ? ex_rat(1, 2) : ex_int(2));
 }
 
 Ex *cmd_dt(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)

@@ -139,7 +139,8 @@ int ev_literal(Ex *e);                  /* only numbers, pi and functions of the
 Ex *ev_lower_number(Ast *a);
 Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc);
 Ast *ev_dtdt(Ast *a);
-int ev_sign_ok(const Ent *e, double x);    /* x suits the sign restriction of constant e (1.3) */                   /* DtDt(x [, A]) as Dt(Dt(x [, A]) [, A]) */
+int ev_sign_ok(const Ent *e, double x);
+int ev_const_sign(Ex *e);                   /* 1: a constant b+, -1: k-, else 0 (1.3) */    /* x suits the sign restriction of constant e (1.3) */                   /* DtDt(x [, A]) as Dt(Dt(x [, A]) [, A]) */
 Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc);
 
 /* values */

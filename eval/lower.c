@@ -169,6 +169,14 @@ Ex *ev_subst_one(Ex *e, Sym *s, Ex *v)
     return ex_subst(e, one_map, &o);
 }
 
+int ev_const_sign(Ex *e)
+{
+    if (e->kind != EX_SYM || e->u.sym->kind != SYM_CONST || !e->u.sym->user)
+        return 0;
+    const Ent *c = e->u.sym->user;
+    return c->kind != E_CONST ? 0 : c->sign == '+' ? 1 : c->sign == '-' ? -1 : 0;
+}
+
 /* DtDt( expr ) and DtDt( v>, A ) (language.md 7.5): Dt( Dt( ... ) ), with the frame in both */
 Ast *ev_dtdt(Ast *a)
 {
@@ -246,6 +254,9 @@ Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
         case FN_ABS: case FN_SIGN: case FN_FLOOR: case FN_CEIL: case FN_ROUND: case FN_INT: case FN_COUNT:
             break;
         }
+        int sg;
+        if (fn == FN_ABS && (sg = ev_const_sign(args[0])) != 0)
+            return sg > 0 ? args[0] : ex_neg(args[0]);      /* Constant b+: abs(b) is b (1.3) */
         if ((fn == FN_LOG || fn == FN_LOG10) && args[0]->kind == EX_NUM && num_sign(args[0]->u.num) < 0) {
             diag_error(a->loc, "log of a negative number");
             lc->failed = 1;

@@ -461,8 +461,11 @@ int mgrt_main_runs(int argc, char **argv, const char *program, int nrun, const m
         r[i].lenient = 1;
         r[i].set_unknown = xcalloc((size_t)argc, 1);
     }
-    for (int i = 0; i < nrun && rc == 0; i++)
+    for (int i = 0; i < nrun && rc == 0; i++) {
+        r[i].name = program;        /* a bad option is the program's */
         rc = mgrt_opts_parse(&r[i], argc, argv);
+        r[i].name = runs[i]->name ? runs[i]->name : program;
+    }
     mgrt_run prog = r[0];
     prog.name = program;            /* messages about the whole program */
     for (int a = 1; a < argc && rc == 0; a++) {

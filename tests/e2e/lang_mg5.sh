@@ -49,6 +49,8 @@ x'' = -b^2*x
 SetInput q = 30 deg, q' = 0 rad/s
 Input x := 0.1 m, x' := 0 m/s, tFinal = 1 sec
 Input k := -2 1/s^2
+Root = sqrt(L^2)
+Mag = abs(k)
 ODE() ok
 EOF2
 "$mgc" --echo ok.mg >tr.txt 2>err.txt
@@ -64,6 +66,8 @@ check "H> += 2*Ay>" test "$(resp 'H>')" = "Ax> + 2*Ay>"
 check "DtDt(sin(q)) = cos(q)*q'' - sin(q)*q'^2" test "$(resp Acc)" = "cos(q)*q'' - sin(q)*q'^2"
 check "DtDt of a vector in a frame: -L*q'^2*Ax> + L*q''*Ay>" test "$(resp 'aP>')" = "-L*q'^2*Ax> + L*q''*Ay>"
 check "DtDt of an array, element by element" test "$(resp AccArr)" = "[3*cos(q)*q'' - 6*sin(q)*q'^2 - 3*q*cos(q)*q'^2 - 3*q*sin(q)*q'';  q'']"
+check "L+: sqrt(L^2) is L" test "$(resp Root)" = "L"
+check "k-: abs(k) is -k" test "$(resp Mag)" = "-k"
 check "SetWorkingDirectory without parentheses: one warning" has err.txt "ok.mg:2:1: warning: 'SetWorkingDirectory' is ignored by mgc"
 check "Plot q: a warning" has err.txt "ok.mg:27:1: warning: 'Plot' is ignored by mgc"
 check "no other diagnostic" test "$(grep -c 'error\|warning' err.txt)" -eq 3

@@ -53,6 +53,9 @@ check "--run of an unknown NAME: exit 2" test $? -eq 2
 check "--run of an unknown NAME: the runs listed" has two/err.txt "runs: error: --run: there is no run 'nope'; the runs are soft, hard"
 (cd two && ./runs --set zz=1 >/dev/null 2>err.txt)
 check "--set of a name no run has: exit 2" test $? -eq 2
+check "  ... the program's message" has two/err.txt "runs: error: --set: 'zz' is not a constant, a state or an integration parameter of runs"
+(cd two && ./runs --bogus >/dev/null 2>err.txt)
+check "an unknown option: exit 2, the program's message" test $? -eq 2 -a "$(cat two/err.txt)" = "runs: error: unknown option '--bogus'; see --help"
 
 # NAME with a directory, below --out; the warning after the last ODE only; a missing value of
 # the second run stops the program before the first run writes anything
