@@ -277,6 +277,12 @@ const Cmd cmd_table[] = {
     FUNC("Dt", 1, MANY, NULL, cmd_dt_vec, 0, CMD_NO_N | CMD_COUNT_SELECTS),
     FUNC("D", 2, 2, NULL, cmd_d_vec, 0, CMD_NO_N | CMD_COUNT_SELECTS),
     FUNC("Explicit", 1, MANY, NULL, cmd_explicit_val, 0, CMD_NO_N | CMD_COUNT_SELECTS),
+    FUNC("Expand", 1, MANY, NULL, cmd_each, 0, CMD_NO_N | CMD_COUNT_SELECTS),
+    FUNC("Factor", 1, MANY, NULL, cmd_each, 0, CMD_NO_N | CMD_COUNT_SELECTS),
+    FUNC("FactorQuadratic", 1, MANY, NULL, cmd_each, 0, CMD_NO_N | CMD_COUNT_SELECTS),
+    FUNC("Evaluate", 1, MANY, NULL, cmd_each, 0, CMD_NO_N | CMD_COUNT_SELECTS),
+    FUNC("EvaluateToNumber", 1, MANY, NULL, cmd_each, 0, CMD_NO_N | CMD_COUNT_SELECTS),
+    FUNC("EvaluateAtInput", 1, MANY, NULL, cmd_each, 0, CMD_NO_N | CMD_COUNT_SELECTS),
     /* symbolic commands of scalars (cmd_fn.c, called by ev_lower_call) */
     SCALAR("Evaluate", 1, MANY, cmd_evaluate, CMD_RAW_ARGS),
     SCALAR("sqrt", 1, 1, cmd_sqrt, 0),

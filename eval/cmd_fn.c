@@ -9,6 +9,76 @@
 
 /* ---- functions of vectors (CMD_FUNC) ---- */
 
+static int elements(const Val *x)
+{
+    return x->kind == V_MATRIX ? x->rows * x->cols : x->rows;
+}
+
+/* an array or matrix of x's shape, elements to fill */
+static Val *each_like(const Val *x)
+{
+    Val *out = arena_alloc(sizeof *out);
+    *out = *x;
+    out->el = arena_alloc((size_t)(elements(x) + 1) * sizeof *out->el);
+    return out;
+}
+
+/* a scalar command applied to one scalar, as the element of an array or a vector's measure */
+typedef struct EachCtx { Eval *ev; Ast *a; LowerCtx *lc; } EachCtx;
+static Ex *each_cb(Ex *e, void *ctx)
+{
+    EachCtx *k = ctx;
+    if (k->lc->failed)
+        return e;
+    Ex *r = ev_lower_call_with(k->ev, k->a, e, k->lc);
+    return r ? r : e;
+}
+
+/* Expand, Factor, FactorQuadratic, Evaluate, EvaluateToNumber of an array or a matrix (each
+ * element), or of a vector (each measure), language.md 0.8; of a scalar, the scalar command */
+Val *cmd_each(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    (void)r;
+    (void)c;
+    if (a->args[0]->kind == AST_NAME && !a->args[0]->suffix) {
+        /* Expand(name) works on the name's definition (7.9): the scalar command sees the name */
+        Ent *e = ev_lookup_in(ev, a->args[0]->text, 0);
+        if (!e || e->kind != E_ARRAY) {
+            Ex *x = ev_lower_call(ev, a, lc);
+            return x ? val_scalar(x) : NULL;
+        }
+    }
+    Val *x = cmd_arg(ev, a->args[0], lc);
+    if (!x)
+        return NULL;
+    EachCtx k = {ev, a, lc};
+    if (x->kind == V_SCALAR) {
+        Ex *e = ev_lower_call_with(ev, a, x->s, lc);
+        return e ? val_scalar(e) : NULL;
+    }
+    if (x->kind == V_VECTOR) {
+        Vec *v = vec_map(x->v, each_cb, &k);
+        return lc->failed ? NULL : val_vector(v);
+    }
+    if (x->kind == V_ARRAY || x->kind == V_MATRIX) {
+        Val *out = each_like(x);
+        for (int i = 0; i < elements(x) && !lc->failed; i++) {
+            Val *el = x->el[i];
+            if (el->kind == V_SCALAR) {
+                Ex *e = ev_lower_call_with(ev, a, el->s, lc);
+                out->el[i] = e ? val_scalar(e) : NULL;
+            } else if (el->kind == V_VECTOR)
+                out->el[i] = val_vector(vec_map(el->v, each_cb, &k));
+            else
+                out->el[i] = el;
+        }
+        return lc->failed ? NULL : out;
+    }
+    diag_error(a->args[0]->loc, "%s expects a scalar, a vector, an array or a matrix, got %s", a->text, val_kind_name(x->kind));
+    lc->failed = 1;
+    return NULL;
+}
+
 /* System(A, B, Q): a set of particles and bodies; a member that is not one is kept for
  * the getter, which refuses it with its reason */
 Val *cmd_system(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
@@ -95,6 +165,20 @@ Val *cmd_express(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
         v->d = d;
         return v;
     }
+    if (x->kind == V_ARRAY || x->kind == V_MATRIX) {
+        /* each element (0.8): vectors in A's basis, scalars as they are */
+        Val *out = each_like(x);
+        for (int i = 0; i < elements(x); i++) {
+            Vec *v;
+            if (x->el[i]->kind != V_VECTOR)
+                out->el[i] = x->el[i];
+            else if (!vec_express(x->el[i]->v, fr, &v))
+                return cmd_fail(a->loc, lc);
+            else
+                out->el[i] = val_vector(v);
+        }
+        return out;
+    }
     diag_error(a->args[0]->loc, "Express expects a vector or a dyadic, got %s", val_kind_name(x->kind));
     lc->failed = 1;
     return NULL;
@@ -170,6 +254,72 @@ Val *cmd_dt_vec(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
     return NULL;
 }
 
+/* a name to differentiate in (D's second argument) */
+static Sym *diff_var(Ex *s, Ast *at, LowerCtx *lc)
+{
+    if (s->kind != EX_SYM) {
+        diag_error(at->loc, "D needs a variable, a derivative, a constant or t as its second argument");
+        lc->failed = 1;
+        return NULL;
+    }
+    return s->u.sym;
+}
+
+/* D([f1; f2], [x, y]) and D(Array, [x, y]): the Jacobian, [i,j] = D(fi, xj); D([f1; f2], x):
+ * each element (language.md 7.5) */
+static Val *jacobian(Eval *ev, Ast *a, Val *f, LowerCtx *lc)
+{
+    int n = elements(f);
+    if (f->kind == V_MATRIX && f->rows != 1 && f->cols != 1) {
+        diag_error(a->args[0]->loc, "D of a matrix needs a column or a row of functions, not a %dx%d matrix", f->rows, f->cols);
+        lc->failed = 1;
+        return NULL;
+    }
+    for (int i = 0; i < n; i++)
+        if (f->el[i]->kind != V_SCALAR) {
+            diag_error(a->args[0]->loc, "D of an array needs scalar elements; element %d is %s", i + 1, val_kind_name(f->el[i]->kind));
+            lc->failed = 1;
+            return NULL;
+        }
+    Val *xv = cmd_arg(ev, a->args[1], lc);
+    if (!xv)
+        return NULL;
+    if (xv->kind == V_SCALAR) {
+        Sym *s = diff_var(xv->s, a->args[1], lc);
+        if (!s)
+            return NULL;
+        Val *out = each_like(f);
+        for (int i = 0; i < n; i++)
+            out->el[i] = val_scalar(ex_diff(f->el[i]->s, s));
+        return out;
+    }
+    if ((xv->kind != V_MATRIX || (xv->rows != 1 && xv->cols != 1)) && xv->kind != V_ARRAY) {
+        diag_error(a->args[1]->loc, "D expects a name or a list of names [x, y] to differentiate in, got %s", val_kind_name(xv->kind));
+        lc->failed = 1;
+        return NULL;
+    }
+    int m = elements(xv);
+    Sym **vars = arena_alloc((size_t)(m + 1) * sizeof *vars);
+    for (int j = 0; j < m; j++) {
+        if (xv->el[j]->kind != V_SCALAR) {
+            diag_error(a->args[1]->loc, "D needs a variable, a derivative, a constant or t as its second argument");
+            lc->failed = 1;
+            return NULL;
+        }
+        if (!(vars[j] = diff_var(xv->el[j]->s, a->args[1], lc)))
+            return NULL;
+    }
+    Val *out = arena_alloc(sizeof *out);
+    out->kind = V_MATRIX;
+    out->rows = n;
+    out->cols = m;
+    out->el = arena_alloc((size_t)(n * m + 1) * sizeof *out->el);
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < m; j++)
+            out->el[i * m + j] = val_scalar(ex_diff(f->el[i]->s, vars[j]));
+    return out;
+}
+
 /* D(v>, q): the partial of a vector; D of a scalar is the scalar command */
 Val *cmd_d_vec(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
 {
@@ -178,9 +328,16 @@ Val *cmd_d_vec(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
     Val *x = cmd_arg(ev, a->args[0], lc);
     if (!x)
         return NULL;
-    if (x->kind != V_VECTOR) {
-        Ex *e = ev_lower_call(ev, a, lc);
+    if (x->kind == V_ARRAY || x->kind == V_MATRIX)
+        return jacobian(ev, a, x, lc);
+    if (x->kind == V_SCALAR) {
+        Ex *e = ev_lower_call_with(ev, a, x->s, lc);
         return e ? val_scalar(e) : NULL;
+    }
+    if (x->kind != V_VECTOR) {
+        diag_error(a->args[0]->loc, "D expects a scalar, a vector, an array or a column, got %s", val_kind_name(x->kind));
+        lc->failed = 1;
+        return NULL;
     }
     Ex *s = ev_lower(ev, a->args[1], lc);
     if (!s)
@@ -221,9 +378,8 @@ Val *cmd_explicit_val(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
 /* Evaluate(expr, x = value, ...) */
 Ex *cmd_evaluate(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
 {
-    (void)args;
     (void)c;
-    Ex *e = ev_lower(ev, a->args[0], lc);
+    Ex *e = args ? args[0] : ev_lower(ev, a->args[0], lc);
     for (int i = 1; i < n && e; i++) {
         Ast *eq = a->args[i];
         if (eq->kind != AST_EQ) {

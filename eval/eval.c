@@ -1476,6 +1476,18 @@ static void expr_stmt(Eval *ev, Stmt *s)
             a->nargs >= 1 && a->args[0]->kind == AST_NAME && !a->args[0]->suffix) {
             /* the simplification commands replace a name's definition (language.md 7.9) */
             Ent *e = ev_lookup(ev, a->args[0]->text);
+            if (e && e->kind == E_ARRAY) {
+                /* FactorQuadratic(Dynamics, u1, u2): each element, which replaces the array's */
+                LowerCtx lc = {0};
+                Val *v = ev_value(ev, a, &lc);
+                if (v && v->kind == V_ARRAY && v->rows == e->val->rows) {
+                    for (int i = 0; i < v->rows; i++) {
+                        e->val->el[i] = v->el[i];
+                        ev_respond(ev, arena_printf("%s[%d]", e->name, i + 1), v->el[i]);
+                    }
+                }
+                return;
+            }
             if (e && e->kind == E_NAME) {
                 LowerCtx lc = {0};
                 Ex *v = ev_lower(ev, a, &lc);
@@ -1489,11 +1501,17 @@ static void expr_stmt(Eval *ev, Stmt *s)
             }
         }
         if (name_eq(a->text, "Echo")) {
+            /* a scalar, vector, dyadic, matrix or array (11.2) */
             for (int i = 0; i < a->nargs; i++) {
                 LowerCtx lc = {0};
-                Ex *v = ev_lower(ev, a->args[i], &lc);
-                if (v)
-                    ev_respond_expr(ev, ast_source_text(a->args[i]->loc), val_scalar(v));
+                Val *v = ev_value(ev, a->args[i], &lc);
+                if (v && !lc.failed && (v->kind == V_FRAME || v->kind == V_POINT || v->kind == V_SET)) {
+                    diag_error(a->args[i]->loc, "Echo expects a scalar, a vector, a dyadic, a matrix or an array, got %s",
+                               v->kind == V_SET ? "System" : val_kind_name(v->kind));
+                    continue;
+                }
+                if (v && !lc.failed)
+                    ev_respond_expr(ev, ast_source_text(a->args[i]->loc), v);
             }
             return;
         }

@@ -138,6 +138,7 @@ int ev_literal(Ex *e);                  /* only numbers, pi and functions of the
 
 Ex *ev_lower_number(Ast *a);
 Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc);
+Ex *ev_lower_call_with(Eval *ev, Ast *a, Ex *first, LowerCtx *lc);
 Ast *ev_dtdt(Ast *a);
 int ev_sign_ok(const Ent *e, double x);    /* x suits the sign restriction of constant e (1.3) */                   /* DtDt(x [, A]) as Dt(Dt(x [, A]) [, A]) */
 Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc);

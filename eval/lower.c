@@ -187,6 +187,13 @@ Ast *ev_dtdt(Ast *a)
 
 Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
 {
+    return ev_lower_call_with(ev, a, NULL, lc);
+}
+
+/* first: the value of the first argument, already lowered (an element of an array that a
+ * command applies to element by element, 0.8), or NULL */
+Ex *ev_lower_call_with(Eval *ev, Ast *a, Ex *first, LowerCtx *lc)
+{
     a = ev_dtdt(a);
     const char *f = a->text;
     int n = a->nargs;
@@ -199,8 +206,12 @@ Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
         return NULL;
     }
     if (c && (c->flags & CMD_RAW_ARGS))
-        return c->sfn(ev, a, NULL, n, c, lc);
+        return c->sfn(ev, a, first ? &first : NULL, n, c, lc);
     for (int i = 0; i < nlow; i++) {
+        if (i == 0 && first) {
+            args[0] = first;
+            continue;
+        }
         if (a->args[i]->kind == AST_EQ || a->args[i]->kind == AST_UNIT) {
             diag_error(a->args[i]->loc, "unexpected '%s' in the arguments of %s",
                        a->args[i]->kind == AST_EQ ? "=" : "unit", f);

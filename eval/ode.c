@@ -577,9 +577,14 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
     arena_track(m->lists);
     arena_track(m->states);
 
-    if (!m->has_tFinal)
-        diag_error(ode->kw_loc.line ? ode->kw_loc : ode->loc, "tFinal is not given; add Input tFinal = ...");
-    else {
+    if (!m->has_tFinal) {
+        /* a missing value like any other (10.1): the program needs --set tFinal=... */
+        diag_warning(ode->kw_loc.line ? ode->kw_loc : ode->loc, "tFinal is not given; the program needs --set tFinal=VALUE");
+        if (!m->has_tStep)
+            m->tStep = NAN;     /* (tFinal - tInitial)/100 with the tFinal of --set */
+        else if (!(m->tStep > 0))
+            diag_error(ode->loc, "tStep must be positive");
+    } else {
         if (!(m->tFinal > m->tInitial))
             diag_error(ode->loc, "tFinal must be larger than tInitial");
         if (!m->has_tStep)

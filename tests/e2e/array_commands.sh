@@ -1,0 +1,51 @@
+#!/bin/sh
+# tests/e2e/array_commands.sh - commands on arrays, vectors and matrices (language.md 0.8, 7.5,
+# 7.9, 11.2): the Jacobian D([Fx; Fy; Fz], [qA, qB, qC]), D(array, x) element by element, Echo
+# of a matrix, a vector and a rotation matrix, FactorQuadratic/Expand/Explicit/Evaluate on a whole
+# array (the statement FactorQuadratic(Dyn, ...) replaces each element of Dyn), Express of an
+# array of vectors. Exact responses.
+set -u
+cat > arr.mg <<'MG'
+NewtonianFrame N
+RigidFrame C
+Variable qA'', qB'', qC''
+Constant k, m
+C.RotateZ( N, qA )
+Fx = k*qA*qB
+Fy = qB^2*qC
+Fz = sin(qC)*qA
+J = D([Fx; Fy; Fz], [qA, qB, qC])
+Echo( J )
+Echo( w_C_N>, C_N )
+Dyn[1] = (qA + qB)*(qA - qB)
+Dyn[2] = (qA + qC)^2
+FactorQuadratic( Dyn, qA, qB )
+E = Expand( Dyn )
+X = Explicit( Dyn )
+v[1] = k*Cx>
+v[2] = m*Cy>
+W = Express( v, N )
+Q = D( Dyn, qA )
+Z = Evaluate( Dyn, qA = 1, qB = 2 )
+MG
+"$MGC" --echo --no-build arr.mg > echo.txt 2> err.txt || { echo "FAIL: mgc"; cat err.txt; exit 1; }
+[ -s err.txt ] && { echo "FAIL: diagnostics"; cat err.txt; exit 1; }
+cat > want.txt <<'TXT'
+-> (16) J = [qB*k, qA*k, 0;  0, 2*qB*qC, qB^2;  sin(qC), 0, qA*cos(qC)]
+-> (18) J = [qB*k, qA*k, 0;  0, 2*qB*qC, qB^2;  sin(qC), 0, qA*cos(qC)]
+-> (20) w_C_N> = qA'*Cz>
+-> (21) C_N = [cos(qA), sin(qA), 0;  -sin(qA), cos(qA), 0;  0, 0, 1]
+-> (27) Dyn[1] = -qB^2 + qA^2
+-> (28) Dyn[2] = qA^2 + 2*qA*qC + qC^2
+-> (30) E = [-qB^2 + qA^2;  qA^2 + 2*qA*qC + qC^2]
+-> (32) X = [-qB^2 + qA^2;  qA^2 + 2*qA*qC + qC^2]
+-> (38) W = [k*cos(qA)*Nx> + k*sin(qA)*Ny>;  -m*sin(qA)*Nx> + m*cos(qA)*Ny>]
+-> (40) Q = [2*qA;  2*qA + 2*qC]
+-> (42) Z = [-3;  2*qC + qC^2 + 1]
+TXT
+fail=0
+while IFS= read -r want; do
+    grep -qxF -- "$want" echo.txt || { echo "FAIL: no line '$want'"; fail=1; }
+done < want.txt
+[ $fail -eq 0 ] || { grep -- '->' echo.txt; exit 1; }
+echo "array commands: $(wc -l < want.txt) responses as expected"
