@@ -1416,8 +1416,11 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     ev.want_tr = opt->echo;
     for (int i = 0; i < prog->nstmts; i++)
         ev.want_tr |= prog->stmts[i]->kind == ST_SAVE;                /* a new model: mech_init on first use */
+    int nfailed = 0;            /* the names of unknown statements, failed from their line on */
     for (int i = 0; i < prog->nstmts && !diag_too_many(); i++) {
         Stmt *s = prog->stmts[i];
+        for (; nfailed < prog->nfailed && prog->failed_locs[nfailed].line < s->line; nfailed++)
+            mark_failed(&ev, prog->failed_names[nfailed], prog->failed_locs[nfailed]);
         tr_echo_through(&ev, s->line);
         ev.silent = s->silent;
         ev.cur = s;

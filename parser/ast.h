@@ -123,6 +123,11 @@ typedef struct Program {
     Stmt **stmts;
     int nstmts;
     int quit_line;                  /* line of Quit, or 0 */
+    /* the names an unknown statement would have declared or given (`RigidFrme R, S`: R and S),
+     * failed names from that line on (language.md, "Diagnostics") */
+    const char **failed_names;
+    Loc *failed_locs;
+    int nfailed;
 } Program;
 
 /* Constructors used by the grammar actions (arena-allocated). */

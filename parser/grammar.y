@@ -345,6 +345,47 @@ static int expects(const yysymbol_kind_t *v, int n, const char *name)
 /* A statement that starts with two names (`Inptu phi = 30 deg`, `RigidFrme R`) is a
  * misspelt or unknown statement keyword (language.md, "Diagnostics"): one error at the
  * first name, with the did-you-mean hint. loc is the second name. */
+static void failed_name(Program *prog, const char *src, int b, int e, int line, int col)
+{
+    const char **n = arena_alloc((size_t)(prog->nfailed + 1) * sizeof *n);
+    Loc *l = arena_alloc((size_t)(prog->nfailed + 1) * sizeof *l);
+    if (prog->nfailed) {
+        memcpy(n, prog->failed_names, (size_t)prog->nfailed * sizeof *n);
+        memcpy(l, prog->failed_locs, (size_t)prog->nfailed * sizeof *l);
+    }
+    n[prog->nfailed] = arena_strndup(src + b, (size_t)(e - b));
+    l[prog->nfailed] = (Loc){line, col, b, e};
+    prog->failed_names = n;
+    prog->failed_locs = l;
+    prog->nfailed++;
+}
+
+/* the names of the items of an unknown statement: the first name after the keyword and each
+ * name after a comma outside parentheses, up to the end of the line or a comment */
+static void unknown_statement_names(Program *prog, const char *src, Loc second)
+{
+    int depth = 0, want = 1, col = second.col;
+    for (int p = second.off; src[p] && src[p] != '\n' && src[p] != '\r' && src[p] != '%'; p++, col++) {
+        char c = src[p];
+        if (c == '(' || c == '[' || c == '{')
+            depth++;
+        else if ((c == ')' || c == ']' || c == '}') && depth > 0)
+            depth--;
+        else if (c == ',' && depth == 0)
+            want = 1;
+        else if (want && (isalpha((unsigned char)c) || c == '_')) {
+            int e = p;
+            while (isalnum((unsigned char)src[e]) || src[e] == '_')
+                e++;
+            failed_name(prog, src, p, e, second.line, col);
+            col += e - p - 1;
+            p = e - 1;
+            want = 0;
+        } else if (c != ' ' && c != '\t')
+            want = 0;
+    }
+}
+
 static int unknown_statement(const char *src, Loc loc)
 {
     int p = loc.off;
@@ -400,8 +441,10 @@ static int yyreport_syntax_error(const yypcontext_t *yyctx, void *scanner, Parse
     }
     if ((tok == YYSYMBOL_NAME || tok == YYSYMBOL_NUM || tok == YYSYMBOL_VNAME || tok == YYSYMBOL_DNAME)
         && (expects(exp, n, "'+'") || expects(exp, n, "end of line"))) {
-        if (tok == YYSYMBOL_NAME && unknown_statement(src, loc))
+        if (tok == YYSYMBOL_NAME && unknown_statement(src, loc)) {
+            unknown_statement_names(ctx->prog, src, loc);
             return 0;
+        }
         diag_error(loc, "expected an operator before '%.*s'", len, src + loc.off);
         return 0;
     }
