@@ -138,7 +138,7 @@ static Val *lagrange_cmd(Eval *ev, Ast *call, LowerCtx *lc)
         if (!(U = ev_lower(ev, a, lc)))
             return NULL;
         ev->potential = U;
-        dims_kind(a->loc, val_scalar(U), dims_of(1, 2, -2), "the potential energy");
+        dims_expect(a->loc, val_scalar(U), NULL, dims_of(1, 2, -2), "GetDynamicsLagrange", "a potential energy", NULL);
     }
     PtrVec q = {0};
     default_coords(ev, &q);

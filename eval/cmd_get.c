@@ -74,6 +74,8 @@ Val *cmd_set_getter(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
         Point *o = cmd_arg_point(ev, call->args[1], lc);
         if (!g || !o)
             return NULL;
+        dims_expect(call->args[0]->loc, val_vector(g), NULL, dims_of(0, 1, -2), "GetForceGravityPotentialEnergy",
+                    "an acceleration", NULL);
         if ((ok = set_gravity_potential(s, g, o, &e)))
             out = val_scalar(e);
     } else if (name_eq(m, "GetPower")) {

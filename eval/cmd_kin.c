@@ -263,7 +263,8 @@ static int translate_cmd(Eval *ev, Point *p, Ast *call, const char *m, LowerCtx 
     Vec *r = cmd_arg_vec(ev, call->args[1], call->text, lc);
     if (!o || !r)
         return 0;
-    dims_kind(call->args[1]->loc, val_vector(r), dims_of(0, 1, 0), "a position");
+    dims_expect(call->args[1]->loc, val_vector(r), NULL, dims_of(0, 1, 0), translate ? "Translate" : setpos ? "SetPosition"
+                : posvel ? "SetPositionVelocity" : m, "a position", NULL);
     if (o == p) {
         diag_error(call->args[0]->loc, "a point's position from itself is 0>");
         lc->failed = 1;

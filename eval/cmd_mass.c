@@ -97,7 +97,7 @@ static int set_mass_cmd(Eval *ev, Val *r, Ast *call, LowerCtx *lc)
         return 0;
     if (m->kind == EX_NUM && num_sign(m->u.num) < 0)
         diag_warning(call->args[0]->loc, "the mass is negative");
-    dims_kind(call->args[0]->loc, val_scalar(m), dims_of(1, 0, 0), "a mass");
+    dims_expect(call->args[0]->loc, val_scalar(m), NULL, dims_of(1, 0, 0), "SetMass", "a mass", NULL);
     if (r->kind == V_POINT)
         r->p->mass = m;
     else
@@ -147,6 +147,7 @@ static int set_inertia_cmd(Eval *ev, Val *r, Ast *call, int with_mass, LowerCtx 
         b->mass_failed = !m;
         if (!m)
             return 0;
+        dims_expect(call->args[k - 1]->loc, val_scalar(m), NULL, dims_of(1, 0, 0), "SetMassInertia", "a mass", NULL);
         b->mass = m;
     }
     /* optional point, then optional frame */
@@ -187,6 +188,9 @@ static int set_inertia_cmd(Eval *ev, Val *r, Ast *call, int with_mass, LowerCtx 
                                         : mass_arg(ev, mi, lc);
             if (!m[i])
                 return 0;
+            if (mi->kind != AST_UNIT)
+                dims_expect(mi->loc, val_scalar(m[i]), NULL, dims_of(1, 2, 0), with_mass ? "SetMassInertia" : "SetInertia",
+                            "a moment of inertia", NULL);
         }
         I = inertia_dyad(in, m, n);
     } else {
