@@ -16,5 +16,5 @@ B.AddTorque( c*Nz> )
 RigidBody D
 D.SetMassInertia( mD = 2 kg, 1 kg*m^2, 1 kg*m, 2 kg*m^2 )
 P2.AddForceSpring( Bob, 800 N, 1 m )
-PE = System.GetForceGravityPotentialEnergy( -g*Ny>, No )
+PE = System( Bob, P2 ).GetForceGravityPotentialEnergy( -g*Ny>, No )
 D.SetInertia( Dcm, k, k, k )
