@@ -53,6 +53,9 @@ check "--run of an unknown NAME: exit 2" test $? -eq 2
 check "--run of an unknown NAME: the runs listed" has two/err.txt "runs: error: --run: there is no run 'nope'; the runs are soft, hard"
 (cd two && ./runs --set zz=1 >/dev/null 2>err.txt)
 check "--set of a name no run has: exit 2" test $? -eq 2
+check "  ... the program's message" has two/err.txt "runs: error: --set: 'zz' is not a constant, a state or an integration parameter of runs"
+(cd two && ./runs --bogus >/dev/null 2>err.txt)
+check "an unknown option: exit 2, the program's message" test $? -eq 2 -a "$(cat two/err.txt)" = "runs: error: unknown option '--bogus'; see --help"
 
 # NAME with a directory, below --out; the warning after the last ODE only; a missing value of
 # the second run stops the program before the first run writes anything
@@ -106,5 +109,20 @@ EOF2
 "$mgc" bad.mg 2>err.txt
 check "an absolute ODE name: exit 1" test $? -eq 1
 check "  ... with the message of 10.3" has err.txt "bad.mg:4:7: error: ODE name '/tmp/abs' must be a relative path without '..'"
+cd ..
+# a statement before two ODE statements is checked once: one message, not one per run
+mkdir -p once && cd once || exit 1
+cat > once.mg <<'EOF2'
+Variable x''
+x'' = -x
+Input x = 1 m, x'' = 3, tFinal = 1
+Output x kg
+ODE() a
+ODE() b
+EOF2
+"$mgc" once.mg 2>err.txt
+check "the Input error once" test "$(grep -c "error: 'x''' is not a state" err.txt)" -eq 1
+check "the unit error of the Output list once" test "$(grep -c "error: unit 'kg' does not match" err.txt)" -eq 1
+check "the missing x' once" test "$(grep -c "warning: 'x'' has no value" err.txt)" -eq 1
 cd ..
 exit $fail
