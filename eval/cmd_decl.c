@@ -101,8 +101,11 @@ Ent *ev_declare_mech(Eval *ev, Keyword kw, AstItem *it)
         } else if (t->kind == AST_CALL && !particle && t->nargs <= 1) {
             name = t->text;
             loc = t->name_loc;
-            if (t->nargs == 1 && !(in = cmd_arg_frame(ev, t->args[0], &lc)))
+            if (t->nargs == 1 && !(in = cmd_arg_frame(ev, t->args[0], &lc))) {
+                if (!ev_lookup(ev, name))        /* P is a failed name: its uses are not reported */
+                    ev_declare(ev, name, loc, E_FAILED);
                 return NULL;
+            }
         } else {
             diag_error(t->loc, "%s expects a name", kw_name(kw));
             return NULL;
