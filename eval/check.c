@@ -171,6 +171,125 @@ static void not_applied(const char *what, const char *why)
     reason = arena_printf("%s: %s", what, why);
 }
 
+/* ---- Lagrange's method for speeds other than q' ----
+ * With kinematical equations q' = f(q, u) that are linear in the speeds and map them one
+ * to one, u = g(q, q') (solved here symbolically), the kinetic energy and the partial
+ * velocities are written in q and q' by substituting g for u after the script's
+ * definitions, and Lagrange's energy form gives equations in q, q' and, through q'' =
+ * Dt(f), the accelerations u'. They are evaluated at q' = f(q, u). */
+typedef struct Speeds { Eval *ev; int n; Sym **u; Ex **g; Ex *(*apply)(Ex *, void *); void *ctx; } Speeds;
+
+static Ex *through_speeds(Ex *e, void *ctx)
+{
+    Speeds *sp = ctx;
+    return ex_subst_n(sp->apply(e, sp->ctx), sp->n, sp->u, sp->g);
+}
+
+/* u = g(q, q') from q'_j = f_j(q, u): symbolic Gauss-Jordan, NULL if a pivot vanishes */
+static Ex **invert_speeds(int n, Sym **qd, Ex **f, Sym **u)
+{
+    Ex **W = arena_alloc((size_t)(n * (n + 1)) * sizeof *W);      /* [W | q' - w] */
+    for (int i = 0; i < n; i++) {
+        Ex **a = arena_alloc((size_t)n * sizeof *a), *b;
+        if (!ex_linear_split(ex_explicit(f[i]), n, u, a, &b))
+            return NULL;
+        for (int j = 0; j < n; j++)
+            W[i * (n + 1) + j] = a[j];
+        W[i * (n + 1) + n] = ex_sub(ex_sym(qd[i]), b);
+    }
+    for (int k = 0; k < n; k++) {
+        int piv = -1;
+        for (int i = k; i < n && piv < 0; i++)
+            if (!ex_is_zero(W[i * (n + 1) + k]) && !expr_is_zero_numeric(W[i * (n + 1) + k], 4))
+                piv = i;
+        if (piv < 0)
+            return NULL;
+        for (int j = 0; j <= n; j++) {
+            Ex *t = W[k * (n + 1) + j];
+            W[k * (n + 1) + j] = W[piv * (n + 1) + j];
+            W[piv * (n + 1) + j] = t;
+        }
+        Ex *d = W[k * (n + 1) + k];
+        for (int j = 0; j <= n; j++)
+            W[k * (n + 1) + j] = ex_div(W[k * (n + 1) + j], d);
+        for (int i = 0; i < n; i++) {
+            Ex *c = W[i * (n + 1) + k];
+            if (i == k || ex_is_zero(c))
+                continue;
+            for (int j = 0; j <= n; j++)
+                W[i * (n + 1) + j] = ex_sub(W[i * (n + 1) + j], ex_mul(c, W[k * (n + 1) + j]));
+        }
+    }
+    Ex **g = arena_alloc((size_t)n * sizeof *g);
+    for (int i = 0; i < n; i++)
+        g[i] = W[i * (n + 1) + n];
+    return g;
+}
+
+/* the coordinates whose q' the script defined in terms of the speeds u (one each), or NULL */
+static int kinematic_coordinates(Eval *ev, int n, Sym **u, Sym **q, Sym **qd, Ex **f, const char **why)
+{
+    int k = 0;
+    for (int i = 0; i < ev->ents.n; i++) {
+        Ent *e = ev->ents.v[i];
+        if (e->kind != E_VAR || e->order < 1 || !e->def[1] || e->def[0])
+            continue;
+        int is_speed = 0;
+        for (int j = 0; j < n; j++)
+            is_speed |= ev_deriv_sym(e, 0) == u[j];
+        if (is_speed)
+            continue;
+        if (k == n) {
+            *why = "the kinematical equations define more first derivatives than there are speeds";
+            return 0;
+        }
+        q[k] = ev_deriv_sym(e, 0);
+        qd[k] = ev_deriv_sym(e, 1);
+        f[k] = e->def[1];
+        k++;
+    }
+    if (k != n)
+        *why = arena_printf("the speeds are not the first derivatives of %d coordinates given by kinematical equations (7.3)", n);
+    return k == n;
+}
+
+static void lagrange_through_speeds(Eval *ev, Motion *m, Sym **u)
+{
+    int n = m->na;
+    Sym **q = arena_alloc((size_t)n * sizeof *q), **qd = arena_alloc((size_t)n * sizeof *qd);
+    Ex **f = arena_alloc((size_t)n * sizeof *f);
+    const char *why = NULL;
+    if (!kinematic_coordinates(ev, n, u, q, qd, f, &why)) {
+        not_applied("Lagrange's method", why);
+        return;
+    }
+    Ex **g = invert_speeds(n, qd, f, u);
+    if (!g) {
+        not_applied("Lagrange's method", "the kinematical equations are not linear and invertible in the speeds");
+        return;
+    }
+    Speeds sp = {ev, n, u, g, mech->apply, mech->apply_ctx};
+    mech->apply = through_speeds;
+    mech->apply_ctx = &sp;
+    ex_defs_changed();
+    Ex **L;
+    int ok = lagrange_dynamics_energy(n, q, qd, ev->potential, &L);
+    mech->apply = sp.apply;
+    mech->apply_ctx = sp.ctx;
+    ex_defs_changed();
+    if (!ok) {
+        not_applied("Lagrange's method", mech->err);
+        return;
+    }
+    /* at each state q' = f(q, u): the equations in q' are written back in u */
+    Ex **fu = arena_alloc((size_t)n * sizeof *fu);
+    for (int j = 0; j < n; j++)
+        fu[j] = ev_apply_defs(ev, ex_sym(qd[j]));
+    for (int j = 0; j < n; j++)
+        L[j] = ex_subst_n(L[j], n, qd, fu);
+    compare(m, "Lagrange's method (through the speeds' kinematical equations)", L);
+}
+
 /* source: 'K' if the script's equations come from GetDynamicsKane, 'L' from GetDynamicsLagrange */
 static void check_motion(Eval *ev, Motion *m, int source)
 {
@@ -229,7 +348,12 @@ static void check_motion(Eval *ev, Motion *m, int source)
             constrained = 1;
     }
     Ex **L;
-    if (lag_bad)
+    int all_speeds = 1;         /* every unknown the first derivative of a speed */
+    for (int i = 0; i < na; i++)
+        all_speeds &= m->x[i]->order == 1;
+    if (lag_bad && all_speeds)
+        lagrange_through_speeds(ev, m, u);
+    else if (lag_bad)
         not_applied("Lagrange's method", lag_bad);
     else if (constrained)
         not_applied("Lagrange's method", "the model has motion constraints (7.3)");

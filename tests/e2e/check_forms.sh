@@ -2,7 +2,8 @@
 # Issue 14, point 10: mgc --check compares every Solve or ODE(eqs, unknowns) that defines the
 # motion with independent derivations, whatever form the script's equations take:
 #   * Solve(Kane, uA', uB') with generalized speeds other than q' (tests/corpus/double_pendulum_rods.mg):
-#     not against Kane's method (the script's equations are Kane's), against Gibbs-Appell's;
+#     not against Kane's method (the script's equations are Kane's), against Gibbs-Appell's and
+#     Lagrange's (through the kinematical equations qA' = uA, qB' = uB - uA); a wrong term is seen by both;
 #   * Solve(Eq, r'', Fn1, Fn2) with algebraic unknowns (tests/corpus/bead_tube.mg): Kane, Gibbs-Appell
 #     and Lagrange;
 #   * ODE(Dynamics, 20 unknowns) by F = m a, ten pucks joined by springs and dampers: all three;
@@ -27,7 +28,16 @@ run() {     # FILE, the number of comparisons wanted
     [ -e "${1%.mg}.c" ] && { echo "FAIL: --check wrote a C file"; fail=1; }
 }
 cp "$MGC_TOP/tests/corpus/double_pendulum_rods.mg" "$MGC_TOP/tests/corpus/bead_tube.mg" .
-run double_pendulum_rods.mg 1
+run double_pendulum_rods.mg 2
+printf '%s\n' "$out" | grep -q "^check: Lagrange's method (through the speeds' kinematical equations) and the script's equations: " ||
+    { echo "FAIL: no Lagrange comparison through qA' = uA, qB' = uB - uA"; fail=1; }
+# the same with a wrong term in Kane[1]: both methods see it
+sed "s/^Solve( Kane, uA', uB' )/Kane[1] := Kane[1] + 0.1*uA\n&/" double_pendulum_rods.mg > wrong_rods.mg
+grep -q '^Kane\[1\] := Kane\[1\] + 0.1\*uA$' wrong_rods.mg || { echo "FAIL: wrong_rods.mg not made"; fail=1; }
+out=$("$MGC" --check --units=off wrong_rods.mg 2>/dev/null)
+printf '%s\n' "$out"
+n=$(printf '%s\n' "$out" | grep -E "$pat" | awk '{ v = $0; sub(/.*difference /, "", v); sub(/ over.*/, "", v); if (v + 0 > 1e-3) n++ } END { print n + 0 }')
+[ "$n" -eq 2 ] || { echo "FAIL: the wrong term in Kane[1] was seen by $n methods, not 2"; fail=1; }
 printf '%s\n' "$out" | grep -qxF "check: Kane's method does not apply: the script's equations come from it" ||
     { echo "FAIL: Kane's equations compared with Kane's method"; fail=1; }
 printf '%s\n' "$out" | grep -q "^check: Gibbs-Appell's method and the script's equations: " ||
