@@ -363,23 +363,87 @@ static void check_motion(Eval *ev, Motion *m, int source)
         not_applied("Lagrange's method", mech->err);
 }
 
-/* split the unknowns into accelerations (derivatives of variables) and algebraic ones;
- * 0 if none is an acceleration (a static or kinematic Solve: not the motion) */
-static int order_unknowns(Sym **x, int n, int *perm)
+/* the equations contain a symbol of a mass or an inertia coefficient: they are dynamic */
+static int mentions_inertia(Ex **eqs, int neq)
 {
-    int na = 0;
-    for (int i = 0; i < n; i++) {
-        Ent *e = x[i]->user;
-        if (e && e->kind == E_VAR && x[i]->kind == SYM_VAR && x[i]->order >= 1)
-            perm[na++] = i;
+    PtrVec syms = {0};
+    for (int i = 0; i < mech->points.n; i++) {
+        Point *p = mech->points.v[i];
+        if (p->mass)
+            vec_push(&syms, p->mass);
     }
-    int k = na;
+    for (int i = 0; i < mech->frames.n; i++) {
+        Frame *f = mech->frames.v[i];
+        if (f->mass)
+            vec_push(&syms, f->mass);
+        for (int j = 0; f->inertia && j < f->inertia->n; j++)
+            vec_push(&syms, f->inertia->t[j].c);
+    }
+    for (int i = 0; i < syms.n; i++) {
+        Ex *m = syms.v[i];          /* the symbols of each mass and inertia coefficient */
+        Ex *pair[2];
+        Ex *const *ops;
+        int no = m->kind == EX_SYM ? 0 : ex_operands(m, pair, &ops);
+        for (int j = -1; j < no; j++) {
+            Ex *o = j < 0 ? m : ops[j];
+            if (o->kind != EX_SYM)
+                continue;
+            for (int k = 0; k < neq; k++)
+                if (eqs[k] && ex_depends_on(eqs[k], o->u.sym))
+                    return 1;
+        }
+    }
+    return 0;
+}
+
+/* split the unknowns into accelerations and algebraic ones; 0 if none is an acceleration (a
+ * static or kinematic Solve: not the motion). x'' and higher are accelerations; x' is one
+ * when x is a generalized speed, or, before any SetGeneralizedSpeed, when the equations
+ * contain a mass or an inertia (Solve(Kin, qA', qB') solves kinematical equations) */
+static int order_unknowns(Eval *ev, Sym **x, int n, Ex **eqs, int neq, int *perm)
+{
+    int na = 0, dynamic = -1;
+    char *acc = xcalloc((size_t)n + 1, 1);
     for (int i = 0; i < n; i++) {
         Ent *e = x[i]->user;
         if (!(e && e->kind == E_VAR && x[i]->kind == SYM_VAR && x[i]->order >= 1))
-            perm[k++] = i;
+            continue;
+        if (x[i]->order == 1) {
+            Sym *base = ev_deriv_sym(e, 0);
+            int speed = 0;
+            for (int j = 0; j < ev->speeds.n; j++)
+                speed |= ev->speeds.v[j] == base;
+            if (ev->speeds_set && !speed)
+                continue;
+            if (!ev->speeds_set) {
+                if (dynamic < 0)
+                    dynamic = mentions_inertia(eqs, neq);
+                if (!dynamic)
+                    continue;
+            }
+        }
+        acc[i] = 1;
+        perm[na++] = i;
     }
+    int k = na;
+    for (int i = 0; i < n; i++)
+        if (!acc[i])
+            perm[k++] = i;
+    free(acc);
     return na;
+}
+
+/* without mechanics: the unknowns in their order; 1 if one is a derivative (reported as
+ * having no independent method) */
+static int plain_motion(Sym **x, int n, int *perm)
+{
+    int any = 0;
+    for (int i = 0; i < n; i++) {
+        Ent *e = x[i]->user;
+        perm[i] = i;
+        any |= e && e->kind == E_VAR && x[i]->kind == SYM_VAR && x[i]->order >= 1;
+    }
+    return any;
 }
 
 static int source_of(Eval *ev, Ast *eqs)
@@ -397,10 +461,12 @@ static int source_of(Eval *ev, Ast *eqs)
     return 0;
 }
 
-void ev_check_solve(Eval *ev, Ast *eqs, Sym **x, Ex **sol, int n)
+void ev_check_solve(Eval *ev, Ast *eqs, Ex **eqx, Sym **x, Ex **sol, int n)
 {
     int *perm = xmalloc((size_t)n * sizeof *perm);
-    int na = order_unknowns(x, n, perm);
+    int na = mech && mech->N ? order_unknowns(ev, x, n, eqx, n, perm) : 0;
+    if (!mech || !mech->N)              /* no mechanics: a derivative among the unknowns is the motion */
+        na = plain_motion(x, n, perm);
     if (na) {
         Motion m = {n, na, arena_alloc((size_t)n * sizeof(Sym *)), arena_alloc((size_t)n * sizeof(Ex *)), NULL, NULL};
         for (int i = 0; i < n; i++) {
@@ -415,7 +481,9 @@ void ev_check_solve(Eval *ev, Ast *eqs, Sym **x, Ex **sol, int n)
 void ev_check_system(Eval *ev, Ast *eqs, Sym **x, Ex **A, Ex **b, int n)
 {
     int *perm = xmalloc((size_t)n * sizeof *perm);
-    int na = order_unknowns(x, n, perm);
+    int na = mech && mech->N ? order_unknowns(ev, x, n, A, n * n, perm) : 0;
+    if (!mech || !mech->N)
+        na = plain_motion(x, n, perm);
     if (na) {
         Motion m = {n, na, arena_alloc((size_t)n * sizeof(Sym *)), NULL, arena_alloc((size_t)(n * n) * sizeof(Ex *)),
                     arena_alloc((size_t)n * sizeof(Ex *))};

@@ -1218,7 +1218,7 @@ static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
         Sym **xs = arena_alloc((size_t)n * sizeof *xs);
         for (int i = 0; i < n; i++)
             xs[i] = u[i].sym;
-        ev_check_solve(ev, call->args[0], xs, x, n);
+        ev_check_solve(ev, call->args[0], (Ex **)eqs.v, xs, x, n);
     }
     for (int i = 0; i < n; i++) {
         Ent *e = u[i].e;

@@ -184,7 +184,7 @@ const char *dims_header(Val *v);
 void ev_input_dims(Eval *ev);
 
 /* mgc --check (check.c) */
-void ev_check_solve(Eval *ev, Ast *eqs, Sym **x, Ex **sol, int n);
+void ev_check_solve(Eval *ev, Ast *eqs, Ex **eqx, Sym **x, Ex **sol, int n);
 void ev_check_system(Eval *ev, Ast *eqs, Sym **x, Ex **A, Ex **b, int n);
 void ev_check_finish(Eval *ev);
 Model *ev_build_model(Eval *ev, Stmt *ode, const char *name);

@@ -73,6 +73,13 @@ grep -q "Nx> ) + 0.1\*x1'$" wrong20.mg || { echo "FAIL: wrong20.mg not made"; fa
 out=$("$MGC" --check wrong20.mg 2>/dev/null); last=$(printf '%s\n' "$out" | tail -1); v=${last#max relative difference: }
 echo "wrong20.mg: $last"
 awk -v v="$v" 'BEGIN { exit !(v + 0 > 1e-3) }' || { echo "FAIL: the wrong equation was not found"; fail=1; }
+# a Solve of kinematical equations (Solve(Kin, qA', qB', qD'), no mass in them) is not the motion:
+# only the ODE(Dynamics, wx', wy', wz') of tests/scripts/rolling_disk_wxyz.mg is compared
+if [ -f "$MGC_TOP/tests/scripts/rolling_disk_wxyz.mg" ]; then
+    out=$("$MGC" --check "$MGC_TOP/tests/scripts/rolling_disk_wxyz.mg" 2>/dev/null)
+    printf '%s\n' "$out"
+    [ "$(printf '%s\n' "$out" | grep -c "^check: Kane's method")" -eq 1 ] || { echo "FAIL: the kinematical Solve was compared"; fail=1; }
+fi
 # none applies: equations without mechanics, and a file without a Solve of the motion
 cat > plain.mg <<'MG'
 Variable x''
