@@ -8,6 +8,9 @@
 #   spinning_body_ode      SetRotationMatrixODE and Rotate(N, BodyXYZ, ...): the same angular
 #                          velocity; KE = 4.065 J and |H| = sqrt(16.37) kg*m^2/s conserved; Euler's
 #                          equations by FactorQuadratic on the whole array; --check below 1e-9
+#   core_tour              the CORE statements the others do not use (a crane-like arm), derivation
+#                          only: closed forms of F_B, the resultant moment, sinDegrees(30)+floor(2.5),
+#                          EvaluateAtInput(mH*g) = 196.2, the math functions of 8 (sum 15), Constrain
 #   double_pendulum_derive derivation only: Kane - Lagrange = [0; 0] (Expand on an array), the
 #                          .all transcript equals --echo up to its Save line, .html escapes '>'
 set -u
@@ -25,7 +28,7 @@ check_below() {     # mgc --check FILE: the largest relative difference below 1e
 has() {             # a response of FILE's transcript, exactly
     grep -qxF -- "$2" "$1.txt" || { bad "$1: no response '$2'"; }
 }
-for f in rolling_disk_wxyz two_wheeled_robot spinning_body_ode double_pendulum_derive; do
+for f in rolling_disk_wxyz two_wheeled_robot spinning_body_ode core_tour double_pendulum_derive; do
     cp "$top/tests/scripts/$f.mg" .
     "$mgc" --echo $f.mg > $f.txt 2> $f.err || { bad "$f: mgc"; cat $f.err; continue; }
     [ -s $f.err ] && { bad "$f: diagnostics"; cat $f.err; continue; }
@@ -51,6 +54,14 @@ for f in rolling_disk_wxyz two_wheeled_robot spinning_body_ode double_pendulum_d
             END { printf "     spinning body: %d rows, KE within %.1e, |H| within %.1e (limit 1e-6), |w_C_N> - w_B_N>|^2 <= %.1e (limit 1e-12)\n", n, wa, wb, wc
                   exit !(n == 6 && wa < 1e-6 && wb < 1e-6 && wc < 1e-12) }' || bad "$f: conservation"
         check_below $f ;;
+    core_tour)
+        has $f "-> (22) F_B = [1, 0, 0;  0, sqrt(3)/2, 1/2;  0, -1/2, sqrt(3)/2]"
+        has $f "-> (72) Reach2 = Lb^2"
+        has $f "-> (82) Mnet> = 0>"
+        has $f "-> (94) Tilt = 180*asin(Lb*sin(qB)/sqrt(Lb^2))/pi + 2.5"
+        has $f "-> (96) Mass = 196.2"
+        has $f "-> (98) Misc = 15"
+        has $f "-> (102) uy = ux" ;;
     double_pendulum_derive)
         [ -e $f.c ] && bad "$f: a program for a derivation"
         has $f "-> (38) Zero = [0;  0]"
