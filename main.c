@@ -261,8 +261,10 @@ int main(int argc, char **argv)
         status = 1;
     else if (r.runs && !check_only) {
         /* several ODE statements (language.md 10.3): one C program named after the file */
+        const char *ext = opt.out_name ? strrchr(opt.out_name, '.') : NULL;
+        int other = ext && (strcmp(ext, ".m") == 0 || strcmp(ext, ".py") == 0);   /* -o NAME.m, -o NAME.py */
         for (int i = 0; i < r.runs->nrun && !status; i++)
-            if (r.runs->runs[i]->target != LANG_C || no_main) {
+            if (r.runs->runs[i]->target != LANG_C || no_main || other) {
                 fprintf(stderr, "mgc: error: %s: a script with several ODE statements (or a NAME with a directory) "
                                 "builds one C program; %s is not supported for it\n",
                         file, no_main ? "--no-main" : "MATLAB or Python output");
@@ -275,6 +277,10 @@ int main(int argc, char **argv)
             if (status)
                 unlink(arena_printf("%s.c", r.runs->name));
         }
+    } else if (r.model && !check_only && r.model->target != LANG_C && r.model->setinput) {
+        fprintf(stderr, "mgc: error: %s: SolveSetInput (language.md 10.7) is supported by the C program only, "
+                        "for now; NAME.m and NAME.py are not written\n", file);
+        status = 2;
     } else if (r.model && !check_only) {
         status = write_file(r.model, cg_ext[r.model->target], no_main, split, NULL);
         if (!status && no_main)
