@@ -55,13 +55,14 @@ for f in rolling_disk_wxyz two_wheeled_robot spinning_body_ode core_tour double_
                   exit !(n == 6 && wa < 1e-6 && wb < 1e-6 && wc < 1e-12) }' || bad "$f: conservation"
         check_below $f ;;
     core_tour)
-        has $f "-> (22) F_B = [1, 0, 0;  0, sqrt(3)/2, 1/2;  0, -1/2, sqrt(3)/2]"
-        has $f "-> (72) Reach2 = Lb^2"
-        has $f "-> (82) Mnet> = 0>"
-        has $f "-> (94) Tilt = 180*asin(Lb*sin(qB)/sqrt(Lb^2))/pi + 2.5"
-        has $f "-> (96) Mass = 196.2"
-        has $f "-> (98) Misc = 15"
-        has $f "-> (102) uy = ux" ;;
+        has $f "-> (23) F_B = [1, 0, 0;  0, sqrt(3)/2, 1/2;  0, -1/2, sqrt(3)/2]"
+        has $f "-> (73) Reach2 = Lb^2"
+        has $f "-> (75) Partials = [Lb*cos(qB)*Ay>;  Lb*Bz>;  -Nz>]"
+        has $f "-> (83) Mnet> = 0>"
+        has $f "-> (95) Tilt = 180*asin(Lb*sin(qB)/sqrt(Lb^2))/pi + 2.5"
+        has $f "-> (97) Mass = 196.2"
+        has $f "-> (99) Misc = 15"
+        has $f "-> (103) uy = ux" ;;
     double_pendulum_derive)
         [ -e $f.c ] && bad "$f: a program for a derivation"
         has $f "-> (38) Zero = [0;  0]"

@@ -8,6 +8,7 @@ Point E(B), Tip(B)
 Constant Lb = 2 m, k = 50 N/m, Ln = 0.5 m, g = 9.81 m/s^2, b = 0.3 N*s/m
 Variable qA'', qB'', z'', ux', uy'
 Specified Tq
+SetGeneralizedSpeed( qA', qB', z' )
 A.RotatePositiveZ( N, qA )
 B.RotateNegativeY( A, qB )
 F.SetRotationMatrixX( B, pi/6 )
@@ -43,4 +44,5 @@ Misc = exp(0) + abs(-1) + atan2(0, 1) + min(1, 2) + max(1, 2) + log(1) + log10(1
 Dependent[1] = ux - uy
 Constrain( Dependent[uy] )
 Rate> = Dt( Up>, N )
+Echo( Fnet>, F_B, Partials )
 Save core_tour.all

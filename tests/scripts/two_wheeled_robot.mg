@@ -30,6 +30,6 @@ Dynamics = System.GetDynamicsKane()
 FactorQuadratic( Dynamics, v, wA )
 Accel = 2*Tm/r/(mB + 2*mW + 2*Jw/r^2)
 Input x = 0 m, y = 0 m, qA = 0 deg, qL = 0 deg, qR = 0 deg, v = 0 m/s, wA = 0 rad/s
-Input tFinal = 2 s, tStep = 0.5 s
+Input tInitial = 0 s, tFinal = 2 s, tStep = 0.5 s
 Output t s, v m/s, Accel m/s^2, y m, qA deg, Slip m/s
 ODE( Dynamics, v', wA' ) two_wheeled_robot
