@@ -1543,6 +1543,8 @@ static void save_stmt(Eval *ev, Stmt *s)
         return;
     }
     tr_finish(ev);
+    if (ev->opt->check)         /* mgc --check writes no files */
+        return;
     FILE *f = fopen(stem, "w");
     if (!f) {
         diag_error(s->stem_loc, "cannot write '%s'", stem);

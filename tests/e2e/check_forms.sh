@@ -95,6 +95,10 @@ printf 'Constant a = 2\nb = a^2\n' > nomotion.mg
 out=$("$MGC" --check nomotion.mg); rc=$?
 [ $rc -eq 0 ] && [ "$out" = "max relative difference: none (no Solve or ODE(eqs, unknowns) defines the motion)" ] ||
     { echo "FAIL: nomotion.mg: $rc $out"; fail=1; }
+# --check writes no files, not even the transcript of a Save
+printf 'Constant a = 2\nb = a^2\nSave saved.all\n' > save.mg
+"$MGC" --check save.mg > /dev/null 2>&1 || { echo "FAIL: save.mg"; fail=1; }
+[ -e saved.all ] && { echo "FAIL: --check wrote saved.all"; fail=1; }
 printf 'Variable x\ny = q\n' > bad.mg
 "$MGC" --check bad.mg > /dev/null 2>&1; rc=$?
 [ $rc -eq 1 ] || { echo "FAIL: a script error gives exit status $rc with --check"; fail=1; }
