@@ -337,8 +337,7 @@ static void emit_solve_split(Walk *g, Uses *u, Ex **roots, int nr, int symmetric
         fputs(texts.v[p], f);
         fprintf(f, "}\n\n");
         free(texts.v[p]);
-        free(pu->v);
-        idset_free(&pu->seen);
+        uses_free(pu);
         free(pu);
     }
     /* model_solve up to its assembly; the caller writes the solve */
@@ -353,8 +352,7 @@ static void emit_solve_split(Walk *g, Uses *u, Ex **roots, int nr, int symmetric
     for (int p = 0; p < nparts; p++)
         fprintf(f, "    %s_solve_part%d(t, y, c, mg_n, mg_z, mg_A, mg_b);\n", P, p + 1);
     cse_free(cs);
-    free(um.v);
-    idset_free(&um.seen);
+    uses_free(&um);
 }
 
 /* ---- the C emitter: the walk's pieces as C ---- */
@@ -764,8 +762,7 @@ static int uses_sign(const Model *orig)
     Uses all = {.m = orig};
     scan_model(&all, orig, NULL);
     int sign = all.sign;
-    free(all.v);
-    idset_free(&all.seen);
+    uses_free(&all);
     return sign;
 }
 
