@@ -241,12 +241,27 @@ Val *cmd_dt_vec(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
     }
     if (x->kind == V_SCALAR && a->nargs == 1)
         return val_scalar(ev_apply_defs(ev, ex_dt(x->s)));
-    if (x->kind == V_ARRAY && a->nargs == 1) {
-        Val *out = cmd_array_of(0, NULL);
-        out->rows = x->rows;
-        out->el = arena_alloc((size_t)(x->rows + 1) * sizeof *out->el);
-        for (int i = 0; i < x->rows; i++)
-            out->el[i] = val_scalar(ev_apply_defs(ev, ex_dt(x->el[i]->s)));
+    if ((x->kind == V_ARRAY || x->kind == V_MATRIX) && a->nargs <= 2) {
+        /* each element (0.8); vector elements need the frame: Dt(Array, N) */
+        Frame *fr = NULL;
+        if (a->nargs == 2 && !(fr = cmd_arg_frame(ev, a->args[1], lc)))
+            return NULL;
+        Val *out = each_like(x);
+        for (int i = 0; i < elements(x); i++) {
+            Val *el = x->el[i];
+            Vec *v;
+            if (el->kind == V_SCALAR)
+                out->el[i] = val_scalar(ev_apply_defs(ev, ex_dt(el->s)));
+            else if (el->kind != V_VECTOR || !fr) {
+                diag_error(a->loc, el->kind == V_VECTOR ? "Dt of a vector needs a frame: Dt(v>, N)" : "Dt expects scalars or vectors, got %s",
+                           val_kind_name(el->kind));
+                lc->failed = 1;
+                return NULL;
+            } else if (!vec_dt(el->v, fr, &v))
+                return cmd_fail(a->loc, lc);
+            else
+                out->el[i] = val_vector(vec_apply(v));
+        }
         return out;
     }
     diag_error(a->loc, a->nargs == 2 ? "Dt(expr, frame) needs a vector" : "Dt expects one scalar");
@@ -270,27 +285,27 @@ static Sym *diff_var(Ex *s, Ast *at, LowerCtx *lc)
 static Val *jacobian(Eval *ev, Ast *a, Val *f, LowerCtx *lc)
 {
     int n = elements(f);
-    if (f->kind == V_MATRIX && f->rows != 1 && f->cols != 1) {
+    Val *xv = cmd_arg(ev, a->args[1], lc);
+    if (!xv)
+        return NULL;
+    if (xv->kind != V_SCALAR && f->kind == V_MATRIX && f->rows != 1 && f->cols != 1) {
         diag_error(a->args[0]->loc, "D of a matrix needs a column or a row of functions, not a %dx%d matrix", f->rows, f->cols);
         lc->failed = 1;
         return NULL;
     }
     for (int i = 0; i < n; i++)
-        if (f->el[i]->kind != V_SCALAR) {
+        if (f->el[i]->kind != V_SCALAR && (xv->kind != V_SCALAR || f->el[i]->kind != V_VECTOR)) {
             diag_error(a->args[0]->loc, "D of an array needs scalar elements; element %d is %s", i + 1, val_kind_name(f->el[i]->kind));
             lc->failed = 1;
             return NULL;
         }
-    Val *xv = cmd_arg(ev, a->args[1], lc);
-    if (!xv)
-        return NULL;
     if (xv->kind == V_SCALAR) {
         Sym *s = diff_var(xv->s, a->args[1], lc);
         if (!s)
             return NULL;
         Val *out = each_like(f);
         for (int i = 0; i < n; i++)
-            out->el[i] = val_scalar(ex_diff(f->el[i]->s, s));
+            out->el[i] = f->el[i]->kind == V_VECTOR ? val_vector(vec_diff(f->el[i]->v, s)) : val_scalar(ex_diff(f->el[i]->s, s));
         return out;
     }
     if ((xv->kind != V_MATRIX || (xv->rows != 1 && xv->cols != 1)) && xv->kind != V_ARRAY) {

@@ -48,4 +48,31 @@ while IFS= read -r want; do
     grep -qxF -- "$want" echo.txt || { echo "FAIL: no line '$want'"; fail=1; }
 done < want.txt
 [ $fail -eq 0 ] || { grep -- '->' echo.txt; exit 1; }
-echo "array commands: $(wc -l < want.txt) responses as expected"
+# Dt and D element by element, of arrays of vectors (with the frame) and of matrices
+cat > edge.mg <<'MG'
+NewtonianFrame N
+RigidFrame B
+Variable q''
+B.RotateZ(N, q)
+v[1] = q*Bx>
+v[2] = q^2*By>
+b = Dt(v, N)
+c = D(v, q)
+M = [q, q^2; 1, q]
+d = Dt(M)
+f = D(M, q)
+h = Dt([q; q^2])
+MG
+"$MGC" --echo --no-build edge.mg > edge.txt 2> edge.err || { echo "FAIL: mgc edge.mg"; cat edge.err; exit 1; }
+cat > want2.txt <<'TXT'
+-> (13) b = [q'*Bx> + q*q'*By>;  -q^2*q'*Bx> + 2*q*q'*By>]
+-> (15) c = [Bx>;  2*q*By>]
+-> (19) d = [q', 2*q*q';  0, q']
+-> (21) f = [1, 2*q;  0, 1]
+-> (23) h = [q';  2*q*q']
+TXT
+while IFS= read -r want; do
+    grep -qxF -- "$want" edge.txt || { echo "FAIL: no line '$want'"; fail=1; }
+done < want2.txt
+[ $fail -eq 0 ] || { grep -- '->' edge.txt; exit 1; }
+echo "array commands: $(cat want.txt want2.txt | wc -l) responses as expected"
