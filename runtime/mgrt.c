@@ -41,7 +41,7 @@ void mgrt_report_failure(mgrt_run *r, double t, const double *y, const char *rea
 /* {==== stopping on a signal ==== */
 volatile sig_atomic_t mgrt_stop_signal;
 
-static const int stop_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGXCPU};
+static const int stop_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGXCPU};
 #define NSTOP ((int)(sizeof stop_signals / sizeof stop_signals[0]))
 
 static void on_stop_signal(int sig)
@@ -60,7 +60,6 @@ const char *mgrt_stop_reason(void)
     case SIGINT: return "stopped by SIGINT (interrupt)";
     case SIGTERM: return "stopped by SIGTERM";
     case SIGHUP: return "stopped by SIGHUP";
-    case SIGPIPE: return "stopped by SIGPIPE (standard output was closed)";
     case SIGXCPU: return "stopped by SIGXCPU (CPU time limit)";
     default: return "stopped by a signal";
     }
@@ -68,8 +67,10 @@ const char *mgrt_stop_reason(void)
 
 /* While the files are open a stop signal ends the run at the next right-hand side or
  * print time, as a failure: the rows so far are written, the two lines of 10.5 say where
- * it stopped, and the process then dies of the signal as it would have. */
-static void catch_stop_signals(struct sigaction *old)
+ * it stopped, and the process then dies of the signal as it would have.
+ * SIGPIPE is ignored meanwhile: a closed standard output (`./orbit | head -3`) only ends
+ * the screen rows (10.5, mgrt_screen_check), the run goes on and writes its files. */
+static void catch_stop_signals(struct sigaction *old, struct sigaction *old_pipe)
 {
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
@@ -81,12 +82,15 @@ static void catch_stop_signals(struct sigaction *old)
         if (old[i].sa_handler != SIG_IGN)       /* nohup and friends keep theirs */
             sigaction(stop_signals[i], &sa, NULL);
     }
+    sa.sa_handler = SIG_IGN;
+    sigaction(SIGPIPE, &sa, old_pipe);
 }
 
-static void restore_stop_signals(const struct sigaction *old)
+static void restore_stop_signals(const struct sigaction *old, const struct sigaction *old_pipe)
 {
     for (int i = 0; i < NSTOP; i++)
         sigaction(stop_signals[i], &old[i], NULL);
+    sigaction(SIGPIPE, old_pipe, NULL);
     int sig = mgrt_stop_signal;
     mgrt_stop_signal = 0;
     if (sig) {
@@ -144,6 +148,8 @@ static void print_help(const mgrt_run *r)
     printf("  --flush                  write each row to the files at once (default: every 0.1 s,\n"
            "                           and always before a failure is reported)\n");
     printf("  --svg                    plots are NAME.k.svg instead of NAME.k.png\n");
+    printf("  --max-rows N             the most rows a run may write to each file (default %.0f)\n",
+           MGRT_MAX_ROWS);
     printf("  --help                   print this summary and exit\n");
 
     printf("\nconstants (SI):\n");
@@ -223,6 +229,14 @@ static int check_parameters(mgrt_run *r)
         mgrt_errorf(r, "tStep (%g s) must be greater than 0", r->tStep);
         return 2;
     }
+    /* 10.5: a run never fills the disk by accident. The rows of the print times of 10.4:
+     * tInitial, every t_i = tInitial + i*tStep below tFinal - 1E-7*tStep, and tFinal. */
+    double rows = ceil((r->tFinal - r->tInitial) / r->tStep - 1E-7) + 1;
+    if (!(rows <= r->max_rows)) {
+        mgrt_errorf(r, "tFinal and tStep give %E rows; the limit is %.0f (raise it with --max-rows N)",
+                    rows, r->max_rows);
+        return 2;
+    }
     if (!(r->absError > 0)) {
         mgrt_errorf(r, "absError (%g) must be greater than 0", r->absError);
         return 2;
@@ -290,6 +304,7 @@ static void run_init(mgrt_run *r, const mgrt_model *m)
     r->model = m;
     r->name = m->name ? m->name : "mgrt";
     r->method = MGRT_ADAMS;
+    r->max_rows = MGRT_MAX_ROWS;
     r->c = xcalloc((size_t)(m->nconst + m->nderived), sizeof *r->c);
     r->y0 = xcalloc((size_t)m->nstate, sizeof *r->y0);
     r->fail_y = xcalloc((size_t)m->nstate, sizeof *r->fail_y);
@@ -348,15 +363,17 @@ int mgrt_main(int argc, char **argv, const mgrt_model *model)
     if (rc == 0)
         rc = derive_constants(&r);
     if (rc == 0) {
-        struct sigaction old[NSTOP];
-        catch_stop_signals(old);
+        struct sigaction old[NSTOP], old_pipe;
+        catch_stop_signals(old, &old_pipe);
         rc = mgrt_out_open(&r);
         if (rc == 0)
             rc = mgrt_integrate(&r);
         int crc = mgrt_out_close(&r);
         if (rc == 0)
             rc = crc;
-        restore_stop_signals(old);
+        fflush(stdout);
+        mgrt_screen_check(&r);   /* the last screen rows, while SIGPIPE is still ignored */
+        restore_stop_signals(old, &old_pipe);
         if (rc == 0)
             mgrt_out_plots(&r);
     }

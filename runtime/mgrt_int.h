@@ -19,6 +19,7 @@
 #include "mgrt.h"
 
 #define MGRT_REASON_MAX 512
+#define MGRT_MAX_ROWS 1E7            /* default of --max-rows (language.md 10.5) */
 
 enum { MGRT_ADAMS, MGRT_BDF };
 
@@ -31,6 +32,8 @@ typedef struct mgrt_run {
     int flush_rows;             /* --flush: every row to the files as it is written */
     int method;                 /* MGRT_ADAMS or MGRT_BDF */
     const char *outdir;         /* --out DIR, or NULL for the current directory */
+    double max_rows;            /* --max-rows N: the most rows of a run (10.5), default 1E7 */
+    int screen_closed;          /* standard output failed (closed pipe): no more screen rows */
 
     /* values, SI, after --set */
     double *c;                  /* nconst + nderived constants */
@@ -73,6 +76,7 @@ int  mgrt_out_flush(mgrt_run *r);          /* 0, or 2 after printing a write err
 int  mgrt_out_flush_due(mgrt_run *r);      /* the same, when rows have waited FLUSH_INTERVAL */
 int  mgrt_out_close(mgrt_run *r);          /* 0, or 2 after printing a write error */
 void mgrt_out_plots(mgrt_run *r);          /* runs gnuplot, or prints the note */
+void mgrt_screen_check(mgrt_run *r);       /* after writing to stdout: a failure ends the screen rows */
 
 /* the signal (SIGINT, SIGTERM, SIGHUP) that asked the run to stop, or 0; set by mgrt_main's
  * handler, read by the right-hand side and the print loop, which stop the run as a failure

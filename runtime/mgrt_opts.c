@@ -1,7 +1,7 @@
 /* runtime/mgrt_opts.c - the command line of a generated program (language.md 10.5).
  *
  *   -q --quiet  --no-plot  --csv  --svg  --stats  --flush  --help
- *   --out DIR  --method adams|bdf  --set NAME=VALUE [unit]
+ *   --out DIR  --method adams|bdf  --set NAME=VALUE [unit]  --max-rows N
  * The options that take a value also accept `--out=DIR`, `--method=bdf`. Every error is
  * one line `NAME: error: ...` and makes mgrt_main return 2.
  */
@@ -217,6 +217,16 @@ int mgrt_opts_parse(mgrt_run *r, int argc, char **argv)
                 mgrt_errorf(r, "--method takes adams or bdf, not '%s'", v);
                 return 2;
             }
+        } else if (is_opt(a, "--max-rows")) {
+            char *end;
+            if ((v = opt_value(r, argc, argv, &i, "--max-rows", "a number of rows")) == NULL)
+                return 2;
+            double n = strtod(v, &end);
+            if (end == v || *end != '\0' || !(n >= 1) || !isfinite(n) || n != floor(n)) {
+                mgrt_errorf(r, "--max-rows takes a whole number of rows, 1 or more, not '%s'", v);
+                return 2;
+            }
+            r->max_rows = n;
         } else if (is_opt(a, "--set")) {
             int used_next;
             if ((v = opt_value(r, argc, argv, &i, "--set", "NAME=VALUE [unit]")) == NULL)

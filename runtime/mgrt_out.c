@@ -403,6 +403,30 @@ void mgrt_out_plots(mgrt_run *r)
 }
 /* }==== */
 
+/* {==== the screen ==== */
+/* After a write to standard output: if it failed (a closed pipe, `./orbit | head -3`, with
+ * SIGPIPE ignored during the run; or a full device), the screen rows end there and the run
+ * goes on (10.5). Standard output is pointed at /dev/null, so that what stdio still holds
+ * for it goes nowhere instead of failing again at exit. Silent for a closed pipe. */
+void mgrt_screen_check(mgrt_run *r)
+{
+    if (r->screen_closed || !ferror(stdout))
+        return;
+    int err = errno;
+    r->screen_closed = 1;
+    int fd = open("/dev/null", O_WRONLY);
+    if (fd >= 0) {
+        dup2(fd, STDOUT_FILENO);
+        if (fd != STDOUT_FILENO)
+            close(fd);
+    }
+    clearerr(stdout);
+    if (err != EPIPE)
+        fprintf(stderr, "%s: warning: cannot write to standard output: %s; the screen rows end here\n",
+                r->name, strerror(err));
+}
+/* }==== */
+
 /* {==== tables ==== */
 /* A buffer of our own: glibc ignores the size of setvbuf(f, NULL, ...). */
 static void set_buffer(mgrt_run *r, FILE *f, int slot)
@@ -435,8 +459,10 @@ int mgrt_out_open(mgrt_run *r)
         header_lines(l, &line3, &line4);
         fprintf(r->tab[k], "%% FILE: %s.%d\n%%\n%s\n%s\n\n", r->name, k + 1, line3, line4);
         fflush(r->tab[k]);
-        if (k == 0 && !r->quiet)
+        if (k == 0 && !r->quiet && !r->screen_closed) {
             printf("%s\n%s\n\n", line3, line4);
+            mgrt_screen_check(r);
+        }
         free(line3);
         free(line4);
 
@@ -546,10 +572,11 @@ int mgrt_out_row(mgrt_run *r, double t, const double *y)
         for (int j = 0; j < l->ncol; j++)
             bytes += (size_t)fprintf(f, ROW_FORMAT, v[j] / l->factors[j]);
         fputc('\n', f);
-        if (k == 0 && !r->quiet) {
+        if (k == 0 && !r->quiet && !r->screen_closed) {
             for (int j = 0; j < l->ncol; j++)
                 printf(ROW_FORMAT, v[j] / l->factors[j]);
             putchar('\n');
+            mgrt_screen_check(r);
         }
         if (r->csvf[k]) {
             bytes++;
