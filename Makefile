@@ -48,7 +48,7 @@ $(B)/rt/%.o: %.c
 	$(CC) $(CFLAGS) $(WARN) $(INC) -MMD -MP -c -o $@ $<
 
 mgc: $(MGC_OBJ)
-	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) -lgmp -lm
+	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) -lgmp -lm -lpthread
 
 $(B)/libmgrt.a: $(RT_OBJ)
 	rm -f $@ && ar rcs $@ $(RT_OBJ)
@@ -114,7 +114,7 @@ asan: deps
 	@# need more than the default 8 MB of stack, as they need 2.5 MB without sanitizers
 	@ulimit -s 65536 2>/dev/null; $(SAN_ENV) CC="$(CURDIR)/$(ASAN_TOP)/cc" sh $(ASAN_TOP)/tests/run.sh
 $(ASAN_TOP)/mgc: $(MGC_OBJ)
-	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) -lgmp -lm
+	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) -lgmp -lm -lpthread -lpthread
 
 VALGRIND   = valgrind -q --leak-check=full --errors-for-leak-kinds=definite,possible
 valgrind: all

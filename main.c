@@ -7,6 +7,7 @@
  * libmgrt and CVODE. */
 #include <errno.h>
 #include <limits.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -162,7 +163,7 @@ static int write_file(const Model *m, const char *ext, int no_main, int split)
     return 0;
 }
 
-int main(int argc, char **argv)
+static int mgc_main(int argc, char **argv)
 {
     EvalOptions opt = {0};
     int no_build = 0, check_only = 0, no_main = 0, split = CG_SPLIT_DEFAULT;
@@ -262,4 +263,34 @@ int main(int argc, char **argv)
     }
     arena_free_all();
     return status;
+}
+
+/* mgc runs on a thread with a large stack: the parser, eval, sym and codegen recurse over
+ * expressions, and language.md 0.12's 10000 levels of nesting take about 10 MB of stack
+ * in eval alone (40 MB under ASan), more than the usual 8 MB. The pages are only
+ * committed when used. Without the thread (it cannot be created), mgc runs on its own. */
+enum { MGC_STACK = 512 << 20 };
+
+typedef struct MainArgs { int argc; char **argv; int status; } MainArgs;
+
+static void *main_thread(void *p)
+{
+    MainArgs *m = p;
+    m->status = mgc_main(m->argc, m->argv);
+    return NULL;
+}
+
+int main(int argc, char **argv)
+{
+    MainArgs m = {argc, argv, 0};
+    pthread_attr_t attr;
+    pthread_t th;
+    if (pthread_attr_init(&attr) == 0) {
+        int ok = pthread_attr_setstacksize(&attr, MGC_STACK) == 0 &&
+                 pthread_create(&th, &attr, main_thread, &m) == 0;
+        pthread_attr_destroy(&attr);
+        if (ok && pthread_join(th, NULL) == 0)
+            return m.status;
+    }
+    return mgc_main(argc, argv);
 }

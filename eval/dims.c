@@ -22,7 +22,9 @@ typedef enum SiteKind { S_SUM, S_DEF, S_EQ, S_KIND, S_UNIT, S_ANGLE, S_SAME, S_P
 typedef struct Site {
     SiteKind kind;
     Loc loc;
-    Ast *node;                  /* S_SUM: the BIN node */
+    Ast *node;                  /* S_SUM: the outermost BIN node of a chain of + and - */
+    Ast **terms;                /* S_SUM: its k terms, left to right, and their values */
+    Val **vals;
     Val *a, *b;
     Ent *e;                     /* S_DEF: x^(k) = b; S_UNIT: the name */
     int k;
@@ -51,7 +53,7 @@ static Site *site(SiteKind k, Loc loc)
     return s;
 }
 
-void dims_sum(Ast *node, Val *l, Val *r)
+void dims_sum(Ast *node, int n, Ast **terms, Val **vals)
 {
     if (mode == UNITS_OFF)
         return;
@@ -60,8 +62,9 @@ void dims_sum(Ast *node, Val *l, Val *r)
             return;
     Site *s = site(S_SUM, node->loc);
     s->node = node;
-    s->a = l;
-    s->b = r;
+    s->k = n;
+    s->terms = terms;
+    s->vals = vals;
 }
 
 void dims_def(Loc loc, Ent *e, int k, Val *v)
@@ -287,68 +290,22 @@ static void report(Loc loc, const char *fmt, ...)
     reported++;
 }
 
-/* the terms of a chain of + and -, left to right */
-static int chain(Ast *node, Ast **terms, int max)
+static void check_sum(Site *s)
 {
-    int n = 0;
-    Ast *stack[4096];
-    int k = 0;
-    Ast *x = node;
-    while (x->kind == AST_BIN && (x->op == '+' || x->op == '-') && k < 4096) {
-        stack[k++] = x->b;
-        x = x->a;
-    }
-    if (n < max)
-        terms[n++] = x;
-    while (k > 0 && n < max)
-        terms[n++] = stack[--k];
-    return n;
-}
-
-static void check_sum(Site *s, PtrVec *all)
-{
-    /* only the outermost sum of a chain is checked, with all its terms */
-    Ast *node = s->node;
-    for (int i = 0; i < all->n; i++) {
-        Site *o = all->v[i];
-        if (o->kind == S_SUM && o != s && o->node->a == node)
-            return;
-    }
-    /* the value of each term: walk the recorded sites down the chain */
-    Ast *terms[256];
-    Val *vals[256];
-    int n = chain(node, terms, 256);
-    if (n < 2 || n >= 256)
-        return;
-    Site *cur = s;
-    for (int t = n - 1; t >= 1 && cur; t--) {
-        vals[t] = cur->b;
-        Ast *left = cur->node->a;
-        Site *next = NULL;
-        for (int i = 0; i < all->n && left->kind == AST_BIN; i++) {
-            Site *o = all->v[i];
-            if (o->kind == S_SUM && o->node == left)
-                next = o;
-        }
-        if (t == 1)
-            vals[0] = cur->a;
-        cur = next;
-        if (!cur && t > 1)
-            return;
-    }
     int ref = -1;
-    for (int t = 0; t < n; t++) {
-        Dim d = val_dim(vals[t]);
+    Dim r = {0};
+    for (int t = 0; t < s->k; t++) {
+        Dim d = val_dim(s->vals[t]);
         if (!d.known || d.any)
             continue;
         if (ref < 0) {
             ref = t;
+            r = d;
             continue;
         }
-        Dim r = val_dim(vals[ref]);
         if (!udim_eq(r.d, d.d)) {
-            report(terms[0]->loc, "dimension mismatch in a sum: '%s' is %s, '%s' is %s", ast_source_text(terms[ref]->loc),
-                   dstr(r.d), ast_source_text(terms[t]->loc), dstr(d.d));
+            report(s->terms[0]->loc, "dimension mismatch in a sum: '%s' is %s, '%s' is %s",
+                   ast_source_text(s->terms[ref]->loc), dstr(r.d), ast_source_text(s->terms[t]->loc), dstr(d.d));
             return;
         }
     }
@@ -363,7 +320,7 @@ void dims_check(Eval *ev)
         Site *s = sites.v[i];
         switch (s->kind) {
         case S_SUM:
-            check_sum(s, &sites);
+            check_sum(s);
             break;
         case S_DEF: {
             Ent *e = s->e;

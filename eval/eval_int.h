@@ -142,7 +142,7 @@ int ev_implicit_system(Eval *ev, Stmt *ode, Sym ***x, Ex ***A, Ex ***b);
 
 /* dimensions (dims.c) */
 void dims_reset(UnitsMode m);
-void dims_sum(Ast *node, Val *l, Val *r);
+void dims_sum(Ast *node, int n, Ast **terms, Val **vals);   /* a chain of + and -, all its terms */
 void dims_def(Loc loc, Ent *e, int k, Val *v);
 void dims_eq(Loc loc, Val *l, Val *r);
 void dims_kind(Loc loc, Val *v, UDim want, const char *what);

@@ -541,8 +541,77 @@ static Val *matrix_literal(Eval *ev, Ast *a, LowerCtx *lc)
 
 static Val *value_node(Eval *ev, Ast *a, LowerCtx *lc);
 
-/* language.md 0.12: an expression nested more than 10000 levels deep (a long
- * left-associative sum is nested too) is too large; one report per expression */
+static int same_level(int op, int top)
+{
+    return (top == '+' || top == '-') ? (op == '+' || op == '-') : (op == '*' || op == '/');
+}
+
+/* A chain of operators of one precedence level, `a - b + c` or `a/b*c`: the parser's
+ * left-nested binary tree of it is one level of nesting (language.md 0.12), so its operands
+ * are evaluated in a loop, left to right, at the depth of the chain. A sum or product of
+ * scalars is built at once (ex_addv, ex_mulv): a sum of 20,000 terms built term by term
+ * would make 20,000 sums of growing length. Every operand is evaluated, so that each
+ * unknown name is reported, before the chain fails. */
+static Val *chain_value(Eval *ev, Ast *a, LowerCtx *lc)
+{
+    PtrVec spine = {0};         /* BIN nodes, outermost first */
+    Ast *x = a;
+    while (x->kind == AST_BIN && same_level(x->op, a->op)) {
+        vec_push(&spine, x);
+        x = x->a;
+    }
+    int n = spine.n + 1;
+    Ast **terms = arena_alloc((size_t)n * sizeof *terms);
+    Ast **ops = arena_alloc((size_t)n * sizeof *ops);      /* ops[i]: the node of operand i, i >= 1 */
+    Val **vals = arena_alloc((size_t)n * sizeof *vals);
+    terms[0] = x;
+    ops[0] = NULL;
+    for (int i = 1; i < n; i++) {
+        ops[i] = spine.v[n - 1 - i];
+        terms[i] = ops[i]->b;
+    }
+    int ok = 1, scalars = 1;
+    for (int i = 0; i < n; i++) {
+        vals[i] = ev_value(ev, terms[i], lc);
+        if (!vals[i])
+            ok = 0;
+        else if (vals[i]->kind != V_SCALAR)
+            scalars = 0;
+    }
+    if (!ok)
+        return NULL;
+    int sum = a->op == '+' || a->op == '-';
+    if (sum)
+        dims_sum(a, n, terms, vals);
+    if (scalars && n > 2) {
+        Ex **t = arena_alloc((size_t)n * sizeof *t);
+        t[0] = vals[0]->s;
+        for (int i = 1; i < n; i++) {
+            Ex *y = vals[i]->s;
+            if (ops[i]->op == '/' && ex_is_zero(y)) {
+                diag_error(terms[i]->loc, "division by zero in a constant expression");
+                lc->failed = 1;
+                return NULL;
+            }
+            t[i] = ops[i]->op == '-' ? ex_neg(y) : ops[i]->op == '/' ? ex_powi(y, -1) : y;
+        }
+        Ex *r = sum ? ex_addv(n, t) : ex_mulv(n, t);
+        if (ex_overflowed()) {
+            ex_clear_overflow();
+            diag_error(a->loc, "number too large for exact arithmetic");
+            lc->failed = 1;
+            return NULL;
+        }
+        return val_scalar(r);
+    }
+    Val *acc = vals[0];
+    for (int i = 1; i < n && acc; i++)
+        acc = binary(ev, ops[i], acc, vals[i], lc);
+    return acc;
+}
+
+/* language.md 0.12: an expression nested more than 10000 levels deep is too large (a chain
+ * of one precedence level is one level, chain_value); one report per expression */
 enum { MAX_DEPTH = 10000 };
 static int depth;
 
@@ -628,12 +697,12 @@ static Val *value_node(Eval *ev, Ast *a, LowerCtx *lc)
     case AST_POS:
         return ev_value(ev, a->a, lc);
     case AST_BIN: {
+        if (a->op != '^')
+            return chain_value(ev, a, lc);
         Val *x = ev_value(ev, a->a, lc);
         Val *y = ev_value(ev, a->b, lc);
         if (!x || !y)
             return NULL;
-        if (a->op == '+' || a->op == '-')
-            dims_sum(a, x, y);
         return binary(ev, a, x, y, lc);
     }
     case AST_CALL: {
