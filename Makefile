@@ -136,6 +136,14 @@ $(FUZZ_B)/fuzz_mgc: $(FUZZ_OBJ)
 -include $(wildcard $(B)/tests/fuzz/*.d)
 .PHONY: fuzz
 
+#   make mutants N=20000   the mutation test of make test (tests/e2e/mutants.sh) with N mutants
+#                   of the fuzz corpus instead of 2 per seed; failing ones kept in build/mutants-failed
+N ?= 20000
+mutants: all
+	@mkdir -p $(B)/mutants && cd $(B)/mutants && MGC_TOP=$(CURDIR) MGC=$(CURDIR)/mgc MUTANTS=$(N) \
+	    MUTANTS_KEEP=$(CURDIR)/$(B)/mutants-failed sh $(CURDIR)/tests/e2e/mutants.sh
+.PHONY: mutants
+
 # ---- the symbolic core (issue 3) ----------------------------------------------------------
 #   make bench-sym   builds and runs bench/sym_bench.c: nodes created, peak memory and time
 #                    for differentiating generated expressions of 1e4 and 1e5 nodes

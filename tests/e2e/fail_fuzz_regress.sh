@@ -1,8 +1,9 @@
 #!/bin/sh
 # tests/e2e/fail_fuzz_regress.sh - every input that once crashed or hung mgc (tests/fuzz/regress/
 # and tests/fuzz/slow/, found by `make fuzz` or by hand) now gets diagnostics or compiles: mgc exits
-# 0 or 1 within 30 s (150 s under the sanitizers of `make asan`, which run mgc 3 to 5 times
-# slower), with no sanitizer report or internal error, and leaves no C file after errors.
+# 0 or 1 within 30 s of CPU time (150 s under the sanitizers of `make asan`, which run mgc 3 to 5
+# times slower; the wall-clock limit is 10 times that, so that a loaded machine does not make it
+# fail), with no sanitizer report or internal error, and leaves no C file after errors.
 set -u
 top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
 mgc=${MGC:-$top/mgc}
@@ -16,7 +17,7 @@ for f in "$top"/tests/fuzz/regress/* "$top"/tests/fuzz/slow/*; do
     n=$((n+1))
     b=$(basename "$f")
     rm -rf work && mkdir work && cp "$f" work/input.mg
-    (cd work && exec timeout $limit "$mgc" --no-build input.mg) >out.txt 2>err.txt
+    (cd work && ulimit -t $limit && exec timeout $((10 * limit)) "$mgc" --no-build input.mg) >out.txt 2>err.txt
     rc=$?
     why=""
     if [ $rc -ne 0 ] && [ $rc -ne 1 ]; then why="exit status $rc"

@@ -5,9 +5,10 @@
 # status 143 in the shell).  Every row in orbit.1 and orbit.2 is whole.  Then the same run
 # killed by SIGKILL, which nothing can catch: the files still end on a whole row (the
 # runtime flushes before stdio's buffer could cut one), and with --flush as well.
+# (24 million rows: more than the default --max-rows, which it raises.)
 set -u
 "$MGC" "$MGC_TOP/inputs/orbit.mg" || { echo "FAIL: mgc"; exit 1; }
-./orbit -q --no-plot --set tFinal=4800000 hours 2> err.txt &
+./orbit -q --no-plot --max-rows 30000000 --set tFinal=4800000 hours 2> err.txt &
 pid=$!
 sleep 1
 kill -TERM $pid
@@ -26,7 +27,7 @@ for k in 1 2; do
 done
 for opt in "" --flush; do
     rm -f orbit.1 orbit.2
-    ./orbit -q --no-plot $opt --set tFinal=4800000 hours 2> /dev/null &
+    ./orbit -q --no-plot $opt --max-rows 30000000 --set tFinal=4800000 hours 2> /dev/null &
     pid=$!
     sleep 1
     kill -KILL $pid

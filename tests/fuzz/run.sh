@@ -1,7 +1,8 @@
 #!/bin/sh
 # tests/fuzz/run.sh B SECONDS - runs B/fuzz_mgc (make fuzz) for SECONDS seconds.
-# Seeds: inputs/*.mg, tests/errors/*.mg, tests/fuzz/seeds and tests/fuzz/regress (every
-# crash found so far); new corpus entries go to B/corpus, which persists between runs.
+# Seeds: the corpus of tests/fuzz/corpus.sh (inputs/, tests/errors/, tests/fuzz/seeds and regress,
+# every script of tests/ and of the shell tests, every code example of language.md), written to
+# B/seeds; new corpus entries go to B/corpus, which persists between runs.
 # A crash, a hang (-timeout, seconds per input) or a leak stops the run, leaves the input in
 # B/artifacts/ and fails. Ends with `fuzz: N executions in S s, no crash or hang`.
 set -u
@@ -10,10 +11,8 @@ top=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$top/$b" || exit 2
 mkdir -p corpus artifacts work
 rm -f work/* 2>/dev/null
-seeds=""
-for d in "$top/inputs" "$top/tests/errors" "$top/tests/fuzz/seeds" "$top/tests/fuzz/regress"; do
-    [ -d "$d" ] && seeds="$seeds $d"
-done
+sh "$top/tests/fuzz/corpus.sh" "$top/$b/seeds" | tail -1 || exit 2
+seeds="$top/$b/seeds"
 log="$top/$b/fuzz.log"
 start=$(date +%s)
 # work/ is the current directory, because `Save NAME.all` writes files

@@ -1,0 +1,44 @@
+#!/bin/sh
+# tests/e2e/fuzz_corpus.sh - the fuzz seed corpus covers the whole language (issue 16):
+# tests/fuzz/corpus.sh collects seeds from every source it names, every statement, command
+# and function of language.md's tables should be in tests/fuzz/mgc.dict and every CORE one used
+# by some seed (tests/fuzz/spec_words.py prints the coverage): a gap there is a note, not a
+# failure, so that a new section of language.md does not stop everyone's make test; add the
+# words (spec_words.py SPEC dict mgc.dict) and a seed to tests/fuzz/seeds/. The spec's part is
+# skipped without language.md (a clean clone without ../shared) or /usr/bin/python3.
+set -u
+top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
+fail=0
+check() {  # check DESCRIPTION COMMAND...
+    d=$1; shift
+    if "$@"; then echo "ok   $d"; else echo "FAIL $d"; fail=1; fi
+}
+sh "$top/tests/fuzz/corpus.sh" corpus >corpus.log 2>&1
+check "corpus.sh: exit 0" test $? -eq 0
+cat corpus.log
+for p in inputs errors seeds regress tests e2e; do
+    check "corpus: seeds from $p" sh -c "ls corpus | grep -q '^${p}__'"
+done
+check "corpus: a here-document of the shell tests (run_limits.sh's pend.mg) is a seed" \
+    test -f corpus/e2e__run_limits__1_pend.mg
+check "corpus: an e2e seed is the here-document, without its delimiter" \
+    sh -c '! grep -q "^EOF2\$" corpus/e2e__run_limits__1_pend.mg && grep -q "^ODE() pend\$" corpus/e2e__run_limits__1_pend.mg'
+spec=""
+for s in "$top/../shared/docs/language.md" /work/shared/docs/language.md; do
+    [ -f "$s" ] && { spec=$s; break; }
+done
+if [ -z "$spec" ] || [ ! -x /usr/bin/python3 ]; then
+    echo "no language.md or /usr/bin/python3: the spec's part is skipped"
+    exit $fail
+fi
+check "corpus: code examples of language.md" sh -c "ls corpus | grep -q '^spec__'"
+check "corpus: language.md's command lines and output files are left out" \
+    sh -c '! grep -l "^mgc \|^% FILE:" corpus/spec__* >/dev/null 2>&1'
+/usr/bin/python3 "$top/tests/fuzz/spec_words.py" "$spec" dict "$top/tests/fuzz/mgc.dict" >missing.txt
+[ -s missing.txt ] && echo "note: mgc.dict lacks $(tr '\n' ' ' <missing.txt)"
+/usr/bin/python3 "$top/tests/fuzz/spec_words.py" "$spec" coverage corpus >coverage.txt
+check "spec_words.py coverage: exit 0" test $? -eq 0
+tail -2 coverage.txt
+grep "^coverage:" coverage.txt | awk '{ exit !($2 == $4) }' ||
+    echo "note: some CORE words of language.md's tables are in no seed (above)"
+exit $fail

@@ -1,0 +1,77 @@
+#!/bin/sh
+# tests/e2e/mutants.sh - the deterministic mutation test (issue 16): a fixed, seeded set of
+# mutants of every seed script of the fuzz corpus (tests/fuzz/corpus.sh: inputs/, tests/errors/,
+# the fuzz seeds and regressions, the scripts of tests/, the here-documents of tests/e2e/ and the
+# code examples of language.md), made by tests/fuzz/mutate.awk (characters deleted and inserted,
+# tokens of the language inserted and dropped, lines duplicated, deleted, moved, swapped, names
+# replaced, the file truncated), each run through `mgc --no-build` under a time limit.
+# It fails on any signal (a crash), a hang (over LIMIT s), an exit status other than 0, 1 or 2,
+# an exit 1 without a `FILE:LINE:COL: error:` diagnostic, or an exit 2 without an error line.
+#   MUTANTS=N   mutants in all, spread evenly over the seeds (default 2 per seed, about 400,
+#               45 s on 2 busy cores; make mutants N=... for a longer run)
+#   MUTANT_SEED=S  another fixed set (default 16)
+#   MUTANTS_KEEP=DIR  where failing mutants are copied (default ./mutants-failed)
+# Ends with `mutants: N mutants of S seeds: A compiled, B rejected with diagnostics, 0 failed`.
+set -u
+top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
+mgc=${MGC:-$top/mgc}
+[ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
+limit=${MUTANT_LIMIT:-10}
+[ -n "${ASAN_OPTIONS:-}" ] && limit=60
+
+if [ "${1:-}" = "--batch" ]; then
+    # --batch RESULTS FILE...: run each mutant in a work directory of its own, one line per mutant
+    # to RESULTS: `ok0 FILE`, `ok1 FILE`, `ok2 FILE` or `FAIL FILE reason`
+    shift; res=$1; shift
+    work=$(mktemp -d "${TMPDIR:-/tmp}/mgc-mutant.XXXXXX")
+    for f in "$@"; do
+        rm -rf "$work"/* 2>/dev/null
+        (cd "$work" && exec timeout -s KILL "$limit" "$mgc" --no-build "$f") >"$work.out" 2>"$work.err"
+        rc=$?
+        b=$(basename "$f")
+        case $rc in
+        0) echo "ok0 $f" ;;
+        1) if grep -Eq "^[^:]*$b:[0-9]+:[0-9]+: error: " "$work.err"; then echo "ok1 $f"
+           else echo "FAIL $f exit 1 without a FILE:LINE:COL diagnostic: $(head -1 "$work.err")"; fi ;;
+        2) if grep -q "error: " "$work.err"; then echo "ok2 $f"; else echo "FAIL $f exit 2 without an error line"; fi ;;
+        137) echo "FAIL $f hang: killed after $limit s" ;;
+        *) if [ $rc -gt 128 ]; then echo "FAIL $f signal $((rc - 128)) (exit $rc)"
+           else echo "FAIL $f exit status $rc: $(head -1 "$work.err")"; fi ;;
+        esac
+    done >>"$res"
+    rm -rf "$work" "$work.out" "$work.err"
+    exit 0
+fi
+
+seed=${MUTANT_SEED:-16}
+keep=${MUTANTS_KEEP:-$(pwd)/mutants-failed}
+dir=$(pwd)/mutants.d
+rm -rf "$dir" && mkdir -p "$dir/corpus" "$dir/m" || exit 1
+sh "$top/tests/fuzz/corpus.sh" "$dir/corpus" >"$dir/corpus.log" || { cat "$dir/corpus.log"; exit 1; }
+nseeds=$(ls "$dir/corpus" | wc -l)
+[ "$nseeds" -gt 0 ] || { echo "no seeds"; exit 1; }
+total=${MUTANTS:-$((2 * nseeds))}
+per=$(( (total + nseeds - 1) / nseeds ))
+j=0
+for s in "$dir"/corpus/*.mg; do
+    j=$((j + 1))
+    awk -v seed=$((seed * 7919 + j)) -v n=$per -v out="$dir/m/$(basename "$s" .mg)" -f "$top/tests/fuzz/mutate.awk" "$s"
+done
+nm=$(ls "$dir/m" | wc -l)
+start=$(date +%s)
+: >"$dir/results"
+# two at a time; batches of 25 mutants
+ls "$dir/m" | sed "s|^|$dir/m/|" | xargs -P 2 -n 25 sh "$0" --batch "$dir/results"
+took=$(( $(date +%s) - start ))
+c0=$(grep -c '^ok0' "$dir/results"); c1=$(grep -c '^ok1' "$dir/results"); c2=$(grep -c '^ok2' "$dir/results")
+nf=$(grep -c '^FAIL' "$dir/results")
+done_n=$(wc -l <"$dir/results")
+if [ "$nf" -gt 0 ] || [ "$done_n" -ne "$nm" ]; then
+    mkdir -p "$keep"
+    grep '^FAIL' "$dir/results" | head -20
+    grep '^FAIL' "$dir/results" | while read -r _ f _; do cp "$f" "$keep/"; done
+    echo "mutants: $nm mutants of $nseeds seeds: $nf FAILED ($done_n results) in $took s; failing mutants in $keep"
+    exit 1
+fi
+rm -rf "$dir"
+echo "mutants: $nm mutants of $nseeds seeds (seed $seed): $c0 compiled, $c1 rejected with diagnostics, $c2 exit 2, 0 failed, in $took s"

@@ -1,0 +1,56 @@
+% seed (issue 16): translational kinematics and getters of language.md 4.1, 5.1, 7.6, 7.8
+NewtonianFrame N
+RigidBody B
+RigidFrame A
+Particle P, Q
+Point O(B)
+Variable x'', y'', th''
+Constant k = 10 N/m, bd = 0.5 N*s/m, c = 0.1, g = 9.81 m/s^2, L = 0.5 m
+B.SetMassInertia(mB = 2 kg, 0.1, 0.2, 0.3)
+P.SetMass(mP = 1 kg)
+Q.SetMass(mQ = 0.5 kg)
+A.RotateZ(N, th)
+B.RotateZ(A, 0)
+Bo.SetPosition(No, x*Nx> + y*Ny>)
+Bo.SetVelocity(N, x'*Nx> + y'*Ny>)
+Bo.SetAcceleration(N, x''*Nx> + y''*Ny>)
+Bcm.Translate(Bo, 0>)
+O.SetPositionVelocity(Bo, L*Bx>)
+O.SetVelocityAcceleration(N, Bo)
+P.SetVelocityAcceleration(N, x'*Nx>)
+P.SetPosition(No, x*Nx>)
+Q.Translate(O, L*By>)
+vQ> = Q.GetVelocity(N)
+aQ> = Q.GetAcceleration(N)
+pQ> = Q.GetPosition(No)
+dQ = Q.GetDistance(No)
+d2 = Q.GetDistanceSquared(No)
+sQ = Q.GetSpeed(N)
+vp> = Q.GetPartialVelocity(N, x')
+wp> = B.GetPartialAngularVelocity(N, th')
+Q.AddForceSpring(P, k, L)
+Q.AddForceDamper(P, bd)
+B.AddTorque(A, -c*th'*Bz>)
+P.AddForce(-bd*x'*Nx>)
+System.AddForceGravity(-g*Ny>)
+F> = System.GetResultantForce()
+M> = B.GetResultantMoment(Bcm)
+pcm> = System.GetCmPosition(No)
+Pw = System.GetPower()
+u> = Cross(Nx>, vQ>)
+e> = Express(vQ>, B)
+m1 = GetMagnitude(vQ>)
+m2 = GetMagnitudeSquared(vQ>)
+n> = GetUnitVector(pQ>)
+an = GetAngleBetweenVectors(pQ>, Nx> + Ny>)
+au = GetAngleBetweenUnitVectors(Nx>, Bx>)
+KE = System.GetKineticEnergy()
+H> = System.GetAngularMomentum(No)
+Lm> = System.GetLinearMomentum()
+PE = System.GetForceGravityPotentialEnergy(-g*Ny>, No)
+SetGeneralizedSpeed(x', y', th')
+Zero = System.GetDynamicsKane()
+Solve(Zero, x'', y'', th'')
+Input x = 0.1 m, y = 0, th = 0.2 rad, x' = 0, y' = 0, th' = 0, tFinal = 1 s
+Output t s, x m, KE J, Pw W
+ODE() kinematics
