@@ -43,7 +43,7 @@ static Ex *mass_arg(Eval *ev, Ast *a, LowerCtx *lc)
             }
             f = u.factor;
         }
-        Ent *e = ev_lookup(ev, n->text);
+        Ent *e = ev_lookup_in(ev, n->text, 0);
         if (e && e->kind != E_CONST) {
             diag_error(n->loc, "'%s' is already declared (as '%s' at line %d)", n->text, e->name, e->loc.line);
             lc->failed = 1;
@@ -65,7 +65,7 @@ static Ex *mass_arg(Eval *ev, Ast *a, LowerCtx *lc)
         }
         return ex_sym(e->d[0]);
     }
-    if (a->kind == AST_NAME && !a->suffix && !ev_lookup(ev, a->text) && !name_eq(a->text, "pi") && !name_eq(a->text, "t")) {
+    if (a->kind == AST_NAME && !a->suffix && !ev_lookup_in(ev, a->text, 0) && !name_eq(a->text, "pi") && !name_eq(a->text, "t")) {
         Ent *e = ev_declare(ev, a->text, a->loc, E_CONST);
         if (!e) {
             lc->failed = 1;
@@ -89,6 +89,10 @@ static int set_mass_cmd(Eval *ev, Val *r, Ast *call, LowerCtx *lc)
         return 0;
     }
     Ex *m = mass_arg(ev, call->args[0], lc);
+    if (r->kind == V_POINT)             /* a failed SetMass: Bob's mass is failed, not Bob (Diagnostics) */
+        r->p->mass_failed = !m;
+    else
+        r->f->mass_failed = !m;
     if (!m)
         return 0;
     if (m->kind == EX_NUM && num_sign(m->u.num) < 0)
@@ -140,6 +144,7 @@ static int set_inertia_cmd(Eval *ev, Val *r, Ast *call, int with_mass, LowerCtx 
             return 0;
         }
         Ex *m = mass_arg(ev, call->args[k++], lc);
+        b->mass_failed = !m;
         if (!m)
             return 0;
         b->mass = m;
@@ -148,14 +153,14 @@ static int set_inertia_cmd(Eval *ev, Val *r, Ast *call, int with_mass, LowerCtx 
     Point *about = b->cm;
     Frame *in = b;
     if (k < call->nargs && call->args[k]->kind == AST_NAME && !call->args[k]->suffix) {
-        Ent *e = ev_lookup(ev, call->args[k]->text);
+        Ent *e = ev_lookup_in(ev, call->args[k]->text, 1);
         if (e && e->kind == E_POINT) {
             about = e->point;
             k++;
         }
     }
     if (k < call->nargs && call->args[k]->kind == AST_NAME && !call->args[k]->suffix) {
-        Ent *e = ev_lookup(ev, call->args[k]->text);
+        Ent *e = ev_lookup_in(ev, call->args[k]->text, 1);
         if (e && e->kind == E_FRAME) {
             in = e->frame;
             k++;
@@ -175,9 +180,14 @@ static int set_inertia_cmd(Eval *ev, Val *r, Ast *call, int with_mass, LowerCtx 
         I = v->d;
     } else if (n == 3 || n == 6) {
         Ex *m[6];
-        for (int i = 0; i < n; i++)
-            if (!(m[i] = mass_arg(ev, call->args[k + i], lc)))
+        for (int i = 0; i < n; i++) {
+            Ast *mi = call->args[k + i];     /* a moment written with its unit: 1 kg*m^2 */
+            m[i] = mi->kind == AST_UNIT ? cmd_unit_arg(ev, mi, dims_of(1, 2, 0), with_mass ? "SetMassInertia" : "SetInertia",
+                                                       "a moment of inertia", lc)
+                                        : mass_arg(ev, mi, lc);
+            if (!m[i])
                 return 0;
+        }
         I = inertia_dyad(in, m, n);
     } else {
         diag_error(call->name_loc, "SetInertia expects 3 or 6 moments, or one dyadic");
@@ -194,7 +204,8 @@ static int set_inertia_cmd(Eval *ev, Val *r, Ast *call, int with_mass, LowerCtx 
         Vec *rr;
         Ex *rdot;
         if (!b->mass) {
-            diag_error(call->name_loc, "'%s' has no mass; use %s.SetMass(...) first", b->name, b->name);
+            if (!b->mass_failed)
+                diag_error(call->name_loc, "'%s' has no mass; use %s.SetMass(...) first", b->name, b->name);
             lc->failed = 1;
             return 0;
         }

@@ -10,14 +10,34 @@
 
 /* ---- symbol table ---- */
 
-Ent *ev_lookup(Eval *ev, const char *name)
+/* the two namespaces of language.md 0.2: objects (frames, bodies, particles, points) and
+ * quantities (everything else), each case-insensitive; a name may be declared once in each */
+int ev_is_object_kind(EntKind k) { return k == E_FRAME || k == E_POINT; }
+
+Ent *ev_lookup_in(Eval *ev, const char *name, int objects)
 {
     if (!ev->tabcap)
         return NULL;
     for (size_t j = hash_name(name) & (ev->tabcap - 1); ev->tab[j]; j = (j + 1) & (ev->tabcap - 1))
-        if (name_eq(ev->tab[j]->name, name))
+        if (name_eq(ev->tab[j]->name, name) && ev_is_object_kind(ev->tab[j]->kind) == objects)
             return ev->tab[j];
     return NULL;
+}
+
+/* a name where a quantity is meant; an object of that name when there is no quantity (the
+ * caller then says "'G' is a point; a scalar is expected here") */
+Ent *ev_lookup(Eval *ev, const char *name)
+{
+    Ent *e = ev_lookup_in(ev, name, 0);
+    return e ? e : ev_lookup_in(ev, name, 1);
+}
+
+/* a name where an object is meant: before '.', an object argument, the object part of Bx>
+ * and w_B_N>; a quantity of that name when there is no object */
+Ent *ev_lookup_obj(Eval *ev, const char *name)
+{
+    Ent *e = ev_lookup_in(ev, name, 1);
+    return e ? e : ev_lookup_in(ev, name, 0);
 }
 
 static void tab_insert(Eval *ev, Ent *e)
@@ -42,13 +62,15 @@ static void tab_insert(Eval *ev, Ent *e)
     ev->tabn++;
 }
 
-static const char *const reserved[] = {"t", "pi", "System", "Newtonian", NULL};
+/* reserved in both namespaces, then among quantities only (0.3: RigidFrame T is valid) */
+static const char *const reserved[] = {"System", "Newtonian", "t", "pi", NULL};
+enum { RESERVED_BOTH = 2 };
 
-int ev_reserved(Eval *ev, const char *name, Loc loc)
+int ev_reserved_in(Eval *ev, const char *name, Loc loc, int objects)
 {
     (void)ev;
     int bad = kw_lookup(name) != KW_NONE;
-    for (int i = 0; reserved[i] && !bad; i++)
+    for (int i = 0; reserved[i] && !bad && (!objects || i < RESERVED_BOTH); i++)
         bad = name_eq(name, reserved[i]);
     if (bad) {
         const char *spelt = name;
@@ -63,12 +85,15 @@ int ev_reserved(Eval *ev, const char *name, Loc loc)
     return 0;
 }
 
+int ev_reserved(Eval *ev, const char *name, Loc loc) { return ev_reserved_in(ev, name, loc, 0); }
+
 /* A new entity; reports a clash with an existing one (and returns NULL). */
 Ent *ev_declare(Eval *ev, const char *name, Loc loc, EntKind kind)
 {
-    if (ev_reserved(ev, name, loc))
+    int objects = ev_is_object_kind(kind);
+    if (ev_reserved_in(ev, name, loc, objects))
         return NULL;
-    Ent *old = ev_lookup(ev, name);
+    Ent *old = ev_lookup_in(ev, name, objects);
     if (old) {
         if (old->kind == E_FAILED) {
             old->kind = kind;
@@ -105,7 +130,7 @@ Ent *ev_declare(Eval *ev, const char *name, Loc loc, EntKind kind)
 /* mark a name that a failed statement would have defined */
 static void mark_failed(Eval *ev, const char *name, Loc loc)
 {
-    if (!ev_lookup(ev, name)) {
+    if (!ev_lookup_in(ev, name, 0)) {
         Ent *e = ev_declare(ev, name, loc, E_FAILED);
         (void)e;
     }
@@ -248,13 +273,15 @@ static void declare_constant(Eval *ev, AstItem *it)
         return;
     }
     if (t.range) {
-        if (it->value) {
-            diag_error(it->eq_loc, "a range of constants cannot be given a value");
-            return;
-        }
         char **names;
         int n = range_names(t.range, t.name->text, &names);
+        if (it->value)          /* k1, k2 are failed names: their later uses are not reported */
+            diag_error(it->eq_loc, "a range of constants cannot be given a value");
         for (int i = 0; i < n; i++) {
+            if (it->value) {
+                mark_failed(ev, names[i], t.name->loc);
+                continue;
+            }
             Ent *e = ev_declare(ev, names[i], t.name->loc, E_CONST);
             if (e)
                 e->sign = it->sign;
@@ -381,6 +408,12 @@ static void input_list(Eval *ev, Stmt *s)
             ev->saw_tfinal = 1;
             ev->tfinal_loc = it->loc;
         }
+        /* the time parameters are times (language.md 9.6): `tFinal expects a time (s), not m` */
+        static const char *const tpar[] = {"tInitial", "tFinal", "tStep", "integStp"};
+        UnitValue u;
+        for (int k = 0; k < 4; k++)
+            if (name_eq(n->text, tpar[k]) && it->unit && unit_parse(ast_source_raw(it->unit->loc), &u, NULL, 0))
+                dims_expect(it->unit->loc, NULL, &u.dim, udim_base(UD_T), tpar[k], "a time", NULL);
         InputItem *in = arena_alloc(sizeof *in);
         in->item = it;
         in->stmt = s;
@@ -479,7 +512,7 @@ static void keyword_stmt(Eval *ev, Stmt *s)
 
 static void assign_array(Eval *ev, Stmt *s, Ast *n, Val *v)
 {
-    Ent *e = ev_lookup(ev, n->text);
+    Ent *e = ev_lookup_in(ev, n->text, 0);
     if (e && e->kind != E_ARRAY && e->kind != E_FAILED) {
         diag_error(n->loc, "'%s' is already declared (as '%s' at line %d)", n->text, e->name, e->loc.line);
         return;
@@ -502,6 +535,7 @@ static void assign_array(Eval *ev, Stmt *s, Ast *n, Val *v)
     int per_element = (r->kind == AST_METHOD || r->kind == AST_CALL) &&
                       (name_eq(r->text, "GetDynamicsKane") || name_eq(r->text, "GetKaneDynamics") ||
                        name_eq(r->text, "GetDynamicsLagrange"));
+    e->method = !per_element ? 0 : name_eq(r->text, "GetDynamicsLagrange") ? 'L' : 'K';
     if (!per_element) {
         ev_respond(ev, e->name, v);
         return;
@@ -527,7 +561,7 @@ static void assign_element(Eval *ev, Stmt *s, Ast *lhs)
         return;
     }
     Val *v = ev_value(ev, s->rhs, &lc);
-    Ent *e = ev_lookup(ev, n->text);
+    Ent *e = ev_lookup_in(ev, n->text, 0);
     if (!v) {
         if (!e)
             mark_failed(ev, n->text, n->loc);
@@ -572,7 +606,7 @@ static Stmt *compound_assign(Eval *ev, Stmt *s)
     Ast *lhs = s->lhs;
     Ast *n = lhs->kind == AST_INDEX ? lhs->a : lhs;
     Ent *e = n->kind != AST_NAME ? NULL
-             : ev_lookup(ev, n->suffix ? arena_printf("%s%s", n->text, n->suffix == 1 ? ">" : ">>") : n->text);
+             : ev_lookup_in(ev, n->suffix ? arena_printf("%s%s", n->text, n->suffix == 1 ? ">" : ">>") : n->text, 0);
     int ok = 0;
     if (e && lhs->kind == AST_INDEX && e->kind == E_ARRAY && lhs->nargs == 1) {
         LowerCtx lc = {0};
@@ -630,13 +664,19 @@ static void assign(Eval *ev, Stmt *s)
             return;
     }
     if (!marks) {
-        Ent *old = ev_lookup(ev, n->text);
+        Ent *old = ev_lookup_in(ev, n->text, 0);
         if (!old || old->kind == E_ARRAY || old->kind == E_FAILED) {
             LowerCtx lc = {0};
             Val *v = ev_value(ev, s->rhs, &lc);
             if (!v) {
                 if (!old)
                     mark_failed(ev, n->text, n->loc);
+                return;
+            }
+            /* an assigned name takes the type of its expression (language.md 0.7): an array,
+             * or a matrix (0.9), kept as an E_ARRAY whose value is the matrix */
+            if (v->kind == V_MATRIX && v->cols > 1) {
+                assign_array(ev, s, n, v);
                 return;
             }
             if (v->kind == V_ARRAY || (v->kind == V_MATRIX && v->cols == 1)) {
@@ -675,7 +715,7 @@ static void assign(Eval *ev, Stmt *s)
     }
     if (ev_reserved(ev, n->text, n->loc))
         return;
-    Ent *e = ev_lookup(ev, n->text);
+    Ent *e = ev_lookup_in(ev, n->text, 0);
     LowerCtx lc = {0};
     Ex *v = ev_lower(ev, s->rhs, &lc);
     if (!v) {
@@ -785,6 +825,17 @@ static int resolve_unknown(Eval *ev, Ast *a, Unknown *u)
     }
     if (e->kind == E_FAILED)
         return 0;
+    if (e->kind == E_VAR && marks > e->order && marks <= MAX_ORDER) {
+        /* a derivative above the declared order (language.md 1.4), reported once (Diagnostics) */
+        if (marks > e->failed_order) {
+            char q[MAX_ORDER + 1];
+            memset(q, '\'', (size_t)marks);
+            q[marks] = 0;
+            diag_error(a->loc, "'%s%s' is not declared; declare Variable %s%s", e->name, q, e->name, q);
+            e->failed_order = marks;
+        }
+        return 0;
+    }
     if ((e->kind != E_VAR && e->kind != E_SPEC) || marks > e->order || marks > MAX_ORDER) {
         diag_error(a->loc, "'%s' cannot be solved for: it is not a variable, a derivative or a specified quantity",
                    ast_source_text(a->loc));
@@ -869,9 +920,10 @@ static int linear_system(Ex **eqs, Loc *locs, int n, Unknown *u, Ex **A, Ex **b)
     Sym **xs = xmalloc((size_t)n * sizeof *xs);
     for (int k = 0; k < n; k++)
         xs[k] = u[k].sym;
+    LinSplit *ls = ex_linear_split_begin(n, xs);      /* one memo for all the rows */
     for (int i = 0; i < n; i++) {
         /* one pass finds the coefficients of a visibly linear equation */
-        if (ex_linear_split(eqs[i], n, xs, A + i * n, &b[i])) {
+        if (ex_linear_split_next(ls, eqs[i], A + i * n, &b[i])) {
             b[i] = ex_neg(b[i]);
             continue;
         }
@@ -884,6 +936,7 @@ static int linear_system(Ex **eqs, Loc *locs, int n, Unknown *u, Ex **A, Ex **b)
                 Ex *dd = ex_diff(a, u[k].sym);
                 if (!ex_is_zero(dd) && !expr_is_zero_numeric(dd, 3)) {
                     diag_error(locs[i], "equation %d is not linear in '%s'", i + 1, u[k].sym->name);
+                    ex_linear_split_end(ls);
                     free(xs);
                     return 0;
                 }
@@ -892,6 +945,7 @@ static int linear_system(Ex **eqs, Loc *locs, int n, Unknown *u, Ex **A, Ex **b)
         }
         b[i] = ex_neg(ex_subst(eqs[i], zero_unknowns, &z));
     }
+    ex_linear_split_end(ls);
     free(xs);
     return 1;
 }
@@ -1159,10 +1213,10 @@ static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
         return;
     }
     if (ev->opt->check && !dt) {
-        Sym **qdd = arena_alloc((size_t)n * sizeof *qdd);
+        Sym **xs = arena_alloc((size_t)n * sizeof *xs);
         for (int i = 0; i < n; i++)
-            qdd[i] = u[i].sym;
-        ev_check_solve(ev, qdd, x, n, call->name_loc);
+            xs[i] = u[i].sym;
+        ev_check_solve(ev, call->args[0], xs, x, n);
     }
     for (int i = 0; i < n; i++) {
         Ent *e = u[i].e;
@@ -1176,6 +1230,7 @@ static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
         Ent *e = u[i].e;
         for (int k = u[i].k + 1; k <= e->order; k++) {
             e->def[k] = NULL;
+            ex_defs_changed();
             Ex *d = ev_apply_defs(ev, ex_dt(ev_apply_defs(ev, e->def[k - 1])));
             define_deriv(ev, e, k, d, s, ':', u[i].loc);
         }
@@ -1239,7 +1294,7 @@ static void expr_stmt(Eval *ev, Stmt *s)
                 LowerCtx lc = {0};
                 Ex *v = ev_lower(ev, a->args[i], &lc);
                 if (v)
-                    respond(ev, ast_source_text(a->args[i]->loc), v);
+                    ev_respond_expr(ev, ast_source_text(a->args[i]->loc), val_scalar(v));
             }
             return;
         }
@@ -1254,7 +1309,7 @@ static void expr_stmt(Eval *ev, Stmt *s)
     LowerCtx lc = {0};
     Val *v = a->kind == AST_METHOD ? ev_method(ev, a, &lc, 1) : ev_value(ev, a, &lc);
     if (v && !lc.failed)
-        ev_respond(ev, ast_source_text(a->loc), v);
+        ev_respond_expr(ev, ast_source_text(a->loc), v);
 }
 
 static void save_stmt(Eval *ev, Stmt *s)

@@ -84,8 +84,14 @@ int point_velocity(Point *p, Frame *f, Vec **out)
 
 int point_acceleration(Point *p, Frame *f, Vec **out)
 {
-    if (!f->newtonian)
-        return mech_fail("'acceleration in a frame other than the Newtonian one' is not supported by this version of mgc");
+    if (!f->newtonian) {
+        /* a_P_A> = Dt(v_P_A>, A) (language.md 4.2) */
+        Vec *v;
+        if (!point_velocity(p, f, &v) || !vec_dt(v, f, out))
+            return 0;
+        *out = vec_apply(*out);
+        return 1;
+    }
     if (p->a) {
         *out = vec_apply(p->a);
         return 1;
@@ -103,18 +109,69 @@ int point_acceleration(Point *p, Frame *f, Vec **out)
 
 /* ---- forces and torques ---- */
 
+/* Forces and torques are records per (on, from), found through a hash of the two ids
+ * (slots hold index + 1 in mech->forces / mech->torques; arena tables grown at load 1/2),
+ * so a model with thousands of bodies does not scan the list per AddForce. */
+static size_t pair_hash(int a, int b)
+{
+    uint64_t h = (uint64_t)(unsigned)a * 0x9e3779b97f4a7c15u ^ (uint64_t)(unsigned)b * 0xc2b2ae3d27d4eb4fu;
+    return (size_t)(h ^ (h >> 31));
+}
+
+static int force_key(int i, int *a, int *b)
+{
+    Force *f = mech->forces.v[i];
+    *a = f->on->id;
+    *b = f->from ? f->from->id : 0;
+    return i;
+}
+
+static int torque_key(int i, int *a, int *b)
+{
+    Torque *t = mech->torques.v[i];
+    *a = t->on->id;
+    *b = t->from ? t->from->id : 0;
+    return i;
+}
+
+/* the slot of (a, b): holds index + 1 of its record, or 0 where a new one goes */
+static int *rec_slot(int **slot, size_t *cap, int n, int (*key)(int, int *, int *), int a, int b)
+{
+    if (2 * ((size_t)n + 1) > *cap) {
+        size_t nc = *cap ? 2 * *cap : 64;
+        int *ns = arena_alloc(nc * sizeof *ns);
+        for (int i = 0; i < n; i++) {
+            int ka, kb;
+            key(i, &ka, &kb);
+            size_t j = pair_hash(ka, kb) & (nc - 1);
+            while (ns[j])
+                j = (j + 1) & (nc - 1);
+            ns[j] = i + 1;
+        }
+        *slot = ns;
+        *cap = nc;
+    }
+    size_t j = pair_hash(a, b) & (*cap - 1);
+    for (; (*slot)[j]; j = (j + 1) & (*cap - 1)) {
+        int ka, kb;
+        key((*slot)[j] - 1, &ka, &kb);
+        if (ka == a && kb == b)
+            break;
+    }
+    return &(*slot)[j];
+}
+
 static Force *force_rec(Point *on, Point *from)
 {
-    for (int i = 0; i < mech->forces.n; i++) {
-        Force *f = mech->forces.v[i];
-        if (f->on == on && f->from == from)
-            return f;
-    }
+    int *sl = rec_slot(&mech->fslot, &mech->fcap, mech->forces.n, force_key, on->id, from ? from->id : 0);
+    if (*sl)
+        return mech->forces.v[*sl - 1];
     Force *f = arena_alloc(sizeof *f);
     f->on = on;
     f->from = from;
     f->F = vec_zero();
     vec_push(&mech->forces, f);
+    *sl = mech->forces.n;
     return f;
 }
 
@@ -131,16 +188,15 @@ Vec *point_force(Point *p, Point *from)
 
 static Torque *torque_rec(Frame *on, Frame *from)
 {
-    for (int i = 0; i < mech->torques.n; i++) {
-        Torque *t = mech->torques.v[i];
-        if (t->on == on && t->from == from)
-            return t;
-    }
+    int *sl = rec_slot(&mech->tslot, &mech->tcap, mech->torques.n, torque_key, on->id, from ? from->id : 0);
+    if (*sl)
+        return mech->torques.v[*sl - 1];
     Torque *t = arena_alloc(sizeof *t);
     t->on = on;
     t->from = from;
     t->T = vec_zero();
     vec_push(&mech->torques, t);
+    *sl = mech->torques.n;
     return t;
 }
 
@@ -177,8 +233,11 @@ static const char *obj_name(MObj *o) { return o->p ? o->p->name : o->b->name; }
 static int obj_mass(MObj *o, Ex **m)
 {
     Ex *x = o->p ? o->p->mass : o->b->mass;
-    if (!x)
-        return mech_fail("'%s' has no mass; use %s.SetMass(...) first", obj_name(o), obj_name(o));
+    if (!x) {
+        mech_fail("'%s' has no mass; use %s.SetMass(...) first", obj_name(o), obj_name(o));
+        mech->err_silent = o->p ? o->p->mass_failed : o->b->mass_failed;
+        return 0;
+    }
     *m = apply(x);
     return 1;
 }
@@ -436,8 +495,10 @@ static int power_torque(Frame *on, Vec *T, void *ctx)
 
 int set_power(ObjSet *s, Ex **out)
 {
+    /* an action-reaction pair inside the set does work: Dot(F>, v_P_N> - v_O_N>) (language.md 7.8),
+     * so pairs are not cancelled as they are for the resultant */
     Acc a = {NULL, ex_zero, NULL, NULL};
-    if (!each_force(s, 1, power_force, power_torque, &a))
+    if (!each_force(s, 0, power_force, power_torque, &a))
         return 0;
     *out = a.s;
     return 1;
@@ -753,6 +814,89 @@ int kane_dynamics(int nu, Sym **u, Ex ***out)
 done:
     ktab_free(&kt);
     return ok;
+}
+
+/* Gibbs-Appell's equations, for mgc --check: the partial derivatives of the Gibbs
+ * function S = sum m*a.a/2 (+ alf.I.alf/2 + alf.(w x I.w) per body) with respect to the
+ * accelerations ud[r] = u_r', minus the generalized forces formed with the partial
+ * accelerations da/du_r' and dalf/du_r' (not with partial velocities, as Kane's are). */
+int appell_dynamics(int nu, Sym **ud, Ex ***out)
+{
+    ObjSet *s = system_all();
+    PtrVec *Kt = arena_alloc((size_t)nu * sizeof *Kt);
+    for (int i = 0; i < s->n; i++) {
+        MObj *o = &s->v[i];
+        Ex *m;
+        Vec *acc;
+        if (!obj_mass(o, &m) || !point_acceleration(obj_point(o), mech->N, &acc))
+            return 0;
+        Vec *ma = vec_scale(acc, m);
+        Vec *alf = NULL, *e = NULL;
+        if (o->b && (!frame_alf(o->b, mech->N, &alf) || !euler_terms(o->b, &e)))
+            return 0;
+        for (int r = 0; r < nu; r++) {
+            Ex *d;
+            Vec *pa = vec_diff(acc, ud[r]);
+            if (!vec_is_zero(pa)) {
+                if (!vec_dot(ma, pa, &d))
+                    return 0;
+                vec_push(&Kt[r], d);
+            }
+            if (alf) {
+                Vec *pw = vec_diff(alf, ud[r]);
+                if (!vec_is_zero(pw)) {
+                    if (!vec_dot(e, pw, &d))
+                        return 0;
+                    vec_push(&Kt[r], d);
+                }
+            }
+        }
+    }
+    for (int i = 0; i < mech->forces.n; i++) {
+        Force *f = mech->forces.v[i];
+        if (vec_is_zero(f->F))
+            continue;
+        Vec *FF = vec_apply(f->F);
+        for (int side = 0; side < 2; side++) {
+            Point *at = side ? f->from : f->on;
+            Vec *a;
+            if (!at)
+                continue;
+            if (!point_acceleration(at, mech->N, &a))
+                return 0;
+            for (int r = 0; r < nu; r++) {
+                Ex *d;
+                if (!vec_dot(FF, vec_diff(a, ud[r]), &d))
+                    return 0;
+                vec_push(&Kt[r], side ? d : ex_neg(d));
+            }
+        }
+    }
+    for (int i = 0; i < mech->torques.n; i++) {
+        Torque *t = mech->torques.v[i];
+        if (vec_is_zero(t->T))
+            continue;
+        Vec *T = vec_apply(t->T);
+        for (int side = 0; side < 2; side++) {
+            Frame *on = side ? t->from : t->on;
+            Vec *alf;
+            if (!on)
+                continue;
+            if (!frame_alf(on, mech->N, &alf))
+                return 0;
+            for (int r = 0; r < nu; r++) {
+                Ex *d;
+                if (!vec_dot(T, vec_diff(alf, ud[r]), &d))
+                    return 0;
+                vec_push(&Kt[r], side ? d : ex_neg(d));
+            }
+        }
+    }
+    Ex **res = arena_alloc((size_t)nu * sizeof *res);
+    for (int r = 0; r < nu; r++)
+        res[r] = apply(ex_addv(Kt[r].n, (Ex **)Kt[r].v));
+    *out = res;
+    return 1;
 }
 
 /* ---- Lagrange's method ---- */
