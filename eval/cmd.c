@@ -35,8 +35,10 @@ int cmd_ensure_mech(Eval *ev)
 
 Val *cmd_fail(Loc loc, LowerCtx *lc)
 {
-    if (!mech->err_silent)
+    if (!mech->err_silent) {
         diag_error(loc, "%s", mech->err);
+        mech_err_reported();
+    }
     lc->failed = 1;
     return NULL;
 }

@@ -210,6 +210,11 @@ int ev_assign_mech(Eval *ev, Stmt *s, Ast *lhs, int *handled)
             if (name_eq(prefix, "p") && x->kind == E_POINT && y->kind == E_POINT) {
                 if (y->point->pos && y->point->from == x->point && redef)
                     diag_warning(lhs->loc, "'%s' is redefined; use ':=' to redefine on purpose", full);
+                for (Point *z = x->point; z; z = z->from)
+                    if (z == y->point) {    /* from-links are a tree (cmd_kin.c translate_cmd) */
+                        diag_error(lhs->loc, "positioning '%s' from '%s' would make a cycle", y->name, x->name);
+                        return 0;
+                    }
                 y->point->from = x->point;
                 y->point->pos = v->v;
                 cmd_respond_vec(ev, full, v->v);

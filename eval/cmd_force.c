@@ -102,7 +102,8 @@ static int spring_damper_cmd(Eval *ev, Val *r, Ast *call, int damper, LowerCtx *
             F = vec_scale(r2, ex_neg(k));
         else {
             Ex *L;
-            vec_magnitude(r2, &L);
+            if (!vec_magnitude(r2, &L))
+                return cmd_fail(call->name_loc, lc) != NULL;
             F = vec_scale(r2, ex_neg(ex_div(ex_mul(k, ex_sub(L, Ln)), L)));
         }
     }

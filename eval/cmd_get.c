@@ -105,12 +105,13 @@ Val *cmd_set_getter(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
 /* ---- frames ---- */
 
 /* a getter's vector, or its magnitude (GetSpeed, GetAngularSpeed) */
-static Val *vector_or_size(Vec *v, int size)
+static Val *vector_or_size(Vec *v, int size, Ast *a, LowerCtx *lc)
 {
     if (!size)
         return val_vector(v);
     Ex *s;
-    vec_magnitude(v, &s);
+    if (!vec_magnitude(v, &s))
+        return cmd_fail(a->loc, lc);
     return val_scalar(s);
 }
 
@@ -122,7 +123,7 @@ Val *cmd_frame_getter(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
     if (!f)
         return NULL;
     int ok = c->variant == 1 ? frame_alf(r->f, f, &v) : frame_w(r->f, f, &v);
-    return ok ? vector_or_size(v, c->variant == 2) : cmd_fail(a->loc, lc);
+    return ok ? vector_or_size(v, c->variant == 2, a, lc) : cmd_fail(a->loc, lc);
 }
 
 Val *cmd_rotation_matrix(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
@@ -192,7 +193,8 @@ Val *cmd_point_position(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
         return cmd_fail(a->loc, lc);
     if (c->variant == 0)
         return val_vector(v);
-    vec_dot(v, v, &d);
+    if (!vec_dot(v, v, &d))
+        return cmd_fail(a->loc, lc);
     return val_scalar(c->variant == 1 ? ex_pow(d, ex_rat(1, 2)) : d);
 }
 
@@ -204,7 +206,7 @@ Val *cmd_point_velocity(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
     if (!f)
         return NULL;
     int ok = c->variant == 1 ? point_acceleration(r->p, f, &v) : point_velocity(r->p, f, &v);
-    return ok ? vector_or_size(v, c->variant == 2) : cmd_fail(a->loc, lc);
+    return ok ? vector_or_size(v, c->variant == 2, a, lc) : cmd_fail(a->loc, lc);
 }
 
 Val *cmd_partial_velocity(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)

@@ -33,7 +33,8 @@ static void respond_rotation(Eval *ev, Frame *b, Frame *a, int seq)
     if (!ev->want_tr)
         return;
     Ex *R[3][3];
-    frame_rotation(b, a, R);
+    if (!frame_rotation(b, a, R))
+        return;
     if (seq) {
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
@@ -269,6 +270,14 @@ static int translate_cmd(Eval *ev, Point *p, Ast *call, const char *m, LowerCtx 
         lc->failed = 1;
         return 0;
     }
+    /* positions are a tree of `from` links: P from Q after Q from P would make every walk
+     * down the chain (positions, velocities) loop for ever */
+    for (Point *x = o; x; x = x->from)
+        if (x == p) {
+            diag_error(call->args[0]->loc, "positioning '%s' from '%s' would make a cycle", p->name, o->name);
+            lc->failed = 1;
+            return 0;
+        }
     p->from = o;
     p->pos = r;
     if (setpos) {

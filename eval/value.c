@@ -173,8 +173,10 @@ static int need_newtonian(Ast *a, LowerCtx *lc)
 
 static Val *mech_error(Loc loc, LowerCtx *lc)
 {
-    if (!mech->err_silent)      /* follows from a reported error (a failed SetMass) */
+    if (!mech->err_silent) {    /* else it follows from a reported error (a failed SetMass) */
         diag_error(loc, "%s", mech->err);
+        mech_err_reported();
+    }
     lc->failed = 1;
     return NULL;
 }

@@ -38,7 +38,7 @@ int point_position(Point *p, Point *o, Vec **out)
     Vec *pp, *po;
     Point *rp = chain_root(p, &pp), *ro = chain_root(o, &po);
     if (rp != ro)
-        return mech_fail("position of '%s' from '%s' is not known", p->name, o->name);
+        return mech_fail_on(&p->kin_reported, "position of '%s' from '%s' is not known", p->name, o->name);
     *out = vec_apply(vec_sub(pp, po));
     return 1;
 }
@@ -78,7 +78,7 @@ int point_velocity(Point *p, Frame *f, Vec **out)
             return 1;
         }
     }
-    return mech_fail("velocity of '%s' in '%s' is not known; use %s.Translate(...) or %s.SetVelocity(...)", p->name,
+    return mech_fail_on(&p->kin_reported, "velocity of '%s' in '%s' is not known; use %s.Translate(...) or %s.SetVelocity(...)", p->name,
                      f->name, p->name, p->name);
 }
 

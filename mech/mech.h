@@ -34,6 +34,7 @@ struct Frame {
     Point *origin, *cm;
     Ex *mass;
     int mass_failed;            /* a SetMass that failed: its absence is not reported again */
+    int kin_reported;           /* its unknown orientation or angular velocity was reported once */
     Dyad *inertia;              /* about cm */
     int declared_line;
     void *user;
@@ -46,6 +47,7 @@ struct Point {
     int particle;
     Ex *mass;
     int mass_failed;            /* a SetMass that failed: its absence is not reported again */
+    int kin_reported;           /* its unknown position or velocity was reported once */
     Point *from;                /* p_from_this> = pos */
     Vec *pos;
     Vec *v;                     /* v_this_N> when set */
@@ -67,12 +69,17 @@ typedef struct Mech {
     void *apply_ctx;
     char err[512];                      /* the last error message */
     int err_silent;                     /* it follows from an error already reported (a failed SetMass) */
+    int *err_flag;                      /* the kin_reported flag of the object it is about, or NULL */
 } Mech;
 
 extern Mech *mech;
 
 void mech_init(Ex *(*apply)(Ex *, void *), void *ctx);
 int  mech_fail(const char *fmt, ...) MG_PRINTF(1, 2);     /* sets mech->err, returns 0 */
+/* the same for a missing property of one object (*reported: its kin_reported flag): silent
+ * (err_silent) when that was reported before; mech_err_reported() marks it once eval reports it */
+int  mech_fail_on(int *reported, const char *fmt, ...) MG_PRINTF(2, 3);
+void mech_err_reported(void);
 
 Frame *frame_new(const char *name, int newtonian, int body);
 Point *point_new(const char *name, Frame *fixed_in, int particle);

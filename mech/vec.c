@@ -25,7 +25,28 @@ int mech_fail(const char *fmt, ...)
     vsnprintf(mech->err, sizeof mech->err, fmt, ap);
     va_end(ap);
     mech->err_silent = 0;
+    mech->err_flag = NULL;
     return 0;
+}
+
+/* The recovery rule (docs/design.md, error policy): a missing orientation, angular velocity,
+ * position or velocity of one object is reported once; later failures for the same reason,
+ * which follow from it, are silent. */
+int mech_fail_on(int *reported, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(mech->err, sizeof mech->err, fmt, ap);
+    va_end(ap);
+    mech->err_silent = *reported;
+    mech->err_flag = reported;
+    return 0;
+}
+
+void mech_err_reported(void)
+{
+    if (mech->err_flag)
+        *mech->err_flag = 1;
 }
 
 Frame *frame_new(const char *name, int newtonian, int body)
@@ -254,7 +275,8 @@ int frame_rotation(Frame *b, Frame *a, Ex *out[3][3])
         Frame *other = unknown == b ? a : b;
         if (!other->newtonian && mech->N && unknown != mech->N)
             other = mech->N;
-        return mech_fail("orientation of '%s' relative to '%s' is not known", unknown->name, other->name);
+        return mech_fail_on(&unknown->kin_reported, "orientation of '%s' relative to '%s' is not known", unknown->name,
+                            other->name);
     }
     Ex *BL[3][3], *AL[3][3];
     up_to(b, L, BL);
@@ -288,7 +310,7 @@ static int w_up(Frame *f, Frame *to, Vec **out)
     Vec *s = vec_zero();
     for (Frame *x = f; x != to; x = x->parent) {
         if (!x->w)
-            return mech_fail("angular velocity of '%s' in '%s' is not known", x->name, x->parent->name);
+            return mech_fail_on(&x->kin_reported, "angular velocity of '%s' in '%s' is not known", x->name, x->parent->name);
         s = vec_add(s, x->w);
     }
     *out = s;
@@ -303,7 +325,7 @@ int frame_w(Frame *b, Frame *a, Vec **out)
     }
     Frame *L = w_ancestor(b, a);
     if (!L)
-        return mech_fail("angular velocity of '%s' in '%s' is not known", b->name, a->name);
+        return mech_fail_on(&b->kin_reported, "angular velocity of '%s' in '%s' is not known", b->name, a->name);
     Vec *wb, *wa;
     if (!w_up(b, L, &wb) || !w_up(a, L, &wa))
         return 0;
