@@ -136,8 +136,10 @@ static int gravity_cmd(Eval *ev, Val *r, Ast *call, LowerCtx *lc)
         Ex *m = x->p ? x->p->mass : x->b->mass;
         const char *name = x->p ? x->p->name : x->b->name;
         if (!m) {
-            if (!(x->p ? x->p->mass_failed : x->b->mass_failed))
+            int *reported = x->p ? &x->p->mass_failed : &x->b->mass_failed;
+            if (!*reported)     /* reported once (docs/design.md, the recovery rule) */
                 diag_error(call->name_loc, "'%s' has no mass; use %s.SetMass(...) first", name, name);
+            *reported = 1;
             lc->failed = 1;
             return 0;
         }

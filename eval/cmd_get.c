@@ -43,6 +43,7 @@ Val *cmd_set_getter(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
         if (name_eq(m, "GetDynamics") && !r->p->mass) {
             if (!r->p->mass_failed)
                 diag_error(call->a->loc, "'%s' has no mass; use %s.SetMass(...) first", r->p->name, r->p->name);
+            r->p->mass_failed = 1;      /* reported once */
             lc->failed = 1;
             return NULL;
         }

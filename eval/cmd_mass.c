@@ -206,6 +206,7 @@ static int set_inertia_cmd(Eval *ev, Val *r, Ast *call, int with_mass, LowerCtx 
         if (!b->mass) {
             if (!b->mass_failed)
                 diag_error(call->name_loc, "'%s' has no mass; use %s.SetMass(...) first", b->name, b->name);
+            b->mass_failed = 1;         /* reported once */
             lc->failed = 1;
             return 0;
         }

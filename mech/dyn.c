@@ -234,9 +234,9 @@ static int obj_mass(MObj *o, Ex **m)
 {
     Ex *x = o->p ? o->p->mass : o->b->mass;
     if (!x) {
-        mech_fail("'%s' has no mass; use %s.SetMass(...) first", obj_name(o), obj_name(o));
-        mech->err_silent = o->p ? o->p->mass_failed : o->b->mass_failed;
-        return 0;
+        /* silent after a failed SetMass, and once reported (mech_err_reported sets the flag) */
+        return mech_fail_on(o->p ? &o->p->mass_failed : &o->b->mass_failed, "'%s' has no mass; use %s.SetMass(...) first",
+                            obj_name(o), obj_name(o));
     }
     *m = apply(x);
     return 1;

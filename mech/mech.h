@@ -33,7 +33,7 @@ struct Frame {
     Vec *alf;                   /* alf_this_parent>, NULL: derived as Dt(w, parent) */
     Point *origin, *cm;
     Ex *mass;
-    int mass_failed;            /* a SetMass that failed: its absence is not reported again */
+    int mass_failed;            /* a SetMass that failed, or its absence reported: not reported again */
     int kin_reported;           /* its unknown orientation or angular velocity was reported once */
     Dyad *inertia;              /* about cm */
     int declared_line;
@@ -46,7 +46,7 @@ struct Point {
     Frame *fixed_in;            /* Point P(B), Bo, Bcm, No */
     int particle;
     Ex *mass;
-    int mass_failed;            /* a SetMass that failed: its absence is not reported again */
+    int mass_failed;            /* a SetMass that failed, or its absence reported: not reported again */
     int kin_reported;           /* its unknown position or velocity was reported once */
     Point *from;                /* p_from_this> = pos */
     Vec *pos;
