@@ -68,12 +68,12 @@ typedef struct Ent {
     double in_factor;
 } Ent;
 
-typedef struct InputItem { AstItem *item; Stmt *stmt; } InputItem;
+typedef struct InputItem { AstItem *item; Stmt *stmt; int seen; } InputItem;   /* seen: read by an earlier ODE */
 /* one SolveSetInput statement: its equations as they stood there, and the unknowns' names */
 typedef struct SetInputStmt { Stmt *stmt; int n; Ex **eqs; Ast **x; } SetInputStmt;
 /* an Output or OutputPlot list; or one list of an Animate statement (11.2), whose columns
  * have the names and units given here instead of their text */
-typedef struct OutList { Stmt *stmt; int plot; int animate; const char **names, **units; } OutList;
+typedef struct OutList { Stmt *stmt; int plot; int animate; const char **names, **units; int seen; } OutList;
 
 typedef struct Eval {
     const EvalOptions *opt;
@@ -138,6 +138,7 @@ int ev_literal(Ex *e);                  /* only numbers, pi and functions of the
 
 Ex *ev_lower_number(Ast *a);
 Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc);
+Ex *ev_lower_call_with(Eval *ev, Ast *a, Ex *first, LowerCtx *lc);
 Ast *ev_dtdt(Ast *a);
 int ev_sign_ok(const Ent *e, double x);    /* x suits the sign restriction of constant e (1.3) */                   /* DtDt(x [, A]) as Dt(Dt(x [, A]) [, A]) */
 Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc);
