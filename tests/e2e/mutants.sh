@@ -11,6 +11,7 @@
 #               45 s on 2 busy cores; make mutants N=... for a longer run)
 #   MUTANT_SEED=S  another fixed set (default 16)
 #   MUTANTS_KEEP=DIR  where failing mutants are copied (default ./mutants-failed)
+#   MUTANTS_JOBS=J    mgc processes at a time (default 2)
 # Ends with `mutants: N mutants of S seeds: A compiled, B rejected with diagnostics, 0 failed`.
 set -u
 top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
@@ -61,7 +62,7 @@ nm=$(ls "$dir/m" | wc -l)
 start=$(date +%s)
 : >"$dir/results"
 # two at a time; batches of 25 mutants
-ls "$dir/m" | sed "s|^|$dir/m/|" | xargs -P 2 -n 25 sh "$0" --batch "$dir/results"
+ls "$dir/m" | sed "s|^|$dir/m/|" | xargs -P "${MUTANTS_JOBS:-2}" -n 25 sh "$0" --batch "$dir/results"
 took=$(( $(date +%s) - start ))
 c0=$(grep -c '^ok0' "$dir/results"); c1=$(grep -c '^ok1' "$dir/results"); c2=$(grep -c '^ok2' "$dir/results")
 nf=$(grep -c '^FAIL' "$dir/results")

@@ -155,7 +155,7 @@ NewtonianFrame N
 RigidBody B
 Particle P, Q
 Point O
-Variable q'', x''
+Variable q'', x''; Constant g = 9.8 m/s^2
 P.SetMass(m = 1 kg q)
 Q.SetMass(mQ = 1 kg)
 B.SetMassInertia(mB = 1 kg, 1 kg*m^2, 1 kg*m^2, 1 kg*m^2)
@@ -181,7 +181,7 @@ Pw = System.GetPower()
 F> = System.GetResultantForce()
 Mo> = System.GetResultantMoment(No)
 cm> = System.GetCmPosition(No)
-PE = System.GetForceGravityPotentialEnergy(-9.8*Ny>, No)
+PE = System.GetForceGravityPotentialEnergy(-g*Ny>, No)
 Z> = System.GetDynamics()
 Zo> = System.GetDynamics(No)
 vp> = P.GetPartialVelocity(N, x')
@@ -204,9 +204,9 @@ cat > lagrange.mg <<'EOF2'
 NewtonianFrame N
 RigidBody A, B
 Variable q1'', q2''
-Constant L = 1 m, g = 9.81 m/s^2
+Constant L = 1 m, g = 9.81 m/s^2, IA = 1 kg*m^2
 A.SetMass(mA = 1 kg)
-A.SetInertia(Acm, 1, 1, 1)
+A.SetInertia(Acm, IA, IA, IA)
 B.SetMass(mB = )
 B.SetInertia(Bcm, 1 kg*m^2, 1 kg*m^2, 1 kg*m^2)
 A.RotateZ(N, q1)
