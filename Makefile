@@ -54,7 +54,7 @@ $(B)/rt_text.h: codegen/rt/driver.py codegen/rt/driver.m tools/embed.sh
 $(B)/codegen/emit_py.o $(B)/codegen/emit_m.o: $(B)/rt_text.h
 
 mgc: $(MGC_OBJ)
-	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) -lgmp -lm
+	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) -lgmp -lm -lpthread
 
 $(B)/libmgrt.a: $(RT_OBJ)
 	rm -f $@ && ar rcs $@ $(RT_OBJ)
@@ -120,7 +120,7 @@ asan: deps
 	@# need more than the default 8 MB of stack, as they need 2.5 MB without sanitizers
 	@ulimit -s 65536 2>/dev/null; $(SAN_ENV) CC="$(CURDIR)/$(ASAN_TOP)/cc" sh $(ASAN_TOP)/tests/run.sh
 $(ASAN_TOP)/mgc: $(MGC_OBJ)
-	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) -lgmp -lm
+	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) -lgmp -lm -lpthread -lpthread
 
 VALGRIND   = valgrind -q --leak-check=full --errors-for-leak-kinds=definite,possible
 valgrind: all
@@ -141,6 +141,14 @@ $(FUZZ_B)/fuzz_mgc: $(FUZZ_OBJ)
 	$(CC) $(CFLAGS) -fsanitize=fuzzer -o $@ $(FUZZ_OBJ) -lgmp -lm
 -include $(wildcard $(B)/tests/fuzz/*.d)
 .PHONY: fuzz
+
+#   make mutants N=20000   the mutation test of make test (tests/e2e/mutants.sh) with N mutants
+#                   of the fuzz corpus instead of 2 per seed; failing ones kept in build/mutants-failed
+N ?= 20000
+mutants: all
+	@mkdir -p $(B)/mutants && cd $(B)/mutants && MGC_TOP=$(CURDIR) MGC=$(CURDIR)/mgc MUTANTS=$(N) \
+	    MUTANTS_KEEP=$(CURDIR)/$(B)/mutants-failed sh $(CURDIR)/tests/e2e/mutants.sh
+.PHONY: mutants
 
 # ---- the symbolic core (issue 3) ----------------------------------------------------------
 #   make bench-sym   builds and runs bench/sym_bench.c: nodes created, peak memory and time
