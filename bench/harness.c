@@ -246,6 +246,19 @@ static void warm_up(RhsFn f, double **Y, const double *c, double *dy)
         f(0, Y[k % NSTATES], dy, c);
 }
 
+/* every buffer of main is freed before it returns (the harness runs under ASan in make asan) */
+static int release(int rc, double *c, double **Y, double *a, double *b, double *d)
+{
+    for (int k = 0; k < NSTATES; k++)
+        free(Y[k]);
+    free(Y);
+    free(c);
+    free(a);
+    free(b);
+    free(d);
+    return rc;
+}
+
 int main(int argc, char **argv)
 {
     const char *mode = argc > 1 ? argv[1] : "";
@@ -297,8 +310,7 @@ int main(int argc, char **argv)
         printf(" aba_ns=%.1f ratio=%.3f", ta[BATCHES / 2], ratio[BATCHES / 2]);
 #endif
         printf(" evals=%ld\n", per * BATCHES);
-        free(dy);
-        return 0;
+        return release(0, c, Y, dy, NULL, NULL);
     }
 #ifdef HAVE_ABA
     if (strcmp(mode, "check") == 0) {
@@ -310,7 +322,7 @@ int main(int argc, char **argv)
             random_state(y);
             if (model_rhs(0, y, d1, c) != 0 || aba_rhs(0, y, d2, c) != 0) {
                 fprintf(stderr, "harness: rhs failed at state %d\n", k);
-                return 1;
+                return release(1, c, Y, y, d1, d2);
             }
             double big = 1;
             for (int i = 0; i < ns; i++)
@@ -326,7 +338,7 @@ int main(int argc, char **argv)
         }
         printf("maxerr=%.2e states=%d worst=%s %s\n", worst, K,
                worst_i >= 0 ? model.states[worst_i].name : "-", worst <= 1e-10 ? "ok" : "FAIL");
-        return worst <= 1e-10 ? 0 : 1;
+        return release(worst <= 1e-10 ? 0 : 1, c, Y, y, d1, d2);
     }
 #endif
     if (strcmp(mode, "dump") == 0) {
@@ -337,15 +349,15 @@ int main(int argc, char **argv)
             random_state(y);
             if (model_rhs(0, y, d, c) != 0) {
                 fprintf(stderr, "harness: rhs failed at state %d\n", k);
-                return 1;
+                return release(1, c, Y, y, d, NULL);
             }
             for (int i = 0; i < ns; i++)
                 printf("%.17g%c", y[i], i + 1 < ns ? ' ' : '\n');
             for (int i = 0; i < ns; i++)
                 printf("%.17g%c", d[i], i + 1 < ns ? ' ' : '\n');
         }
-        return 0;
+        return release(0, c, Y, y, d, NULL);
     }
     fprintf(stderr, "usage: harness check [K] | time [EVALS] | dump [K] | run-mgc ARGS | run-aba ARGS\n");
-    return 2;
+    return release(2, c, Y, NULL, NULL, NULL);
 }
