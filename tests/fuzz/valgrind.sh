@@ -27,8 +27,13 @@ done
 for f in "$top"/tests/errors/*.mg; do
     [ -e "$f" ] || continue
     want=1
-    [ -f "${f%.mg}.expect" ] && w=$(sed -n 's/^# *exit *//p' "${f%.mg}.expect" | head -1) && [ -n "$w" ] && want=$w
-    cp "$f" . && run "$want" "mgc $(basename "$f")" "$top/mgc" --no-build "$(basename "$f")"
+    args=""
+    if [ -f "${f%.mg}.expect" ]; then
+        w=$(sed -n 's/^# *exit *//p' "${f%.mg}.expect" | head -1); [ -n "$w" ] && want=$w
+        args=$(sed -n 's/^# *args *//p' "${f%.mg}.expect" | head -1)   # as tests/e2e/errors.sh reads it
+    fi
+    # shellcheck disable=SC2086
+    cp "$f" . && run "$want" "mgc $(basename "$f")" "$top/mgc" --no-build $args "$(basename "$f")"
     rm -f ./*.c
 done
 for f in "$top"/inputs/*.mg; do
