@@ -166,7 +166,23 @@ NUMBER  ({D}+(\.{D}*)?{EXP}?|\.{D}+{EXP}?)
                                 }
                                 return id_token(yyextra, yylval, yytext, n, 0);
                             }
-{ID}/[ \t]*"("              { return id_token(yyextra, yylval, yytext, (int)yyleng, 1); }
+{ID}[ \t]*"("               {
+                                /* a name before '(' (a call): the blanks and the '(' are read
+                                 * again.  Matched whole and pushed back with yyless, not with
+                                 * the trailing context {ID}/[ \t]*"(": a variable trailing
+                                 * context makes flex keep a state per character in a buffer of
+                                 * fixed size, which a token of more than 16 KB (a long comment)
+                                 * overran */
+                                int n = 0;
+                                while (n < (int)yyleng && yytext[n] != ' ' && yytext[n] != '\t' && yytext[n] != '(')
+                                    n++;
+                                int drop = (int)yyleng - n;
+                                yyextra->off -= drop;
+                                yyextra->col -= drop;
+                                yylloc->end = yylloc->off + n;
+                                yyless(n);
+                                return id_token(yyextra, yylval, yytext, n, 1);
+                            }
 {ID}                        { return id_token(yyextra, yylval, yytext, (int)yyleng, 0); }
 "'"+                        { yylval->tok.num = (double)yyleng; return tok(yyextra, QUOTES); }
 ">"+                        { diag_error(*yylloc, "'>' must follow a name directly (vector suffix)"); return tok(yyextra, LEXERR); }
