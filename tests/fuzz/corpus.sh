@@ -35,7 +35,7 @@ copy inputs "$top"/inputs/*.mg
 copy errors "$top"/tests/errors/*.mg
 copy seeds "$top"/tests/fuzz/seeds/*.mg
 copy regress "$top"/tests/fuzz/regress/*.mg
-find "$top/tests" -name '*.mg' ! -path "$top/tests/errors/*" ! -path "$top/tests/fuzz/*" | sort |
+find -H "$top/tests" -name '*.mg' ! -path "$top/tests/errors/*" ! -path "$top/tests/fuzz/*" | sort |
 while read -r f; do
     d=$(basename "$(dirname "$f")")
     cp "$f" "$out/tests__${d}_$(basename "$f")"
