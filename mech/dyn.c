@@ -43,9 +43,23 @@ int point_position(Point *p, Point *o, Vec **out)
     return 1;
 }
 
+static int velocity_in_n(Point *p, Frame *f, Vec **out);
+
 int point_velocity(Point *p, Frame *f, Vec **out)
 {
-    if (!f->newtonian) {
+    if (f->newtonian) {
+        /* The velocity in N comes from the point P is translated from, or from the origin of
+         * the frame P is fixed in; those may lead back to P (Bo translated from P, with P fixed
+         * in B and never translated): then it is not known, instead of a recursion without end */
+        if (p->vel_busy)
+            return mech_fail_on(&p->kin_reported, "velocity of '%s' in '%s' is not known; use %s.Translate(...) or %s.SetVelocity(...)",
+                                p->name, f->name, p->name, p->name);
+        p->vel_busy = 1;
+        int ok = velocity_in_n(p, f, out);
+        p->vel_busy = 0;
+        return ok;
+    }
+    {
         /* v_P_A = v_P_N - v_Ao_N - w_A_N x p_Ao_P */
         Vec *vp, *vo, *w, *r, *c;
         if (!f->origin || !point_velocity(p, mech->N, &vp) || !point_velocity(f->origin, mech->N, &vo) ||
@@ -54,6 +68,10 @@ int point_velocity(Point *p, Frame *f, Vec **out)
         *out = vec_sub(vec_sub(vp, vo), c);
         return 1;
     }
+}
+
+static int velocity_in_n(Point *p, Frame *f, Vec **out)
+{
     if (p->v) {
         *out = vec_apply(p->v);
         return 1;

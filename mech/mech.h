@@ -48,6 +48,7 @@ struct Point {
     Ex *mass;
     int mass_failed;            /* a SetMass that failed, or its absence reported: not reported again */
     int kin_reported;           /* its unknown position or velocity was reported once */
+    int vel_busy;               /* point_velocity in N is finding its velocity (a cycle guard) */
     Point *from;                /* p_from_this> = pos */
     Vec *pos;
     Vec *v;                     /* v_this_N> when set */
