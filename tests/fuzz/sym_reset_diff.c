@@ -11,4 +11,6 @@ void fuzz_reset_diff(void)
     generation = 1;
     deriv_hook = NULL;
     zero_sym = NULL;
+    ex_subst_defs_free();       /* ex_subst_defs's memo: node ids restart with every input */
+    defs_gen = 0;
 }
