@@ -20,6 +20,9 @@
 
 typedef struct Cse Cse;
 
+/* a sum or product of more operands than this is computed in parts of this many (cse.c) */
+enum { CSE_CHUNK = 200 };
+
 /* Write the local number k (0, 1, ...) whose value is text, to f after indent;
  * return the identifier that stands for it from now on. */
 typedef const char *(*CseLocalFn)(void *lctx, FILE *f, const char *indent, int k, const char *text);
@@ -38,6 +41,12 @@ void cse_set_next(Cse *c, CseNextFn next, void *ctx);
 FILE *cse_stream(Cse *c, FILE *f);
 /* ask next() now (after the caller wrote to the stream itself); returns the stream in use */
 FILE *cse_next(Cse *c, FILE *f);
+/* A part of a long sum or product (cse.c) whose value is text, which reads the n
+ * identifiers ids (symbols and locals, in the order printed): part() may return the text
+ * that computes it instead (C: a call of a function of its own, which gcc compiles much
+ * faster than one long function), or NULL to keep text. */
+typedef const char *(*CsePartFn)(void *ctx, const char *text, int n, const char *const *ids);
+void cse_set_part(Cse *c, CsePartFn part, void *ctx);
 void cse_free(Cse *c);
 
 #endif

@@ -325,6 +325,7 @@ static void emit_solve_split(Walk *g, Uses *u, Ex **roots, int nr, int symmetric
     }
     /* model_solve up to its assembly; the caller writes the solve */
     c_fn_begin(g, CG_SOLVE);
+    f = g->f;                   /* c_fn_begin's memory stream */
     walk_declare(g, &um, 1);
     fprintf(f, "    double mg_n[%d], mg_z[%d];    /* the names, the shared subexpressions */\n", nn + 1, nz + 1);
     fputs(mtext, f);
@@ -345,8 +346,56 @@ static const char *const c_arrays[] = {
     [CG_A] = "mg_A", [CG_B] = "mg_b", [CG_X] = "mg_x", [CG_JACM] = "jac",
 };
 
+/* The functions of a run are written to a memory stream, so that the parts of their long
+ * sums and products (cse.c), functions of their own, can be written before them: gcc -O2
+ * compiles a function in a time that grows faster than linearly with its length (a
+ * right-hand side of 4,000 terms, each a call of pow: 9 s in one function, 2 s in 20 parts;
+ * the 20,000-term sum of issue 16 took more than 7 minutes). */
+typedef struct CFns {
+    FILE *file;                 /* the program; NULL: not inside a function */
+    char *body, *parts;
+    size_t blen, plen;
+    FILE *pf;                   /* the parts of the function being written, once there are some */
+    const char *fn;             /* its name */
+    int nparts;                 /* the parts of the run so far */
+} CFns;
+
+static const char *c_part(void *ctx, const char *text, int n, const char *const *ids)
+{
+    Walk *w = ctx;
+    CFns *b = w->ctx;
+    if (!b || !b->file)
+        return NULL;
+    if (!b->pf)
+        b->pf = membuf(&b->parts, &b->plen);
+    const char *name = arena_printf("%s_part%d", b->fn, ++b->nparts);
+    fprintf(b->pf, "/* a part of a long sum or product of %s */\nstatic MGRT_NOINLINE double %s(", b->fn, name);
+    char *call = arena_printf("%s(", name);
+    int k = 0;
+    for (int i = 0; i < n; i++) {
+        if (!strcmp(ids[i], w->em->pi))
+            continue;
+        fprintf(b->pf, "%sdouble %s", k ? ", " : "", ids[i]);
+        call = arena_printf("%s%s%s", call, k++ ? ", " : "", ids[i]);
+    }
+    fprintf(b->pf, "%s)\n{\n    return %s;\n}\n\n", k ? "" : "void", text);
+    return arena_printf("%s)", call);
+}
+
 static void c_fn_begin(Walk *w, CgFn fn)
 {
+    static const char *const fn_names[] = {
+        [CG_RHS] = "rhs", [CG_OUTPUT] = "output", [CG_SOLVE] = "solve", [CG_JAC] = "jac",
+        [CG_DERIVE] = "derive", [CG_INITIAL] = "initial",
+    };
+    CFns *b = w->ctx;
+    if (b && !b->file) {
+        b->file = w->f;
+        b->body = NULL;
+        b->blen = 0;
+        w->f = membuf(&b->body, &b->blen);
+        b->fn = fname(fn_names[fn]);
+    }
     FILE *f = w->f;
     const Model *m = w->m;
     switch (fn) {
@@ -388,6 +437,20 @@ static void c_fn_end(Walk *w, CgFn fn)
 {
     if (fn != CG_SOLVE)             /* c_solve's phase 1 ends model_solve */
         fprintf(w->f, "    return 0;\n}\n\n");
+    CFns *b = w->ctx;
+    if (b && b->file) {
+        fclose(w->f);
+        w->f = b->file;
+        b->file = NULL;
+        if (b->pf) {
+            fclose(b->pf);
+            b->pf = NULL;
+            fputs(b->parts, w->f);
+            free(b->parts);
+        }
+        fputs(b->body, w->f);
+        free(b->body);
+    }
 }
 
 static void c_solve_call(Walk *w, int n)
@@ -429,6 +492,7 @@ static const CgEmitter c_emitter = {
     .array = c_arrays, .open = "[", .close = "]", .base = 0, .flat = 1,
     .local_kw = "const double ", .end = ";", .com_open = "/* ", .com_close = " */",
     .fn_begin = c_fn_begin, .fn_end = c_fn_end, .solve_call = c_solve_call, .solve = c_solve, .store = c_store, .solve_split = emit_solve_split,
+    .part = c_part,
 };
 
 /* the Jacobian d dy_i / d y_j of an explicit system, symbolically (for --method bdf) */
@@ -698,6 +762,8 @@ static void emit_run(FILE *f, const Model *orig, int split_nodes, int *nset_out)
     Walk g;
     walk_init(&g, f, orig, &c_emitter);
     g.split_nodes = split_nodes;
+    CFns fns = {0};
+    g.ctx = &fns;
     const Model *m = g.m;
     int np = hoist_count(g.hs);
 

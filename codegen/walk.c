@@ -274,11 +274,18 @@ void walk_quantities(Walk *w, CgQuantityFn row)
 /* ---- statements ---- */
 
 /* s without the comment's end in it, on one line */
+/* a comment quotes at most this many bytes of a script line (a 20,000-term sum is 330 KB) */
+enum { COMMENT_MAX = 1000 };
+
 static void comment_text(const Walk *w, FILE *f, const char *s)
 {
     const char *close = w->em->com_close + strspn(w->em->com_close, " ");
     size_t n = strlen(close);
     for (const char *p = s; *p; p++) {
+        if (p - s >= COMMENT_MAX && ((unsigned char)*p & 0xC0) != 0x80) {    /* not inside a UTF-8 character */
+            fputs(" ...", f);
+            break;
+        }
         if (n && strncmp(p, close, n) == 0) {
             fputc(*p, f);
             fputc(' ', f);              /* C: "* /" */
@@ -342,6 +349,8 @@ const char *walk_local(void *ctx, FILE *f, const char *indent, int k, const char
 Cse *walk_plan(Walk *w, Uses *u, int n, Ex **roots)
 {
     Cse *cs = cse_new(w->em->lang, walk_id, &w->nm, walk_local, w);
+    if (w->em->part)
+        cse_set_part(cs, w->em->part, w);
     for (int i = 0; i < w->m->nname; i++)
         if (uses_has(u, w->m->names[i].sym))
             cse_use(cs, w->m->names[i].def);
@@ -620,8 +629,36 @@ int walk_output(Walk *w)
 
 /* ---- the hoisted model ---- */
 
+/* the operands of the distinct nodes under the roots: about the terms and factors printed */
+static size_t operand_count(int n, Ex **roots)
+{
+    IdSet seen = {0};
+    PtrVec stack = {0};         /* in the arena */
+    size_t count = 0;
+    for (int r = 0; r < n; r++)
+        vec_push(&stack, roots[r]);
+    while (stack.n > 0) {
+        Ex *e = stack.v[--stack.n], *pair[2];
+        Ex *const *ops;
+        if (e->kind == EX_NUM || e->kind == EX_SYM || !idset_add(&seen, e->id))
+            continue;
+        int k = ex_operands(e, pair, &ops);
+        count += (size_t)k;
+        for (int i = 0; i < k; i++)
+            vec_push(&stack, ops[i]);
+    }
+    idset_free(&seen);
+    return count;
+}
+
 /* The Jacobian of an explicit system, from the script's rates (before hoisting), each
- * entry then hoisted like everything else the functions print. */
+ * entry then hoisted like everything else the functions print.  None when its entries have
+ * more than JAC_MAX_OPERANDS operands in all (CVODE's BDF then takes difference quotients):
+ * the derivative of a 20,000-term sum is as long again, with the powers x^k shared by terms
+ * far apart (k and k+1 of 2 x 20,000), which gcc -O2 spent minutes on; the derivative of a
+ * product of 400 factors is 400 products of 400 (4 MB of C). */
+enum { JAC_MAX_OPERANDS = 20000 };
+
 static void jacobian(Walk *w, const Model *orig)
 {
     int n = orig->nstate;
@@ -634,9 +671,19 @@ static void jacobian(Walk *w, const Model *orig)
             Ex *d = ex_diff(orig->states[i].rate, orig->states[j].sym);
             if (ex_is_zero(d))
                 continue;
-            w->jac[w->njac] = hoist(w->hs, d);
+            w->jac[w->njac] = d;
             w->jac_at[w->njac++] = i + j * n;
         }
+    if (operand_count(w->njac, w->jac) > JAC_MAX_OPERANDS) {
+        free(w->jac);
+        free(w->jac_at);
+        w->jac = NULL;
+        w->jac_at = NULL;
+        w->njac = 0;
+        return;
+    }
+    for (int k = 0; k < w->njac; k++)
+        w->jac[k] = hoist(w->hs, w->jac[k]);
 }
 
 /* The model as the functions print it: every expression they evaluate at each call with

@@ -82,6 +82,8 @@ typedef struct CgEmitter {
     /* ODE(eqs, unknowns) too large for one function (C, --split): assemble A and b
      * (roots: the nr entries computed, then b) and begin the solve; NULL: never */
     void (*solve_split)(Walk *w, Uses *u, Ex **roots, int nr, int symmetric);
+    /* a part of a long sum or product (cse.h's CsePartFn; ctx: the Walk); NULL: a local */
+    CsePartFn part;
 } CgEmitter;
 
 struct Walk {

@@ -14,6 +14,14 @@
 
 #define MGRT_VERSION "0.1"
 
+/* The parts of a long sum or product in a generated function stay functions of their own
+ * (gcc would inline each, called once, back into one function that takes minutes to compile) */
+#if defined(__GNUC__)
+#define MGRT_NOINLINE __attribute__((noinline))
+#else
+#define MGRT_NOINLINE
+#endif
+
 /* A named value the user can see and override with --set: a constant, or the
  * initial value of a state ("theta'"). */
 typedef struct mgrt_var {

@@ -1,73 +1,114 @@
 #!/bin/sh
 # tests/e2e/expr_limits.sh - language.md 0.12's limits measure what they say (issue 16):
 # a chain of operators of one precedence level is one level of nesting, so a flat sum of
-# 20,000 terms (60,000 nodes, the kind of input another tool writes) compiles; 200,000 nested
+# 20,000 terms (60,000 nodes, the kind of input another tool writes) compiles, its program
+# builds in seconds (codegen computes it in parts) and runs, against the closed form; 200,000 nested
 # parentheses, 200,000 unary minus signs and 10,001 levels of function calls are `expression
 # too large` (exit 1, no crash: mgc runs on a large stack), and 9,999 levels still compile.
 set -u
 top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
 mgc=${MGC:-$top/mgc}
 [ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
-py=/usr/bin/python3
-[ -x $py ] || { echo "no /usr/bin/python3"; exit 77; }
 fail=0
 check() {  # check DESCRIPTION COMMAND...
     d=$1; shift
     if "$@"; then echo "ok   $d"; else echo "FAIL $d"; fail=1; fi
 }
 mkdir -p limits && cd limits || exit 1
+# rep N TEXT SEP: TEXT N times, separated by SEP
+rep() { awk -v n="$1" -v t="$2" -v sep="$3" 'BEGIN { for (i = 0; i < n; i++) printf "%s%s", (i ? sep : ""), t }'; }
 
 # flat NAME N: x'' = x^0*sin(x) + x^1*sin(x) + ... + x^(N-1)*sin(x)
 flat() {
-    $py - "$1" "$2" <<'EOF2'
-import sys
-name, n = sys.argv[1], int(sys.argv[2])
-with open(name + '.mg', 'w') as f:
-    f.write("Variable x''\n")
-    f.write("x'' = " + ' + '.join('x^%d*sin(x)' % i for i in range(n)) + "\n")
-    f.write("Input x = 0.1, x' = 0, tFinal = 1, tStep = 0.1\nOutput t, x\nODE() " + name + "\n")
-EOF2
+    awk -v name="$1" -v n="$2" 'BEGIN {
+        print "Variable x'"''"'"
+        printf "x'"''"' = "
+        for (i = 0; i < n; i++) printf "%sx^%d*sin(x)", (i ? " + " : ""), i
+        print ""
+        print "Input x = 0.1, x'"'"' = 0, tFinal = 1, tStep = 0.1\nOutput t, x\nODE() " name
+    }' > "$1.mg"
 }
 flat flat20k 20000
+check "20,000-term sum: the script has 20,000 terms" \
+    sh -c 'test $(sed -n 2p flat20k.mg | grep -o "sin(x)" | wc -l) -eq 20000'
 "$mgc" --no-build flat20k.mg >out.txt 2>err.txt
 rc=$?
 check "20,000-term sum: mgc exit 0" test $rc -eq 0
 check "20,000-term sum: no diagnostic" test ! -s err.txt
-check "20,000-term sum: flat20k.c holds all 20,000 terms" \
-    sh -c 'test $(grep "^    dy\[1\] = " flat20k.c | grep -o "mg_z1" | wc -l) -eq 20000'
+# codegen computes a long sum in parts of 200 terms (codegen/cse.c), each a function of its
+# own in C: 100 parts, whose terms are the 20,000 terms, and no line is a whole sum
+nparts=$(grep -c '^static MGRT_NOINLINE double model_rhs_part[0-9]*(' flat20k.c)
+check "20,000-term sum: 100 parts of the right-hand side ($nparts)" test "$nparts" -eq 100
+nterms=$(awk '/^static MGRT_NOINLINE double model_rhs_part/ { p = 1; next }
+              p && /^    return / { n += split($0, a, / [+] /); p = 0 } END { print n + 0 }' flat20k.c)
+check "20,000-term sum: the parts hold the 20,000 terms ($nterms)" test "$nterms" -eq 20000
+longest=$(awk '{ if (length($0) > m) m = length($0) } END { print m }' flat20k.c)
+check "20,000-term sum: no line of flat20k.c over 10,000 characters ($longest)" test "$longest" -le 10000
 
 # a chain of * and / is one level too: 15,000 factors, and a mixed chain of + and -
-$py -c "
-print('Constant a = 2')
-print('b = ' + '*'.join(['a/a'] * 15000))
-print('c = ' + ' - '.join(['a + a'] * 10000))
-" > prod.mg
+{ echo 'Constant a = 2'; echo "b = $(rep 15000 'a/a' '*')"; echo "c = $(rep 10000 'a + a' ' - ')"; } > prod.mg
 "$mgc" --echo prod.mg >out.txt 2>err.txt
 check "15,000-factor product and 20,000-term sum: exit 0" test $? -eq 0
 check "... a/a*a/a*... = 1" grep -q '^-> ([0-9]*) b = 1$' out.txt
 check "... a + a - a + a ... = 2a" grep -q '^-> ([0-9]*) c = 2\*a$' out.txt
 
-# its program runs: 1,000 terms (gcc takes long over 20,000), against the closed form
-# sum_{k<n} x^k = (1 - x^n)/(1 - x); x stays near 0.1..0.17 over the run
-flat flat1k 1000
+# its program runs: the 20,000 terms against the closed form sum_{k<n} x^k = (1 - x^n)/(1 - x);
+# x stays near 0.1..0.17 over the run (gcc -O2 took over 7 minutes on the sum in one
+# expression; in parts, 7 s on 2 busy cores)
 cat > closed.mg <<'EOF2'
 Variable x''
-x'' = sin(x)*(1 - x^1000)/(1 - x)
+x'' = sin(x)*(1 - x^20000)/(1 - x)
 Input x = 0.1, x' = 0, tFinal = 1, tStep = 0.1
 Output t, x
 ODE() closed
 EOF2
-"$mgc" flat1k.mg >out.txt 2>err.txt && "$mgc" closed.mg >>out.txt 2>>err.txt
-check "1,000-term sum and its closed form: built" test $? -eq 0
-./flat1k -q && ./closed -q
-check "1,000-term sum: the program runs" test $? -eq 0
+"$mgc" flat20k.mg >out.txt 2>err.txt && "$mgc" closed.mg >>out.txt 2>>err.txt
+check "20,000-term sum and its closed form: built" test $? -eq 0
+./flat20k -q && ./closed -q
+check "20,000-term sum: the program runs" test $? -eq 0
 # both integrate the same ODE to relError 1e-8: the columns agree to 1e-6 (relative)
-check "1,000-term sum: x(t) agrees with the closed form within 1e-6" awk '
+check "20,000-term sum: x(t) agrees with the closed form within 1e-6" awk '
     FNR <= 5 { next }
     FILENAME == ARGV[1] { a[FNR] = $2; n++; next }
     { d = a[FNR] - $2; if (d < 0) d = -d; if (d > 1e-6 * ($2 < 0 ? -$2 : $2)) bad++; m++ }
-    END { exit !(n == 11 && m == 11 && bad == 0) }' flat1k.1 closed.1
-check "1,000-term sum: x(1) = 0.16154 (x'' ~ sin(x)/(1-x))" awk 'FNR == 16 { exit !($2 > 0.1614 && $2 < 0.1617) }' flat1k.1
+    END { exit !(n == 11 && m == 11 && bad == 0) }' flat20k.1 closed.1
+check "20,000-term sum: x(1) = 0.16154 (x'' ~ sin(x)/(1-x))" awk 'FNR == 16 { exit !($2 > 0.1614 && $2 < 0.1617) }' flat20k.1
+
+mkdir -p again && (cd again && "$mgc" --no-build ../flat20k.mg -o flat20k.c >/dev/null 2>&1)
+check "20,000-term sum: the C is the same bytes again" cmp -s flat20k.c again/flat20k.c
+# the Python target computes it in parts too (locals of 200 terms): the same x(1) within 1e-5
+py=/usr/bin/python3
+if [ -x $py ] && $py -c "import numpy, scipy" 2>/dev/null; then
+    mkdir -p py && cp flat20k.mg py/ && (cd py && "$mgc" -o flat20k.py flat20k.mg >/dev/null 2>&1 && $py flat20k.py -q --no-plot >/dev/null 2>&1)
+    check "20,000-term sum: flat20k.py runs" test -s py/flat20k.1
+    check "20,000-term sum: flat20k.py has no line over 10,000 characters" \
+        awk '{ if (length($0) > 10000) bad = 1 } END { exit bad }' py/flat20k.py
+    check "20,000-term sum: Python's x(1) agrees with C's within 1e-5" awk '
+        FILENAME == ARGV[1] && FNR == 16 { c = $2 } FILENAME == ARGV[2] && FNR == 16 { p = $2 }
+        END { d = c - p; if (d < 0) d = -d; exit !(c > 0 && d <= 1e-5 * c) }' flat20k.1 py/flat20k.1
+fi
+
+# a long product in parts: P(x) = prod_{k=1..400} cos(x/k) against exp(sum_k log(cos(x/k))), a
+# 400-term sum in parts too, over a short run (x' = P(x), x(0) = 0.5)
+awk 'BEGIN { print "Variable x'"'"'"; printf "x'"'"' = "
+    for (k = 1; k <= 400; k++) printf "%scos(x/%d)", (k > 1 ? "*" : ""), k
+    print ""; print "Input x = 0.5, tFinal = 0.2, tStep = 0.1\nOutput t, x\nODE() prod400" }' > prod400.mg
+awk 'BEGIN { print "Variable x'"'"'"; printf "x'"'"' = exp("
+    for (k = 1; k <= 400; k++) printf "%slog(cos(x/%d))", (k > 1 ? " + " : ""), k
+    print ")"; print "Input x = 0.5, tFinal = 0.2, tStep = 0.1\nOutput t, x\nODE() sumlog400" }' > sumlog400.mg
+"$mgc" prod400.mg >out.txt 2>err.txt && "$mgc" sumlog400.mg >>out.txt 2>>err.txt
+check "400-factor product and 400-term sum of logs: built" test $? -eq 0
+check "400-factor product: 2 parts of the right-hand side" \
+    test "$(grep -c '^static MGRT_NOINLINE double model_rhs_part[0-9]*(' prod400.c)" -eq 2
+./prod400 -q && ./sumlog400 -q
+check "400-factor product: the programs run" test $? -eq 0
+# P(x) ~ exp(-x^2/2 sum 1/k^2) = exp(-x^2 pi^2/12): x' = P(x) ~ 0.8 to 0.7 over the run
+check "400-factor product: x(t) agrees with exp(sum of logs) within 1e-6" awk '
+    FNR <= 5 { next }
+    FILENAME == ARGV[1] { a[FNR] = $2; n++; next }
+    { d = a[FNR] - $2; if (d < 0) d = -d; if (d > 1e-6 * $2) bad++; m++ }
+    END { exit !(n == 3 && m == 3 && bad == 0) }' prod400.1 sumlog400.1
+check "400-factor product: x(0.2) is 0.5 + about 0.2*0.75" awk 'FNR == 8 { exit !($2 > 0.64 && $2 < 0.67) }' prod400.1
 
 # too large, and no crash
 toolarge() {  # toolarge DESCRIPTION FILE: exit 1 and the first line says expression too large
@@ -76,16 +117,16 @@ toolarge() {  # toolarge DESCRIPTION FILE: exit 1 and the first line says expres
     check "$1: exit 1 (not a signal: $rc)" test $rc -eq 1
     check "$1: expression too large" sh -c "head -1 err.txt | grep -q '^$2:2:[0-9]*: error: expression too large$'"
 }
-$py -c "n=200000; print(\"Variable x''\"); print(\"x'' = \" + '('*n + 'x' + ')'*n)" > paren.mg
+{ echo "Variable x''"; echo "x'' = $(rep 200000 '(' '')x$(rep 200000 ')' '')"; } > paren.mg
 toolarge "200,000 nested parentheses" paren.mg
-$py -c "n=200000; print(\"Variable x''\"); print(\"x'' = \" + '- '*n + 'x')" > minus.mg
+{ echo "Variable x''"; echo "x'' = $(rep 200000 '- ' '')x"; } > minus.mg
 toolarge "200,000 unary minus signs" minus.mg
-$py -c "n=20000; print(\"Variable x''\"); print(\"x'' = \" + '-('*n + 'x' + ')'*n)" > negparen.mg
+{ echo "Variable x''"; echo "x'' = $(rep 20000 '-(' '')x$(rep 20000 ')' '')"; } > negparen.mg
 toolarge "20,000 nested -( )" negparen.mg
-$py -c "n=10001; print(\"Variable x''\"); print(\"x'' = \" + 'cos('*n + 'x' + ')'*n)" > calls.mg
+{ echo "Variable x''"; echo "x'' = $(rep 10001 'cos(' '')x$(rep 10001 ')' '')"; } > calls.mg
 toolarge "10,001 nested calls" calls.mg
 # 5,000 levels are within the limit: the transcript prints them all (no ODE)
-$py -c "n=5000; print('Constant a = 0'); print('b = ' + 'sin('*n + 'a' + ')'*n)" > deep.mg
+{ echo 'Constant a = 0'; echo "b = $(rep 5000 'sin(' '')a$(rep 5000 ')' '')"; } > deep.mg
 "$mgc" --echo deep.mg >out.txt 2>err.txt
 check "5,000 nested calls: exit 0" test $? -eq 0
 nsin=$(grep '^-> ([0-9]*) b = ' out.txt | grep -o 'sin(' | wc -l)

@@ -12,7 +12,7 @@
 #   MUTANT_SEED=S  another fixed set (default 16)
 #   MUTANTS_KEEP=DIR  where failing mutants are copied (default ./mutants-failed)
 #   MUTANTS_JOBS=J    mgc processes at a time (default 2)
-# Ends with `mutants: N mutants of S seeds: A compiled, B rejected with diagnostics, 0 failed`.
+# Ends with `mutants: N mutants of S seeds: A compiled, B rejected with diagnostics, C exit 2, 0 failed ...`.
 set -u
 top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
 mgc=${MGC:-$top/mgc}
@@ -46,7 +46,8 @@ fi
 
 seed=${MUTANT_SEED:-16}
 keep=${MUTANTS_KEEP:-$(pwd)/mutants-failed}
-dir=$(pwd)/mutants.d
+# not NAME.d: the Makefile includes build/*/*.d, and make mutants runs in build/mutants
+dir=$(pwd)/mutants.dir
 rm -rf "$dir" && mkdir -p "$dir/corpus" "$dir/m" || exit 1
 sh "$top/tests/fuzz/corpus.sh" "$dir/corpus" >"$dir/corpus.log" || { cat "$dir/corpus.log"; exit 1; }
 nseeds=$(ls "$dir/corpus" | wc -l)
@@ -66,13 +67,14 @@ ls "$dir/m" | sed "s|^|$dir/m/|" | xargs -P "${MUTANTS_JOBS:-2}" -n 25 sh "$0" -
 took=$(( $(date +%s) - start ))
 c0=$(grep -c '^ok0' "$dir/results"); c1=$(grep -c '^ok1' "$dir/results"); c2=$(grep -c '^ok2' "$dir/results")
 nf=$(grep -c '^FAIL' "$dir/results")
+ncrash=$(grep -c '^FAIL .* signal ' "$dir/results"); nhang=$(grep -c '^FAIL .* hang: ' "$dir/results")
 done_n=$(wc -l <"$dir/results")
 if [ "$nf" -gt 0 ] || [ "$done_n" -ne "$nm" ]; then
     mkdir -p "$keep"
     grep '^FAIL' "$dir/results" | head -20
     grep '^FAIL' "$dir/results" | while read -r _ f _; do cp "$f" "$keep/"; done
-    echo "mutants: $nm mutants of $nseeds seeds: $nf FAILED ($done_n results) in $took s; failing mutants in $keep"
+    echo "mutants: $nm mutants of $nseeds seeds: $nf FAILED ($ncrash crashes, $nhang hangs; $done_n results) in $took s; failing mutants in $keep"
     exit 1
 fi
 rm -rf "$dir"
-echo "mutants: $nm mutants of $nseeds seeds (seed $seed): $c0 compiled, $c1 rejected with diagnostics, $c2 exit 2, 0 failed, in $took s"
+echo "mutants: $nm mutants of $nseeds seeds (seed $seed): $c0 compiled, $c1 rejected with diagnostics, $c2 exit 2, 0 failed (0 crashes, 0 hangs), in $took s"
