@@ -23,8 +23,8 @@
 
 static void usage(FILE *f)
 {
-    fputs("usage: mgc [--echo] [--check] [--units=error|warn|off] [--no-build] [--no-main] [--split=N]\n"
-          "           [-o NAME] FILE\n"
+    fprintf(f, "usage: mgc [--echo] [--check] [--units=error|warn|off] [--no-build] [--no-main] [--split=N]\n"
+          "           [--eom=auto|dense|recursive] [-o NAME] FILE\n"
           "  Reads a MotionGenesis script FILE (.mg or .txt), writes NAME.c for its ODE\n"
           "  statement and builds ./NAME with CVODE (ODE() NAME.m and NAME.py: the\n"
           "  MATLAB/Octave and Python programs instead, which mgc does not run).\n"
@@ -36,13 +36,17 @@ static void usage(FILE *f)
           "  --split=N       assemble the coefficient matrix of ODE(eqs, unknowns) in several C\n"
           "                  functions when its expressions exceed N distinct nodes (default 3000;\n"
           "                  0: one function), which keeps large models quick to compile\n"
+          "  --eom=FORM      the equations of motion of ODE(Kane, unknowns) for a tree of bodies:\n"
+          "                  recursive (the articulated-body algorithm, O(n) per evaluation),\n"
+          "                  dense (the mass matrix, factored at each evaluation), or auto\n"
+          "                  (default: recursive above %d speeds, where it is the faster)\n"
           "  --check         derive the motion of every Solve and ODE(eqs, unknowns) again (Kane,\n"
           "                  Gibbs-Appell, Lagrange) and print the largest relative difference; no files\n"
           "  -o NAME         name of the program (instead of the ODE statement's or the file's);\n"
           "                  -o NAME.m writes the MATLAB/Octave program, -o NAME.py the Python one\n"
           "  --commands      list the commands mgc knows: name, method or function, receivers,\n"
           "                  number of arguments\n"
-          "  --help, --version\n", f);
+          "  --help, --version\n", EOM_AUTO_MIN_SPEEDS);
 }
 
 static char *read_file(const char *path, size_t *len)
@@ -185,6 +189,18 @@ static int mgc_main(int argc, char **argv)
         }
         else if (strcmp(a, "--no-build") == 0)
             no_build = 1;
+        else if (strncmp(a, "--eom=", 6) == 0) {
+            if (strcmp(a + 6, "auto") == 0)
+                opt.eom = EOM_AUTO;
+            else if (strcmp(a + 6, "dense") == 0)
+                opt.eom = EOM_DENSE;
+            else if (strcmp(a + 6, "recursive") == 0)
+                opt.eom = EOM_RECURSIVE;
+            else {
+                fprintf(stderr, "mgc: error: --eom takes auto, dense or recursive, not '%s'\n", a + 6);
+                return 2;
+            }
+        }
         else if (strcmp(a, "--no-main") == 0) {
             no_main = 1;
             no_build = 1;

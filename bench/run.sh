@@ -25,7 +25,9 @@ SUNLIBS="-lsundials_cvode -lsundials_nvecserial -lm"
 NS=${BENCH_NS:-"1 2 4 6 8 12 20 50"}
 NS_CHAIN=${BENCH_NS_CHAIN:-"1 2 4 6 8 12 20 50 100 1000"}     # chain3d; the caps stop it
 NS_DISTINCT=${BENCH_NS_DISTINCT:-"4 8 20 30 40 50 100"}          # pendcartd
-MODELS=${BENCH_MODELS:-"scripts solve kane lagrange distinct chain3d orbit"}
+NS_CHAIN_DENSE=${BENCH_NS_CHAIN_DENSE:-"1 2 4 6 8 12 20 50"}      # chain3d, --eom=dense
+NS_REC=${BENCH_NS_REC:-"4 6 8 12 20 50 100"}                     # pendcart, --eom=recursive
+MODELS=${BENCH_MODELS:-"scripts solve kane lagrange distinct chain3d recursive orbit"}
 DERIVE_LIMIT=${BENCH_DERIVE_LIMIT:-60}     # s per mgc run
 MEM_LIMIT=${BENCH_MEM_LIMIT:-2048}         # MB of address space per mgc run
 GCC_LIMIT=${BENCH_GCC_LIMIT:-300}          # s per compile
@@ -88,7 +90,9 @@ echo "scratch: $W"
 echo
 
 # ---- one model at one n -----------------------------------------------------------------
-# row MODEL N [FORM]   MODEL = kane | lagrange | chain3d; prints one table row
+# row MODEL N [FORM]   MODEL = kane | lagrange | chain3d; prints one table row.  EOM (auto,
+# dense, recursive) is mgc's --eom; the row's path column says which form the C has.
+EOM=auto
 row() {
     model=$1; n=$2; form=${3:-}
     case $model in
@@ -97,7 +101,9 @@ row() {
     chain3d)       name=chain3d_$n; gen="chain3d $n ${form:-auto}"; aba=3 ;;
     esac
     [ -n "$form" ] && name=${name}_$form
+    [ "$EOM" = auto ] || name=${name}_$EOM
     key=$model${form:+-$form}.$n
+    [ "$EOM" = auto ] || key=$model${form:+-$form}.$EOM.$n
     d=$W/$model/$name
     mkdir -p "$d"
     # shellcheck disable=SC2086
@@ -107,12 +113,12 @@ row() {
 
     # derive + emit: median of 5 (n <= 12) or 3 runs
     runs=5; [ "$n" -gt 12 ] && runs=3
-    out=$(cd "$d" && $TIMEIT -n $runs -t "$DERIVE_LIMIT" -m "$MEM_LIMIT" -q -- "$MGC" --no-build "$name.mg")
+    out=$(cd "$d" && $TIMEIT -n $runs -t "$DERIVE_LIMIT" -m "$MEM_LIMIT" -q -- "$MGC" --no-build --eom=$EOM "$name.mg")
     st=$(field "$out" status)
     if [ "$st" != 0 ]; then
         case $st in
         124) why="derive > $DERIVE_LIMIT s" ;;
-        1) why="mgc: $(cd "$d" && "$MGC" --no-build "$name.mg" 2>&1 >/dev/null | head -1 | sed 's/^[^ ]*: error: //' | cut -c1-100)" ;;
+        1) why="mgc: $(cd "$d" && "$MGC" --no-build --eom=$EOM "$name.mg" 2>&1 >/dev/null | head -1 | sed 's/^[^ ]*: error: //' | cut -c1-100)" ;;
         *) why="mgc ended with status $st (out of memory? the limit is $MEM_LIMIT MB)" ;;
         esac
         printf '%4s %-2s  skipped: %s (max RSS %s MB)\n' "$n" "$fm" "$why" "$(field "$out" maxrss_mb)"
@@ -124,6 +130,9 @@ row() {
     put "$key.derive" "$t_derive"
     put "$key.rss" "$rss"
     size=$(wc -c <"$d/$name.c")
+    path=dense
+    grep -q 'articulated-body algorithm over' "$d/$name.c" && path=rec
+    [ "$fm" = S ] && path=solve
     put "$key.size" "$size"
     ops=$(awk -f "$BENCH/count_ops.awk" "$d/$name.c")
     nops=$(field "$ops" ops); lu=$(field "$ops" lu)
@@ -213,7 +222,7 @@ row() {
     fi
 
     printf '%4s %-2s %-5s %9.1f %7.1f %8.1f %9s %8s %7.2f%-1s %10.1f %8s %7s %9s %7s %8s %8s %9s %8s\n' \
-        "$n" "$fm" dense "$(calc 'a*1000' "$t_derive")" "$rss" "$(calc 'a/1024' "$size")" "$nops" \
+        "$n" "$fm" "$path" "$(calc 'a*1000' "$t_derive")" "$rss" "$(calc 'a/1024' "$size")" "$nops" \
         "$( [ "$lu" -gt 0 ] && echo "+$lu" || echo "-")" "$t_gcc" "$gmark" "$ns_mgc" "$ns_aba" \
         "$( [ "$ratio" = - ] && echo - || calc 'a' "$ratio" | awk '{printf "%.2f", $1}')" \
         "$sb" "$( [ "$sbr" = - ] && echo - || printf '%.3g' "$sbr")" \
@@ -280,9 +289,23 @@ kane)
 lagrange)
     table lagrange "planar n-link pendulum on a cart, Lagrange (the same forms)" ;;
 distinct)
-    table distinct "pendulum on a cart with a mass and a length per link (m1..mn, L1..Ln), Kane" "$NS_DISTINCT" ;;
+    EOM=dense
+    table distinct "pendulum on a cart with a mass and a length per link (m1..mn, L1..Ln), Kane, --eom=dense" "$NS_DISTINCT"
+    EOM=recursive
+    table distinct "the same, --eom=recursive" "$NS_DISTINCT"
+    EOM=auto ;;
 chain3d)
-    table chain3d "3-D chain of n rigid bodies, full inertia, revolute joints about X and Y in turn (Kane)" "$NS_CHAIN" ;;
+    EOM=dense
+    table chain3d "3-D chain of n rigid bodies, full inertia, revolute joints about X and Y in turn (Kane), --eom=dense" "$NS_CHAIN_DENSE"
+    EOM=recursive
+    table chain3d "the same, --eom=recursive" "$NS_CHAIN"
+    EOM=auto ;;
+recursive)
+    EOM=recursive
+    table kane "planar n-link pendulum on a cart, Kane, ODE(Kane, ...), --eom=recursive" "$NS_REC"
+    EOM=dense
+    table kane "the same, --eom=dense (n <= 8: what auto compares with)" "4 6 8"
+    EOM=auto ;;
 orbit)
     echo "orbit: ./orbit -q --no-plot --set tFinal=4800 hours (100 orbits) against bench/orbit_hand.c"
     d=$W/orbit
@@ -337,18 +360,30 @@ verdict "RHS mgc/ABA, Kane, worst n <= 8 (stretch)" "$(maxratio kane 8)" 1.0
 verdict "RHS mgc/ABA, Kane, n = 20" "$(get kane.20.ratio)" 1.5
 verdict "RHS mgc/ABA, Lagrange, worst n <= 8" "$(maxratio lagrange 8)" 1.2
 verdict "RHS mgc/ABA, Lagrange, n = 20" "$(get lagrange.20.ratio)" 1.5
-echo "goals of issue 18 (dense path; the recursive path is not in mgc yet)"
-verdict "derive+emit, pendcartd Kane n = 50 [s]" "$(get distinct.50.derive)" 0.5
-verdict "peak RSS of mgc, pendcartd Kane n = 50 [MB]" "$(get distinct.50.rss)" 200
-verdict "derive+emit, chain3d n = 20, dense [s]" "$(get chain3d.20.derive)" 1
+echo "goals of issue 18 (from this run)"
+verdict "dense: derive+emit, pendcartd Kane n = 50 [s]" "$(get distinct.dense.50.derive)" 0.5
+verdict "dense: peak RSS of mgc, pendcartd n = 50 [MB]" "$(get distinct.dense.50.rss)" 200
+verdict "dense: derive+emit, chain3d n = 20 [s]" "$(get chain3d.dense.20.derive)" 1
+verdict "recursive: derive+emit, chain3d n = 20 [s]" "$(get chain3d.recursive.20.derive)" 0.1
+verdict "recursive: derive+emit, chain3d n = 100 [s]" "$(get chain3d.recursive.100.derive)" 1
+verdict "recursive: peak RSS of mgc, chain3d n = 100 [MB]" "$(get chain3d.recursive.100.rss)" 200
+verdict "recursive: gcc -O2, chain3d n = 100 [s]" "$(get chain3d.recursive.100.gcc)" 3
+for n in 20 50 100 1000; do
+    s1=$(get chain3d.recursive.$n.size)
+    [ -n "$s1" ] && printf '  %-46s %10.0f bytes of C per body\n' "recursive: chain3d n = $n" "$(calc 'a/b' "$s1" "$n")"
+done
 for n in 20 50 100; do
     for mo in kane chain3d; do
-        verdict "RHS mgc/ABA, $mo n = $n" "$(get $mo.$n.ratio)" 1.2
+        verdict "recursive: RHS mgc/ABA, $mo n = $n" "$(get $mo.recursive.$n.ratio)" 1.2
     done
 done
+for n in 4 6 8; do
+    a=$(get kane.$n.ratio); b=$(get kane.dense.$n.ratio)
+    [ -n "$a" ] && [ -n "$b" ] && verdict "auto: RHS mgc/ABA, Kane n = $n, auto / dense" "$(calc 'a/b' "$a" "$b")" 1.05
+done
 for n in $NS_CHAIN; do
-    r=$(get chain3d.$n.sbratio)
-    [ -n "$r" ] && verdict "RHS mgc/Simbody, chain3d n = $n" "$r" 0.5
+    r=$(get chain3d.recursive.$n.sbratio)
+    [ -n "$r" ] && verdict "recursive: RHS mgc/Simbody, chain3d n = $n" "$r" 0.5
 done
 a=$(get orbit.mgc); b=$(get orbit.hand)
 [ -n "$a" ] && verdict "orbit end to end, mgc / hand-written C" "$(calc 'a/b' "$a" "$b")" 1.1 || verdict "orbit end to end, mgc / hand-written C" "" 1.1

@@ -364,7 +364,11 @@ static void c_fn_begin(Walk *w, CgFn fn)
         break;
     case CG_SOLVE:
         walk_comment_to(w, f, "", m->imp_line, m->imp_text);
-        fprintf(f, "/* the unknowns x of A x = b:");
+        if (m->rec)
+            fprintf(f, "/* in its recursive form: the articulated-body algorithm over %d bodies (%d with a joint of\n"
+                       " * their own), in N's basis, each body's motion referred to its mass centre */\n",
+                    m->rec->nbody, m->rec->njoint);
+        fprintf(f, m->rec ? "/* the unknowns x:" : "/* the unknowns x of A x = b:");
         for (int i = 0; i < m->nimp; i++)
             fprintf(f, " x[%d] = %s", i, m->imp_x[i]->name);
         fprintf(f, " */\nstatic int %s_solve(double t, const double *y, const double *c, double *mg_x)\n{\n", P);
@@ -424,11 +428,172 @@ static void c_solve(Walk *w, int n, int symmetric, int phase)
     fprintf(f, "    for (int i = 0; i < %d; i++)\n        mg_x[i] = mg_b[i];\n    return 0;\n}\n\n", n);
 }
 
+/* The recursive form in parts of REC_PART steps (when it has more than 2 parts' worth): gcc's
+ * register allocation grows faster than the size of one function, and the articulated-body
+ * algorithm of 100 bodies is 15,000 steps.  Each part is a function; the steps a later part or
+ * the unknowns read go through mg_s. */
+enum { REC_PART = 400 };
+
+static void c_pivot(Walk *w, const char *id);
+
+typedef struct RecIdx { const MRec *r; int *slot; size_t cap; } RecIdx;
+
+static int rec_index(const RecIdx *ri, Sym *s)
+{
+    size_t j = ((size_t)(unsigned)s->id * 2654435761u) & (ri->cap - 1);
+    while (ri->slot[j]) {
+        if (ri->r->sym[ri->slot[j] - 1] == s)
+            return ri->slot[j] - 1;
+        j = (j + 1) & (ri->cap - 1);
+    }
+    return -1;
+}
+
+/* the steps e reads directly (a step's own definition is not entered) */
+static void rec_reads(const RecIdx *ri, Ex *e, IdSet *seen, int part, char *exported)
+{
+    if (e->kind == EX_NUM || !idset_add(seen, e->id))
+        return;
+    if (e->kind == EX_SYM) {
+        int k = rec_index(ri, e->u.sym);
+        if (k >= 0 && (part < 0 || k / REC_PART < part))
+            exported[k] = 1;
+        return;
+    }
+    Ex *pair[2];
+    Ex *const *ops;
+    int n = ex_operands(e, pair, &ops);
+    for (int i = 0; i < n; i++)
+        rec_reads(ri, ops[i], seen, part, exported);
+}
+
+static void rec_note(Walk *g, const char *note)
+{
+    fprintf(g->f, "    /* ");
+    for (const char *p = note; *p; p++)
+        fputc(*p == '*' && p[1] == '/' ? ' ' : *p, g->f);
+    fprintf(g->f, " */\n");
+}
+
+static int emit_rec_split(Walk *g)
+{
+    FILE *f = g->f;
+    const Model *m = g->m;
+    const MRec *r = m->rec;
+    int n = m->nimp, nparts = (r->n + REC_PART - 1) / REC_PART;
+    if (r->n <= 2 * REC_PART)
+        return 0;
+    for (int i = 0; i < m->nname; i++) {
+        Uses u = {.m = m};
+        for (int k = 0; k < r->n && !uses_has(&u, m->names[i].sym); k++)
+            uses_scan(&u, r->def[k]);
+        int used = uses_has(&u, m->names[i].sym);
+        uses_free(&u);
+        if (used)
+            return 0;               /* the assigned names stay in one function */
+    }
+    RecIdx ri = {r, NULL, 16};
+    while (ri.cap < 2 * (size_t)r->n + 2)
+        ri.cap *= 2;
+    ri.slot = xcalloc(ri.cap, sizeof *ri.slot);
+    for (int k = 0; k < r->n; k++) {
+        size_t j = ((size_t)(unsigned)r->sym[k]->id * 2654435761u) & (ri.cap - 1);
+        while (ri.slot[j])
+            j = (j + 1) & (ri.cap - 1);
+        ri.slot[j] = k + 1;
+    }
+    char *exported = xcalloc((size_t)r->n + 1, 1);
+    for (int p = 1; p < nparts; p++) {
+        IdSet seen = {0};
+        for (int k = p * REC_PART; k < r->n && k < (p + 1) * REC_PART; k++)
+            rec_reads(&ri, r->def[k], &seen, p, exported);
+        idset_free(&seen);
+    }
+    {
+        IdSet seen = {0};
+        for (int i = 0; i < n; i++)
+            rec_reads(&ri, r->x[i], &seen, -1, exported);
+        idset_free(&seen);
+    }
+    int *at = xmalloc((size_t)(r->n + 1) * sizeof *at), ns = 0;
+    for (int k = 0; k < r->n; k++)
+        at[k] = exported[k] ? ns++ : -1;
+
+    for (int p = 0; p < nparts; p++) {
+        int k0 = p * REC_PART, k1 = k0 + REC_PART < r->n ? k0 + REC_PART : r->n;
+        fprintf(f, "/* part %d of %d of model_solve's recursive form (steps %d to %d of %d) */\n", p + 1, nparts, k0 + 1, k1,
+                r->n);
+        fprintf(f, "static int %s_solve_part%d(double t, const double *y, const double *c, double *mg_s)\n{\n", P, p + 1);
+        fprintf(f, "    (void)t;\n    (void)y;\n    (void)c;\n    (void)mg_s;\n");
+        Uses pu = {.m = m};
+        for (int k = k0; k < k1; k++)
+            uses_scan(&pu, r->def[k]);
+        walk_declare(g, &pu, 1);
+        for (int k = 0; k < k0; k++)
+            if (exported[k] && uses_has(&pu, r->sym[k]))
+                fprintf(f, "    const double %s = mg_s[%d];\n", walk_id(r->sym[k], &g->nm), at[k]);
+        Cse *cs = cse_new(&ex_langs[LANG_C], walk_id, &g->nm, walk_local, g);
+        for (int k = k0; k < k1; k++)
+            cse_use(cs, r->def[k]);
+        for (int k = k0; k < k1; k++) {
+            if (r->note[k])
+                rec_note(g, r->note[k]);
+            const char *id = walk_id(r->sym[k], &g->nm);
+            const char *text = cse_def(cs, f, "    ", r->def[k], id);
+            walk_decl(g, id, text, NULL);
+            if (r->pivot[k])
+                c_pivot(g, id);
+            if (exported[k])
+                fprintf(f, "    mg_s[%d] = %s;\n", at[k], id);
+        }
+        fprintf(f, "    return 0;\n}\n\n");
+        cse_free(cs);
+        uses_free(&pu);
+    }
+    c_fn_begin(g, CG_SOLVE);
+    fprintf(f, "    double mg_s[%d];    /* the steps that later parts and the unknowns read */\n", ns + 1);
+    for (int p = 0; p < nparts; p++)
+        fprintf(f, "    if (%s_solve_part%d(t, y, c, mg_s) < 0)\n        return -1;\n", P, p + 1);
+    Uses ux = {.m = m};
+    for (int i = 0; i < n; i++)
+        uses_scan(&ux, r->x[i]);
+    walk_declare(g, &ux, 1);
+    for (int k = 0; k < r->n; k++)
+        if (exported[k] && uses_has(&ux, r->sym[k]))
+            fprintf(f, "    const double %s = mg_s[%d];\n", walk_id(r->sym[k], &g->nm), at[k]);
+    Cse *cs = cse_new(&ex_langs[LANG_C], walk_id, &g->nm, walk_local, g);
+    for (int i = 0; i < n; i++)
+        cse_use(cs, r->x[i]);
+    for (int i = 0; i < n; i++)
+        walk_assign(g, walk_elem(g, CG_X, i, 0), cse_expr(cs, f, "    ", r->x[i]), m->imp_line, m->imp_x[i]->name);
+    fprintf(f, "    return 0;\n}\n\n");
+    cse_free(cs);
+    uses_free(&ux);
+    free(at);
+    free(exported);
+    free(ri.slot);
+    return 1;
+}
+
+static void c_rec(Walk *w, int n, int phase)
+{
+    (void)n;
+    if (phase == 1)
+        fprintf(w->f, "    return 0;\n}\n\n");
+}
+
+static void c_pivot(Walk *w, const char *id)
+{
+    fprintf(w->f, "    if (!(%s > 0)) {\n        mgrt_fail(\"singular mass matrix in ODE equations (%s is not positive)\");\n"
+                  "        return -1;\n    }\n", id, id);
+}
+
 static const CgEmitter c_emitter = {
     .lang = &ex_langs[LANG_C], .reserved = taken, .pi = "MG_PI", .indent = "    ",
     .array = c_arrays, .open = "[", .close = "]", .base = 0, .flat = 1,
     .local_kw = "const double ", .end = ";", .com_open = "/* ", .com_close = " */",
     .fn_begin = c_fn_begin, .fn_end = c_fn_end, .solve_call = c_solve_call, .solve = c_solve, .store = c_store, .solve_split = emit_solve_split,
+    .rec = c_rec, .pivot = c_pivot, .rec_split = emit_rec_split,
 };
 
 /* the Jacobian d dy_i / d y_j of an explicit system, symbolically (for --method bdf) */
@@ -654,10 +819,14 @@ static void scan_model(Uses *all, const Model *m, Hoist *hs)
     for (int i = 0; i < m->nconst; i++)
         if (m->consts[i].def)
             uses_scan(all, m->consts[i].def);
-    for (int i = 0; i < m->nimp * m->nimp; i++)
+    for (int i = 0; !m->rec && i < m->nimp * m->nimp; i++)
         uses_scan(all, m->imp_A[i]);
-    for (int i = 0; i < m->nimp; i++)
+    for (int i = 0; !m->rec && i < m->nimp; i++)
         uses_scan(all, m->imp_b[i]);
+    for (int k = 0; m->rec && k < m->rec->n; k++)
+        uses_scan(all, m->rec->def[k]);
+    for (int i = 0; m->rec && i < m->nimp; i++)
+        uses_scan(all, m->rec->x[i]);
     for (int i = 0; i < np; i++)
         uses_scan(all, hoist_value(hs, i));
     for (int i = 0; m->setinput && i < m->setinput->n; i++)

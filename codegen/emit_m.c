@@ -52,8 +52,8 @@ static void m_fn_begin(Walk *w, CgFn fn)
         fprintf(f, "col = zeros(%d, 1);\n", walk_count_cols(m));
         return;
     case CG_SOLVE:
-        fprintf(f, "function mg_x = mdlSolve(t, VAR, u)\n%% %s:%d  %s\n%% the unknowns x of A x = b:", m->source,
-                m->imp_line, walk_one_line(m->imp_text));
+        fprintf(f, "function mg_x = mdlSolve(t, VAR, u)\n%% %s:%d  %s\n%% the unknowns x%s:", m->source,
+                m->imp_line, walk_one_line(m->imp_text), m->rec ? ", by the articulated-body algorithm" : " of A x = b");
         for (int i = 0; i < m->nimp; i++)
             fprintf(f, " x(%d) = %s", i + 1, m->imp_x[i]->name);
         fprintf(f, "\n%% (mdlSolve([], [], []) forgets the rows' scales, before a run)\npersistent mg_ref\n"
@@ -108,11 +108,23 @@ static void m_store(Walk *w, const char *id, const char *target, const char *tex
         fprintf(w->f, "%s = %s;    %% %s\n", target, text, note);
 }
 
+static void m_rec(Walk *w, int n, int phase)
+{
+    if (phase == 0)
+        fprintf(w->f, "mg_x = zeros(%d, 1);\n", n);
+}
+
+static void m_pivot(Walk *w, const char *id)
+{
+    fprintf(w->f, "if ~(%s > 0)\n    mg_fail(t, VAR, 'singular mass matrix in ODE equations (%s is not positive)');\nend\n", id, id);
+}
+
 static const CgEmitter m_emitter = {
     .lang = &ex_langs[LANG_M], .reserved = m_reserved, .pi = "pi", .indent = "",
     .array = m_arrays, .open = "(", .close = ")", .base = 1, .flat = 0,
     .local_kw = "", .end = ";", .com_open = "% ", .com_close = "",
     .fn_begin = m_fn_begin, .fn_end = m_fn_end, .solve_call = m_solve_call, .solve = m_solve, .store = m_store, .solve_split = NULL,
+    .rec = m_rec, .pivot = m_pivot,
 };
 
 /* the quantity table of the help text */

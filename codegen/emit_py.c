@@ -53,7 +53,7 @@ static void py_fn_begin(Walk *w, CgFn fn)
         return;
     case CG_SOLVE:
         fprintf(f, "# %s:%d  %s\n", m->source, m->imp_line, walk_one_line(m->imp_text));
-        fprintf(f, "def model_solve(t, y, c):\n    \"\"\"the unknowns x of A x = b:");
+        fprintf(f, "def model_solve(t, y, c):\n    \"\"\"the unknowns x%s:", m->rec ? ", by the articulated-body algorithm" : " of A x = b");
         for (int i = 0; i < m->nimp; i++)
             fprintf(f, " x[%d] = %s", i, m->imp_x[i]->name);
         fprintf(f, "\"\"\"\n");
@@ -110,11 +110,23 @@ static void py_store(Walk *w, const char *id, const char *target, const char *te
         fprintf(w->f, "    %s = %s    # %s\n", target, text, note);
 }
 
+static void py_rec(Walk *w, int n, int phase)
+{
+    if (phase == 0)
+        fprintf(w->f, "    mg_x = [0.0] * %d\n", n);
+}
+
+static void py_pivot(Walk *w, const char *id)
+{
+    fprintf(w->f, "    if not (%s > 0):\n        raise MgFail(\"singular mass matrix in ODE equations (%s is not positive)\")\n", id, id);
+}
+
 static const CgEmitter py_emitter = {
     .lang = &ex_langs[LANG_PY], .reserved = py_reserved, .pi = "pi", .indent = "    ",
     .array = py_arrays, .open = "[", .close = "]", .base = 0, .flat = 0,
     .local_kw = "", .end = "", .com_open = "# ", .com_close = "",
     .fn_begin = py_fn_begin, .fn_end = py_fn_end, .solve_call = py_solve_call, .solve = py_solve, .store = py_store, .solve_split = NULL,
+    .rec = py_rec, .pivot = py_pivot,
 };
 
 /* the quantity table: a comment line each, then the data the driver reads */

@@ -208,6 +208,8 @@ int walk_count_cols(const Model *m)
 int walk_symmetric(const Model *m)
 {
     int n = m->nimp;
+    if (m->rec)
+        return 0;
     for (int i = 0; i < n; i++)
         for (int j = 0; j < i; j++)
             if (m->imp_A[i * n + j] != m->imp_A[j * n + i])
@@ -511,6 +513,49 @@ int walk_initial(Walk *w)
     return 1;
 }
 
+/* the recursive form: its steps in order, then the unknowns */
+static int walk_solve_rec(Walk *w)
+{
+    const Model *m = w->m;
+    const MRec *r = m->rec;
+    const CgEmitter *em = w->em;
+    int n = m->nimp;
+    if (em->rec_split && w->split_nodes > 0 && em->rec_split(w))
+        return 1;
+    Uses u = {.m = m};
+    Ex **roots = xmalloc((size_t)(r->n + n + 1) * sizeof *roots);
+    for (int k = 0; k < r->n; k++)
+        uses_scan(&u, roots[k] = r->def[k]);
+    for (int i = 0; i < n; i++)
+        uses_scan(&u, roots[r->n + i] = r->x[i]);
+    em->fn_begin(w, CG_SOLVE);
+    Cse *cs = walk_plan(w, &u, r->n + n, roots);
+    walk_prologue(w, &u, 1, cs);
+    em->rec(w, n, 0);
+    for (int k = 0; k < r->n; k++) {
+        if (r->note[k]) {
+            fprintf(w->f, "%s%s", em->indent, em->com_open);
+            comment_text(w, w->f, r->note[k]);
+            fprintf(w->f, "%s\n", em->com_close);
+        }
+        const char *id = walk_id(r->sym[k], &w->nm);
+        const char *text = cse_def(cs, w->f, em->indent, r->def[k], id);
+        walk_decl(w, id, text, NULL);
+        if (r->pivot[k])
+            em->pivot(w, id);
+    }
+    for (int i = 0; i < n; i++) {
+        const char *text = cse_expr(cs, w->f, em->indent, r->x[i]);
+        walk_assign(w, elem(w, CG_X, i), text, m->imp_line, m->imp_x[i]->name);
+    }
+    em->rec(w, n, 1);
+    em->fn_end(w, CG_SOLVE);
+    cse_free(cs);
+    free(roots);
+    uses_free(&u);
+    return 1;
+}
+
 int walk_solve(Walk *w)
 {
     const Model *m = w->m;
@@ -518,6 +563,8 @@ int walk_solve(Walk *w)
     int n = m->nimp;
     if (!n)
         return 0;
+    if (m->rec)
+        return walk_solve_rec(w);
     Uses u = {.m = m};
     for (int i = 0; i < n * n; i++)
         uses_scan(&u, m->imp_A[i]);

@@ -82,6 +82,12 @@ typedef struct CgEmitter {
     /* ODE(eqs, unknowns) too large for one function (C, --split): assemble A and b
      * (roots: the nr entries computed, then b) and begin the solve; NULL: never */
     void (*solve_split)(Walk *w, Uses *u, Ex **roots, int nr, int symmetric);
+    /* the recursive form (Model.rec): phase 0 after the locals of the solve, phase 1 after
+     * the unknowns (CG_X) are assigned; a pivot id that must be positive, else singular */
+    void (*rec)(Walk *w, int n, int phase);
+    void (*pivot)(Walk *w, const char *id);
+    /* the recursive form in several functions (C, --split); 0: not done, one function then */
+    int (*rec_split)(Walk *w);
 } CgEmitter;
 
 struct Walk {

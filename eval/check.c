@@ -510,3 +510,73 @@ void ev_check_finish(Eval *ev)
     motions = 0;
     reason = NULL;
 }
+
+/* ---- the recursive form against the dense one ---- */
+
+typedef struct RecVals { const MRec *r; double *v; int *slot; size_t cap; Pick p; } RecVals;
+
+static double rec_pick(Sym *s, void *ctx)
+{
+    RecVals *rv = ctx;
+    size_t j = ((size_t)(unsigned)s->id * 2654435761u) & (rv->cap - 1);
+    while (rv->slot[j]) {
+        if (rv->r->sym[rv->slot[j] - 1] == s)
+            return rv->v[rv->slot[j] - 1];
+        j = (j + 1) & (rv->cap - 1);
+    }
+    return pick(s, &rv->p);
+}
+
+void ev_check_recursive(Eval *ev, const MRec *r, Sym **rx, int nr, Sym **x, Ex **A, Ex **b, int n)
+{
+    (void)ev;
+    const char *what = "the recursive form (articulated-body algorithm)";
+    size_t cap = 16;
+    while (cap < 2 * (size_t)r->n + 2)
+        cap *= 2;
+    RecVals rv = {r, xmalloc((size_t)(r->n + 1) * sizeof(double)), xcalloc(cap, sizeof(int)), cap, {0, 0, NULL, NULL}};
+    for (int k = 0; k < r->n; k++) {
+        size_t j = ((size_t)(unsigned)r->sym[k]->id * 2654435761u) & (cap - 1);
+        while (rv.slot[j])
+            j = (j + 1) & (cap - 1);
+        rv.slot[j] = k + 1;
+    }
+    Motion m = {n, n, x, NULL, A, b};
+    double *dv = xmalloc((size_t)(n + nr + 1) * sizeof *dv), *rvx = dv + n;
+    int nt = trials_for(n);
+    double worst = 0;
+    for (int t = 0; t < nt; t++) {
+        rv.p.trial = t;
+        if (!script_values(&m, t, dv)) {
+            printf("check: %s: the script's equations are singular at a random state\n", what);
+            goto out;
+        }
+        for (int k = 0; k < r->n; k++)
+            rv.v[k] = ex_eval(r->def[k], rec_pick, &rv);
+        double scale = 1e-300;
+        for (int i = 0; i < nr; i++) {
+            rvx[i] = ex_eval(r->x[i], rec_pick, &rv);
+            scale = fmax(scale, fabs(rvx[i]));
+        }
+        for (int i = 0; i < n; i++)
+            scale = fmax(scale, fabs(dv[i]));
+        for (int i = 0; i < nr; i++) {
+            int j = 0;
+            while (j < n && x[j] != rx[i])
+                j++;
+            double d = j < n ? fabs(rvx[i] - dv[j]) / scale : INFINITY;
+            if (!isfinite(d))
+                d = INFINITY;
+            if (d > worst)
+                worst = d;
+        }
+    }
+    printf("check: %s and the dense form of the script's equations: max relative difference %.3e over %d random states\n",
+           what, worst, nt);
+    if (worst > overall)
+        overall = worst;
+out:
+    free(rv.v);
+    free(rv.slot);
+    free(dv);
+}

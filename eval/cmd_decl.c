@@ -229,6 +229,7 @@ int ev_assign_mech(Eval *ev, Stmt *s, Ast *lhs, int *handled)
                     return 0;
                 }
                 int vel = name_eq(prefix, "v");
+                x->point->v_given = 1;
                 if ((vel ? x->point->v : x->point->a) && redef)
                     diag_warning(lhs->loc, "'%s' is redefined; use ':=' to redefine on purpose", full);
                 if (vel) {

@@ -2,6 +2,8 @@
  * GetDynamicsKane, GetDynamicsLagrange. */
 #include "cmd.h"
 
+#include <ctype.h>
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -92,6 +94,69 @@ static void default_coords(Eval *ev, PtrVec *out)
     }
 }
 
+/* the occurrences of name as a word in text (names compare without case) */
+static int word_count(const char *text, const char *name)
+{
+    size_t n = strlen(name);
+    int c = 0;
+    for (const char *p = text; *p; p++) {
+        if (strncasecmp(p, name, n) != 0)
+            continue;
+        int before = p > text && (isalnum((unsigned char)p[-1]) || p[-1] == '_');
+        int after = isalnum((unsigned char)p[n]) || p[n] == '_';
+        c += !before && !after;
+    }
+    return c;
+}
+
+/* the name of the rate of a speed (u' or q'') */
+static const char *rate_name(Sym *u)
+{
+    Ex *d = ex_dt(ex_sym(u));
+    return d->kind == EX_SYM ? d->u.sym->name : "";
+}
+
+/* Kane = System.GetDynamicsKane() whose result only ODE(Kane, u1', ...) statements read,
+ * with the rates of the speeds as their unknowns: the equations need not be formed */
+static int only_ode_reads(Eval *ev, Ast *call, int nu, Sym **u)
+{
+    Stmt *s = ev->cur;
+    Program *prog = ev->prog;
+    if (!s || !prog || s->kind != ST_ASSIGN || s->op != '=' || s->rhs != call || s->lhs->kind != AST_NAME ||
+        s->lhs->suffix)
+        return 0;
+    const char *name = s->lhs->text;
+    int at = -1;
+    for (int i = 0; i < prog->nstmts && at < 0; i++)
+        if (prog->stmts[i] == s)
+            at = i;
+    int readers = 0;
+    for (int i = at + 1; at >= 0 && i < prog->nstmts; i++) {
+        Stmt *t = prog->stmts[i];
+        int c = word_count(ast_source_raw(t->loc), name);
+        if (!c)
+            continue;
+        if (t->kind != ST_ODE || c != 1 || t->nargs != nu + 1 || t->args[0]->kind != AST_NAME ||
+            !name_eq(t->args[0]->text, name))
+            return 0;
+        for (int k = 1; k <= nu; k++) {
+            Ast *x = t->args[k];
+            int marks = x->kind == AST_MARK ? x->marks : 0;
+            Ast *b = x->kind == AST_MARK ? x->a : x;
+            if (b->kind != AST_NAME || b->suffix || marks > 8)
+                return 0;
+            const char *text = arena_printf("%s%.*s", b->text, marks, "''''''''");
+            int found = 0;
+            for (int r = 0; r < nu && !found; r++)
+                found = name_eq(text, rate_name(u[r]));
+            if (!found)
+                return 0;
+        }
+        readers++;
+    }
+    return readers > 0;
+}
+
 static Val *kane_cmd(Eval *ev, Ast *call, LowerCtx *lc)
 {
     PtrVec speeds = {0};
@@ -116,9 +181,31 @@ static Val *kane_cmd(Eval *ev, Ast *call, LowerCtx *lc)
         lc->failed = 1;
         return NULL;
     }
+    /* the recursive form (mgc --eom; docs/design.md "Large systems"): above the size where
+     * it is the faster, or when asked for, or to be compared by --check */
+    const EvalOptions *o = ev->opt;
+    RecProg *rp = NULL;
+    int lazy = 0;
+    if (o->eom == EOM_RECURSIVE || (o->eom == EOM_AUTO && (u.n > EOM_AUTO_MIN_SPEEDS || o->check))) {
+        if (mech_recursive(u.n, (Sym **)u.v, &rp))
+            lazy = !o->check && !ev->want_tr && only_ode_reads(ev, call, u.n, (Sym **)u.v);
+        else {
+            rp = NULL;
+            if (o->eom == EOM_RECURSIVE)
+                diag_warning(call->name_loc, "no recursive form (--eom=recursive): %s; the dense form is used", mech->err);
+        }
+    }
     Ex **K;
-    if (!kane_dynamics(u.n, (Sym **)u.v, &K))
+    if (lazy) {
+        /* nothing reads the equations but ODE, which takes the recursive form */
+        K = arena_alloc((size_t)u.n * sizeof *K);
+        for (int r = 0; r < u.n; r++)
+            K[r] = ex_zero;
+    } else if (!kane_dynamics(u.n, (Sym **)u.v, &K))
         return cmd_fail(call->name_loc, lc);
+    ev->pending_rec = rp;
+    ev->pending_eqs = K;
+    ev->pending_lazy = lazy;
     return cmd_array_of(u.n, K);
 }
 

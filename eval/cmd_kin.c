@@ -257,6 +257,19 @@ static int redefine_warn(Eval *ev, Vec *old, const char *name, Loc loc)
     return 1;
 }
 
+/* the velocity of o in N comes from its chain of positions, from a point fixed in N or one
+ * whose velocity is known (no error to report at this Translate) */
+static int known_velocity(Point *o)
+{
+    for (Point *x = o; x; x = x->from) {
+        if (x->v || (x->fixed_in && x->fixed_in->newtonian && !x->from))
+            return 1;
+        if (!x->from)
+            return 0;
+    }
+    return 0;
+}
+
 static int translate_cmd(Eval *ev, Point *p, Ast *call, const char *m, LowerCtx *lc)
 {
     int translate = name_eq(m, "Translate"), setpos = name_eq(m, "SetPosition"), posvel = name_eq(m, "SetPositionVelocity");
@@ -285,6 +298,23 @@ static int translate_cmd(Eval *ev, Point *p, Ast *call, const char *m, LowerCtx 
         respond_point(ev, p, o, 1, 0, 0);
         return 1;
     }
+    p->translated = 0;
+    if (translate && !ev->want_tr && known_velocity(o)) {
+        /* Nothing prints the velocity and acceleration now: they are formed when something
+         * reads them, from the position (mech/dyn.c), which costs a chain of n points n^2
+         * instead of n^3 (docs/design.md, "Large systems").  The frames of the position must
+         * have known angular velocities, as for vec_dt below. */
+        for (int k = 0; k < r->n; k++) {
+            Vec *w;
+            if (!frame_w(r->t[k].f, mech->N, &w))
+                return cmd_fail(call->name_loc, lc) != NULL;
+        }
+        p->v = p->a = NULL;
+        p->vc = p->ac = NULL;
+        p->v_given = 0;
+        p->translated = 1;
+        return 1;
+    }
     Vec *vo, *d;
     if (!point_velocity(o, mech->N, &vo))
         return cmd_fail(call->args[0]->loc, lc) != NULL;
@@ -298,6 +328,7 @@ static int translate_cmd(Eval *ev, Point *p, Ast *call, const char *m, LowerCtx 
         return cmd_fail(call->name_loc, lc) != NULL;
     p->v = vec_apply(vec_add(vo, d));
     p->a = NULL;
+    p->v_given = 0;
     if (translate) {
         Vec *ao, *dv;
         if (!point_acceleration(o, mech->N, &ao) || !vec_dt(d, mech->N, &dv))
@@ -342,9 +373,11 @@ static int set_velocity_cmd(Eval *ev, Point *p, Ast *call, const char *m, LowerC
         if (vel) {
             if (!point_velocity(o, f, &vo) || !vec_cross(w, r, &c))
                 return cmd_fail(call->name_loc, lc) != NULL;
-            redefine_warn(ev, p->v, arena_printf("v_%s_%s>", p->name, f->name), call->name_loc);
+            redefine_warn(ev, p->v || p->translated ? (Vec *)vo : NULL, arena_printf("v_%s_%s>", p->name, f->name), call->name_loc);
             p->v = vec_add(vo, c);
+            p->translated = 0;
             p->a = NULL;
+            p->v_given = 1;
         }
         if (acc) {
             Vec *ao, *alf, *c1, *wr, *c2;
@@ -352,11 +385,14 @@ static int set_velocity_cmd(Eval *ev, Point *p, Ast *call, const char *m, LowerC
                 !vec_cross(w, r, &wr) || !vec_cross(w, wr, &c2))
                 return cmd_fail(call->name_loc, lc) != NULL;
             p->a = vec_add(vec_add(ao, c1), c2);
+            p->v_given = 1;
         }
     } else if (v->kind == V_VECTOR) {
+        p->v_given = 1;
         if (vel) {
-            redefine_warn(ev, p->v, arena_printf("v_%s_%s>", p->name, f->name), call->name_loc);
+            redefine_warn(ev, p->v || p->translated ? v->v : NULL, arena_printf("v_%s_%s>", p->name, f->name), call->name_loc);
             p->v = v->v;
+            p->translated = 0;
             p->a = NULL;
             if (acc) {
                 Vec *d;

@@ -538,6 +538,16 @@ static void assign_array(Eval *ev, Stmt *s, Ast *n, Val *v)
                       (name_eq(r->text, "GetDynamicsKane") || name_eq(r->text, "GetKaneDynamics") ||
                        name_eq(r->text, "GetDynamicsLagrange"));
     e->method = !per_element ? 0 : name_eq(r->text, "GetDynamicsLagrange") ? 'L' : 'K';
+    e->rec = NULL;
+    e->rec_lazy = 0;
+    if (e->method == 'K' && ev->pending_rec && ev->pending_eqs && v->rows == ev->pending_rec->nu) {
+        e->rec = ev->pending_rec;
+        e->rec_eqs = ev->pending_eqs;
+        e->rec_lazy = ev->pending_lazy;
+    }
+    ev->pending_rec = NULL;
+    ev->pending_eqs = NULL;
+    ev->pending_lazy = 0;
     if (!per_element) {
         ev_respond(ev, e->name, v);
         return;
@@ -1164,6 +1174,77 @@ int ev_implicit_system(Eval *ev, Stmt *ode, Sym ***xo, Ex ***Ao, Ex ***bo)
     return n;
 }
 
+/* ODE(Kane, unknowns) in the recursive form that GetDynamicsKane made for Kane (mech/aba.h),
+ * when --eom asks for it or auto chooses it by size, the equations are still those it formed
+ * and the unknowns are the rates of its speeds: n, the unknowns and the program; 0 when it
+ * does not apply (the dense form is used), -1 on an error (reported) */
+int ev_recursive_system(Eval *ev, Stmt *ode, Sym ***xo, MRec **ro)
+{
+    Ast *a0 = ode->nargs ? ode->args[0] : NULL;
+    if (!a0 || a0->kind != AST_NAME || a0->suffix || ev->opt->eom == EOM_DENSE)
+        return 0;
+    Ent *e = ev_lookup(ev, a0->text);
+    if (!e || e->kind != E_ARRAY || !e->rec || !e->val || e->val->kind != V_ARRAY)
+        return 0;
+    RecProg *rp = e->rec;
+    int n = ode->nargs - 1;
+    if (!e->rec_lazy) {
+        if (ev->opt->eom == EOM_AUTO && rp->nu <= EOM_AUTO_MIN_SPEEDS)
+            return 0;
+        if (e->val->rows != rp->nu)
+            return 0;
+        for (int i = 0; i < rp->nu; i++)
+            if (!e->val->el[i] || e->val->el[i]->kind != V_SCALAR || e->val->el[i]->s != e->rec_eqs[i])
+                return 0;                   /* the script changed an equation */
+    }
+    if (n != rp->nu)
+        return e->rec_lazy ? (diag_error(ode->kw_loc, "%d equation%s but %d unknown%s", rp->nu, rp->nu == 1 ? "" : "s", n,
+                                         n == 1 ? "" : "s"), -1) : 0;
+    Unknown *u = arena_alloc((size_t)n * sizeof *u);
+    int *speed = arena_alloc((size_t)n * sizeof *speed);
+    for (int i = 0; i < n; i++) {
+        if (!resolve_unknown(ev, ode->args[i + 1], &u[i]))
+            return -1;
+        speed[i] = -1;
+        for (int r = 0; r < rp->nu && speed[i] < 0; r++) {
+            Ex *d = ex_dt(ex_sym(rp->u[r]));
+            if (d->kind == EX_SYM && d->u.sym == u[i].sym)
+                speed[i] = r;
+        }
+        if (speed[i] < 0 || u[i].e->def[u[i].k])
+            return e->rec_lazy ? (diag_error(u[i].loc, "'%s' is not the rate of a generalized speed of '%s'",
+                                             u[i].sym->name, e->name), -1) : 0;
+    }
+    MRec *m = arena_alloc(sizeof *m);
+    m->n = rp->n;
+    m->sym = arena_alloc((size_t)(rp->n + 1) * sizeof *m->sym);
+    m->def = arena_alloc((size_t)(rp->n + 1) * sizeof *m->def);
+    m->note = arena_alloc((size_t)(rp->n + 1) * sizeof *m->note);
+    m->pivot = arena_alloc((size_t)rp->n + 1);
+    m->seg = arena_alloc((size_t)(rp->n + 1) * sizeof *m->seg);
+    m->segname = arena_alloc((size_t)(rp->n + 1) * sizeof *m->segname);
+    for (int k = 0; k < rp->n; k++) {
+        m->seg[k] = rp->s[k].seg;
+        m->segname[k] = rp->s[k].segname;
+        m->sym[k] = rp->s[k].sym;
+        m->def[k] = ev_apply_defs(ev, rp->s[k].def);
+        m->note[k] = rp->s[k].note;
+        m->pivot[k] = (char)rp->s[k].pivot;
+    }
+    m->x = arena_alloc((size_t)n * sizeof *m->x);
+    Sym **x = arena_alloc((size_t)n * sizeof *x);
+    for (int i = 0; i < n; i++) {
+        x[i] = u[i].sym;
+        m->x[i] = ev_apply_defs(ev, rp->acc[speed[i]]);
+        u[i].e->imp_order = u[i].k;
+    }
+    m->nbody = rp->nbody;
+    m->njoint = rp->njoint;
+    *xo = x;
+    *ro = m;
+    return n;
+}
+
 /* Solve eqs = 0 for the unknowns (ASTs of their names) and define them */
 int ev_solve_exprs(Eval *ev, Stmt *s, Ex **eqs, Loc *locs, int n, Ast **unknowns, Loc where)
 {
@@ -1667,6 +1748,11 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
         tr_echo_through(&ev, s->line);
         ev.silent = s->silent;
         ev.cur = s;
+        ev.pending_rec = NULL;
+        ev.pending_eqs = NULL;
+        ev.pending_lazy = 0;
+        if (mech)
+            mech->kin_gen++;            /* velocities formed from positions are kept for one statement */
         if (s->kind == ST_ODE && i < last_ode) {
             /* an ODE statement before the last one: a run of the model as it stands (10.3) */
             Model *m = ev_build_model(&ev, s, NULL);

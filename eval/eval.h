@@ -18,7 +18,13 @@ typedef struct EvalOptions {
     UnitsMode units;
     int echo;                   /* print the transcript on stdout */
     int check;                  /* compare each Solve with Kane's and Lagrange's methods */
+    int eom;                    /* EOM_AUTO, EOM_DENSE, EOM_RECURSIVE (mgc --eom=) */
 } EvalOptions;
+
+/* the form of the equations of motion of ODE(Kane, unknowns) (docs/design.md, "Large systems") */
+enum { EOM_AUTO, EOM_DENSE, EOM_RECURSIVE };
+/* auto: the recursive form for a tree of more than this many speeds */
+enum { EOM_AUTO_MIN_SPEEDS = 5 };
 
 typedef struct EvalResult {
     Model *model;               /* NULL for a derivation (no ODE), and with runs */

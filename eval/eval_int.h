@@ -4,6 +4,7 @@
 #define MGC_EVAL_INT_H
 
 #include "eval.h"
+#include "aba.h"
 #include "mech.h"
 #include "units.h"
 
@@ -61,6 +62,9 @@ typedef struct Ent {
     int imp_order;              /* the derivative that ODE(eqs, ...) solves for, or -1 */
     int unsolved;               /* an unknown of a Solve that failed (reported there) */
     int method;                 /* ARRAY: 'K' from GetDynamicsKane, 'L' from GetDynamicsLagrange (--check) */
+    RecProg *rec;               /* ARRAY from GetDynamicsKane: its recursive form (mech/aba.h), or NULL */
+    Ex **rec_eqs;               /* the equations as formed (the form stands while the elements do) */
+    int rec_lazy;               /* the equations were not formed: only ODE(name, ...) reads them */
     int failed_order;           /* VAR: derivatives above the declared order up to this one were reported */
     int solved;                 /* defined by Solve or SolveDt (a dependent quantity) */
     int sign;                   /* Constant b+ ('+': not negative), k- ('-': not positive), or 0 */
@@ -108,6 +112,10 @@ typedef struct Eval {
     PtrVec coords;              /* Ent* */
     int speeds_set, coords_set;
     Ex *potential;              /* the last SystemPotential given to GetDynamicsLagrange */
+    /* GetDynamicsKane's recursive form, for the assignment of its result */
+    RecProg *pending_rec;
+    Ex **pending_eqs;
+    int pending_lazy;
 } Eval;
 
 /* symbol table */
@@ -164,6 +172,8 @@ int ev_unit(Eval *ev, AstUnit *u, UnitValue *out);
 
 /* ODE(eqs, unknowns): the linear system A x = b; returns its size, or -1 */
 int ev_implicit_system(Eval *ev, Stmt *ode, Sym ***x, Ex ***A, Ex ***b);
+/* ODE(Kane, unknowns) in GetDynamicsKane's recursive form: its size, 0 (not used), -1 */
+int ev_recursive_system(Eval *ev, Stmt *ode, Sym ***x, MRec **rec);
 
 /* dimensions (dims.c) */
 void dims_reset(UnitsMode m);
@@ -186,6 +196,8 @@ void ev_input_dims(Eval *ev);
 /* mgc --check (check.c) */
 void ev_check_solve(Eval *ev, Ast *eqs, Ex **eqx, Sym **x, Ex **sol, int n);
 void ev_check_system(Eval *ev, Ast *eqs, Sym **x, Ex **A, Ex **b, int n);
+/* the recursive form (unknowns rx) against the dense A x = b of the same equations */
+void ev_check_recursive(Eval *ev, const MRec *r, Sym **rx, int nr, Sym **x, Ex **A, Ex **b, int n);
 void ev_check_finish(Eval *ev);
 Model *ev_build_model(Eval *ev, Stmt *ode, const char *name);
 void ev_model_dims(Eval *ev, Model *m);     /* the SI dimensions of its constants and states, again */

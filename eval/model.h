@@ -63,6 +63,21 @@ typedef struct MSetInput {
     const char *text;
 } MSetInput;
 
+/* ODE(Kane, unknowns) for a tree of bodies, in its recursive form (mgc --eom, mech/aba.h):
+ * the articulated-body algorithm as steps computed in order, each a local of the solve,
+ * then the unknowns' values */
+typedef struct MRec {
+    int n;
+    Sym **sym;                  /* step k is the local sym[k] = def[k] */
+    Ex **def;                   /* in constants, states, t, assigned names and earlier steps */
+    const char **note;          /* a comment before step k, or NULL */
+    char *pivot;                /* pivot[k]: a joint's pivot, which must be positive */
+    int *seg;                   /* seg[k]: the steps of one body in one pass have one number */
+    const char **segname;       /* and that body's name */
+    Ex **x;                     /* x[i]: the value of the unknown imp_x[i] */
+    int nbody, njoint;
+} MRec;
+
 typedef struct Model {
     const char *name;           /* program stem */
     const char *source;         /* script base name ("orbit.mg") */
@@ -89,6 +104,7 @@ typedef struct Model {
     Ex **imp_b;
     int imp_line;
     const char *imp_text;
+    MRec *rec;                  /* not NULL: the unknowns by the recursive form (imp_A, imp_b NULL) */
     MSetInput *setinput;        /* NULL when the script has no SolveSetInput before this ODE */
 } Model;
 

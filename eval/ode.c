@@ -509,7 +509,28 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
     const char *slash = strrchr(src, '/');
     m->source = slash ? slash + 1 : src;
 
-    if (ode->nargs) {
+    int nrec = ode->nargs ? ev_recursive_system(ev, ode, &m->imp_x, &m->rec) : 0;
+    if (nrec < 0)
+        return NULL;
+    if (nrec > 0) {
+        /* the recursive form; --check compares it with the dense one, then checks that */
+        if (ev->opt->check) {
+            Sym **x;
+            Ex **A, **bb;
+            int n = ev_implicit_system(ev, ode, &x, &A, &bb);
+            if (n < 0)
+                return NULL;
+            ev_check_recursive(ev, m->rec, m->imp_x, nrec, x, A, bb, n);
+            ev_check_system(ev, ode->args[0], x, A, bb, n);
+        }
+        m->nimp = nrec;
+        m->imp_line = ode->line;
+        m->imp_text = ast_source_raw(ode->loc);
+        for (int k = 0; k < m->rec->n; k++)
+            collect(&b, m->rec->def[k]);
+        for (int i = 0; i < nrec; i++)
+            collect(&b, m->rec->x[i]);
+    } else if (ode->nargs) {
         int n = ev_implicit_system(ev, ode, &m->imp_x, &m->imp_A, &m->imp_b);
         if (n < 0)
             return NULL;

@@ -81,10 +81,15 @@ static int velocity_in_n(Point *p, Frame *f, Vec **out)
         return 1;
     }
     if (p->from) {
+        if (p->vc && p->vc_gen == mech->kin_gen) {
+            *out = p->vc;
+            return 1;
+        }
         Vec *vo, *d;
         if (!point_velocity(p->from, f, &vo) || !vec_dt(vec_apply(p->pos), f, &d))
             return 0;
-        *out = vec_apply(vec_add(vo, d));
+        *out = p->vc = vec_apply(vec_add(vo, d));
+        p->vc_gen = mech->kin_gen;
         return 1;
     }
     /* a point fixed in a frame whose origin moves: two-point formula */
@@ -118,10 +123,26 @@ int point_acceleration(Point *p, Frame *f, Vec **out)
         *out = vec_zero();
         return 1;
     }
+    if (p->translated && p->ac && p->ac_gen == mech->kin_gen) {
+        *out = p->ac;
+        return 1;
+    }
     Vec *v;
-    if (!point_velocity(p, f, &v) || !vec_dt(v, f, out))
-        return 0;
-    *out = vec_apply(*out);
+    if (p->translated && p->from) {
+        /* a_P = a_from + the second derivative of the position, the velocity's parts kept */
+        Vec *ao, *d, *dd;
+        if (!point_acceleration(p->from, f, &ao) || !vec_dt(vec_apply(p->pos), f, &d) || !vec_dt(d, f, &dd))
+            return 0;
+        *out = vec_apply(vec_add(ao, dd));
+    } else {
+        if (!point_velocity(p, f, &v) || !vec_dt(v, f, out))
+            return 0;
+        *out = vec_apply(*out);
+    }
+    if (p->translated) {
+        p->ac = *out;
+        p->ac_gen = mech->kin_gen;
+    }
     return 1;
 }
 

@@ -53,6 +53,10 @@ struct Point {
     Vec *pos;
     Vec *v;                     /* v_this_N> when set */
     Vec *a;                     /* a_this_N> when set */
+    int v_given;                /* v or a set by SetVelocity, SetAcceleration or v_P_N> = (not from pos) */
+    int translated;             /* its velocity comes from its position (Translate), v and a formed on demand */
+    Vec *vc, *ac;               /* v_this_N>, a_this_N> formed from the position during statement vc_gen, ac_gen */
+    int vc_gen, ac_gen;
     Frame *body;                /* the body whose Bcm/Bo this is */
     void *user;
 };
@@ -71,6 +75,7 @@ typedef struct Mech {
     char err[512];                      /* the last error message */
     int err_silent;                     /* it follows from an error already reported (a failed SetMass) */
     int *err_flag;                      /* the kin_reported flag of the object it is about, or NULL */
+    int kin_gen;                        /* the statement: velocities formed from positions are kept while it runs */
 } Mech;
 
 extern Mech *mech;

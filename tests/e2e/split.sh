@@ -11,8 +11,8 @@ sh "$MGC_TOP/bench/gen_chain.sh" pendcart 30 kane ode big \
     | sed 's|^Kane = |Constant kc = 2 N/m\nFc = -kc*x\nC.AddForce( Fc*Nx> )\nKane = |' > big.mg
 grep -q '^Fc = -kc\*x$' big.mg || { echo "FAIL: could not add the spring"; exit 1; }
 mkdir -p split one
-(cd split && "$MGC" ../big.mg) || { echo "FAIL: mgc (split)"; exit 1; }
-(cd one && "$MGC" --split=0 ../big.mg) || { echo "FAIL: mgc --split=0"; exit 1; }
+(cd split && "$MGC" --eom=dense ../big.mg) || { echo "FAIL: mgc (split)"; exit 1; }
+(cd one && "$MGC" --eom=dense --split=0 ../big.mg) || { echo "FAIL: mgc --split=0"; exit 1; }
 parts=$(grep -c '^static void model_solve_part[0-9]*(' split/big.c)
 echo "split/big.c: $parts parts, $(wc -c < split/big.c) bytes; one/big.c: $(grep -c '^static void model_solve_part' one/big.c) parts"
 [ "$parts" -ge 2 ] || { echo "FAIL: expected model_solve in parts"; fail=1; }
