@@ -84,6 +84,12 @@ typedef struct CgEmitter {
     void (*solve_split)(Walk *w, Uses *u, Ex **roots, int nr, int symmetric);
     /* a part of a long sum or product (cse.h's CsePartFn; ctx: the Walk); NULL: a local */
     CsePartFn part;
+    /* the recursive form (Model.rec): phase 0 after the locals of the solve, phase 1 after
+     * the unknowns (CG_X) are assigned; a pivot id that must be positive, else singular */
+    void (*rec)(Walk *w, int n, int phase);
+    void (*pivot)(Walk *w, const char *id);
+    /* the recursive form in several functions (C, --split); 0: not done, one function then */
+    int (*rec_split)(Walk *w);
 } CgEmitter;
 
 struct Walk {
