@@ -2,6 +2,7 @@
  * Solve, Input/Output lists, Save; the symbol table. */
 #include "eval_int.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -1724,11 +1725,43 @@ static ModelRuns *program_runs(Eval *ev)
     return bad ? NULL : p;
 }
 
+/* language.md 0.12: a statement whose expansion (Explicit, definitions substituted,
+ * derivatives) would exceed 10^8 nodes is `expression too large`; the environment variable
+ * MGC_NODE_LIMIT=N (internal, for tests: building 10^8 nodes takes minutes and 10 GB) sets
+ * another limit.  Each statement, and the model of each ODE statement, gets the limit anew
+ * (sym's ex_node_budget); ev_value reports where it was spent, else the statement here. */
+enum { NODE_LIMIT = 100000000 };
+
+static void node_budget(Eval *ev)
+{
+    ex_node_budget(ev->node_limit);
+    ev->too_large = 0;
+}
+
+/* 1 if the statement at loc went over the limit (reported once) */
+static int over_limit(Eval *ev, Loc loc)
+{
+    if (!ex_budget_spent())
+        return 0;
+    if (!ev->too_large)
+        diag_error(loc, "expression too large");
+    ev->too_large = 1;
+    return 1;
+}
+
 EvalResult eval_program(Program *prog, const EvalOptions *opt)
 {
     Eval ev = {0};
     ev.opt = opt;
     ev.prog = prog;
+    ev.node_limit = NODE_LIMIT;
+    const char *lim = getenv("MGC_NODE_LIMIT");
+    if (lim && *lim) {
+        char *end;
+        long n = strtol(lim, &end, 10);
+        if (n > 0 && !*end)
+            ev.node_limit = n;
+    }
     ex_init();
     ex_set_deriv_hook(deriv_hook);
     dims_reset(opt->units);
@@ -1741,8 +1774,11 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     for (int i = 0; i < prog->nstmts; i++)
         if (prog->stmts[i]->kind == ST_ODE)
             last_ode = i;
-    for (int i = 0; i < prog->nstmts && !diag_too_many(); i++) {
+    for (int i = 0; i < prog->nstmts; i++) {
         Stmt *s = prog->stmts[i];
+        diag_release(s->loc.end);   /* the parser's diagnostics up to the end of this statement */
+        if (diag_too_many())
+            break;
         for (; nfailed < prog->nfailed && prog->failed_locs[nfailed].line < s->line; nfailed++)
             mark_failed(&ev, prog->failed_names[nfailed], prog->failed_locs[nfailed]);
         tr_echo_through(&ev, s->line);
@@ -1753,9 +1789,12 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
         ev.pending_lazy = 0;
         if (mech)
             mech->kin_gen++;            /* velocities formed from positions are kept for one statement */
+        node_budget(&ev);
         if (s->kind == ST_ODE && i < last_ode) {
             /* an ODE statement before the last one: a run of the model as it stands (10.3) */
             Model *m = ev_build_model(&ev, s, NULL);
+            if (over_limit(&ev, s->loc))
+                m = NULL;
             if (m) {
                 vec_push(&ev.runs, m);
                 vec_push(&ev.run_stmts, s);
@@ -1768,7 +1807,9 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
             continue;
         }
         exec(&ev, s);
+        over_limit(&ev, s->loc);
     }
+    diag_release(INT_MAX);      /* the parser's diagnostics after the last statement */
     tr_echo_through(&ev, prog->quit_line ? prog->quit_line : 1 << 30);
     tr_finish(&ev);
     ev.silent = 0;
@@ -1789,7 +1830,10 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     }
     if (ode && !diag_too_many()) {
         int multi = ev.runs.n > 0 || (ode->stem && strchr(ode->stem, '/'));
+        node_budget(&ev);
         res.model = ev_build_model(&ev, ode, multi ? NULL : opt->out_name);
+        if (over_limit(&ev, ode->loc))
+            res.model = NULL;
         if (multi && res.model) {
             vec_push(&ev.runs, res.model);
             vec_push(&ev.run_stmts, ode);
@@ -1797,8 +1841,12 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
             res.runs = program_runs(&ev);
         }
     }
-    if (opt->check)
+    if (opt->check) {
+        node_budget(&ev);
         ev_check_finish(&ev);
+        over_limit(&ev, ode ? ode->loc : loc_none);
+    }
+    ex_node_budget(-1);         /* codegen has none */
     if (!res.model && !res.runs)
         ev_input_dims(&ev);
     for (int i = 0; res.runs && i < res.runs->nrun; i++)

@@ -82,6 +82,8 @@ typedef struct OutList { Stmt *stmt; int plot; int animate; const char **names, 
 typedef struct Eval {
     const EvalOptions *opt;
     Program *prog;
+    long node_limit;            /* of a statement's expansion (language.md 0.12) */
+    int too_large;              /* its 'expression too large' is reported */
     /* symbol table: open addressing on the case-folded name */
     Ent **tab;
     size_t tabcap, tabn;

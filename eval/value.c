@@ -415,7 +415,7 @@ static Val *binary(Eval *ev, Ast *a, Val *x, Val *y, LowerCtx *lc)
         case '^':
             dims_pow(a->loc, x, y, ast_source_text(a->loc));
             r = ex_pow(x->s, y->s);
-            if (ex_divided_by_zero()) {
+            if (ex_divided_by_zero() && !ex_budget_spent()) {
                 diag_error(a->loc, "division by zero in a constant expression");
                 lc->failed = 1;
                 return NULL;
@@ -710,6 +710,14 @@ Val *ev_value(Eval *ev, Ast *a, LowerCtx *lc)
     depth++;
     Val *v = value_node(ev, a, lc);
     depth--;
+    if (ex_budget_spent()) {
+        /* the node limit: reported where the expansion went over it (eval.c, ev_node_limit) */
+        if (!ev->too_large)
+            diag_error(a->loc, "expression too large");
+        ev->too_large = 1;
+        lc->failed = 1;
+        return NULL;
+    }
     return v;
 }
 

@@ -127,7 +127,9 @@ Program *parse_file(const char *filename, const char *text, size_t len)
     yyscan_t scanner;
     mg_yylex_init_extra(&st, &scanner);
     YY_BUFFER_STATE buf = mg_yy_scan_bytes(text, (int)len, scanner);
+    diag_hold(1);               /* eval prints them in the order of the statements (diag.h) */
     mg_yyparse(scanner, &ctx);
+    diag_hold(0);
     mg_yy_delete_buffer(buf, scanner);
     mg_yylex_destroy(scanner);
     return ctx.prog;

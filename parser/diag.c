@@ -65,16 +65,50 @@ static void report(Loc loc, const char *kind, const char *fmt, va_list ap)
 
 void diag_mute(int on) { muted = on; }
 
-void diag_error(Loc loc, const char *fmt, ...)
+/* the diagnostics held while diag_hold(1) (the parser's), in the order made */
+typedef struct Held { Loc loc; const char *kind; char *msg; } Held;
+static Held *held;
+static int nheld, capheld, holding, released;
+
+static char *format(const char *fmt, va_list ap)
+{
+    va_list aq;
+    va_copy(aq, ap);
+    int n = vsnprintf(NULL, 0, fmt, aq);
+    va_end(aq);
+    char *msg = arena_alloc((size_t)n + 1);
+    vsnprintf(msg, (size_t)n + 1, fmt, ap);
+    return msg;
+}
+
+static void hold(Loc loc, const char *kind, const char *fmt, va_list ap)
+{
+    if (nheld == capheld) {
+        capheld = capheld ? 2 * capheld : 16;
+        held = xrealloc(held, (size_t)capheld * sizeof *held);
+    }
+    held[nheld++] = (Held){loc, kind, format(fmt, ap)};
+}
+
+static void error_v(Loc loc, const char *fmt, va_list ap)
 {
     if (nerrors >= MAX_ERRORS || muted)
         return;
-    va_list ap;
-    va_start(ap, fmt);
+    if (holding) {
+        hold(loc, "error", fmt, ap);
+        return;
+    }
     report(loc, "error", fmt, ap);
-    va_end(ap);
     if (++nerrors == MAX_ERRORS)
         fprintf(stderr, "%s: note: too many errors; stopping after %d\n", filename, MAX_ERRORS);
+}
+
+void diag_error(Loc loc, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    error_v(loc, fmt, ap);
+    va_end(ap);
 }
 
 void diag_warning(Loc loc, const char *fmt, ...)
@@ -83,7 +117,10 @@ void diag_warning(Loc loc, const char *fmt, ...)
         return;
     va_list ap;
     va_start(ap, fmt);
-    report(loc, "warning", fmt, ap);
+    if (holding)
+        hold(loc, "warning", fmt, ap);
+    else
+        report(loc, "warning", fmt, ap);
     va_end(ap);
 }
 
@@ -91,8 +128,36 @@ void diag_note(Loc loc, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    report(loc, "note", fmt, ap);
+    if (holding)
+        hold(loc, "note", fmt, ap);
+    else
+        report(loc, "note", fmt, ap);
     va_end(ap);
+}
+
+void diag_hold(int on)
+{
+    holding = on;
+    if (on) {
+        free(held);
+        held = NULL;
+        nheld = capheld = released = 0;
+    }
+}
+
+void diag_release(int off)
+{
+    for (; released < nheld && (held[released].loc.line <= 0 || held[released].loc.off < off); released++) {
+        const Held *h = &held[released];
+        if (!strcmp(h->kind, "error"))
+            diag_error(h->loc, "%s", h->msg);
+        else if (!strcmp(h->kind, "warning"))
+            diag_warning(h->loc, "%s", h->msg);
+        else if (released > 0 && !strcmp(held[released - 1].kind, "error") && nerrors >= MAX_ERRORS)
+            continue;                   /* the note of an error dropped */
+        else
+            diag_note(h->loc, "%s", h->msg);
+    }
 }
 
 typedef struct Deferred { Loc loc; int warn; int seq; char *msg; } Deferred;

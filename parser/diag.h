@@ -30,6 +30,13 @@ void diag_defer(Loc loc, int warn, const char *fmt, ...) MG_PRINTF(3, 4);
  * ODE statement already checked, language.md 10.3, is read again for the next run) */
 void diag_mute(int on);
 void diag_flush_deferred(void);
+/* Diagnostics come in the order of the statements that cause them (language.md,
+ * "Diagnostics"), but the parser reads the whole file before eval runs a statement: with
+ * diag_hold(1) (parse_file) diagnostics are held, in order; diag_release(off) prints those
+ * before byte offset off (and those without a position), counted then among the 20 errors.
+ * Eval releases, before each statement, those up to its end, and the rest after the last. */
+void diag_hold(int on);
+void diag_release(int off);
 
 /* The did-you-mean hint (language.md, "Diagnostics"): the first of the n candidates
  * nearest to word within two edits (insertions, deletions, substitutions and swaps of

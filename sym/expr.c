@@ -60,6 +60,19 @@ static int next_id = 1;
 
 int ex_node_count(void) { return next_id - 1; }
 
+static long budget_end;         /* ex_node_budget: the first node id over the budget, 0: none */
+static int budget_spent;
+
+void ex_node_budget(long n)
+{
+    if (budget_spent)
+        ex_defs_changed();          /* nor what was computed while they were spent */
+    budget_end = n < 0 ? 0 : next_id + n;
+    budget_spent = 0;
+}
+
+int ex_budget_spent(void) { return budget_spent; }
+
 static uint64_t mix(uint64_t h, uint64_t v)
 {
     h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
@@ -219,6 +232,12 @@ static Ex *intern(Ex *tmp)
     for (; table[j].e; j = (j + 1) & (table_cap - 1))
         if (table[j].hash == tmp->hash && node_eq(table[j].e, tmp))
             return table[j].e;
+    if (budget_end && next_id >= budget_end && tmp->kind != EX_NUM && tmp->kind != EX_SYM) {
+        if (!budget_spent)
+            ex_defs_changed();      /* no memo keeps what was computed from here on */
+        budget_spent = 1;
+        return ex_zero;
+    }
     Ex *e = arena_alloc(sizeof *e);
     *e = *tmp;
     switch (e->kind) {

@@ -144,6 +144,14 @@ Ex  *ex_rebuild(Ex *e, Ex **ops);
 /* ex_rebuild with each operand replaced by f(ctx, operand) */
 Ex  *ex_map_operands(Ex *e, Ex *(*f)(void *ctx, Ex *op), void *ctx);
 int  ex_node_count(void);                    /* nodes created so far */
+/* The node limit of language.md 0.12 (a statement whose expansion would exceed 10^8 nodes is
+ * `expression too large`): ex_node_budget(n) allows n more sums, products, powers and
+ * function nodes from now on (n < 0: no limit).  Once they are spent, a constructor that
+ * would create another returns ex_zero instead, so that the statement's computation ends
+ * quickly, and ex_budget_spent() says so until the next ex_node_budget(); the caller
+ * reports the statement and fails it.  Numbers and symbols are always created. */
+void ex_node_budget(long n);
+int  ex_budget_spent(void);
 int  ex_is_interned(const Ex *e);            /* e is the node the intern table holds */
 Ex  *ex_find_power(Ex *b, Num k);            /* the node b^k (a one-factor product) if it exists; creates nothing */
 size_t ex_dag_size(int n, Ex **roots);       /* distinct nodes reachable from the roots */

@@ -2,10 +2,10 @@
 # tests/e2e/fuzz_corpus.sh - the fuzz seed corpus covers the whole language (issue 16):
 # tests/fuzz/corpus.sh collects seeds from every source it names, every statement, command
 # and function of language.md's tables should be in tests/fuzz/mgc.dict and every CORE one used
-# by some seed (tests/fuzz/spec_words.py prints the coverage): a gap there is a note, not a
+# by some seed (tests/fuzz/spec_words.sh prints the coverage): a gap there is a note, not a
 # failure, so that a new section of language.md does not stop everyone's make test; add the
-# words (spec_words.py SPEC dict mgc.dict) and a seed to tests/fuzz/seeds/. The spec's part is
-# skipped without language.md (a clean clone without ../shared) or /usr/bin/python3.
+# words (spec_words.sh SPEC dict mgc.dict) and a seed to tests/fuzz/seeds/. The spec's part is
+# skipped without language.md (a clean clone without ../shared).
 set -u
 top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
 fail=0
@@ -27,17 +27,17 @@ spec=""
 for s in "$top/../shared/docs/language.md" /work/shared/docs/language.md; do
     [ -f "$s" ] && { spec=$s; break; }
 done
-if [ -z "$spec" ] || [ ! -x /usr/bin/python3 ]; then
-    echo "no language.md or /usr/bin/python3: the spec's part is skipped"
+if [ -z "$spec" ]; then
+    echo "no language.md: the spec's part is skipped"
     exit $fail
 fi
 check "corpus: code examples of language.md" sh -c "ls corpus | grep -q '^spec__'"
 check "corpus: language.md's command lines and output files are left out" \
     sh -c '! grep -l "^mgc \|^% FILE:" corpus/spec__* >/dev/null 2>&1'
-/usr/bin/python3 "$top/tests/fuzz/spec_words.py" "$spec" dict "$top/tests/fuzz/mgc.dict" >missing.txt
+sh "$top/tests/fuzz/spec_words.sh" "$spec" dict "$top/tests/fuzz/mgc.dict" >missing.txt
 [ -s missing.txt ] && echo "note: mgc.dict lacks $(tr '\n' ' ' <missing.txt)"
-/usr/bin/python3 "$top/tests/fuzz/spec_words.py" "$spec" coverage corpus >coverage.txt
-check "spec_words.py coverage: exit 0" test $? -eq 0
+sh "$top/tests/fuzz/spec_words.sh" "$spec" coverage corpus >coverage.txt
+check "spec_words.sh coverage: exit 0" test $? -eq 0
 tail -2 coverage.txt
 grep "^coverage:" coverage.txt | awk '{ exit !($2 == $4) }' ||
     echo "note: some CORE words of language.md's tables are in no seed (above)"

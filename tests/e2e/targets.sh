@@ -2,7 +2,7 @@
 # tests/e2e/targets.sh - NAME.m under GNU Octave and NAME.py under /usr/bin/python3 write the
 # tables of the C program (language.md 10.6): for every script of inputs/ with an ODE, the
 # same header lines, rows and print times, and values within 1e-5 of each column's largest
-# (or of the C program's own integration error, lib/tables_agree.py); each file is run
+# (or of the C program's own integration error, lib/tables_agree.sh); each file is run
 # with the options of the C run (-q, no plots).
 set -u
 top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
@@ -25,9 +25,9 @@ for f in "$top"/inputs/*.mg; do
         echo "skip $b: $(cat m.err)"; skipped=$((skipped+1)); cd ..; continue     # C only, for now
     fi
     [ $rc -eq 0 ] || { echo "FAIL $b: mgc -o"; cat m.err py.err; fail=1; cd ..; continue; }
-    tight_rel=$($py -c "print(max(float('${rel:-1e-8}') / 1000, 1e-15))")
+    tight_rel=$(awk -v x="${rel:-1e-8}" 'BEGIN { v = x / 1000; printf "%.17g\n", (v > 1e-15 ? v : 1e-15) }')
     abs=$(sed -n 's/.*\.absError = \([^,]*\).*/\1/p' "$prog.c" | head -1)
-    tight_abs=$($py -c "print(max(float('${abs:-1e-8}') / 1000, 1e-17))")
+    tight_abs=$(awk -v x="${abs:-1e-8}" 'BEGIN { v = x / 1000; printf "%.17g\n", (v > 1e-17 ? v : 1e-17) }')
     ./"$prog" -q --no-plot --out tight --set relError="$tight_rel" --set absError="$tight_abs" >/dev/null 2>&1
     mkdir -p m py && cp "$prog.m" m/ && cp "$prog.py" py/
     (cd py && $py "$prog.py" -q --no-plot >out 2>err; echo $? >rc) &
@@ -36,7 +36,7 @@ for f in "$top"/inputs/*.mg; do
     for k in $(ls | grep -E "^$prog\.[0-9]+\$"); do
         for t in m py; do
             if [ "$(cat $t/rc)" != 0 ]; then echo "FAIL $b $t: exit $(cat $t/rc)"; tail -5 $t/err; fail=1; continue; fi
-            r=$($py "$top/tests/e2e/lib/tables_agree.py" "$k" "$t/$k" "tight/$k" "${abs:-1e-8}") || fail=1
+            r=$(sh "$top/tests/e2e/lib/tables_agree.sh" "$k" "$t/$k" "tight/$k" "${abs:-1e-8}") || fail=1
             echo "$b: $t/$k $r"
         done
     done

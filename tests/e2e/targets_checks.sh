@@ -23,28 +23,31 @@ check() {  # check DESCRIPTION COMMAND...
 oct() {  # oct DIR EXPR: run EXPR in GNU Octave in DIR; its status is what EXPR returns
     (cd "$1" && octave --no-gui --norc --eval "exit($2)" >out 2>err)
 }
-# values.py TABLE: checks of acceptance-orbit.md 1.5 on orbit.2 (H scaled by SCALE)
-cat >values.py <<'PY'
-import sys
-rows = [list(map(float, l.split())) for l in open(sys.argv[1]).read().split("\n")[5:] if l.strip()]
-scale = float(sys.argv[2])
-H = 2.955139e13 * scale
-bad = []
-if len(rows) != 241: bad.append("%d rows, not 241" % len(rows))
-dh = max(abs(r[5] - H) / H for r in rows)
-dk = max(abs(r[6] + 6.600142e8) / 6.600142e8 for r in rows)
-if dh > 1e-6: bad.append("H off by %.2e relative" % dh)
-if dk > 1e-6 and scale == 1: bad.append("KePe off by %.2e relative" % dk)
-rmax = max(rows, key=lambda r: r[2])
-if abs(rmax[2] - 78554.66) > 1 or abs(rmax[0] - 20.4) > 1e-9: bad.append("r_max %.2f km at %.1f h" % (rmax[2], rmax[0]))
-cross = [(a, b) for a, b in zip(rows, rows[1:]) if a[1] < 360 <= b[1]]
-if not cross or abs(cross[0][0][0] - 40.8) > 1e-9 or abs(cross[0][0][1] - 356.784) > 0.01 or abs(cross[0][1][1] - 360.221) > 0.01:
-    bad.append("theta crosses 360 deg at %s" % (cross[:1],))
-print("FAIL " + "; ".join(bad) if bad else
-      "H within %.1e, KePe within %.1e, r_max %.2f km at %.1f h, period between %.1f and %.1f h"
-      % (dh, dk, rmax[2], rmax[0], cross[0][0][0], cross[0][1][0]))
-sys.exit(1 if bad else 0)
-PY
+# values TABLE SCALE: checks of acceptance-orbit.md 1.5 on orbit.2 (H scaled by SCALE)
+values() {
+    awk -v scale="$2" '
+    function abs(x) { return x < 0 ? -x : x }
+    FNR > 5 && NF > 0 { n++; for (j = 1; j <= NF; j++) r[n, j - 1] = $j + 0 }
+    END {
+        H = 2.955139e13 * scale; bad = ""
+        if (n != 241) bad = bad "; " n " rows, not 241"
+        dh = dk = 0; im = 1
+        for (i = 1; i <= n; i++) {
+            if (abs(r[i, 5] - H) / H > dh) dh = abs(r[i, 5] - H) / H
+            if (abs(r[i, 6] + 6.600142e8) / 6.600142e8 > dk) dk = abs(r[i, 6] + 6.600142e8) / 6.600142e8
+            if (r[i, 2] > r[im, 2]) im = i
+        }
+        if (dh > 1e-6) bad = bad sprintf("; H off by %.2e relative", dh)
+        if (dk > 1e-6 && scale == 1) bad = bad sprintf("; KePe off by %.2e relative", dk)
+        if (abs(r[im, 2] - 78554.66) > 1 || abs(r[im, 0] - 20.4) > 1e-9) bad = bad sprintf("; r_max %.2f km at %.1f h", r[im, 2], r[im, 0])
+        for (i = 1; i < n && !c; i++)
+            if (r[i, 1] < 360 && 360 <= r[i + 1, 1]) c = i
+        if (!c || abs(r[c, 0] - 40.8) > 1e-9 || abs(r[c, 1] - 356.784) > 0.01 || abs(r[c + 1, 1] - 360.221) > 0.01)
+            bad = bad (c ? sprintf("; theta crosses 360 deg at %.1f h (%.3f to %.3f)", r[c, 0], r[c, 1], r[c + 1, 1]) : "; theta does not cross 360 deg")
+        if (bad != "") { print "FAIL " substr(bad, 3); exit 1 }
+        printf "H within %.1e, KePe within %.1e, r_max %.2f km at %.1f h, period between %.1f and %.1f h\n", dh, dk, r[im, 2], r[im, 0], r[c, 0], r[c + 1, 0]
+    }' "$1"
+}
 
 # ---- the orbit: acceptance values, and m = 300 kg ----
 mkdir -p orbit/m orbit/py orbit/m300 orbit/py300 orbit/pyg && cd orbit || exit 1
@@ -52,13 +55,13 @@ mkdir -p orbit/m orbit/py orbit/m300 orbit/py300 orbit/pyg && cd orbit || exit 1
 for d in m m300; do cp orbit.m $d/; done
 for d in py py300 pyg; do cp orbit.py $d/; done
 oct m "orbit('quiet', true, 'plot', false)"; check "Octave: orbit() exits 0" test $? -eq 0
-r=$($py ../values.py m/orbit.2 1); check "Octave: $r" test $? -eq 0
+r=$(values m/orbit.2 1); check "Octave: $r" test $? -eq 0
 (cd py && $py orbit.py -q --no-plot); check "Python: python3 orbit.py exits 0" test $? -eq 0
-r=$($py ../values.py py/orbit.2 1); check "Python: $r" test $? -eq 0
+r=$(values py/orbit.2 1); check "Python: $r" test $? -eq 0
 oct m300 "orbit('m', 300, 'quiet', true, 'plot', false)"
-r=$($py ../values.py m300/orbit.2 1.5); check "Octave, 'm', 300: $r" test $? -eq 0
+r=$(values m300/orbit.2 1.5); check "Octave, 'm', 300: $r" test $? -eq 0
 (cd py300 && $py orbit.py -q --no-plot --set m=300 kg)
-r=$($py ../values.py py300/orbit.2 1.5); check "Python, --set m=300 kg: $r" test $? -eq 0
+r=$(values py300/orbit.2 1.5); check "Python, --set m=300 kg: $r" test $? -eq 0
 (cd pyg && $py orbit.py -q --no-plot --set "m=3E5 g")
 check "Python, --set \"m=3E5 g\" writes the table of --set m=300 kg" cmp -s pyg/orbit.2 py300/orbit.2
 (cd py && $py orbit.py --set m=3 s >/dev/null 2>err); rc=$?
@@ -72,10 +75,8 @@ check "Octave, 'maxRows', 1000: status 2 (got $rc) and the run limit" \
     sh -c "test $rc -eq 2 && grep -q 'orbit: error: tFinal and tStep give 1.728010E+05 rows; the limit is 1000' m/err"
 (cd py && $py -c "import orbit; print(orbit.rhs(0.0, orbit.y0, orbit.c0))" >imp 2>&1)
 check "Python: import orbit; rhs(0, y0, c0) = [0, theta', r*theta'^2 - G*mE/r^2, 0] ($(cat py/imp))" \
-    $py -c "
-import ast; v = ast.literal_eval(open('py/imp').read())
-r, w = 42108000.0, 0.3 / 3600
-exit(not (v[0] == 0 and abs(v[1] - w) < 1e-18 and abs(v[2] - (r * w * w - 6.67e-11 * 5.97e24 / r ** 2)) < 1e-12 and v[3] == 0))"
+    awk '{ gsub(/[][ ]/, ""); n = split($0, v, ","); r = 42108000.0; w = 0.3 / 3600; d1 = v[2] - w; d2 = v[3] - (r * w * w - 6.67e-11 * 5.97e24 / r ^ 2)
+           exit !(NR == 1 && n == 4 && v[1] == 0 && d1 < 1e-18 && -d1 < 1e-18 && d2 < 1e-12 && -d2 < 1e-12 && v[4] == 0) }' py/imp
 cd ..
 
 # ---- the double pendulum by Kane: ODE(eqs, unknowns) ----
@@ -90,10 +91,8 @@ cp dp.m m/ && cp dp.py py/
 oct m "dp('quiet', true, 'plot', false)"; check "Octave: dp() exits 0" test $? -eq 0
 (cd py && $py dp.py -q --no-plot); check "Python: dp.py exits 0" test $? -eq 0
 for t in m py; do
-    r=$($py -c "
-rows = [list(map(float, l.split())) for l in open('$t/dp.1').read().split('\n')[5:] if l.strip()]
-print('%d rows, largest |Drift| %.1e J, largest KE %.3f J' % (len(rows), max(abs(r[4]) for r in rows), max(r[3] for r in rows)))
-exit(not (len(rows) == 2001 and max(abs(r[4]) for r in rows) < 1e-7))")
+    r=$(awk 'FNR > 5 && NF > 0 { n++; d = $5 < 0 ? -$5 : $5; if (d > dmax) dmax = d; if (n == 1 || $4 > ke) ke = $4 }
+             END { printf "%d rows, largest |Drift| %.1e J, largest KE %.3f J\n", n, dmax, ke; exit !(n == 2001 && dmax < 1e-7) }' $t/dp.1)
     check "$t: double pendulum, $r" test $? -eq 0
 done
 cd ..
@@ -117,10 +116,8 @@ check "Octave: a missing k gives status 2 (got $rc), names k, writes no table" \
 check "Python: a missing k gives status 2 (got $rc), names k, writes no table" \
     sh -c "test $rc -eq 2 && grep -qx 'spring: error: no value for k (unknown unit); give each with --set NAME=VALUE \[unit\]' py/err && test ! -e py/spring.1"
 (cd py && $py spring.py -q --set k=8 N/m); check "Python: --set k=8 N/m runs" test $? -eq 0
-r=$($py -c "
-import math
-rows = [list(map(float, l.split())) for l in open('py/spring.1').read().split('\n')[5:] if l.strip()]
-d = max(abs(r[1] - 0.1 * math.cos(2 * r[0])) for r in rows); print('x within %.1e m of 0.1 cos(2t)' % d); exit(d > 1e-7)")
+r=$(awk 'FNR > 5 && NF > 0 { e = $2 - 0.1 * cos(2 * $1); if (e < 0) e = -e; if (e > d) d = e }
+         END { printf "x within %.1e m of 0.1 cos(2t)\n", d; exit (d > 1e-7) }' py/spring.1)
 check "Python, k = 8 N/m: $r" test $? -eq 0
 cat > sing.mg <<'MG'
 Variable x''
