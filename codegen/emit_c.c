@@ -475,8 +475,457 @@ static void rec_note(Walk *g, const char *note)
     fprintf(g->f, " */\n");
 }
 
+/* ---- the recursive form with one function per shape of body ----
+ * The steps of one body in one pass (a segment, MRec.seg) are the same computation for every
+ * body of the same shape (a chain's links, which differ in their coordinates and their
+ * parents' values only).  Segments whose steps print the same, with the values they read from
+ * outside (states, earlier segments' steps, t) as inputs e0, e1, ... and the constants by
+ * name, share one function; each body calls it with a table of where its inputs are in mg_v
+ * (t, the constants, the states, then the steps other segments read) and where its results
+ * go.  A chain of 100 bodies has a handful of functions instead of 15,000 statements: gcc
+ * compiles it in a fraction of the time, and the code stays in the instruction cache. */
+
+typedef struct Seg {
+    int k0, n;              /* its steps */
+    int cls;                /* its shape */
+    int nin;
+    Sym **in;               /* the inputs in the order of e0, e1, ... */
+    int out0;               /* where its exported steps go in mg_v */
+} Seg;
+
+typedef struct Shared {
+    Walk *g;
+    const MRec *r;
+    RecIdx ri;
+    int *segof, *posof;     /* by step */
+    Seg *segs;
+    int nseg;
+    const Seg *cur;         /* the segment being printed */
+    PtrVec in;              /* its inputs, while they are found */
+    int *vslot;             /* by symbol id hash: index + 1 into mg_v of constants and states */
+    Sym **vsym;
+    size_t vcap;
+    const char **local;     /* the local of each step of the segment printed */
+    int bail;
+} Shared;
+
+/* a growing string (malloc'ed) */
+typedef struct SB { char *s; size_t n, cap; } SB;
+
+static void sb_put(SB *b, const char *t)
+{
+    size_t k = strlen(t);
+    if (b->n + k + 1 > b->cap) {
+        b->cap = (b->n + k + 1) * 2 + 64;
+        b->s = xrealloc(b->s, b->cap);
+    }
+    memcpy(b->s + b->n, t, k + 1);
+    b->n += k;
+}
+
+static void sb_fmt(SB *b, const char *fmt, int v)
+{
+    char t[64];
+    snprintf(t, sizeof t, fmt, v);
+    sb_put(b, t);
+}
+
+/* a number's exact text (rationals p/q, floats by their bits) without the arena */
+static void sb_num(SB *b, Num n)
+{
+    char t[64];
+    if (n.flt)
+        snprintf(t, sizeof t, "%a", n.f);
+    else if (n.q == 1)
+        snprintf(t, sizeof t, "%lld", (long long)n.p);
+    else
+        snprintf(t, sizeof t, "%lld/%lld", (long long)n.p, (long long)n.q);
+    sb_put(b, t);
+}
+
+typedef struct Op { char *key; Ex *e; Num c; int i; } Op;
+
+static int op_cmp(const void *a, const void *b)
+{
+    const Op *x = a, *y = b;
+    int c = strcmp(x->key, y->key);
+    return c ? c : x->i - y->i;
+}
+
+static int input_of(Shared *sh, Sym *s)
+{
+    for (int i = 0; i < sh->in.n; i++)
+        if (sh->in.v[i] == s)
+            return i;
+    vec_push(&sh->in, s);
+    return sh->in.n - 1;
+}
+
+/* e's text into b: the segment's own steps as t<position>, constants by name, pi, and every
+ * other symbol as E (with_inputs: as e<input>, numbered in the order met); the operands of a
+ * sum or product in the order of their texts without input numbers, so that the order of the
+ * nodes (their ids) does not matter */
+static void canon(Shared *sh, Ex *e, int seg, int with_inputs, SB *b)
+{
+    switch (e->kind) {
+    case EX_NUM:
+        sb_num(b, e->u.num);
+        return;
+    case EX_SYM: {
+        Sym *s = e->u.sym;
+        if (s->kind == SYM_PI) {
+            sb_put(b, "pi");
+            return;
+        }
+        if (s->kind == SYM_NAME)
+            sh->bail = 1;
+        int k = rec_index(&sh->ri, s);
+        if (k >= 0 && sh->segof[k] == seg)
+            sb_fmt(b, "t%d", sh->posof[k]);
+        else if (s->kind == SYM_CONST && k < 0) {
+            sb_put(b, "c:");
+            sb_put(b, s->name);
+        } else if (with_inputs)
+            sb_fmt(b, "e%d", input_of(sh, s));
+        else
+            sb_put(b, "E");
+        return;
+    }
+    case EX_ADD: case EX_MUL: {
+        int add = e->kind == EX_ADD, m = add ? e->u.add.n : e->u.mul.n;
+        Op *ops = xmalloc((size_t)(m + 1) * sizeof *ops);
+        for (int i = 0; i < m; i++) {
+            SB k = {0};
+            ops[i].e = add ? e->u.add.terms[i] : e->u.mul.bases[i];
+            ops[i].c = add ? e->u.add.coefs[i] : e->u.mul.exps[i];
+            ops[i].i = i;
+            sb_num(&k, ops[i].c);
+            sb_put(&k, ":");
+            canon(sh, ops[i].e, seg, 0, &k);
+            ops[i].key = k.s;
+        }
+        qsort(ops, (size_t)m, sizeof *ops, op_cmp);
+        sb_put(b, add ? "(+ " : "(* ");
+        sb_num(b, add ? e->u.add.coef : e->u.mul.coef);
+        for (int i = 0; i < m; i++) {
+            sb_put(b, " ");
+            sb_num(b, ops[i].c);
+            sb_put(b, ":");
+            canon(sh, ops[i].e, seg, with_inputs, b);
+            free(ops[i].key);
+        }
+        sb_put(b, ")");
+        free(ops);
+        return;
+    }
+    case EX_POW:
+        sb_put(b, "(^ ");
+        canon(sh, e->u.pow.base, seg, with_inputs, b);
+        sb_put(b, " ");
+        canon(sh, e->u.pow.exp, seg, with_inputs, b);
+        sb_put(b, ")");
+        return;
+    case EX_FN:
+        sb_put(b, "(");
+        sb_put(b, fn_name(e->u.fn.fn));
+        for (int i = 0; i < e->u.fn.n; i++) {
+            sb_put(b, " ");
+            canon(sh, e->u.fn.args[i], seg, with_inputs, b);
+        }
+        sb_put(b, ")");
+        return;
+    }
+}
+
+static const char *shared_name(Sym *s, void *ctx)
+{
+    Shared *sh = ctx;
+    if (s->kind == SYM_PI)
+        return "MG_PI";
+    int k = rec_index(&sh->ri, s);
+    if (k >= 0 && sh->segof[k] == sh->cur - sh->segs)
+        return sh->local[sh->posof[k]];
+    if (s->kind == SYM_CONST && k < 0)
+        return walk_id(s, &sh->g->nm);
+    for (int i = 0; i < sh->cur->nin; i++)
+        if (sh->cur->in[i] == s)
+            return arena_printf("e%d", i);
+    return "mg_unknown";            /* not reached: every input was found by canon */
+}
+
+static int vindex(Shared *sh, Sym *s)
+{
+    size_t j = ((size_t)(unsigned)s->id * 2654435761u) & (sh->vcap - 1);
+    while (sh->vslot[j]) {
+        if (sh->vsym[j] == s)
+            return sh->vslot[j] - 1;
+        j = (j + 1) & (sh->vcap - 1);
+    }
+    return -1;
+}
+
+static void vput(Shared *sh, Sym *s, int at)
+{
+    size_t j = ((size_t)(unsigned)s->id * 2654435761u) & (sh->vcap - 1);
+    while (sh->vslot[j])
+        j = (j + 1) & (sh->vcap - 1);
+    sh->vslot[j] = at + 1;
+    sh->vsym[j] = s;
+}
+
+/* mg_v[...] of a constant, state, t or exported step, in model_solve */
+static const char *solve_name(Sym *s, void *ctx)
+{
+    Shared *sh = ctx;
+    if (s->kind == SYM_PI)
+        return "MG_PI";
+    if (s->kind == SYM_T)
+        return "t";
+    int at = vindex(sh, s);
+    return at >= 0 ? arena_printf("mg_v[%d]", at) : walk_id(s, &sh->g->nm);
+}
+
+static int emit_rec_shared(Walk *g)
+{
+    FILE *f = g->f;
+    const Model *m = g->m;
+    const MRec *r = m->rec;
+    int n = m->nimp;
+    if (!r->seg || r->n <= 2 * REC_PART || m->nname)
+        return 0;
+    Shared sh = {.g = g, .r = r};
+    sh.ri = (RecIdx){r, NULL, 16};
+    while (sh.ri.cap < 2 * (size_t)r->n + 2)
+        sh.ri.cap *= 2;
+    sh.ri.slot = xcalloc(sh.ri.cap, sizeof *sh.ri.slot);
+    for (int k = 0; k < r->n; k++) {
+        size_t j = ((size_t)(unsigned)r->sym[k]->id * 2654435761u) & (sh.ri.cap - 1);
+        while (sh.ri.slot[j])
+            j = (j + 1) & (sh.ri.cap - 1);
+        sh.ri.slot[j] = k + 1;
+    }
+    sh.segof = xmalloc((size_t)(r->n + 1) * sizeof *sh.segof);
+    sh.posof = xmalloc((size_t)(r->n + 1) * sizeof *sh.posof);
+    sh.segs = xmalloc((size_t)(r->n + 1) * sizeof *sh.segs);
+    for (int k = 0; k < r->n; k++) {
+        if (k == 0 || r->seg[k] != r->seg[k - 1])
+            sh.segs[sh.nseg++] = (Seg){k, 0, -1, 0, NULL, 0};
+        sh.segof[k] = sh.nseg - 1;
+        sh.posof[k] = sh.segs[sh.nseg - 1].n++;
+    }
+    /* the shapes: each segment's text, inputs numbered */
+    char **key = xmalloc((size_t)(sh.nseg + 1) * sizeof *key);
+    int ncls = 0, *rep = xmalloc((size_t)(sh.nseg + 1) * sizeof *rep);
+    size_t kcap = 16;
+    while (kcap < 2 * (size_t)sh.nseg + 2)
+        kcap *= 2;
+    int *kslot = xcalloc(kcap, sizeof *kslot);
+    for (int s = 0; s < sh.nseg && !sh.bail; s++) {
+        Seg *sg = &sh.segs[s];
+        sh.in.n = 0;
+        SB kb = {0};
+        for (int k = sg->k0; k < sg->k0 + sg->n; k++) {
+            sb_fmt(&kb, "t%d", sh.posof[k]);
+            sb_put(&kb, r->pivot[k] ? "!=" : "=");
+            canon(&sh, r->def[k], s, 1, &kb);
+            sb_put(&kb, ";");
+        }
+        char *t = kb.s ? kb.s : xcalloc(1, 1);
+        key[s] = t;
+        sg->nin = sh.in.n;
+        sg->in = arena_alloc((size_t)(sh.in.n + 1) * sizeof *sg->in);
+        memcpy(sg->in, sh.in.v, (size_t)sh.in.n * sizeof *sg->in);
+        size_t j = (size_t)hash_bytes(t, strlen(t), 1469598103934665603ull) & (kcap - 1);
+        while (kslot[j] && strcmp(key[rep[kslot[j] - 1]], t) != 0)
+            j = (j + 1) & (kcap - 1);
+        if (!kslot[j]) {
+            rep[ncls] = s;
+            kslot[j] = ++ncls;
+        }
+        sg->cls = kslot[j] - 1;
+        if (rep[sg->cls] != s) {
+            free(key[s]);
+            key[s] = NULL;
+        }
+    }
+    free(kslot);
+    for (int c = 0; c < ncls; c++)
+        free(key[rep[c]]);
+    if (sh.bail || ncls * 3 > sh.nseg) {     /* assigned names, or too few segments alike */
+        free(key);
+        free(rep);
+        free(sh.segs);
+        free(sh.segof);
+        free(sh.posof);
+        free(sh.ri.slot);
+        return 0;
+    }
+
+    /* what leaves each segment: read by another one or by the unknowns, for any body of the shape */
+    char *exported = xcalloc((size_t)r->n + 1, 1);
+    for (int s = 0; s < sh.nseg; s++)
+        for (int i = 0; i < sh.segs[s].nin; i++) {
+            int k = rec_index(&sh.ri, sh.segs[s].in[i]);
+            if (k >= 0)
+                exported[k] = 1;
+        }
+    {
+        IdSet seen = {0};
+        for (int i = 0; i < n; i++)
+            rec_reads(&sh.ri, r->x[i], &seen, -1, exported);
+        idset_free(&seen);
+    }
+    int maxn = 0;
+    for (int s = 0; s < sh.nseg; s++)
+        maxn = sh.segs[s].n > maxn ? sh.segs[s].n : maxn;
+    char *cexp = xcalloc((size_t)ncls * (size_t)(maxn + 1), 1);     /* class c exports position p */
+    for (int k = 0; k < r->n; k++)
+        if (exported[k])
+            cexp[(size_t)sh.segs[sh.segof[k]].cls * (size_t)(maxn + 1) + (size_t)sh.posof[k]] = 1;
+    /* mg_v: t, the constants, the states, then each segment's exports */
+    int nc = 0;
+    for (int i = 0; i < m->nconst; i++) {
+        int at = walk_const_index(g, m->consts[i].sym);
+        nc = at + 1 > nc ? at + 1 : nc;
+    }
+    sh.vcap = 16;
+    while (sh.vcap < 2 * (size_t)(r->n + nc + m->nstate) + 2)
+        sh.vcap *= 2;
+    sh.vslot = xcalloc(sh.vcap, sizeof *sh.vslot);
+    sh.vsym = xcalloc(sh.vcap, sizeof *sh.vsym);
+    vput(&sh, sym_t(), 0);
+    for (int i = 0; i < m->nconst; i++)
+        vput(&sh, m->consts[i].sym, 1 + walk_const_index(g, m->consts[i].sym));
+    for (int i = 0; i < m->nstate; i++)
+        vput(&sh, m->states[i].sym, 1 + nc + i);
+    int nv = 1 + nc + m->nstate;
+    for (int s = 0; s < sh.nseg; s++) {
+        Seg *sg = &sh.segs[s];
+        sg->out0 = nv;
+        const char *ce = cexp + (size_t)sg->cls * (size_t)(maxn + 1);
+        for (int p = 0; p < sg->n; p++)
+            if (ce[p])
+                vput(&sh, r->sym[sg->k0 + p], nv++);
+    }
+
+    /* one function per shape, printed from its first body's steps */
+    int *count = xcalloc((size_t)ncls + 1, sizeof *count);
+    for (int s = 0; s < sh.nseg; s++)
+        count[sh.segs[s].cls]++;
+    sh.local = xmalloc((size_t)(maxn + 1) * sizeof *sh.local);
+    for (int c = 0; c < ncls; c++) {
+        Seg *sg = &sh.segs[rep[c]];
+        sh.cur = sg;
+        const char *body = r->segname[sg->k0];
+        fprintf(f, "/* the steps of %s", body ? body : "a body");
+        int shown = 0;
+        for (int s = rep[c] + 1; s < sh.nseg && shown < 6; s++)
+            if (sh.segs[s].cls == c) {
+                fprintf(f, ", %s", r->segname[sh.segs[s].k0] ? r->segname[sh.segs[s].k0] : "?");
+                shown++;
+            }
+        if (count[c] > shown + 1)
+            fprintf(f, ", ... (%d bodies of this shape)", count[c]);
+        fprintf(f, "; e%s: what they read (mg_v[in[i]]), out: what others read */\n", sg->nin > 1 ? "0.." : "0");
+        fprintf(f, "static int %s_seg%d(const double *mg_v, const int *in, double *out)\n{\n", P, c + 1);
+        fprintf(f, "    (void)mg_v;\n    (void)in;\n    (void)out;\n");
+        for (int i = 0; i < sg->nin; i++) {
+            const char *nm = sg->in[i]->kind == SYM_T ? "t" : walk_id(sg->in[i], &g->nm);
+            fprintf(f, "    const double e%d = mg_v[in[%d]];    /* %s */\n", i, i, nm);
+        }
+        PtrVec taken_ids = {0};     /* the constants' identifiers: no local may take them */
+        {
+            Uses cu = {.m = m};
+            for (int p = 0; p < sg->n; p++)
+                uses_scan(&cu, r->def[sg->k0 + p]);
+            for (int i = 0; i < m->nconst; i++) {
+                const char *id = walk_id(m->consts[i].sym, &g->nm);
+                vec_push(&taken_ids, (void *)id);
+                if (uses_has(&cu, m->consts[i].sym))
+                    fprintf(f, "    const double %s = mg_v[%d];\n", id, 1 + walk_const_index(g, m->consts[i].sym));
+            }
+            uses_free(&cu);
+        }
+        /* locals: the step's name less its body's */
+        size_t bl = body ? strlen(body) : 0;
+        for (int p = 0; p < sg->n; p++) {
+            const char *id = walk_id(r->sym[sg->k0 + p], &g->nm);
+            const char *l = id;
+            if (bl && strncmp(id, body, bl) == 0 && id[bl])
+                l = id[bl] == '_' ? id + bl + 1 : id + bl;
+            if (!*l || (*l >= '0' && *l <= '9') || (l[0] == 'e' && l[1] >= '0' && l[1] <= '9') || strncmp(l, "mg_", 3) == 0 ||
+                strcmp(l, "in") == 0 || strcmp(l, "out") == 0)
+                l = arena_printf("s_%s", l);
+            for (int q = 0; q < p + taken_ids.n; q++)
+                if (strcmp(q < p ? sh.local[q] : (const char *)taken_ids.v[q - p], l) == 0) {
+                    l = arena_printf("%s_", l);
+                    q = -1;
+                }
+            sh.local[p] = l;
+        }
+        Cse *cs = cse_new(&ex_langs[LANG_C], shared_name, &sh, walk_local, g);
+        for (int p = 0; p < sg->n; p++)
+            cse_use(cs, r->def[sg->k0 + p]);
+        int j = 0;
+        const char *ce = cexp + (size_t)c * (size_t)(maxn + 1);
+        for (int p = 0; p < sg->n; p++) {
+            int k = sg->k0 + p;
+            if (r->note[k])
+                rec_note(g, r->note[k]);
+            const char *text = cse_def(cs, f, "    ", r->def[k], sh.local[p]);
+            fprintf(f, "    const double %s = %s;\n", sh.local[p], text);
+            if (r->pivot[k])
+                fprintf(f, "    if (!(%s > 0)) {\n        mgrt_fail(\"singular mass matrix in ODE equations (%s of a body is not positive)\");\n"
+                           "        return -1;\n    }\n", sh.local[p], sh.local[p]);
+            if (ce[p])
+                fprintf(f, "    out[%d] = %s;\n", j++, sh.local[p]);
+        }
+        fprintf(f, "    return 0;\n}\n\n");
+        cse_free(cs);
+    }
+    /* each body's table of inputs */
+    for (int s = 0; s < sh.nseg; s++) {
+        Seg *sg = &sh.segs[s];
+        fprintf(f, "static const int %s_in%d[] = {", P, s + 1);
+        for (int i = 0; i < sg->nin; i++)
+            fprintf(f, "%s%d", i ? ", " : "", vindex(&sh, sg->in[i]));
+        fprintf(f, "%s};\n", sg->nin ? "" : "0");
+    }
+    fputc('\n', f);
+    c_fn_begin(g, CG_SOLVE);
+    fprintf(f, "    %sdouble mg_v[%d];    /* t, the constants, the states, then the steps that others read */\n",
+            nv > 100000 ? "static " : "", nv);
+    fprintf(f, "    mg_v[0] = t;\n    for (int i = 0; i < %d; i++)\n        mg_v[1 + i] = c[i];\n", nc);
+    fprintf(f, "    for (int i = 0; i < %d; i++)\n        mg_v[%d + i] = y[i];\n", m->nstate, 1 + nc);
+    for (int s = 0; s < sh.nseg; s++)
+        fprintf(f, "    if (%s_seg%d(mg_v, %s_in%d, mg_v + %d) < 0)    /* %s */\n        return -1;\n", P, sh.segs[s].cls + 1, P, s + 1,
+                sh.segs[s].out0, r->segname[sh.segs[s].k0] ? r->segname[sh.segs[s].k0] : "");
+    Cse *cs = cse_new(&ex_langs[LANG_C], solve_name, &sh, walk_local, g);
+    for (int i = 0; i < n; i++)
+        cse_use(cs, r->x[i]);
+    for (int i = 0; i < n; i++)
+        walk_assign(g, walk_elem(g, CG_X, i, 0), cse_expr(cs, f, "    ", r->x[i]), m->imp_line, m->imp_x[i]->name);
+    fprintf(f, "    return 0;\n}\n\n");
+    cse_free(cs);
+    free(count);
+    free(sh.local);
+    free(cexp);
+    free(exported);
+    free(sh.vslot);
+    free(sh.vsym);
+    free(key);
+    free(rep);
+    free(sh.segs);
+    free(sh.segof);
+    free(sh.posof);
+    free(sh.ri.slot);
+    return 1;
+}
+
 static int emit_rec_split(Walk *g)
 {
+    if (emit_rec_shared(g))
+        return 1;
     FILE *f = g->f;
     const Model *m = g->m;
     const MRec *r = m->rec;

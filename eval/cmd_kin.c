@@ -306,7 +306,10 @@ static int translate_cmd(Eval *ev, Point *p, Ast *call, const char *m, LowerCtx 
          * have known angular velocities, as for vec_dt below. */
         for (int k = 0; k < r->n; k++) {
             Vec *w;
-            if (!frame_w(r->t[k].f, mech->N, &w))
+            Frame *x = r->t[k].f;
+            while (x && !x->newtonian && x->w)
+                x = x->parent;
+            if ((!x || !x->newtonian) && !frame_w(r->t[k].f, mech->N, &w))
                 return cmd_fail(call->name_loc, lc) != NULL;
         }
         p->v = p->a = NULL;

@@ -14,6 +14,8 @@
 #             (the C says so) and the dense one at n = 4; energy constant to 1e-6 (the table's 7 digits) over 2 s
 #   suite     every Kane model of inputs/, tests/corpus/ and tests/scripts/ whose system is a
 #             tree: mgc --check compares the recursive form with the dense one, below 1e-10
+#   shared    the 3-D chain n = 20 in C: its bodies' steps in one function per shape (2 to 40
+#             functions), warning-free, the same table as the one-function C of --split=0
 #   lazy      Kane = System.GetDynamicsKane() read only by ODE: the equations are not formed,
 #             and the C is the same as when --echo prints them (n = 16)
 #   targets   the recursive form in NAME.m and NAME.py: Octave's and Python's tables agree with
@@ -143,6 +145,19 @@ if (cd energy && "$mgc" ../energy12.mg >mgc.txt 2>&1 && ./chain3d_12 -q --no-plo
     if below "$e" 1e-6; then ok "chain: 12 links, recursive form, energy constant to $e relative over 2 s"
     else bad "chain: energy drift $e"; fi
 else bad "chain energy: build/run"; cat energy/mgc.txt; fi
+
+# ---- shared: one function per shape of body -------------------------------------------------
+sh "$top/bench/gen_chain.sh" chain3d 20 >chain20.mg
+mkdir -p s1 s0
+(cd s1 && "$mgc" ../chain20.mg >mgc.txt 2>&1 && ./chain3d_20 -q --no-plot --set tFinal=1) || { bad "shared: build/run"; cat s1/mgc.txt; }
+(cd s0 && "$mgc" --split=0 ../chain20.mg >mgc.txt 2>&1 && ./chain3d_20 -q --no-plot --set tFinal=1) || { bad "shared: --split=0 build/run"; cat s0/mgc.txt; }
+nf=$(grep -c '^static int model_seg[0-9]*(' s1/chain3d_20.c)
+n0=$(grep -c '^static int model_seg[0-9]*(' s0/chain3d_20.c)
+${CC:-cc} -std=c11 -D_DEFAULT_SOURCE -Wall -Wextra -Werror -I"$top/runtime" -c -o s1/c.o s1/chain3d_20.c || bad "shared: warnings"
+d=$(tables_diff s1/chain3d_20.1 s0/chain3d_20.1)
+if [ "$nf" -ge 2 ] && [ "$nf" -le 40 ] && [ "$n0" = 0 ] && below "$d" 1e-9; then
+    ok "shared: 20 bodies in $nf functions (one per shape), warning-free, table as one function's to $d"
+else bad "shared: $nf functions (one function: $n0), tables $d"; fi
 
 # ---- suite: every Kane model that is a tree ---------------------------------------------------
 # Solve(Kane, u1', ...) then ODE() NAME is also run as ODE(Kane, u1', ...) NAME, which is where
