@@ -597,6 +597,19 @@ static void sb_fmt(SB *b, const char *fmt, int v)
 static void sb_num(SB *b, Num n)
 {
     char t[64];
+    if (!n.flt && n.q == 1 && n.p > -1000000 && n.p < 1000000) {
+        /* the common case (1, -1, 2), without printf */
+        char *e = t + sizeof t - 1, *q = e;
+        int64_t v = n.p < 0 ? -n.p : n.p;
+        *q = 0;
+        do
+            *--q = (char)('0' + v % 10);
+        while ((v /= 10) != 0);
+        if (n.p < 0)
+            *--q = '-';
+        sb_put(b, q);
+        return;
+    }
     if (n.flt)
         snprintf(t, sizeof t, "%a", n.f);
     else if (n.q == 1)
@@ -956,6 +969,7 @@ static int emit_rec_shared(Walk *g)
     }
     fputc('\n', f);
     c_fn_begin(g, CG_SOLVE);
+    f = g->f;                       /* c_fn_begin's memory stream */
     fprintf(f, "    %sdouble mg_v[%d];    /* t, the constants, the states, then the steps that others read */\n",
             nv > 100000 ? "static " : "", nv);
     fprintf(f, "    mg_v[0] = t;\n    for (int i = 0; i < %d; i++)\n        mg_v[1 + i] = c[i];\n", nc);
@@ -969,6 +983,7 @@ static int emit_rec_shared(Walk *g)
     for (int i = 0; i < n; i++)
         walk_assign(g, walk_elem(g, CG_X, i, 0), cse_expr(cs, f, "    ", r->x[i]), m->imp_line, m->imp_x[i]->name);
     fprintf(f, "    return 0;\n}\n\n");
+    c_fn_end(g, CG_SOLVE);          /* the memory stream to the file */
     cse_free(cs);
     free(count);
     free(sh.local);
