@@ -92,6 +92,8 @@ ObjSet *cmd_as_set(Val *r, Ast *recv, const char *what, LowerCtx *lc);
 
 /* ---- handlers, by family ---- */
 /* cmd_kin.c */
+/* form the velocities Translate deferred, before a kinematic definition changes (cmd_kin.c) */
+void cmd_kin_freeze(void);
 int cmd_set_angular(Eval *ev, Frame *b, Frame *a, Vec *w, int vel, int acc, Loc at, Loc loc, const char *redefined,
                     LowerCtx *lc);
 CmdFn cmd_rotate, cmd_rotation_ode, cmd_translate, cmd_set_velocity, cmd_angular;

@@ -210,6 +210,7 @@ int ev_assign_mech(Eval *ev, Stmt *s, Ast *lhs, int *handled)
             return 1;
         }
         if (two) {
+            cmd_kin_freeze();       /* a position, velocity or angular velocity changes */
             if (name_eq(prefix, "p") && x->kind == E_POINT && y->kind == E_POINT) {
                 if (y->point->pos && y->point->from == x->point && redef)
                     diag_warning(lhs->loc, "'%s' is redefined; use ':=' to redefine on purpose", full);

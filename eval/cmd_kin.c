@@ -493,8 +493,34 @@ static int angular_cmd(Eval *ev, Frame *b, Ast *call, const char *m, LowerCtx *l
 
 /* ---- the handlers of the table (cmd.c) ---- */
 
+/* Before a definition of a point's position or velocity, or a frame's orientation or angular
+ * velocity, changes: the velocities and accelerations that Translate left to be formed on
+ * demand are formed now, from the kinematics as they stand, as MotionGenesis forms them at
+ * the Translate (whether or not --echo or Save made them be formed at once). */
+static void freeze_lazy(void)
+{
+    for (int i = 0; mech && i < mech->points.n; i++) {
+        Point *p = mech->points.v[i];
+        Vec *v, *a;
+        if (!p->translated || p->v)
+            continue;
+        int quiet = p->kin_reported;
+        p->kin_reported = 1;            /* an error here is the later statement's to report */
+        if (point_velocity(p, mech->N, &v) && point_acceleration(p, mech->N, &a)) {
+            p->v = v;
+            p->a = a;
+            p->translated = 0;
+        }
+        p->kin_reported = quiet;
+    }
+}
+
+void cmd_kin_freeze(void) { freeze_lazy(); }
+
 Val *cmd_rotate(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
 {
+    if (r->f->oriented || r->f->w)
+        freeze_lazy();
     if (rotate_cmd(ev, r->f, call, c->name, lc) < 0) {
         diag_error(call->name_loc, "'%s' is not supported by this version of mgc", call->text);
         lc->failed = 1;
@@ -505,24 +531,31 @@ Val *cmd_rotate(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
 Val *cmd_rotation_ode(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
 {
     (void)c;
+    if (r->f->oriented || r->f->w)
+        freeze_lazy();
     rotation_ode_cmd(ev, r->f, call, lc);
     return NULL;
 }
 
 Val *cmd_translate(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
 {
+    if (r->p->from || r->p->v || r->p->translated)
+        freeze_lazy();
     translate_cmd(ev, r->p, call, c->name, lc);
     return NULL;
 }
 
 Val *cmd_set_velocity(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
 {
+    freeze_lazy();
     set_velocity_cmd(ev, r->p, call, c->name, lc);
     return NULL;
 }
 
 Val *cmd_angular(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
 {
+    if (r->f->oriented || r->f->w)
+        freeze_lazy();
     angular_cmd(ev, r->f, call, c->name, lc);
     return NULL;
 }

@@ -16,6 +16,8 @@
 #             tree: mgc --check compares the recursive form with the dense one, below 1e-10
 #   shared    the 3-D chain n = 20 in C: its bodies' steps in one function per shape (2 to 40
 #             functions), warning-free, the same table as the one-function C of --split=0
+#   frozen    Q.Translate(P, ...) then P.Translate again: Q's velocity stays the one formed at its
+#             Translate (MotionGenesis's order), whether or not --echo made mgc form it at once
 #   lazy      Kane = System.GetDynamicsKane() read only by ODE: the equations are not formed,
 #             and the C is the same as when --echo prints them (n = 16)
 #   targets   the recursive form in NAME.m and NAME.py: Octave's and Python's tables agree with
@@ -158,6 +160,34 @@ d=$(tables_diff s1/chain3d_20.1 s0/chain3d_20.1)
 if [ "$nf" -ge 2 ] && [ "$nf" -le 40 ] && [ "$n0" = 0 ] && below "$d" 1e-9; then
     ok "shared: 20 bodies in $nf functions (one per shape), warning-free, table as one function's to $d"
 else bad "shared: $nf functions (one function: $n0), tables $d"; fi
+
+# ---- frozen: a velocity Translate left to form on demand is formed before a change --------------
+cat >frozen.mg <<'EOF'
+NewtonianFrame N
+RigidFrame A
+Particle P, Q
+Variable q'', x''
+Constant L = 1 m
+P.SetMass(m = 1 kg)
+Q.SetMass(m)
+A.RotateZ(N, q)
+P.Translate(No, x*Nx>)
+Q.Translate(P, L*Ax>)
+P.Translate(No, 2*x*Nx>)
+v = Dot(Q.GetVelocity(N), Nx>)
+x'' = 0
+q'' = 0
+Input x = 0 m, q = 0 rad, x' = 1 m/s, q' = 0 rad/s, tFinal = 0.1 s, tStep = 0.1 s
+Output t s, v m/s
+ODE() frozen
+EOF
+mkdir -p fz fze
+(cd fz && "$mgc" ../frozen.mg >mgc.txt 2>&1 && ./frozen -q --no-plot) || bad "frozen: build/run"
+(cd fze && "$mgc" --echo ../frozen.mg >mgc.txt 2>&1 && ./frozen -q --no-plot) || bad "frozen: --echo build/run"
+v1=$(rows fz/frozen.1 | awk 'END { print $2 + 0 }'); v2=$(rows fze/frozen.1 | awk 'END { print $2 + 0 }')
+if [ "$v1" = 1 ] && [ "$v2" = 1 ]; then
+    ok "frozen: Q's velocity is the one of its Translate (x' = 1) after P is translated again, with and without --echo"
+else bad "frozen: v = $v1 (without --echo), $v2 (with); 1 expected"; fi
 
 # ---- suite: every Kane model that is a tree ---------------------------------------------------
 # Solve(Kane, u1', ...) then ODE() NAME is also run as ODE(Kane, u1', ...) NAME, which is where
