@@ -542,8 +542,8 @@ static void rec_note(Walk *g, const char *note)
  * The steps of one body in one pass (a segment, MRec.seg) are the same computation for every
  * body of the same shape (a chain's links, which differ in their coordinates and their
  * parents' values only).  Segments whose steps print the same, with the values they read from
- * outside (states, earlier segments' steps, t) as inputs e0, e1, ... and the constants by
- * name, share one function; each body calls it with a table of where its inputs are in mg_v
+ * outside (constants, states, earlier segments' steps, t) as inputs e0, e1, ..., share one
+ * function; each body calls it with a table of where its inputs are in mg_v
  * (t, the constants, the states, then the steps other segments read) and where its results
  * go.  A chain of 100 bodies has a handful of functions instead of 15,000 statements: gcc
  * compiles it in a fraction of the time, and the code stays in the instruction cache. */
@@ -658,10 +658,7 @@ static void canon(Shared *sh, Ex *e, int seg, int with_inputs, SB *b)
         int k = rec_index(&sh->ri, s);
         if (k >= 0 && sh->segof[k] == seg)
             sb_fmt(b, "t%d", sh->posof[k]);
-        else if (s->kind == SYM_CONST && k < 0) {
-            sb_put(b, "c:");
-            sb_put(b, s->name);
-        } else if (with_inputs)
+        else if (with_inputs)
             sb_fmt(b, "e%d", input_of(sh, s));
         else
             sb_put(b, "E");
@@ -721,8 +718,6 @@ static const char *shared_name(Sym *s, void *ctx)
     int k = rec_index(&sh->ri, s);
     if (k >= 0 && sh->segof[k] == sh->cur - sh->segs)
         return sh->local[sh->posof[k]];
-    if (s->kind == SYM_CONST && k < 0)
-        return walk_id(s, &sh->g->nm);
     for (int i = 0; i < sh->cur->nin; i++)
         if (sh->cur->in[i] == s)
             return arena_printf("e%d", i);
@@ -914,12 +909,8 @@ static int emit_rec_shared(Walk *g)
             Uses cu = {.m = m};
             for (int p = 0; p < sg->n; p++)
                 uses_scan(&cu, r->def[sg->k0 + p]);
-            for (int i = 0; i < m->nconst; i++) {
-                const char *id = walk_id(m->consts[i].sym, &g->nm);
-                vec_push(&taken_ids, (void *)id);
-                if (uses_has(&cu, m->consts[i].sym))
-                    fprintf(f, "    const double %s = mg_v[%d];\n", id, 1 + walk_const_index(g, m->consts[i].sym));
-            }
+            for (int i = 0; i < m->nconst; i++)
+                vec_push(&taken_ids, (void *)walk_id(m->consts[i].sym, &g->nm));
             uses_free(&cu);
         }
         /* locals: the step's name less its body's */
