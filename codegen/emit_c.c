@@ -501,6 +501,22 @@ static void c_pivot(Walk *w, const char *id);
 
 typedef struct RecIdx { const MRec *r; int *slot; size_t cap; } RecIdx;
 
+/* the steps of r by symbol (free ri.slot) */
+static RecIdx rec_idx_new(const MRec *r)
+{
+    RecIdx ri = {r, NULL, 16};
+    while (ri.cap < 2 * (size_t)r->n + 2)
+        ri.cap *= 2;
+    ri.slot = xcalloc(ri.cap, sizeof *ri.slot);
+    for (int k = 0; k < r->n; k++) {
+        size_t j = ((size_t)(unsigned)r->sym[k]->id * 2654435761u) & (ri.cap - 1);
+        while (ri.slot[j])
+            j = (j + 1) & (ri.cap - 1);
+        ri.slot[j] = k + 1;
+    }
+    return ri;
+}
+
 static int rec_index(const RecIdx *ri, Sym *s)
 {
     size_t j = ((size_t)(unsigned)s->id * 2654435761u) & (ri->cap - 1);
@@ -765,16 +781,7 @@ static int emit_rec_shared(Walk *g)
     if (!r->seg || r->n <= 2 * REC_PART || m->nname)
         return 0;
     Shared sh = {.g = g, .r = r};
-    sh.ri = (RecIdx){r, NULL, 16};
-    while (sh.ri.cap < 2 * (size_t)r->n + 2)
-        sh.ri.cap *= 2;
-    sh.ri.slot = xcalloc(sh.ri.cap, sizeof *sh.ri.slot);
-    for (int k = 0; k < r->n; k++) {
-        size_t j = ((size_t)(unsigned)r->sym[k]->id * 2654435761u) & (sh.ri.cap - 1);
-        while (sh.ri.slot[j])
-            j = (j + 1) & (sh.ri.cap - 1);
-        sh.ri.slot[j] = k + 1;
-    }
+    sh.ri = rec_idx_new(r);
     sh.segof = xmalloc((size_t)(r->n + 1) * sizeof *sh.segof);
     sh.posof = xmalloc((size_t)(r->n + 1) * sizeof *sh.posof);
     sh.segs = xmalloc((size_t)(r->n + 1) * sizeof *sh.segs);
@@ -1010,16 +1017,7 @@ static int emit_rec_split(Walk *g)
         if (used)
             return 0;               /* the assigned names stay in one function */
     }
-    RecIdx ri = {r, NULL, 16};
-    while (ri.cap < 2 * (size_t)r->n + 2)
-        ri.cap *= 2;
-    ri.slot = xcalloc(ri.cap, sizeof *ri.slot);
-    for (int k = 0; k < r->n; k++) {
-        size_t j = ((size_t)(unsigned)r->sym[k]->id * 2654435761u) & (ri.cap - 1);
-        while (ri.slot[j])
-            j = (j + 1) & (ri.cap - 1);
-        ri.slot[j] = k + 1;
-    }
+    RecIdx ri = rec_idx_new(r);
     char *exported = xcalloc((size_t)r->n + 1, 1);
     for (int p = 1; p < nparts; p++) {
         IdSet seen = {0};

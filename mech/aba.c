@@ -59,7 +59,6 @@ typedef struct Aba {
     PRec *pr;
     int nid;
     RecStep *st;
-    char *chk;                      /* chk[k]: step k is for the check only */
     int nst, capst;
     int *memo;                      /* step index + 1 by definition node id */
     size_t mcap;
@@ -201,23 +200,18 @@ static Ex *step(Aba *a, const char *what, Ex *e)
     size_t j = id_hash(e->id, a->mcap);
     while (a->memo[j]) {
         int k = a->memo[j] - 1;
-        if (a->st[k].def == e) {
-            if (!a->check_mode)
-                a->chk[k] = 0;
+        if (a->st[k].def == e)
             return ex_sym(a->st[k].sym);
-        }
         j = (j + 1) & (a->mcap - 1);
     }
     if (a->nst == a->capst) {
         a->capst = a->capst ? 2 * a->capst : 1024;
         a->st = xrealloc(a->st, (size_t)a->capst * sizeof *a->st);
-        a->chk = xrealloc(a->chk, (size_t)a->capst);
     }
     Sym *s = sym_new(arena_printf("%s_%s", a->prefix, what), SYM_VAR, 0, NULL);
     a->st[a->nst] = (RecStep){s, e, a->check_mode ? NULL : a->note, 0, a->seg, a->segname};
     if (!a->check_mode)
         a->note = NULL;
-    a->chk[a->nst] = (char)a->check_mode;
     a->memo[j] = ++a->nst;
     a->mn++;
     return ex_sym(s);
@@ -795,9 +789,6 @@ static int check_tree(Aba *a, Body *bs, int n)
 
 /* ---- the program ---- */
 
-static int cmp_nd;
-static Body *cmp_bodies;
-
 /* the frame a particle turns with in mode 1: the one its position from the point it is
  * translated from is written in (L*Bx>: B), or NULL */
 static Frame *position_frame(Point *P)
@@ -898,8 +889,6 @@ static int build(int nu, Sym **u, RecProg **out, int mode)
     for (int k = 0; k < n; k++)
         tb[k] = bs[order[k]];
     bs = tb;
-    (void)cmp_nd;
-    (void)cmp_bodies;
     int *owner = xmalloc((size_t)(nu + 1) * sizeof *owner);
     for (int r = 0; r < nu; r++)
         owner[r] = -1;
@@ -1035,12 +1024,10 @@ static int build(int nu, Sym **u, RecProg **out, int mode)
     }
 
     /* articulated inertias, leaves to root */
-    int npivot = 0;
     for (int i = n - 1; i >= 0; i--) {
         Body *b = &bs[i];
         a->prefix = b->name;
         segment(a, b->name);
-        a->note = arena_printf("%s%s", b->name, b->nj ? "" : " (no joint of its own)");
         if (b->nj) {
             PtrVec jn = {0};
             for (int k = 0; k < b->nj; k++)
@@ -1086,7 +1073,7 @@ static int build(int nu, Sym **u, RecProg **out, int mode)
                 }
                 d[k] = step(a, nj == 1 ? "D" : arena_printf("D%d", k + 1), s);
                 if (d[k]->kind == EX_SYM && a->st[a->nst - 1].sym == d[k]->u.sym)
-                    a->st[a->nst - 1].pivot = 1, npivot++;
+                    a->st[a->nst - 1].pivot = 1;
                 for (int l = k + 1; l < nj; l++) {
                     Ex *e = D[l][k];
                     for (int j = 0; j < k; j++)
@@ -1201,7 +1188,6 @@ static int build(int nu, Sym **u, RecProg **out, int mode)
             for (int x = 0; x < 6; x++)
                 b->A[x] = step(a, arena_printf("A%d", x + 1), b->A[x]);
     }
-    (void)npivot;
 
     /* the program: the steps the accelerations need, in order */
     {
@@ -1272,7 +1258,6 @@ done:
     free(a->fr);
     free(a->pr);
     free(a->st);
-    free(a->chk);
     free(a->memo);
     return ok;
 }
