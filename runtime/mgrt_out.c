@@ -27,7 +27,8 @@
 #define FIELD 15                /* header slot width of 10.4 */
 #define FLUSH_INTERVAL 0.1      /* s of wall time between two flushes of the files */
 #define FILE_BUFFER (1 << 20)   /* stdio buffer of each file: the runtime flushes before it fills,
-                                 * so the files only ever end on whole rows */
+                                 * so stdio never writes part of a row (SIGKILL during
+                                 * write(2) still can: docs/language-choices.md) */
 
 static double now(void)
 {

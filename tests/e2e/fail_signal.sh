@@ -3,8 +3,9 @@
 # it has buffered (rows reach the files at most 0.1 s after they are computed), prints the
 # two lines of language.md 10.5 with "stopped by SIGTERM", and dies of the signal (exit
 # status 143 in the shell).  Every row in orbit.1 and orbit.2 is whole.  Then the same run
-# killed by SIGKILL, which nothing can catch: the files still end on a whole row (the
-# runtime flushes before stdio's buffer could cut one), and with --flush as well.
+# killed by SIGKILL, which nothing can catch: every row but the last is whole, and the last
+# may be cut (Linux ends a write(2) short, at a page of the file, when SIGKILL arrives in
+# it), without and with --flush.
 # (24 million rows: more than the default --max-rows, which it raises.)
 set -u
 "$MGC" "$MGC_TOP/inputs/orbit.mg" || { echo "FAIL: mgc"; exit 1; }
@@ -35,8 +36,9 @@ for opt in "" --flush; do
     for k in 1 2; do
         tail -n +6 orbit.$k | awk -v k=$k -v o="${opt:-default}" '
             NR == 1 { nf = NF }
-            { if (NF != nf) bad++; for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9]\.[0-9][0-9][0-9][0-9][0-9][0-9]E[-+][0-9]+$/) bad++; n++ }
-            END { printf "SIGKILL (%s): orbit.%d: %d rows, %d damaged\n", o, k, n, bad; exit bad > 0 || n < 10 }' || fail=1
+            { if (n > 0 && lastbad) bad++
+              lastbad = NF != nf; for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9]\.[0-9][0-9][0-9][0-9][0-9][0-9]E[-+][0-9]+$/) lastbad = 1; n++ }
+            END { printf "SIGKILL (%s): orbit.%d: %d rows, %d damaged before the last, the last %s\n", o, k, n, bad, lastbad ? "cut" : "whole"; exit bad > 0 || n < 10 }' || fail=1
     done
 done
 exit $fail
