@@ -8,14 +8,7 @@
 # Output, NAME.1 is the default table and Animate's lists follow; Animate(N, No) animates every
 # body, then every other frame, then every particle and point; --record writes NAME.in.
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-[ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
-fail=0
-check() {  # check DESCRIPTION COMMAND...
-    d=$1; shift
-    if "$@"; then echo "ok   $d"; else echo "FAIL $d"; fail=1; fi
-}
+. "$(dirname "$0")/lib/common.sh"
 n=rolling_disk_animate
 cp "$top/inputs/$n.mg" .
 "$mgc" $n.mg 2>err.txt

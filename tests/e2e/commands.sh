@@ -2,9 +2,7 @@
 # tests/e2e/commands.sh - mgc --commands lists the table of commands (eval/cmd.c): a line per
 # command with its kind, receivers and argument count, each name once per kind.
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-[ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
+. "$(dirname "$0")/lib/common.sh"
 "$mgc" --commands >list.txt || { echo "mgc --commands failed"; exit 1; }
 fail=0
 for want in "AddForceGravity	method	a rigid body, a particle or System	1..1" \

@@ -14,9 +14,7 @@
 #   double_pendulum_derive derivation only: Kane - Lagrange = [0; 0] (Expand on an array), the
 #                          .all transcript equals --echo up to its Save line, .html escapes '>'
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-fail=0
+. "$(dirname "$0")/lib/common.sh"
 ok() { echo "ok   $1"; }
 bad() { echo "FAIL $1"; fail=1; }
 rows() { awk '!/^ *[-a-zA-Z(%]/ && NF > 1' "$1"; }

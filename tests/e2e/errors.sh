@@ -18,9 +18,7 @@
 # failure says so.
 # Ends with `errors: N cases, P passed, F failed (K of them known mismatches with language.md)`.
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-[ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
+. "$(dirname "$0")/lib/common.sh"
 pat='^[^ ]+:[0-9]+:[0-9]+: (error|warning|note): '
 export LC_ALL=C
 # a hang is a failure too (language.md 0.12), not a stuck test suite

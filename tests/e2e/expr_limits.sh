@@ -6,14 +6,7 @@
 # parentheses, 200,000 unary minus signs and 10,001 levels of function calls are `expression
 # too large` (exit 1, no crash: mgc runs on a large stack), and 9,999 levels still compile.
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-[ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
-fail=0
-check() {  # check DESCRIPTION COMMAND...
-    d=$1; shift
-    if "$@"; then echo "ok   $d"; else echo "FAIL $d"; fail=1; fi
-}
+. "$(dirname "$0")/lib/common.sh"
 mkdir -p limits && cd limits || exit 1
 # rep N TEXT SEP: TEXT N times, separated by SEP
 rep() { awk -v n="$1" -v t="$2" -v sep="$3" 'BEGIN { for (i = 0; i < n; i++) printf "%s%s", (i ? sep : ""), t }'; }

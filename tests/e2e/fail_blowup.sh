@@ -5,15 +5,8 @@
 # with either CVODE method. Then the same for a NaN: x' = -1/sqrt(x), x(0) = 1 reaches x = 0
 # at t = 2/3 (rows up to 0.66), after which the derivative is not a number.
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-[ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
+. "$(dirname "$0")/lib/common.sh"
 [ -f "$top/build/libmgrt.a" ] || { echo "build/libmgrt.a is not built"; exit 77; }
-fail=0
-check() {  # check DESCRIPTION COMMAND...
-    d=$1; shift
-    if "$@"; then echo "ok   $d"; else echo "FAIL $d"; fail=1; fi
-}
 cat > blowup.mg <<'EOF2'
 Variable x'
 x' = x^2

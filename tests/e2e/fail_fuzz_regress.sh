@@ -6,9 +6,7 @@
 # The limit is CPU time (ulimit -t; SIGXCPU fails the input), so a loaded machine does not fail
 # it; ten times that on the clock catches a hang that does not use the CPU.
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-[ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
+. "$(dirname "$0")/lib/common.sh"
 fail=0; n=0
 limit=30
 [ -n "${ASAN_OPTIONS:-}" ] && limit=150

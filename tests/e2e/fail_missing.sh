@@ -4,15 +4,8 @@
 # program refuses to start without them: one line `NAME: error: no value for ...`, exit 2, no file
 # written. With --set it runs.
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-[ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
+. "$(dirname "$0")/lib/common.sh"
 [ -f "$top/build/libmgrt.a" ] || { echo "build/libmgrt.a is not built"; exit 77; }
-fail=0
-check() {  # check DESCRIPTION COMMAND...
-    d=$1; shift
-    if "$@"; then echo "ok   $d"; else echo "FAIL $d"; fail=1; fi
-}
 only_files() {  # only_files NAME...: the directory holds exactly these files
     test "$(ls -A | sort | tr '\n' ' ')" = "$(printf '%s\n' "$@" | sort | tr '\n' ' ')"
 }

@@ -3,14 +3,7 @@
 # issue 7): mgc and the programs it generates give one clear line on stderr and exit 2, and
 # mgc leaves no NAME.c, program or temporary file behind.
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-[ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
-fail=0
-check() {  # check DESCRIPTION COMMAND...
-    d=$1; shift
-    if "$@"; then echo "ok   $d"; else echo "FAIL $d"; fail=1; fi
-}
+. "$(dirname "$0")/lib/common.sh"
 one_line() {  # one_line FILE REGEX: FILE is exactly one line, and it matches REGEX
     test "$(wc -l <"$1")" -eq 1 && grep -Eq "$2" "$1"
 }

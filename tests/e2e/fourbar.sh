@@ -6,14 +6,7 @@
 # their directories; the perturbed run's loop error decays as Dp (1 + b t) exp(-b t), the
 # solution of e'' + 2 b e' + b^2 e = 0 from e = Dp, e' = 0, with the b of its `Input b :=`.
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-[ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
-fail=0
-check() {  # check DESCRIPTION COMMAND...
-    d=$1; shift
-    if "$@"; then echo "ok   $d"; else echo "FAIL $d"; fail=1; fi
-}
+. "$(dirname "$0")/lib/common.sh"
 has() { grep -qF -- "$2" "$1"; }
 # the largest |Loop[1]|, |Loop[2]| (columns 5, 6) over rows FIRST..LAST of a table
 maxloop() { awk -v a="$2" -v b="$3" 'NR >= a + 5 && NR <= b + 5 { for (i = 5; i <= 6; i++) { v = $i < 0 ? -$i : $i; if (v > m) m = v } } END { printf "%.3e", m }' "$1"; }

@@ -7,12 +7,7 @@
 # words (spec_words.sh SPEC dict mgc.dict) and a seed to tests/fuzz/seeds/. The spec's part is
 # skipped without language.md (a clean clone without ../shared).
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-fail=0
-check() {  # check DESCRIPTION COMMAND...
-    d=$1; shift
-    if "$@"; then echo "ok   $d"; else echo "FAIL $d"; fail=1; fi
-}
+. "$(dirname "$0")/lib/common.sh"
 sh "$top/tests/fuzz/corpus.sh" corpus >corpus.log 2>&1
 check "corpus.sh: exit 0" test $? -eq 0
 cat corpus.log

@@ -4,14 +4,7 @@
 # trailing comma of a declaration list (1.3), DtDt (7.5), SetUnitSystem with parentheses
 # (9.4), session commands without parentheses (11.2), SetInput and Input x := v (10.1).
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-[ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
-fail=0
-check() {  # check DESCRIPTION COMMAND...
-    d=$1; shift
-    if "$@"; then echo "ok   $d"; else echo "FAIL $d"; fail=1; fi
-}
+. "$(dirname "$0")/lib/common.sh"
 has() { grep -qF -- "$2" "$1"; }
 # the value of (n) NAME = ... in the transcript
 resp() { grep -E "^-> \([0-9]+\) $1 = " tr.txt | tail -1 | sed -E 's/^-> \([0-9]+\) [^=]* = //'; }

@@ -5,14 +5,7 @@
 # directory (below --out DIR), missing values checked for every run before any file is written,
 # and the warning after the last ODE only.
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-[ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
-fail=0
-check() {  # check DESCRIPTION COMMAND...
-    d=$1; shift
-    if "$@"; then echo "ok   $d"; else echo "FAIL $d"; fail=1; fi
-}
+. "$(dirname "$0")/lib/common.sh"
 has() { grep -qF -- "$2" "$1"; }
 row1() { sed -n 6p "$1" | awk '{print $2}'; }     # x at t = 0
 

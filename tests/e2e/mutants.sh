@@ -14,9 +14,7 @@
 #   MUTANTS_JOBS=J    mgc processes at a time (default 2)
 # Ends with `mutants: N mutants of S seeds: A compiled, B rejected with diagnostics, C exit 2, 0 failed ...`.
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-[ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
+. "$(dirname "$0")/lib/common.sh"
 limit=${MUTANT_LIMIT:-10}
 [ -n "${ASAN_OPTIONS:-}" ] && limit=60
 

@@ -6,14 +6,7 @@
 # with mgc's internal environment variable MGC_NODE_LIMIT (docs/design.md, "Resource limits"),
 # and checks that the same scripts compile without it.
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-[ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
-fail=0
-check() {  # check DESCRIPTION COMMAND...
-    d=$1; shift
-    if "$@"; then echo "ok   $d"; else echo "FAIL $d"; fail=1; fi
-}
+. "$(dirname "$0")/lib/common.sh"
 unset MGC_NODE_LIMIT
 # the first line of err.txt, and how many error lines it has
 first() { grep -E '^[^ ]+:[0-9]+:[0-9]+: ' err.txt | head -1; }

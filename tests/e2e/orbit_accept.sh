@@ -5,13 +5,7 @@
 # second run without gnuplot on the PATH (language.md 10.2).
 # Runs in a scratch directory (tests/run.sh sets MGC_TOP and MGC). Prints every number it measures.
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-fail=0
-check() {  # check DESCRIPTION COMMAND...
-    d=$1; shift
-    if "$@"; then echo "ok   $d"; else echo "FAIL $d"; fail=1; fi
-}
+. "$(dirname "$0")/lib/common.sh"
 show() {  # show FILE: print a file indented, for a failure
     [ -s "$1" ] && sed 's/^/     > /' "$1" | head -20
     return 0

@@ -6,13 +6,7 @@
 # no temporary file.
 # Runs in a scratch directory (tests/run.sh sets MGC_TOP and MGC).
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-fail=0
-check() {  # check DESCRIPTION COMMAND...
-    d=$1; shift
-    if "$@"; then echo "ok   $d"; else echo "FAIL $d"; fail=1; fi
-}
+. "$(dirname "$0")/lib/common.sh"
 [ -x "$mgc" ] || { echo "FAIL mgc is not built: $mgc (run make)"; exit 1; }
 
 # mgc runs in run/, which holds only orbit.mg; its output is kept next to run/

@@ -7,10 +7,7 @@
 # torques at a point or body whose velocity is unknown, getters, Kane and Lagrange with a
 # failed body. Each must give exactly the diagnostics listed (first lines), exit 1.
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-[ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
-fail=0
+. "$(dirname "$0")/lib/common.sh"
 mkdir -p recovery && cd recovery || exit 1
 expect() {  # expect NAME: NAME.mg gives exactly the diagnostics of NAME.want, exit 1, no C file
     "$mgc" --no-build "$1.mg" >out.txt 2>err.txt

@@ -23,9 +23,7 @@
 #   targets   the recursive form in NAME.m and NAME.py: Octave's and Python's tables agree with
 #             the C program's to 1e-6 (when octave and /usr/bin/python3 with scipy are there)
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-fail=0
+. "$(dirname "$0")/lib/common.sh"
 ok() { echo "ok   $1"; }
 bad() { echo "FAIL $1"; fail=1; }
 rows() { awk '!/^ *[-a-zA-Z(%]/ && NF > 1' "$1"; }

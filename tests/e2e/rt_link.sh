@@ -2,14 +2,9 @@
 # tests/e2e/rt_link.sh - a hand-written program in the shape mgc generates (standard headers and
 # mgrt.h only) links against build/libmgrt.a and CVODE alone, and runs as language.md 10.4/10.5 say.
 # Runs in a scratch directory; MGC_TOP is the checkout (tests/run.sh sets it).
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
+. "$(dirname "$0")/lib/common.sh"
 lib="$top/build/libmgrt.a"
 [ -f "$lib" ] || { echo "build/libmgrt.a is not built (make build/libmgrt.a)"; exit 77; }
-fail=0
-check() {  # check DESCRIPTION COMMAND...
-    d=$1; shift
-    if "$@"; then echo "ok   $d"; else echo "FAIL $d"; fail=1; fi
-}
 
 cat > pend.c <<'EOF'
 /* pend.c - shaped like mgc's output for the pendulum of language.md 11.1 */

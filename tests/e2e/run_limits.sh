@@ -4,14 +4,7 @@
 # with the exact message of 10.5; --max-rows N raises the limit; a closed standard output
 # (`./pend | head -3`) only ends the screen rows: the run writes its files completely, exit 0.
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
-[ -x "$mgc" ] || { echo "mgc is not built"; exit 77; }
-fail=0
-check() {  # check DESCRIPTION COMMAND...
-    d=$1; shift
-    if "$@"; then echo "ok   $d"; else echo "FAIL $d"; fail=1; fi
-}
+. "$(dirname "$0")/lib/common.sh"
 mkdir -p limits && cd limits || exit 1
 cat > pend.mg <<'EOF2'
 NewtonianFrame N

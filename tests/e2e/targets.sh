@@ -5,8 +5,7 @@
 # (or of the C program's own integration error, lib/tables_agree.sh); each file is run
 # with the options of the C run (-q, no plots).
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
+. "$(dirname "$0")/lib/common.sh"
 py=/usr/bin/python3
 command -v octave >/dev/null 2>&1 || { echo "octave is not installed (make deps)"; exit 77; }
 $py -c "import numpy, scipy" 2>/dev/null || { echo "python3-numpy and python3-scipy are not installed (make deps)"; exit 77; }

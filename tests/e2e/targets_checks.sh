@@ -10,16 +10,10 @@
 #   the run limit: --max-rows / 'maxRows' refuse a run of too many rows with the message of 10.5;
 #   a run-time failure (a singular matrix) reports t and the state, keeps the rows written.
 set -u
-top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-mgc=${MGC:-$top/mgc}
+. "$(dirname "$0")/lib/common.sh"
 py=/usr/bin/python3
 command -v octave >/dev/null 2>&1 || { echo "octave is not installed (make deps)"; exit 77; }
 $py -c "import numpy, scipy" 2>/dev/null || { echo "python3-numpy and python3-scipy are not installed (make deps)"; exit 77; }
-fail=0
-check() {  # check DESCRIPTION COMMAND...
-    d=$1; shift
-    if "$@"; then echo "ok   $d"; else echo "FAIL $d"; fail=1; fi
-}
 oct() {  # oct DIR EXPR: run EXPR in GNU Octave in DIR; its status is what EXPR returns
     (cd "$1" && octave --no-gui --norc --eval "exit($2)" >out 2>err)
 }
