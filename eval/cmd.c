@@ -339,6 +339,18 @@ static Val *not_a_command(Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
 {
     if (c && c->why && r->kind != V_SET)
         diag_error(a->a->loc, "'%s' is %s; %s", cmd_val_name(r, a->a), cmd_object_desc(r), arena_printf(c->why, a->text));
+    else if (c && r->kind == V_SET)
+        diag_error(a->name_loc, "'%s' is not a command of System; it is a command of %s", c->name, cmd_receivers_text(c->recv));
+    else if (c && cmd_receiver_class(r)) {
+        /* a known command on the wrong kind of object: which objects take it, and for a point
+         * command on a frame or body, its points (B.GetVelocity(N) means Bcm's or Bo's) */
+        const char *pts = "";
+        if (r->kind == V_FRAME && (c->recv & RV_POINTS) && !(c->recv & RV_FRAMES))
+            pts = r->f->body ? arena_printf(" (%scm.%s or %so.%s)", r->f->name, c->name, r->f->name, c->name)
+                             : arena_printf(" (%so.%s)", r->f->name, c->name);
+        diag_error(a->name_loc, "'%s' is %s; '%s' is a command of %s%s", cmd_val_name(r, a->a), cmd_object_desc(r),
+                   c->name, cmd_receivers_text(c->recv), pts);
+    }
     else if (c || ev_is_later_cmd(a->text))
         diag_error(a->name_loc, "'%s' is not supported by this version of mgc", c ? c->name : a->text);
     else {
