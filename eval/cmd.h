@@ -106,6 +106,7 @@ CmdFn cmd_set_getter, cmd_frame_getter, cmd_rotation_matrix, cmd_partial_angular
     cmd_partial_velocity;
 /* cmd_dyn.c */
 CmdFn cmd_kane, cmd_lagrange, cmd_gen_speeds, cmd_gen_coords;
+PtrVec cmd_independent_speeds(Eval *ev);
 /* cmd_fn.c */
 CmdFn cmd_each, cmd_system, cmd_dot_cross, cmd_express, cmd_magnitude, cmd_angle_between, cmd_dt_vec, cmd_d_vec, cmd_explicit_val;
 CmdScalarFn cmd_evaluate, cmd_sqrt, cmd_dt, cmd_d, cmd_explicit, cmd_expand, cmd_factor, cmd_to_number;

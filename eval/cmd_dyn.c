@@ -157,7 +157,9 @@ static int only_ode_reads(Eval *ev, Ast *call, int nu, Sym **u)
     return readers > 0;
 }
 
-static Val *kane_cmd(Eval *ev, Ast *call, LowerCtx *lc)
+/* The independent generalized speeds as they stand (1.6): SetGeneralizedSpeed's list, or the
+ * first derivatives of the default coordinates, less the speeds SolveDt made dependent. */
+PtrVec cmd_independent_speeds(Eval *ev)
 {
     PtrVec speeds = {0};
     if (ev->speeds_set)
@@ -168,7 +170,6 @@ static Val *kane_cmd(Eval *ev, Ast *call, LowerCtx *lc)
         for (int i = 0; i < q.n; i++)
             vec_push(&speeds, ev_deriv_sym(q.v[i], 1));
     }
-    /* speeds made dependent leave the list */
     PtrVec u = {0};
     for (int i = 0; i < speeds.n; i++) {
         Sym *s = speeds.v[i];
@@ -176,6 +177,12 @@ static Val *kane_cmd(Eval *ev, Ast *call, LowerCtx *lc)
         if (!e->def[s->order])
             vec_push(&u, s);
     }
+    return u;
+}
+
+static Val *kane_cmd(Eval *ev, Ast *call, LowerCtx *lc)
+{
+    PtrVec u = cmd_independent_speeds(ev);
     if (!u.n) {
         diag_error(call->name_loc, "no generalized speeds; use SetGeneralizedSpeed");
         lc->failed = 1;

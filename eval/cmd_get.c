@@ -161,12 +161,19 @@ static Val *partials(Eval *ev, Vec *v, Ast *a, LowerCtx *lc)
         }
         return val_vector(vec_diff(v, u->u.sym));
     }
+    /* one per independent generalized speed, in list order (7.8): the defaults of 1.6 too */
+    PtrVec u = cmd_independent_speeds(ev);
+    if (!u.n) {
+        diag_error(a->name_loc, "no generalized speeds; use SetGeneralizedSpeed");
+        lc->failed = 1;
+        return NULL;
+    }
     Val *arr = arena_alloc(sizeof *arr);
     arr->kind = V_ARRAY;
-    arr->rows = ev->speeds.n;
-    arr->el = arena_alloc((size_t)(ev->speeds.n + 1) * sizeof *arr->el);
-    for (int i = 0; i < ev->speeds.n; i++)
-        arr->el[i] = val_vector(vec_diff(v, ev->speeds.v[i]));
+    arr->rows = u.n;
+    arr->el = arena_alloc((size_t)(u.n + 1) * sizeof *arr->el);
+    for (int i = 0; i < u.n; i++)
+        arr->el[i] = val_vector(vec_diff(v, u.v[i]));
     return arr;
 }
 

@@ -1,9 +1,9 @@
 #!/bin/sh
 # tests/e2e/array_commands.sh - commands on arrays, vectors and matrices (language.md 0.8, 7.5,
-# 7.9, 11.2): the Jacobian D([Fx; Fy; Fz], [qA, qB, qC]), D(array, x) element by element, Echo
+# 7.8, 7.9, 11.2): the Jacobian D([Fx; Fy; Fz], [qA, qB, qC]), D(array, x) element by element, Echo
 # of a matrix, a vector and a rotation matrix, FactorQuadratic/Expand/Explicit/Evaluate on a whole
 # array (the statement FactorQuadratic(Dyn, ...) replaces each element of Dyn), Express of an
-# array of vectors. Exact responses.
+# array of vectors, partial velocities for the generalized speeds (default and listed). Exact responses.
 set -u
 cat > arr.mg <<'MG'
 NewtonianFrame N
@@ -75,4 +75,33 @@ while IFS= read -r want; do
     grep -qxF -- "$want" edge.txt || { echo "FAIL: no line '$want'"; fail=1; }
 done < want2.txt
 [ $fail -eq 0 ] || { grep -- '->' edge.txt; exit 1; }
-echo "array commands: $(cat want.txt want2.txt | wc -l) responses as expected"
+# GetPartialVelocity(N) and GetPartialAngularVelocity(N) without a speed: one partial per
+# independent generalized speed (7.8), the defaults of 1.6 (x', y', q'; z of order 1 is none)
+# when no SetGeneralizedSpeed came, then the list it gives, less a speed SolveDt made dependent
+cat > part.mg <<'MG'
+NewtonianFrame N
+RigidFrame B
+Particle Q
+Variable x'', y'', q'', z'
+B.RotateZ(N, q)
+Q.Translate(No, x*Nx> + y*Bx> + z*Ny>)
+pv = Q.GetPartialVelocity(N)
+pw = B.GetPartialAngularVelocity(N)
+SetGeneralizedSpeed(q', x', y')
+pu = Q.GetPartialVelocity(N)
+Roll = y' - x'
+SolveDt(Roll, y')
+pd = Q.GetPartialVelocity(N)
+MG
+"$MGC" --echo --no-build part.mg > part.txt 2> part.err || { echo "FAIL: mgc part.mg"; cat part.err; exit 1; }
+cat > want3.txt <<'TXT'
+-> (14) pv = [Nx>;  Bx>;  y*By>]
+-> (16) pw = [0>;  0>;  Bz>]
+-> (19) pu = [y*By>;  Nx>;  Bx>]
+-> (26) pd = [y*By>;  Nx> + Bx>]
+TXT
+while IFS= read -r want; do
+    grep -qxF -- "$want" part.txt || { echo "FAIL: no line '$want'"; fail=1; }
+done < want3.txt
+[ $fail -eq 0 ] || { grep -- '->' part.txt; exit 1; }
+echo "array commands: $(cat want.txt want2.txt want3.txt | wc -l) responses as expected"
