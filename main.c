@@ -36,7 +36,7 @@ static void usage(FILE *f)
           "  --split=N       assemble the coefficient matrix of ODE(eqs, unknowns) in several C\n"
           "                  functions when its expressions exceed N distinct nodes (default 3000;\n"
           "                  0: one function), which keeps large models quick to compile\n"
-          "  --eom=FORM      the equations of motion of ODE(Kane, unknowns) for a tree of bodies:\n"
+          "  --eom=FORM      the equations of motion of ODE(Kane, ...) and ODE(Lag, ...) of a tree:\n"
           "                  recursive (the articulated-body algorithm, O(n) per evaluation),\n"
           "                  dense (the mass matrix, factored at each evaluation), or auto\n"
           "                  (default: recursive above %d speeds, where it is the faster)\n"

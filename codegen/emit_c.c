@@ -572,6 +572,8 @@ typedef struct Seg {
     int out0;               /* where its exported steps go in mg_v */
 } Seg;
 
+typedef struct CanonMemo { int id; char *text; } CanonMemo;
+
 typedef struct Shared {
     Walk *g;
     const MRec *r;
@@ -586,10 +588,14 @@ typedef struct Shared {
     size_t vcap;
     const char **local;     /* the local of each step of the segment printed */
     int bail;
+    CanonMemo *memo;        /* canon's text without inputs, by node, in one segment */
+    size_t mcap, mn;
 } Shared;
 
 /* a growing string (malloc'ed) */
 typedef struct SB { char *s; size_t n, cap; } SB;
+
+enum { CANON_MAX = 20000 };       /* characters of a step's text for shared functions */
 
 static void sb_put(SB *b, const char *t)
 {
@@ -657,8 +663,72 @@ static int input_of(Shared *sh, Sym *s)
  * other symbol as E (with_inputs: as e<input>, numbered in the order met); the operands of a
  * sum or product in the order of their texts without input numbers, so that the order of the
  * nodes (their ids) does not matter */
+static void canon(Shared *sh, Ex *e, int seg, int with_inputs, SB *b);
+
+static void memo_clear(Shared *sh)
+{
+    for (size_t i = 0; i < sh->mcap; i++) {
+        free(sh->memo[i].text);
+        sh->memo[i].text = NULL;
+        sh->memo[i].id = 0;
+    }
+    sh->mn = 0;
+}
+
+/* e's text without input numbers (an operand's sort key), once per node and segment: a
+ * node shared by several operands is not printed again at each level (2^depth texts) */
+static const char *canon_key(Shared *sh, Ex *e, int seg)
+{
+    if (2 * (sh->mn + 1) > sh->mcap) {
+        size_t oc = sh->mcap;
+        CanonMemo *old = sh->memo;
+        sh->mcap = oc ? 2 * oc : 256;
+        sh->memo = xcalloc(sh->mcap, sizeof *sh->memo);
+        for (size_t i = 0; i < oc; i++)
+            if (old[i].text) {
+                size_t j = (size_t)(unsigned)old[i].id * 2654435761u & (sh->mcap - 1);
+                while (sh->memo[j].text)
+                    j = (j + 1) & (sh->mcap - 1);
+                sh->memo[j] = old[i];
+            }
+        free(old);
+    }
+    size_t j = (size_t)(unsigned)e->id * 2654435761u & (sh->mcap - 1);
+    while (sh->memo[j].text && sh->memo[j].id != e->id)
+        j = (j + 1) & (sh->mcap - 1);
+    if (!sh->memo[j].text) {
+        SB k = {0};
+        canon(sh, e, seg, 2, &k);
+        /* (the table may have grown meanwhile: find the slot again) */
+        j = (size_t)(unsigned)e->id * 2654435761u & (sh->mcap - 1);
+        while (sh->memo[j].text && sh->memo[j].id != e->id)
+            j = (j + 1) & (sh->mcap - 1);
+        if (sh->memo[j].text) {
+            free(k.s);
+            return sh->memo[j].text;
+        }
+        sh->memo[j].id = e->id;
+        sh->memo[j].text = k.s ? k.s : xcalloc(1, 1);
+        sh->mn++;
+    }
+    return sh->memo[j].text;
+}
+
+/* with_inputs 0 is canon_key's text (memoized); 2 is that text being made */
 static void canon(Shared *sh, Ex *e, int seg, int with_inputs, SB *b)
 {
+    /* the text is of the tree, not the DAG: a step whose expression is that large (Lagrange's
+     * generalized forces of a potential, -D(U, qj)) is no shape to share */
+    if (sh->bail || b->n > CANON_MAX) {
+        sh->bail = 1;
+        return;
+    }
+    if (with_inputs == 0 && e->kind != EX_NUM && e->kind != EX_SYM) {
+        sb_put(b, canon_key(sh, e, seg));
+        return;
+    }
+    if (with_inputs == 2)
+        with_inputs = 0;
     switch (e->kind) {
     case EX_NUM:
         sb_num(b, e->u.num);
@@ -801,6 +871,7 @@ static int emit_rec_shared(Walk *g)
     for (int s = 0; s < sh.nseg && !sh.bail; s++) {
         Seg *sg = &sh.segs[s];
         sh.in.n = 0;
+        memo_clear(&sh);
         SB kb = {0};
         for (int k = sg->k0; k < sg->k0 + sg->n; k++) {
             sb_fmt(&kb, "t%d", sh.posof[k]);
@@ -827,6 +898,10 @@ static int emit_rec_shared(Walk *g)
         }
     }
     free(kslot);
+    memo_clear(&sh);
+    free(sh.memo);
+    sh.memo = NULL;
+    sh.mcap = 0;
     for (int c = 0; c < ncls; c++)
         free(key[rep[c]]);
     if (sh.bail || ncls * 3 > sh.nseg) {     /* assigned names, or too few segments alike */

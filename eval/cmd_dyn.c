@@ -180,6 +180,31 @@ PtrVec cmd_independent_speeds(Eval *ev)
     return u;
 }
 
+/* The recursive form of the equations for the speeds u (mgc --eom; docs/design.md "Large
+ * systems"): above the size where it is the faster, or when asked for, or to be compared by
+ * --check; NULL when it does not apply.  tau: Lagrange's generalized forces of U, or NULL. */
+static RecProg *recursive_form(Eval *ev, Ast *call, int nu, Sym **u, Ex **tau)
+{
+    const EvalOptions *o = ev->opt;
+    RecProg *rp = NULL;
+    if (!(o->eom == EOM_RECURSIVE || (o->eom == EOM_AUTO && (nu > EOM_AUTO_MIN_SPEEDS || o->check))))
+        return NULL;
+    if (mech_recursive(nu, u, tau, &rp))
+        return rp;
+    if (o->eom == EOM_RECURSIVE)
+        diag_warning(call->name_loc, "no recursive form (--eom=recursive): %s; the dense form is used", mech->err);
+    return NULL;
+}
+
+/* -D(U, qj): the generalized forces of the potential energy U (explicit, definitions applied) */
+static Ex **lagrange_tau(int nq, Sym **q, Ex *U)
+{
+    Ex **tau = arena_alloc((size_t)nq * sizeof *tau);
+    for (int j = 0; j < nq; j++)
+        tau[j] = ex_neg(ex_diff(U, q[j]));
+    return tau;
+}
+
 static Val *kane_cmd(Eval *ev, Ast *call, LowerCtx *lc)
 {
     PtrVec u = cmd_independent_speeds(ev);
@@ -188,20 +213,8 @@ static Val *kane_cmd(Eval *ev, Ast *call, LowerCtx *lc)
         lc->failed = 1;
         return NULL;
     }
-    /* the recursive form (mgc --eom; docs/design.md "Large systems"): above the size where
-     * it is the faster, or when asked for, or to be compared by --check */
-    const EvalOptions *o = ev->opt;
-    RecProg *rp = NULL;
-    int lazy = 0;
-    if (o->eom == EOM_RECURSIVE || (o->eom == EOM_AUTO && (u.n > EOM_AUTO_MIN_SPEEDS || o->check))) {
-        if (mech_recursive(u.n, (Sym **)u.v, &rp))
-            lazy = !o->check && !ev->want_tr && only_ode_reads(ev, call, u.n, (Sym **)u.v);
-        else {
-            rp = NULL;
-            if (o->eom == EOM_RECURSIVE)
-                diag_warning(call->name_loc, "no recursive form (--eom=recursive): %s; the dense form is used", mech->err);
-        }
-    }
+    RecProg *rp = recursive_form(ev, call, u.n, (Sym **)u.v, NULL);
+    int lazy = rp && !ev->opt->check && !ev->want_tr && only_ode_reads(ev, call, u.n, (Sym **)u.v);
     Ex **K;
     if (lazy) {
         /* nothing reads the equations but ODE, which takes the recursive form */
@@ -287,8 +300,20 @@ static Val *lagrange_cmd(Eval *ev, Ast *call, LowerCtx *lc)
     Ex **L;
     if (U)      /* the coordinates that Solve defined (q2 = 3*q1) in U too */
         U = ev_apply_defs(ev, ex_explicit(U));
-    if (!lagrange_dynamics(q.n, qs, qd, U, &L))
+    /* the recursive form, as for Kane's (7.3: Lag[j] is Kane[j] with uj = qj' and the forces
+     * of U added, here as the generalized forces -D(U, qj)) */
+    RecProg *rp = recursive_form(ev, call, q.n, qd, U ? lagrange_tau(q.n, qs, U) : NULL);
+    int lazy = rp && !ev->opt->check && !ev->want_tr && only_ode_reads(ev, call, q.n, qd) &&
+               lagrange_kinetic_vars_ok(q.n, qs, qd);
+    if (lazy) {
+        L = arena_alloc((size_t)q.n * sizeof *L);
+        for (int r = 0; r < q.n; r++)
+            L[r] = ex_zero;
+    } else if (!lagrange_dynamics(q.n, qs, qd, U, &L))
         return cmd_fail(call->name_loc, lc);
+    ev->pending_rec = rp;
+    ev->pending_eqs = L;
+    ev->pending_lazy = lazy;
     return cmd_array_of(q.n, L);
 }
 

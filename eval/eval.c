@@ -541,7 +541,7 @@ static void assign_array(Eval *ev, Stmt *s, Ast *n, Val *v)
     e->method = !per_element ? 0 : name_eq(r->text, "GetDynamicsLagrange") ? 'L' : 'K';
     e->rec = NULL;
     e->rec_lazy = 0;
-    if (e->method == 'K' && ev->pending_rec && ev->pending_eqs && v->rows == ev->pending_rec->nu) {
+    if (e->method && ev->pending_rec && ev->pending_eqs && v->rows == ev->pending_rec->nu) {
         e->rec = ev->pending_rec;
         e->rec_eqs = ev->pending_eqs;
         e->rec_lazy = ev->pending_lazy;
@@ -1175,7 +1175,7 @@ int ev_implicit_system(Eval *ev, Stmt *ode, Sym ***xo, Ex ***Ao, Ex ***bo)
     return n;
 }
 
-/* ODE(Kane, unknowns) in the recursive form that GetDynamicsKane made for Kane (mech/aba.h),
+/* ODE(Kane, unknowns) in the recursive form that GetDynamicsKane (or GetDynamicsLagrange) made (mech/aba.h),
  * when --eom asks for it or auto chooses it by size, the equations are still those it formed
  * and the unknowns are the rates of its speeds: n, the unknowns and the program; 0 when it
  * does not apply (the dense form is used), -1 on an error (reported) */

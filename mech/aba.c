@@ -52,6 +52,7 @@ typedef struct Body {
 typedef struct Aba {
     int nu, nw;
     Sym **u;
+    Ex **tau;                       /* generalized forces of the speeds besides the applied ones, or NULL */
     Ex **ud;                        /* the speeds' rates */
     int *uslot, *dslot;             /* speed index + 1 by symbol id: of u, of its rate */
     size_t ucap;
@@ -805,7 +806,7 @@ static Frame *position_frame(Point *P)
 /* mode 0: a particle turns with its parent (links rotated from N, absolute angles); mode 1:
  * with the frame its position is written in (a link rotated from the one before, relative
  * angles) */
-static int build(int nu, Sym **u, RecProg **out, int mode)
+static int build(int nu, Sym **u, Ex **tau, RecProg **out, int mode)
 {
     ObjSet *os = system_all();
     int n = os->n, ok = 0;
@@ -814,6 +815,7 @@ static int build(int nu, Sym **u, RecProg **out, int mode)
     Aba A = {0}, *a = &A;
     a->nu = nu;
     a->u = u;
+    a->tau = tau;
     a->nw = (nu + 63) / 64;
     a->ud = arena_alloc((size_t)(nu + 1) * sizeof *a->ud);
     a->ucap = 16;
@@ -1104,6 +1106,9 @@ static int build(int nu, Sym **u, RecProg **out, int mode)
             Ex *z[6];
             for (int k = 0; k < nj; k++)
                 z[k] = ex_neg(dot6(b->S[k], b->pA));
+            for (int k = 0; a->tau && k < nj; k++)      /* Lagrange's -D(U, qj) */
+                if (!ex_is_zero(a->tau[b->js[k]]))
+                    z[k] = ex_add(step(a, nj == 1 ? "tau" : arena_printf("tau%d", k + 1), a->tau[b->js[k]]), z[k]);
             LDL_SOLVE(z);
 #undef LDL_SOLVE
             for (int k = 0; k < nj; k++)
@@ -1262,9 +1267,9 @@ done:
     return ok;
 }
 
-int mech_recursive(int nu, Sym **u, RecProg **out)
+int mech_recursive(int nu, Sym **u, Ex **tau, RecProg **out)
 {
-    if (build(nu, u, out, 0))
+    if (build(nu, u, tau, out, 0))
         return 1;
     char why[sizeof mech->err];
     memcpy(why, mech->err, sizeof why);
@@ -1272,7 +1277,7 @@ int mech_recursive(int nu, Sym **u, RecProg **out)
     int differ = 0;
     for (int i = 0; i < os->n && !differ; i++)
         differ = os->v[i].p && position_frame(os->v[i].p);
-    if (differ && build(nu, u, out, 1))
+    if (differ && build(nu, u, tau, out, 1))
         return 1;
     memcpy(mech->err, why, sizeof why);
     return 0;

@@ -1,4 +1,4 @@
-/* mech/aba.h - the recursive (O(n)) form of Kane's equations for a tree of bodies: the
+/* mech/aba.h - the recursive (O(n)) form of Kane's (and Lagrange's) equations for a tree of bodies: the
  * articulated-body algorithm as a straight-line program of scalar steps (issue 18).
  *
  * Every quantity is a number in N's basis that the program computes once, in order: each
@@ -39,7 +39,9 @@ typedef struct RecProg {
     int nbody, njoint;      /* bodies of the tree; bodies with a joint of their own */
 } RecProg;
 
-/* The program for the nu generalized speeds u (arena).  0: declined (mech->err says why). */
-int mech_recursive(int nu, Sym **u, RecProg **out);
+/* The program for the nu generalized speeds u (arena).  tau, if not NULL: a generalized
+ * force for each speed besides those of the applied forces and torques (Lagrange's
+ * -D(U, qj) with uj = qj'), in the same sense as they.  0: declined (mech->err says why). */
+int mech_recursive(int nu, Sym **u, Ex **tau, RecProg **out);
 
 #endif

@@ -994,6 +994,34 @@ int lagrange_dynamics(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out)
     return 1;
 }
 
+int lagrange_kinetic_vars_ok(int nq, Sym **q, Sym **qd)
+{
+    ObjSet *s = system_all();
+    IdSet seen = {0};
+    Sym *bad = NULL;
+    int ok = 1;
+    for (int i = 0; i < s->n && ok && !bad; i++) {
+        MObj *o = &s->v[i];
+        Ex *m;
+        Vec *v, *vN, *w = NULL, *wN = NULL;
+        Dyad *I = NULL, *IN = NULL;
+        ok = obj_mass(o, &m) && point_velocity(obj_point(o), mech->N, &v) && vec_express(vec_apply(v), mech->N, &vN) &&
+             (!o->b || (obj_inertia(o, &I) && frame_w(o->b, mech->N, &w) && vec_express(vec_apply(w), mech->N, &wN) &&
+                        dyad_express(I, mech->N, &IN)));
+        if (!ok)
+            break;
+        bad = foreign_var(ex_explicit(apply(m)), nq, q, qd, &seen);
+        for (int k = 0; k < vN->n && !bad; k++)
+            bad = foreign_var(ex_explicit(apply(vN->t[k].c)), nq, q, qd, &seen);
+        for (int k = 0; wN && k < wN->n && !bad; k++)
+            bad = foreign_var(ex_explicit(apply(wN->t[k].c)), nq, q, qd, &seen);
+        for (int k = 0; IN && k < IN->n && !bad; k++)
+            bad = foreign_var(ex_explicit(apply(IN->t[k].c)), nq, q, qd, &seen);
+    }
+    idset_free(&seen);
+    return ok && !bad;
+}
+
 int lagrange_dynamics_energy(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out)
 {
     ObjSet *s = system_all();

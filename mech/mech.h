@@ -163,6 +163,11 @@ int  appell_dynamics(int nu, Sym **ud, Ex ***out);
  * quantity (d'Alembert), at Kane's cost.  Fails if K depends on a variable that is not a
  * coordinate. */
 int  lagrange_dynamics(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out);
+/* 1 when no body's or particle's mass, inertia, velocity or angular velocity in N (in N's
+ * basis) holds a variable other than the coordinates and their rates, so that
+ * lagrange_dynamics would not fail on K: for the recursive form, which need not form K.
+ * 0 may also mean a kinematic failure (not reported): form the equations to learn why. */
+int  lagrange_kinetic_vars_ok(int nq, Sym **q, Sym **qd);
 /* the same equations by differentiating the kinetic energy as 7.3 writes them: slower,
  * an independent derivation for mgc --check */
 int  lagrange_dynamics_energy(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out);

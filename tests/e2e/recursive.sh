@@ -1,5 +1,5 @@
 #!/bin/sh
-# tests/e2e/recursive.sh - the recursive form of ODE(Kane, unknowns) (mgc --eom, mech/aba.c:
+# tests/e2e/recursive.sh - the recursive form of ODE(Kane, unknowns) and ODE(Lag, ...) (mgc --eom, mech/aba.c:
 # the articulated-body algorithm as straight-line steps) against the dense form of the same
 # equations (the mass matrix factored numerically), and against physics:
 #   tree      a branched tree: body A turning about Nz> at No, B about A's x axis at A's tip, C
@@ -12,12 +12,14 @@
 #             speed): not a tree of joints, so --eom=recursive warns and the dense form runs
 #   chain     the 3-D chain of bench/ (n = 12): auto takes the recursive form above 5 speeds
 #             (the C says so) and the dense one at n = 4; energy constant to 1e-6 (the table's 7 digits) over 2 s
-#   suite     every Kane model of inputs/, tests/corpus/ and tests/scripts/ whose system is a
+#   suite     every Kane and Lagrange model of inputs/, tests/corpus/ and tests/scripts/ whose system is a
 #             tree: mgc --check compares the recursive form with the dense one, below 1e-10
 #   shared    the 3-D chain n = 20 in C: its bodies' steps in one function per shape (2 to 40
 #             functions), warning-free, the same table as the one-function C of --split=0
 #   frozen    Q.Translate(P, ...) then P.Translate again: Q's velocity stays the one formed at its
 #             Translate (MotionGenesis's order), whether or not --echo made mgc form it at once
+#   lagrange  ODE(Lag, ...) of GetDynamicsLagrange, with gravity as a force or in SystemPotential:
+#             --check below 1e-12, U's table equal to Kane's, lazy at n = 16, K's check kept
 #   lazy      Kane = System.GetDynamicsKane() read only by ODE: the equations are not formed,
 #             and the C is the same as when --echo prints them (n = 16)
 #   targets   the recursive form in NAME.m and NAME.py: Octave's and Python's tables agree with
@@ -192,10 +194,10 @@ else bad "frozen: v = $v1 (without --echo), $v2 (with); 1 expected"; fi
 # the recursive form applies
 nrec=0; nmod=0; names=""
 for f in "$top"/inputs/*.mg "$top"/tests/corpus/*.mg "$top"/tests/scripts/*.mg; do
-    grep -qi 'GetDynamicsKane' "$f" || continue
+    grep -qi 'GetDynamicsKane\|GetDynamicsLagrange' "$f" || continue
     b=$(basename "$f" .mg)
     awk 'BEGIN { IGNORECASE = 1 }
-         /^[A-Za-z_][A-Za-z0-9_]* *= *System\.GetDynamicsKane\(\)/ { k = $1 }
+         /^[A-Za-z_][A-Za-z0-9_]* *= *(System\.)?GetDynamics(Kane|Lagrange)\(/ { k = $1 }
          k != "" && match($0, "^Solve\\( *" k " *,") && !done { args = substr($0, RLENGTH + 1); sub(/\) *;? *$/, "", args); done = 1; next }
          /^ODE\(\)/ && args != "" { sub(/^ODE\(\)/, "ODE(" k ", " args ")"); print; next }
          { print }' "$f" >"suite_$b.mg"
@@ -210,8 +212,47 @@ for f in "$top"/inputs/*.mg "$top"/tests/corpus/*.mg "$top"/tests/scripts/*.mg; 
     m=$(sed -n 's/^max relative difference: \([0-9].*\)/\1/p' "suite_$b.txt")
     [ -z "$m" ] || below "$m" 1e-9 || { bad "suite: $b: --check $m"; cat "suite_$b.txt"; }
 done
-if [ $nrec -ge 3 ]; then ok "suite: the recursive forms of$names ($nrec of $nmod ODE(Kane, ...) models) agree with their dense forms below 1e-10"
-else bad "suite: only $nrec recursive forms among $nmod ODE(Kane, ...) models"; fi
+if [ $nrec -ge 7 ]; then ok "suite: the recursive forms of$names ($nrec of $nmod ODE(Kane or Lagrange, ...) models) agree with their dense forms below 1e-10"
+else bad "suite: only $nrec recursive forms among $nmod ODE(Kane or Lagrange, ...) models"; fi
+
+# ---- lagrange: ODE(Lag, ...) in the recursive form -----------------------------------------------
+# the tree by Lagrange's method, with gravity as a force, and with gravity in SystemPotential = U
+# only (its generalized forces -D(U, qj) enter the joints' equations): --check's recursive-vs-
+# dense below 1e-12, and the table of U's recursive form equal to Kane's (rec/tree.1) to 1e-7
+sed 's/^Kane = System.GetDynamicsKane();$/Lag = System.GetDynamicsLagrange()/; s/^ODE(Kane,/ODE(Lag,/' tree.mg >lag.mg
+sed 's/^System.AddForceGravity(-g\*Nz>)$/U = System.GetForceGravityPotentialEnergy(-g*Nz>, No)/
+     s/^Kane = System.GetDynamicsKane();$/Lag = System.GetDynamicsLagrange(SystemPotential = U)/; s/^ODE(Kane,/ODE(Lag,/' tree.mg >lagu.mg
+grep -q '^U = ' lagu.mg && grep -q '^ODE(Lag,' lagu.mg || bad "lagrange: the scripts were not made"
+for f in lag lagu; do
+    "$mgc" --check --eom=recursive $f.mg >check_$f.txt 2>&1
+    r=$(sed -n 's/^check: the recursive form.*max relative difference \([^ ]*\) over.*/\1/p' check_$f.txt)
+    if [ -n "$r" ] && below "$r" 1e-12; then ok "lagrange: $f.mg --check recursive vs dense $r"
+    else bad "lagrange: $f.mg --check"; cat check_$f.txt; fi
+done
+mkdir -p lu
+if (cd lu && "$mgc" --eom=recursive ../lagu.mg >mgc.txt 2>&1 && ./tree -q --no-plot) && grep -q 'articulated-body' lu/tree.c; then
+    d=$(tables_diff lu/tree.1 rec/tree.1)
+    if below "$d" 1e-7; then ok "lagrange: SystemPotential = U in the recursive form, table equal to Kane's with gravity as a force to $d"
+    else bad "lagrange: U's table differs from Kane's: $d"; fi
+else bad "lagrange: lagu.mg build/run"; cat lu/mgc.txt; fi
+# lazy: Lag read only by ODE, n = 16 with U: not formed, the same C as with --echo; and K that
+# depends on a variable that is no coordinate is still the error of 7.3 though K is not formed
+sh "$top/bench/gen_chain.sh" chain3d 16 |
+    sed 's/^System.AddForceGravity( -g\*Nz> )$/U = System.GetForceGravityPotentialEnergy(-g*Nz>, No)/
+         s/^Kane = System.GetDynamicsKane()$/Lag = System.GetDynamicsLagrange(SystemPotential = U)/; s/^ODE( *Kane,/ODE(Lag,/' >lazyl.mg
+mkdir -p ll1 ll2
+(cd ll1 && "$mgc" --no-build ../lazyl.mg) >/dev/null 2>&1 || bad "lagrange lazy: mgc"
+(cd ll2 && "$mgc" --no-build --echo ../lazyl.mg) >ll2/echo.txt 2>&1 || bad "lagrange lazy: mgc --echo"
+if grep -q 'articulated-body algorithm over 16 bodies' ll1/chain3d_16.c && cmp -s ll1/chain3d_16.c ll2/chain3d_16.c &&
+   grep -q '^-> (.*) Lag\[16\] = ' ll2/echo.txt; then
+    ok "lagrange lazy: n = 16 by auto in the recursive form, the same C whether the equations are formed (--echo) or not"
+else bad "lagrange lazy: not recursive, or the C differs, or --echo did not print Lag[16]"; fi
+awk '/^U = /{ print "Variable w'"''"'"; print "Constant kw = 1 1/s^2"; print "w'"''"' = -kw*w"; print "Particle Q"
+              print "Q.SetMass(mQ = 0.1 kg)"; print "Q.Translate(B16o, w*B16x>)" } { print }' lazyl.mg >lazyw.mg
+"$mgc" --no-build lazyw.mg >/dev/null 2>lazyw.err
+if [ $? -eq 1 ] && grep -q "error: kinetic energy depends on 'w', which is not a generalized coordinate" lazyw.err; then
+    ok "lagrange lazy: K with a variable that is no coordinate is still an error"
+else bad "lagrange lazy: no error for K with w"; cat lazyw.err; fi
 
 # ---- lazy: the equations are not formed when only ODE reads them --------------------------------
 sh "$top/bench/gen_chain.sh" chain3d 16 >lazy.mg

@@ -181,7 +181,7 @@ static void test_tree(const char *name, const char *text, int nbody, int njoint)
     Sym **u = speeds(m, &nu);
     RecProg *p;
     char what[1024];
-    if (!mech_recursive(nu, u, &p)) {
+    if (!mech_recursive(nu, u, NULL, &p)) {
         printf("FAIL %s: declined: %s\n", name, mech->err);
         fails++;
         free(u);
@@ -203,7 +203,7 @@ static void test_decline(const char *name, const char *text, const char *reason)
     int nu;
     Sym **u = speeds(m, &nu);
     RecProg *p;
-    int ok = mech_recursive(nu, u, &p);
+    int ok = mech_recursive(nu, u, NULL, &p);
     char what[1024];
     snprintf(what, sizeof what, "%s: declined with \"%s\" (got %s \"%s\")", name, reason, ok ? "a tree," : "", ok ? "" : mech->err);
     expect(!ok && strstr(mech->err, reason) != NULL, what);
