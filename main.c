@@ -160,7 +160,7 @@ static int write_file(const Model *m, const char *ext, int no_main, int split, c
         return 2;
     }
     if (runs)
-        cg_emit_runs(f, runs, split);
+        cg_emit_runs_fns[runs->target](f, runs, split);
     else if (ext[0] == 'h')
         cg_emit_header(f, m);
     else
@@ -277,22 +277,26 @@ static int mgc_main(int argc, char **argv)
     if (r.errors)
         status = 1;
     else if (r.runs && !check_only) {
-        /* several ODE statements (language.md 10.3): one C program named after the file */
-        const char *ext = opt.out_name ? strrchr(opt.out_name, '.') : NULL;
-        int other = ext && (strcmp(ext, ".m") == 0 || strcmp(ext, ".py") == 0);   /* -o NAME.m, -o NAME.py */
-        for (int i = 0; i < r.runs->nrun && !status; i++)
-            if (r.runs->runs[i]->target != LANG_C || no_main || other) {
-                fprintf(stderr, "mgc: error: %s: a script with several ODE statements (or a NAME with a directory) "
-                                "builds one C program; %s is not supported for it\n",
-                        file, no_main ? "--no-main" : "MATLAB or Python output");
-                status = 2;
-            }
+        /* several ODE statements (language.md 10.3): one program named after the file */
+        const ModelRuns *p = r.runs;
+        int setinput = 0;
+        for (int i = 0; i < p->nrun; i++)
+            setinput |= p->runs[i]->setinput != NULL;
+        if (no_main) {
+            fprintf(stderr, "mgc: error: %s: a script with several ODE statements (or a NAME with a directory) "
+                            "builds one program; --no-main is not supported for it\n", file);
+            status = 2;
+        } else if (p->target != LANG_C && setinput) {
+            fprintf(stderr, "mgc: error: %s: SolveSetInput (language.md 10.7) is supported by the C program only, "
+                            "for now; %s.%s is not written\n", file, p->name, cg_ext[p->target]);
+            status = 2;
+        }
         if (!status)
-            status = write_file(NULL, "c", 0, split, r.runs);
-        if (!status && !no_build && !r.runs->c_only) {
-            status = build(r.runs->name);
+            status = write_file(NULL, cg_ext[p->target], 0, split, p);
+        if (!status && !no_build && !p->c_only && p->target == LANG_C) {
+            status = build(p->name);
             if (status)
-                unlink(arena_printf("%s.c", r.runs->name));
+                unlink(arena_printf("%s.c", p->name));
         }
     } else if (r.model && !check_only && r.model->target != LANG_C && r.model->setinput) {
         fprintf(stderr, "mgc: error: %s: SolveSetInput (language.md 10.7) is supported by the C program only, "

@@ -28,4 +28,10 @@ typedef void (*CgEmitFn)(FILE *f, const Model *m, int no_main, int split_nodes);
 extern const CgEmitFn cg_emitters[LANG_COUNT];
 extern const char *const cg_ext[LANG_COUNT];
 
+/* a program of several runs (language.md 10.3) in each target language (p->target) */
+void cg_emit_py_runs(FILE *f, const ModelRuns *p, int split_nodes);
+void cg_emit_m_runs(FILE *f, const ModelRuns *p, int split_nodes);
+typedef void (*CgEmitRunsFn)(FILE *f, const ModelRuns *p, int split_nodes);
+extern const CgEmitRunsFn cg_emit_runs_fns[LANG_COUNT];
+
 #endif

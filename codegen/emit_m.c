@@ -38,33 +38,36 @@ static void m_string(FILE *f, const char *s)
     fputc('\'', f);
 }
 
+/* the prefix of the function names: "run<k>_" in a program of several runs, else "" */
+static const char *m_pfx = "";
+
 static void m_fn_begin(Walk *w, CgFn fn)
 {
     FILE *f = w->f;
     const Model *m = w->m;
     switch (fn) {
     case CG_RHS:
-        fprintf(f, "function dy = mdlDerivatives(t, VAR, u)\n%% the derivatives of the states VAR at t (SI); u: the constants\n");
+        fprintf(f, "function dy = %smdlDerivatives(t, VAR, u)\n%% the derivatives of the states VAR at t (SI); u: the constants\n", m_pfx);
         fprintf(f, "dy = zeros(%d, 1);\n", m->nstate);
         return;
     case CG_OUTPUT:
-        fprintf(f, "function col = mdlOutputs(t, VAR, u)\n%% every output column of every list, in SI units\n");
+        fprintf(f, "function col = %smdlOutputs(t, VAR, u)\n%% every output column of every list, in SI units\n", m_pfx);
         fprintf(f, "col = zeros(%d, 1);\n", walk_count_cols(m));
         return;
     case CG_SOLVE:
-        fprintf(f, "function mg_x = mdlSolve(t, VAR, u)\n%% %s:%d  %s\n%% the unknowns x%s:", m->source,
+        fprintf(f, "function mg_x = %smdlSolve(t, VAR, u)\n%% %s:%d  %s\n%% the unknowns x%s:", m_pfx, m->source,
                 m->imp_line, walk_one_line(m->imp_text), m->rec ? ", by the articulated-body algorithm" : " of A x = b");
         for (int i = 0; i < m->nimp; i++)
             fprintf(f, " x(%d) = %s", i + 1, m->imp_x[i]->name);
-        fprintf(f, "\n%% (mdlSolve([], [], []) forgets the rows' scales, before a run)\npersistent mg_ref\n"
-                   "if isempty(t)\n    mg_ref = [];\n    mg_x = [];\n    return;\nend\n");
+        fprintf(f, "\n%% (%smdlSolve([], [], []) forgets the rows' scales, before a run)\npersistent mg_ref\n"
+                   "if isempty(t)\n    mg_ref = [];\n    mg_x = [];\n    return;\nend\n", m_pfx);
         return;
     case CG_DERIVE:
-        fprintf(f, "function u = mdlDerive(u)\n%% the constants defined by expressions of the others%s\n",
+        fprintf(f, "function u = %smdlDerive(u)\n%% the constants defined by expressions of the others%s\n", m_pfx,
                 hoist_count(w->hs) ? ", and the products and sums of constants (mg_k...)" : "");
         return;
     case CG_INITIAL:
-        fprintf(f, "function [u, VAR] = mdlInitial(u, VAR)\n%% Input values given as EvaluateToNumber(...), computed at start\n");
+        fprintf(f, "function [u, VAR] = %smdlInitial(u, VAR)\n%% Input values given as EvaluateToNumber(...), computed at start\n", m_pfx);
         fprintf(f, "t = %s;\n", walk_double(w, m->tInitial));
         return;
     case CG_JAC:
@@ -81,7 +84,7 @@ static void m_fn_end(Walk *w, CgFn fn)
 static void m_solve_call(Walk *w, int n)
 {
     (void)n;
-    fprintf(w->f, "mg_x = mdlSolve(t, VAR, u);\n");
+    fprintf(w->f, "mg_x = %smdlSolve(t, VAR, u);\n", m_pfx);
 }
 
 static void m_solve(Walk *w, int n, int symmetric, int phase)
@@ -192,11 +195,67 @@ static void m_lists(Walk *w)
     fprintf(f, "};\n");
 }
 
+/* the model as the driver reads it: mg.name ... mg.fn (the lines of the main function, or of
+ * run<k>_mg in a program of several runs) */
+static void m_data(Walk *w)
+{
+    FILE *f = w->f;
+    const Model *m = w->m;
+    fprintf(f, "mg.name = ");
+    m_string(f, m->name);
+    fprintf(f, ";\nmg.source = ");
+    m_string(f, m->source);
+    fprintf(f, ";\n%% the constants u(1 ..), then the %d derived ones; the initial values of VAR\n",
+            walk_count_derived(m) + hoist_count(w->hs));
+    m_table(w, "mg.consts = ", CG_C, m->nconst - walk_count_derived(m));
+    fprintf(f, "mg.nderived = %d;\n", walk_count_derived(m) + hoist_count(w->hs));
+    m_table(w, "mg.states = ", CG_Y, m->nstate);
+    m_table(w, "mg.params = ", -1, 5);
+    m_lists(w);
+    int initial = 0, derive = walk_count_derived(m) + hoist_count(w->hs) > 0;
+    for (int i = 0; i < m->nconst; i++)
+        initial |= m->consts[i].init != NULL;
+    for (int i = 0; i < m->nstate; i++)
+        initial |= m->states[i].init != NULL;
+    fprintf(f, "mg.derive = %s;\nmg.initial = %s;\nmg.solve = %s;\n", derive ? "true" : "false",
+            initial ? "true" : "false", m->nimp ? "true" : "false");
+    fprintf(f, "%% the functions of the model, as the driver calls them\n");
+    fprintf(f, "mg.fn = struct('derivatives', @%smdlDerivatives, 'outputs', @%smdlOutputs, 'events', @%sEventDetection, ...\n",
+            m_pfx, m_pfx, m_pfx);
+    fprintf(f, "               'derive', %s, 'initial', %s, 'solve', %s);\n",
+            derive ? arena_printf("@%smdlDerive", m_pfx) : "[]", initial ? arena_printf("@%smdlInitial", m_pfx) : "[]",
+            m->nimp ? arena_printf("@%smdlSolve", m_pfx) : "[]");
+}
+
+/* EventDetection and the functions of the walk */
+static void m_functions(Walk *w)
+{
+    FILE *f = w->f;
+    fprintf(f, "function [value, isterminal, direction] = %sEventDetection(t, VAR, u)\n"
+               "%% Edit to stop the run when value crosses zero: value = t - 5.67 (or a height), isterminal = 1\n"
+               "%% (stop there), direction = 0 (either way), 1 (rising) or -1 (falling).  Empty: no events.\n"
+               "value = [];\nisterminal = [];\ndirection = [];\nend\n\n", m_pfx);
+    walk_derive(w);
+    walk_initial(w);
+    walk_solve(w);
+    walk_rhs(w);
+    walk_output(w);
+}
+
+static void m_state_vector(FILE *f, const Model *m)
+{
+    fprintf(f, "%%   State vector VAR (SI units):");
+    for (int i = 0; i < m->nstate; i++)
+        fprintf(f, "%s VAR(%d) = %s", i ? "," : "", i + 1, m->states[i].sym->name);
+    fprintf(f, "\n");
+}
+
 void cg_emit_m(FILE *f, const Model *orig, int no_main, int split_nodes)
 {
     (void)no_main;
     (void)split_nodes;
     Walk w;
+    m_pfx = "";
     walk_init(&w, f, orig, &m_emitter);
     const Model *m = w.m;
     char *upper = arena_strdup(m->name);
@@ -209,42 +268,79 @@ void cg_emit_m(FILE *f, const Model *orig, int no_main, int split_nodes)
             m->name, m->name);
     fprintf(f, "%%   %s('NAME', VALUE, ...)  replaces constants, initial values and integration parameters,\n", m->name);
     fprintf(f, "%%                  in SI units (a state keeps its marks: 'x''' is x'); 'maxRows', N is the\n");
-    fprintf(f, "%%                  run limit, 'quiet', true prints nothing, 'plot', false draws no plots\n");
+    fprintf(f, "%%                  run limit, 'quiet', true prints nothing, 'plot', false draws no plots,\n");
+    fprintf(f, "%%                  'out', DIR writes the files into the directory DIR\n");
     fprintf(f, "%%   status = %s(...)  0; 1 after a failure of the run; 2 after an error in the arguments\n", m->name);
     fprintf(f, "%%   GNU Octave: octave --no-gui --eval %s\n%%\n", m->name);
     fprintf(f, "%%   %-20s %-12s %-24s %s\n", "Description", "Quantity", "Value", "Units");
     walk_quantities(&w, m_quantity_comment);
-    fprintf(f, "%%\n%%   State vector VAR (SI units):");
-    for (int i = 0; i < m->nstate; i++)
-        fprintf(f, "%s VAR(%d) = %s", i ? "," : "", i + 1, m->states[i].sym->name);
-    fprintf(f, "\nmg.name = ");
-    m_string(f, m->name);
-    fprintf(f, ";\nmg.source = ");
-    m_string(f, m->source);
-    fprintf(f, ";\n%% the constants u(1 ..), then the %d derived ones; the initial values of VAR\n",
-            walk_count_derived(m) + hoist_count(w.hs));
-    m_table(&w, "mg.consts = ", CG_C, m->nconst - walk_count_derived(m));
-    fprintf(f, "mg.nderived = %d;\n", walk_count_derived(m) + hoist_count(w.hs));
-    m_table(&w, "mg.states = ", CG_Y, m->nstate);
-    m_table(&w, "mg.params = ", -1, 5);
-    m_lists(&w);
-    int initial = 0;
-    for (int i = 0; i < m->nconst; i++)
-        initial |= m->consts[i].init != NULL;
-    for (int i = 0; i < m->nstate; i++)
-        initial |= m->states[i].init != NULL;
-    fprintf(f, "mg.derive = %s;\nmg.initial = %s;\nmg.solve = %s;\n", walk_count_derived(m) + hoist_count(w.hs) ? "true" : "false",
-            initial ? "true" : "false", m->nimp ? "true" : "false");
+    fprintf(f, "%%\n");
+    m_state_vector(f, m);
+    m_data(&w);
     fprintf(f, "status = mg_run(mg, varargin{:});\nif nargout == 0\n    clear status;\nend\nend\n\n");
-    fprintf(f, "function [value, isterminal, direction] = EventDetection(t, VAR, u)\n"
-               "%% Edit to stop the run when value crosses zero: value = t - 5.67 (or a height), isterminal = 1\n"
-               "%% (stop there), direction = 0 (either way), 1 (rising) or -1 (falling).  Empty: no events.\n"
-               "value = [];\nisterminal = [];\ndirection = [];\nend\n\n");
-    walk_derive(&w);
-    walk_initial(&w);
-    walk_solve(&w);
-    walk_rhs(&w);
-    walk_output(&w);
+    m_functions(&w);
     fputs(rt_driver_m, f);
     walk_free(&w);
+}
+
+/* A program of several runs (language.md 10.3): one function file named after the script;
+ * run k's data in run<k>_mg and its functions prefixed run<k>_; mg_runs (the driver) checks
+ * every run, then performs them in order. */
+void cg_emit_m_runs(FILE *f, const ModelRuns *p, int split_nodes)
+{
+    (void)split_nodes;
+    static const char *const fns[] = {"mg", "mdlDerivatives", "mdlOutputs", "mdlSolve", "mdlDerive", "mdlInitial",
+                                      "EventDetection", NULL};
+    CgEmitter em = m_emitter;
+    em.reserved = walk_run_reserved(m_reserved, p->nrun, fns);
+    char *upper = arena_strdup(p->name);
+    for (char *q = upper; *q; q++)
+        *q = (char)(*q >= 'a' && *q <= 'z' ? *q - 'a' + 'A' : *q);
+    fprintf(f, "function status = %s(varargin)\n", p->name);
+    fprintf(f, "%%%s  the %d run%s of %s, one for each ODE statement, as a MATLAB/Octave program,\n",
+            upper, p->nrun, p->nrun > 1 ? "s" : "", p->source);
+    fprintf(f, "%%   generated by mgc.  Do not edit: change %s and run mgc again.\n%%\n", p->source);
+    fprintf(f, "%%   %s                performs the runs in order, each with ode45; each writes the tables\n", p->name);
+    fprintf(f, "%%                  NAME.1, NAME.2, ... of its ODE statement (language.md 10.3, 10.4):\n");
+    for (int r = 0; r < p->nrun; r++)
+        fprintf(f, "%%                    %-24s %s:%d\n", p->runs[r]->name, p->source, p->runs[r]->ode_line);
+    fprintf(f, "%%   %s('run', NAME)   performs that run only\n", p->name);
+    fprintf(f, "%%   %s('NAME', VALUE, ...)  replaces constants, initial values and integration parameters,\n", p->name);
+    fprintf(f, "%%                  in SI units (a state keeps its marks: 'x''' is x'), in every run that has\n");
+    fprintf(f, "%%                  them, over the script's values (those of an Input := too); 'maxRows', N is\n");
+    fprintf(f, "%%                  the run limit, 'quiet', true prints nothing, 'plot', false draws no plots,\n");
+    fprintf(f, "%%                  'out', DIR writes the files below the directory DIR.  Missing values and\n");
+    fprintf(f, "%%                  the run limit are checked for every run before any run writes a file.\n");
+    fprintf(f, "%%   status = %s(...)  0; 1 after a failure of a run; 2 after an error in the arguments\n", p->name);
+    fprintf(f, "%%   GNU Octave: octave --no-gui --eval %s\n", p->name);
+    fprintf(f, "%%   The quantities of each run: help %s>run1_mg, ...\n", p->name);
+    fprintf(f, "runs = {");
+    for (int r = 0; r < p->nrun; r++)
+        fprintf(f, "%srun%d_mg()", r ? ", " : "", r + 1);
+    fprintf(f, "};\nstatus = mg_runs(");
+    m_string(f, p->name);
+    fprintf(f, ", runs, varargin{:});\nif nargout == 0\n    clear status;\nend\nend\n\n");
+    for (int r = 0; r < p->nrun; r++) {
+        const Model *m = p->runs[r];
+        Ex **saved = walk_run_begin(m);
+        Walk w;
+        m_pfx = arena_printf("run%d_", r + 1);
+        walk_init(&w, f, m, &em);
+        fprintf(f, "%% {==== run %d: ODE() %s (%s:%d) ====\n\n", r + 1, m->name, m->source, m->ode_line);
+        fprintf(f, "function mg = run%d_mg()\n%%RUN%d_MG  run %d, ODE() %s (%s:%d): its quantities, tables and functions\n",
+                r + 1, r + 1, r + 1, m->name, m->source, m->ode_line);
+        fprintf(f, "%%   as the driver reads them\n%%\n");
+        fprintf(f, "%%   %-20s %-12s %-24s %s\n", "Description", "Quantity", "Value", "Units");
+        walk_quantities(&w, m_quantity_comment);
+        fprintf(f, "%%\n");
+        m_state_vector(f, w.m);
+        m_data(&w);
+        fprintf(f, "end\n\n");
+        m_functions(&w);
+        fprintf(f, "%% }==== run %d ====\n\n", r + 1);
+        walk_free(&w);
+        walk_run_end(m, saved);
+    }
+    m_pfx = "";
+    fputs(rt_driver_m, f);
 }

@@ -38,32 +38,35 @@ static void py_string(FILE *f, const char *s)
     fputc('"', f);
 }
 
+/* the prefix of the module-level names of a run: "run<k>_" in a program of several runs, else "" */
+static const char *py_pfx = "";
+
 static void py_fn_begin(Walk *w, CgFn fn)
 {
     FILE *f = w->f;
     const Model *m = w->m;
     switch (fn) {
     case CG_RHS:
-        fprintf(f, "def rhs(t, y, c):\n    \"\"\"dy/dt = f(t, y): the derivatives of the states (SI)\"\"\"\n");
+        fprintf(f, "def %srhs(t, y, c):\n    \"\"\"dy/dt = f(t, y): the derivatives of the states (SI)\"\"\"\n", py_pfx);
         fprintf(f, "    dy = [0.0] * %d\n", m->nstate);
         return;
     case CG_OUTPUT:
-        fprintf(f, "def output(t, y, c):\n    \"\"\"every output column of every list, in SI units\"\"\"\n");
+        fprintf(f, "def %soutput(t, y, c):\n    \"\"\"every output column of every list, in SI units\"\"\"\n", py_pfx);
         fprintf(f, "    col = [0.0] * %d\n", walk_count_cols(m));
         return;
     case CG_SOLVE:
         fprintf(f, "# %s:%d  %s\n", m->source, m->imp_line, walk_one_line(m->imp_text));
-        fprintf(f, "def model_solve(t, y, c):\n    \"\"\"the unknowns x%s:", m->rec ? ", by the articulated-body algorithm" : " of A x = b");
+        fprintf(f, "def %smodel_solve(t, y, c):\n    \"\"\"the unknowns x%s:", py_pfx, m->rec ? ", by the articulated-body algorithm" : " of A x = b");
         for (int i = 0; i < m->nimp; i++)
             fprintf(f, " x[%d] = %s", i, m->imp_x[i]->name);
         fprintf(f, "\"\"\"\n");
         return;
     case CG_DERIVE:
-        fprintf(f, "def derive(c):\n    \"\"\"the constants defined by expressions of the others%s, into c\"\"\"\n",
+        fprintf(f, "def %sderive(c):\n    \"\"\"the constants defined by expressions of the others%s, into c\"\"\"\n", py_pfx,
                 hoist_count(w->hs) ? ", and the products and sums of constants (mg_k...)" : "");
         return;
     case CG_INITIAL:
-        fprintf(f, "def initial(c, y):\n    \"\"\"Input values given as EvaluateToNumber(...), computed at start\"\"\"\n");
+        fprintf(f, "def %sinitial(c, y):\n    \"\"\"Input values given as EvaluateToNumber(...), computed at start\"\"\"\n", py_pfx);
         fprintf(f, "    t = %s\n", walk_double(w, m->tInitial));
         return;
     case CG_JAC:
@@ -81,7 +84,7 @@ static void py_fn_end(Walk *w, CgFn fn)
 static void py_solve_call(Walk *w, int n)
 {
     (void)n;
-    fprintf(w->f, "    mg_x = model_solve(t, y, c)\n");
+    fprintf(w->f, "    mg_x = %smodel_solve(t, y, c)\n", py_pfx);
 }
 
 static void py_solve(Walk *w, int n, int symmetric, int phase)
@@ -179,7 +182,7 @@ static void py_lists(Walk *w)
 {
     FILE *f = w->f;
     const Model *m = w->m;
-    fprintf(f, "# the output lists, NAME.1, NAME.2, ...: (OutputPlot, column names, units, SI / printed, first column)\nLISTS = [\n");
+    fprintf(f, "# the output lists, NAME.1, NAME.2, ...: (OutputPlot, column names, units, SI / printed, first column)\n%sLISTS = [\n", py_pfx);
     for (int i = 0, k = 0; i < m->nlist; i++) {
         const MList *l = &m->lists[i];
         fprintf(f, "    (%s, [", l->plot ? "True" : "False");
@@ -219,11 +222,53 @@ static void py_units(Walk *w)
     fprintf(f, "%s}\n\n", i % 3 ? "\n" : "");
 }
 
+/* a run's data and functions, its names prefixed with py_pfx, and the namespace the driver
+ * reads (obj = SimpleNamespace(NAME=..., rhs=...)) */
+static void py_model(Walk *w, const Model *orig, const char *obj)
+{
+    FILE *f = w->f;
+    const Model *m = w->m;
+    fprintf(f, "%sNAME = ", py_pfx);
+    py_string(f, m->name);
+    fprintf(f, "\n\n# The quantities of %s, SI values (--set replaces them):\n", m->source);
+    fprintf(f, "#   %-20s %-12s %-24s %s\n", "Description", "Quantity", "Value", "Units");
+    walk_quantities(w, py_quantity_comment);
+    fprintf(f, "\n# the constants (c[0 .. %d]; then the derived ones), as (name, SI unit or None when unknown, value)\n",
+            orig->nconst - walk_count_derived(orig) - 1);
+    quantities(w, arena_printf("%sCONSTS = [\n", py_pfx), CG_C, "]\n");
+    fprintf(f, "%sNDERIVED = %d    # c[len(CONSTS) ..]: computed by derive(c)\n", py_pfx,
+            walk_count_derived(m) + hoist_count(w->hs));
+    fprintf(f, "# the initial values of the states (y[0 .. %d])\n", m->nstate - 1);
+    quantities(w, arena_printf("%sSTATES = [\n", py_pfx), CG_Y, "]\n");
+    quantities(w, arena_printf("%sPARAMS = {\n", py_pfx), -1, "}\n\n");
+    py_lists(w);
+    if (!walk_derive(w))
+        fprintf(f, "%sderive = None\n\n\n", py_pfx);
+    if (!walk_initial(w))
+        fprintf(f, "%sinitial = None\n\n\n", py_pfx);
+    walk_solve(w);
+    walk_rhs(w);
+    walk_output(w);
+    const char *q = py_pfx;
+    fprintf(f, "# the model as the driver reads it\n%s = SimpleNamespace(\n"
+               "    NAME=%sNAME, CONSTS=%sCONSTS, NDERIVED=%sNDERIVED, STATES=%sSTATES, PARAMS=%sPARAMS, LISTS=%sLISTS,\n"
+               "    derive=%sderive, initial=%sinitial, rhs=%srhs, output=%soutput)\n\n",
+            obj, q, q, q, q, q, q, q, q, q, q);
+}
+
+static void py_imports(FILE *f)
+{
+    fprintf(f, "import math\nimport os\nimport sys\nfrom types import SimpleNamespace\n\nimport numpy as np\n");
+    fprintf(f, "from math import (sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, log10, fabs,\n"
+               "                  floor, ceil, trunc, sqrt, pow, pi, inf, nan)\n\n");
+}
+
 void cg_emit_py(FILE *f, const Model *orig, int no_main, int split_nodes)
 {
     (void)no_main;
     (void)split_nodes;
     Walk w;
+    py_pfx = "";
     walk_init(&w, f, orig, &py_emitter);
     const Model *m = w.m;
     fprintf(f, "#!/usr/bin/env python3\n");
@@ -236,32 +281,72 @@ void cg_emit_py(FILE *f, const Model *orig, int no_main, int split_nodes)
     fprintf(f, "State vector (y[i], SI units):\n");
     for (int i = 0; i < m->nstate; i++)
         fprintf(f, "    y[%d] = %s\n", i, m->states[i].sym->name);
-    fprintf(f, "\"\"\"\nimport math\nimport os\nimport sys\n\nimport numpy as np\n");
-    fprintf(f, "from math import (sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, log10, fabs,\n"
-               "                  floor, ceil, trunc, sqrt, pow, pi, inf, nan)\n\n");
-    fprintf(f, "NAME = ");
-    py_string(f, m->name);
-    fprintf(f, "\nSOURCE = ");
+    fprintf(f, "\"\"\"\n");
+    py_imports(f);
+    fprintf(f, "PROGRAM = None    # one run: the program is the run\nSOURCE = ");
     py_string(f, m->source);
-    fprintf(f, "\n\n# The quantities of %s, SI values (--set replaces them):\n", m->source);
-    fprintf(f, "#   %-20s %-12s %-24s %s\n", "Description", "Quantity", "Value", "Units");
-    walk_quantities(&w, py_quantity_comment);
-    fprintf(f, "\n# the constants (c[0 .. %d]; then the derived ones), as (name, SI unit or None when unknown, value)\n",
-            orig->nconst - walk_count_derived(orig) - 1);
-    quantities(&w, "CONSTS = [\n", CG_C, "]\n");
-    fprintf(f, "NDERIVED = %d    # c[len(CONSTS) ..]: computed by derive(c)\n", walk_count_derived(m) + hoist_count(w.hs));
-    fprintf(f, "# the initial values of the states (y[0 .. %d])\n", m->nstate - 1);
-    quantities(&w, "STATES = [\n", CG_Y, "]\n");
-    quantities(&w, "PARAMS = {\n", -1, "}\n\n");
-    py_lists(&w);
+    fprintf(f, "\n");
     py_units(&w);
-    if (!walk_derive(&w))
-        fprintf(f, "derive = None\n\n\n");
-    if (!walk_initial(&w))
-        fprintf(f, "initial = None\n\n\n");
-    walk_solve(&w);
-    walk_rhs(&w);
-    walk_output(&w);
+    py_model(&w, orig, "MODEL");
+    fprintf(f, "RUNS = [MODEL]\n\n");
     fputs(rt_driver_py, f);
     walk_free(&w);
+}
+
+/* A program of several runs (language.md 10.3): one module named after the script; run k's
+ * names are prefixed run<k>_ and gathered in the namespace run<k>; the driver checks every
+ * run, then performs them in order. */
+void cg_emit_py_runs(FILE *f, const ModelRuns *p, int split_nodes)
+{
+    (void)split_nodes;
+    static const char *const fns[] = {"rhs", "output", "model_solve", "derive", "initial", NULL};
+    CgEmitter em = py_emitter;
+    em.reserved = walk_run_reserved(py_reserved, p->nrun, fns);
+    fprintf(f, "#!/usr/bin/env python3\n");
+    fprintf(f, "\"\"\"%s.py - generated by mgc from %s; do not edit: change %s and run mgc again.\n\n", p->name, p->source,
+            p->source);
+    fprintf(f, "The %d run%s of %s, one for each ODE statement, in order (language.md 10.3):\n", p->nrun,
+            p->nrun > 1 ? "s" : "", p->source);
+    for (int r = 0; r < p->nrun; r++)
+        fprintf(f, "    run%-3d %-24s %s:%d\n", r + 1, p->runs[r]->name, p->source, p->runs[r]->ode_line);
+    fprintf(f, "\nRun it:     python3 %s.py [--run NAME] [--set NAME=VALUE [unit]] [-q] [--out DIR] [--no-plot]\n"
+               "                [--max-rows N]\n", p->name);
+    fprintf(f, "            performs every run (or the one of --run NAME); each writes NAME.1, NAME.2, ... of its\n"
+               "            ODE statement (the tables of language.md 10.4, below --out DIR).  --set applies to\n"
+               "            every run that has the quantity, over the script's value (that of an Input := too).\n"
+               "            Missing values and the run limit are checked for every run before any run writes a\n"
+               "            file.  Needs NumPy and SciPy, and matplotlib for the plots of OutputPlot lists.\n");
+    fprintf(f, "Import it:  from %s import run1    # dy = run1.rhs(t, run1.y0, run1.c0), all SI\n", p->name);
+    fprintf(f, "            run<k>.rhs, .output, .c0, .y0, .CONSTS, .STATES, ... (also module-level: run<k>_rhs, ...)\n");
+    fprintf(f, "\"\"\"\n");
+    py_imports(f);
+    fprintf(f, "PROGRAM = ");
+    py_string(f, p->name);
+    fprintf(f, "\nSOURCE = ");
+    py_string(f, p->source);
+    fprintf(f, "\n");
+    for (int r = 0; r < p->nrun; r++) {
+        const Model *m = p->runs[r];
+        Ex **saved = walk_run_begin(m);
+        Walk w;
+        py_pfx = arena_printf("run%d_", r + 1);
+        walk_init(&w, f, m, &em);
+        if (r == 0)
+            py_units(&w);
+        fprintf(f, "# {==== run %d: ODE() %s (%s:%d) ====\n", r + 1, m->name, m->source, m->ode_line);
+        fprintf(f, "# State vector (y[i], SI units):");
+        for (int i = 0; i < w.m->nstate; i++)
+            fprintf(f, "%s y[%d] = %s", i ? "," : "", i, w.m->states[i].sym->name);
+        fprintf(f, "\n");
+        py_model(&w, m, arena_printf("run%d", r + 1));
+        fprintf(f, "# }==== run %d ====\n\n", r + 1);
+        walk_free(&w);
+        walk_run_end(m, saved);
+    }
+    py_pfx = "";
+    fprintf(f, "RUNS = [");
+    for (int r = 0; r < p->nrun; r++)
+        fprintf(f, "%srun%d", r ? ", " : "", r + 1);
+    fprintf(f, "]\n\n");
+    fputs(rt_driver_py, f);
 }

@@ -12,3 +12,9 @@ const char *const cg_ext[LANG_COUNT] = {
     [LANG_M] = "m",
     [LANG_PY] = "py",
 };
+
+const CgEmitRunsFn cg_emit_runs_fns[LANG_COUNT] = {
+    [LANG_C] = cg_emit_runs,
+    [LANG_M] = cg_emit_m_runs,
+    [LANG_PY] = cg_emit_py_runs,
+};

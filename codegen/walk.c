@@ -820,3 +820,38 @@ void walk_free(Walk *w)
     free(w->nm.sslot);
     free(w->nm.islot);
 }
+
+Ex **walk_run_begin(const Model *m)
+{
+    Ex **saved = xcalloc((size_t)m->nname + 1, sizeof *saved);
+    for (int i = 0; i < m->nname; i++) {
+        saved[i] = m->names[i].sym->def;
+        m->names[i].sym->def = m->names[i].def;
+    }
+    ex_defs_changed();
+    return saved;
+}
+
+void walk_run_end(const Model *m, Ex **saved)
+{
+    for (int i = 0; i < m->nname; i++)
+        m->names[i].sym->def = saved[i];
+    ex_defs_changed();
+    free(saved);
+}
+
+const char *const *walk_run_reserved(const char *const *reserved, int nrun, const char *const *fns)
+{
+    int n = 0, nf = 0;
+    while (reserved[n])
+        n++;
+    while (fns[nf])
+        nf++;
+    const char **v = arena_alloc((size_t)(n + nrun * nf + 1) * sizeof *v);
+    memcpy(v, reserved, (size_t)n * sizeof *v);
+    for (int r = 0; r < nrun; r++)
+        for (int k = 0; k < nf; k++)
+            v[n++] = arena_printf("run%d_%s", r + 1, fns[k]);
+    v[n] = NULL;
+    return v;
+}

@@ -151,6 +151,13 @@ const char *walk_double(const Walk *w, double v);
 /* s on one line: line breaks as blanks */
 const char *walk_one_line(const char *s);
 
+/* A run of a program of several ODE statements (10.3): the definitions of the names as they
+ * stood at its ODE statement, while its functions are written (walk_run_end puts them back) */
+Ex **walk_run_begin(const Model *m);
+void walk_run_end(const Model *m, Ex **saved);
+/* the reserved identifiers and, for each of nrun runs, "run<k>_" followed by each of fns */
+const char *const *walk_run_reserved(const char *const *reserved, int nrun, const char *const *fns);
+
 /* the functions; each returns 0 when the model has none (nothing written) */
 int walk_derive(Walk *w);
 int walk_initial(Walk *w);

@@ -1722,6 +1722,8 @@ static ModelRuns *program_runs(Eval *ev)
                 bad = 1;
             }
     }
+    if (!bad && ev_program_target(ev, p, (Stmt **)ev->run_stmts.v) < 0)
+        bad = 1;
     return bad ? NULL : p;
 }
 
@@ -1770,10 +1772,13 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     for (int i = 0; i < prog->nstmts; i++)
         ev.want_tr |= prog->stmts[i]->kind == ST_SAVE;                /* a new model: mech_init on first use */
     int nfailed = 0;            /* the names of unknown statements, failed from their line on */
-    int last_ode = -1;
+    int last_ode = -1, nodes = 0;
     for (int i = 0; i < prog->nstmts; i++)
-        if (prog->stmts[i]->kind == ST_ODE)
+        if (prog->stmts[i]->kind == ST_ODE) {
             last_ode = i;
+            nodes++;
+        }
+    ev.multi = nodes > 1 || (last_ode >= 0 && prog->stmts[last_ode]->stem && strchr(prog->stmts[last_ode]->stem, '/'));
     for (int i = 0; i < prog->nstmts; i++) {
         Stmt *s = prog->stmts[i];
         diag_release(s->loc.end);   /* the parser's diagnostics up to the end of this statement */

@@ -96,6 +96,8 @@ typedef struct Eval {
     int animate;                /* an Animate statement was seen: NAME.in is always written */
     PtrVec runs;                /* Model* of the ODE statements before the last one (10.3) */
     PtrVec run_stmts;           /* their ODE statements */
+    int multi;                  /* several ODE statements, or the last one's NAME holds a directory:
+                                 * the NAMEs are the runs' table stems, not the program's name */
     PtrVec novalue;             /* Sym* already warned about: "'k' has no value" (once per name) */
     int after_ode_warned;
     Loc tfinal_loc;
@@ -202,6 +204,7 @@ void ev_check_system(Eval *ev, Ast *eqs, Sym **x, Ex **A, Ex **b, int n);
 void ev_check_recursive(Eval *ev, const MRec *r, Sym **rx, int nr, Sym **x, Ex **A, Ex **b, int n);
 void ev_check_finish(Eval *ev);
 Model *ev_build_model(Eval *ev, Stmt *ode, const char *name);
+int ev_program_target(Eval *ev, ModelRuns *p, Stmt **stmts);
 void ev_model_dims(Eval *ev, Model *m);     /* the SI dimensions of its constants and states, again */
 
 #endif

@@ -115,6 +115,7 @@ typedef struct ModelRuns {
     const char *name;           /* program stem: the file's base name, or -o NAME */
     const char *source;
     int c_only;
+    LangId target;              /* of every run: the NAMEs' extension, or -o NAME.m / NAME.py */
     int nrun;
     Model **runs;
 } ModelRuns;

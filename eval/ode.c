@@ -447,7 +447,7 @@ static int identifier(const char *s)
 
 /* The stem of NAME (its extension cut off) and the target the extension asks for (10.3);
  * NULL after an error at loc. */
-static char *program_stem(const char *name, Loc loc, int *c_only, LangId *target)
+static char *program_stem(const char *name, Loc loc, int *c_only, LangId *target, int table_stem)
 {
     char *s = arena_strdup(name);
     size_t n = strlen(s);
@@ -458,7 +458,7 @@ static char *program_stem(const char *name, Loc loc, int *c_only, LangId *target
     } else if (dot && (name_eq(dot, ".m") || name_eq(dot, ".py"))) {
         *target = name_eq(dot, ".m") ? LANG_M : LANG_PY;
         *dot = 0;
-        if (!identifier(s)) {
+        if (!table_stem && !identifier(s)) {
             diag_error(loc, "'%s' cannot name a %s; use letters, digits and '_'", s,
                        *target == LANG_M ? "MATLAB function" : "Python module");
             return NULL;
@@ -484,14 +484,62 @@ static const char *program_name(Eval *ev, Stmt *ode, const char *out_name, int *
             diag_error(ode->stem_loc, "'%s' is not a valid program name (letters, digits, '_', '-' and '.')", ode->stem);
             return NULL;
         }
-        name = program_stem(ode->stem, ode->stem_loc, c_only, target);
+        /* in a program of several runs (10.3) NAME is only the stem of the run's tables */
+        name = program_stem(ode->stem, ode->stem_loc, c_only, target, ev->multi);
     }
     if (out_name && name) {         /* -o NAME.m / NAME.py choose the target too */
         *c_only = 0;
         *target = LANG_C;
-        name = program_stem(out_name, ode->loc, c_only, target);
+        name = program_stem(out_name, ode->loc, c_only, target, 0);
     }
     return name;
+}
+
+static const char *const target_what[LANG_COUNT] = {
+    [LANG_C] = "the C program", [LANG_M] = "the MATLAB/Octave program (.m)", [LANG_PY] = "the Python program (.py)"};
+
+/* The name and target of a program of several runs (10.3): -o NAME (NAME.m, NAME.py) chooses
+ * both for every run; else the program is named after the file and its runs' NAMEs choose the
+ * target, the same one (no extension and .c: the C program).  A MATLAB function or Python
+ * module needs an identifier.  0, or -1 after an error. */
+int ev_program_target(Eval *ev, ModelRuns *p, Stmt **stmts)
+{
+    LangId t = p->runs[0]->target;
+    Loc at = stmts[0]->stem ? stmts[0]->stem_loc : stmts[0]->kw_loc;
+    if (ev->opt->out_name) {
+        int c_only = 0;
+        t = LANG_C;
+        p->name = program_stem(ev->opt->out_name, stmts[p->nrun - 1]->loc, &c_only, &t, 0);
+        if (!p->name)
+            return -1;
+        p->c_only |= c_only;
+    } else {
+        for (int i = 1; i < p->nrun; i++)
+            if (p->runs[i]->target != t) {
+                Stmt *s = stmts[i];
+                diag_error(s->stem ? s->stem_loc : s->kw_loc,
+                           "this ODE statement asks for %s, the one at line %d for %s; the runs of a script make "
+                           "one program: give every NAME the same extension, or choose with -o NAME.m or -o NAME.py",
+                           target_what[p->runs[i]->target], stmts[0]->line, target_what[t]);
+                return -1;
+            }
+        for (int i = 0; i < p->nrun && t != LANG_C; i++)
+            if (p->runs[i]->target == t && stmts[i]->stem) {
+                at = stmts[i]->stem_loc;
+                break;
+            }
+        if (t != LANG_C && !identifier(p->name)) {
+            diag_error(at, "'%s' cannot name a %s; use letters, digits and '_' (a script of several ODE statements, "
+                           "or of a NAME with a directory, makes one program named after the file), or name it "
+                           "with -o NAME%s", p->name,
+                       t == LANG_M ? "MATLAB function" : "Python module", t == LANG_M ? ".m" : ".py");
+            return -1;
+        }
+    }
+    p->target = t;
+    for (int i = 0; i < p->nrun; i++)
+        p->runs[i]->target = t;
+    return 0;
 }
 
 Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)

@@ -2,23 +2,99 @@
 
 function status = mg_run(mg, varargin)
 % one run: name-value overrides (SI), checks, ode45 between the print times, the tables
-u = [mg_column(mg.consts, 3); NaN(mg.nderived, 1)];
-VAR = mg_column(mg.states, 3);
-p = cell2struct(mg.params(:, 2), mg.params(:, 1), 1);
-maxRows = 1e7;
-quiet = false;
-doplot = true;
+[st, status] = mg_args(mg, varargin, false);
+if status == 0 && ~isempty(st.run) && ~strcmp(st.run, mg.name)
+    mg_error(mg, sprintf('''run'': there is no run ''%s''; the program performs ''%s''', st.run, mg.name));
+    status = 2;
+end
+if status == 0
+    [st, status] = mg_check(mg, st);
+end
+if status == 0
+    status = mg_perform(mg, st);
+end
+end
+
+function status = mg_runs(program, runs, varargin)
+% the runs of several ODE statements (language.md 10.3): the arguments apply to every run (a
+% name must be one of at least one run); 'run', NAME performs one; missing values and the
+% parameters of every run are checked before any run writes a file
 status = 2;
-if mod(numel(varargin), 2) ~= 0
+sts = cell(1, numel(runs));
+known = false(1, floor(numel(varargin) / 2));
+names = cell(1, numel(runs));
+for i = 1:numel(runs)
+    q = runs{i};
+    q.name = program;                   % a bad argument is the program's
+    [sts{i}, rc] = mg_args(q, varargin, true);
+    if rc ~= 0
+        return;
+    end
+    known = known | sts{i}.known;
+    names{i} = runs{i}.name;
+end
+prog.name = program;
+bad = find(~known, 1);
+if ~isempty(bad)
+    mg_error(prog, sprintf('''%s'' is not a constant, a state or an integration parameter of %s', ...
+                           varargin{2 * bad - 1}, program));
+    return;
+end
+todo = 1:numel(runs);
+if ~isempty(sts{1}.run)
+    todo = find(strcmp(sts{1}.run, names));
+    if isempty(todo)
+        mg_error(prog, sprintf('''run'': there is no run ''%s''; the runs are %s', sts{1}.run, strjoin(names, ', ')));
+        return;
+    end
+end
+for i = todo
+    [sts{i}, rc] = mg_check(runs{i}, sts{i});
+    if rc ~= 0
+        return;
+    end
+end
+status = 0;
+for i = todo
+    status = mg_perform(runs{i}, sts{i});
+    if status ~= 0
+        return;
+    end
+end
+end
+
+function [st, status] = mg_args(mg, args, lenient)
+% the name-value arguments (SI) over the script's values; lenient: a name this run does not
+% have is no error (st.known says which pairs it has)
+st.u = [mg_column(mg.consts, 3); NaN(mg.nderived, 1)];
+st.VAR = mg_column(mg.states, 3);
+st.p = cell2struct(mg.params(:, 2), mg.params(:, 1), 1);
+st.maxRows = 1e7;
+st.quiet = false;
+st.doplot = true;
+st.out = '';
+st.run = '';
+st.known = true(1, floor(numel(args) / 2));
+status = 2;
+if mod(numel(args), 2) ~= 0
     mg_error(mg, 'arguments come in pairs: NAME, VALUE (in SI units)');
     return;
 end
-for k = 1:2:numel(varargin)
-    name = varargin{k};
-    value = varargin{k + 1};
+for k = 1:2:numel(args)
+    name = args{k};
+    value = args{k + 1};
     if ~ischar(name)
         mg_error(mg, sprintf('argument %d must be a name', k));
         return;
+    end
+    if strcmpi(name, 'out') || strcmpi(name, 'run')
+        if ~ischar(value) || isempty(value)
+            mg_error(mg, sprintf('''%s'' needs %s', name, ...
+                     ifelse_text(strcmpi(name, 'out'), 'a directory', 'the NAME of a run')));
+            return;
+        end
+        st.(lower(name)) = value;
+        continue;
     end
     if ~(isnumeric(value) || islogical(value)) || ~isscalar(value) || ~isreal(value) || ~isfinite(value)
         mg_error(mg, sprintf('''%s'' needs a finite number (SI units)', name));
@@ -28,26 +104,46 @@ for k = 1:2:numel(varargin)
     is = find(strcmpi(name, mg.states(:, 1)), 1);
     ip = find(strcmpi(strrep(lower(name), 'integstp', 'tstep'), mg.params(:, 1)), 1);
     if ~isempty(ic)
-        u(ic) = value;
+        st.u(ic) = value;
     elseif ~isempty(is)
-        VAR(is) = value;
+        st.VAR(is) = value;
     elseif ~isempty(ip)
-        p.(mg.params{ip, 1}) = double(value);
-    elseif strcmpi(name, 'maxRows') && value >= 1 && value == round(value)
-        maxRows = value;
+        st.p.(mg.params{ip, 1}) = double(value);
+    elseif strcmpi(name, 'maxRows')
+        if ~(value >= 1 && value == round(value))
+            mg_error(mg, sprintf('''maxRows'' takes a whole number of rows (1 or more), not %g', value));
+            return;
+        end
+        st.maxRows = value;
     elseif strcmpi(name, 'quiet')
-        quiet = logical(value);
+        st.quiet = logical(value);
     elseif strcmpi(name, 'plot')
-        doplot = logical(value);
+        st.doplot = logical(value);
+    elseif lenient
+        st.known((k + 1) / 2) = false;
     else
         mg_error(mg, sprintf('''%s'' is not a constant, a state or an integration parameter of %s', name, mg.name));
         return;
     end
 end
-% the values still missing (language.md 10.5)
+status = 0;
+end
+
+function s = ifelse_text(c, a, b)
+if c
+    s = a;
+else
+    s = b;
+end
+end
+
+function [st, status] = mg_check(mg, st)
+% the values still missing (language.md 10.5), the integration parameters, the run limit
+status = 2;
+p = st.p;
 names = [mg.consts(:, 1); mg.states(:, 1); {'tFinal'}];
 dims = [mg.consts(:, 2); mg.states(:, 2); {'s'}];
-gone = find(isnan([u(1:size(mg.consts, 1)); VAR; p.tFinal]));
+gone = find(isnan([st.u(1:size(mg.consts, 1)); st.VAR; p.tFinal]));
 if ~isempty(gone)
     text = '';
     for k = gone(:)'
@@ -80,10 +176,23 @@ if ~(p.relError >= 0)
     return;
 end
 rows = ceil((p.tFinal - p.tInitial) / p.tStep - 1e-7) + 1;
-if rows > maxRows
-    mg_error(mg, sprintf('tFinal and tStep give %E rows; the limit is %d (raise it with ''maxRows'', N)', rows, maxRows));
+if rows > st.maxRows
+    mg_error(mg, sprintf('tFinal and tStep give %E rows; the limit is %d (raise it with ''maxRows'', N)', rows, st.maxRows));
     return;
 end
+st.p = p;
+st.rows = rows;
+status = 0;
+end
+
+function status = mg_perform(mg, st)
+% the run itself, after mg_check: the start values, the tables, ode45
+u = st.u;
+VAR = st.VAR;
+p = st.p;
+quiet = st.quiet;
+doplot = st.doplot;
+rows = st.rows;
 % the print times of 10.4
 times = p.tInitial + (0:rows - 1)' * p.tStep;
 times = times(times < p.tFinal - 1e-7 * p.tStep);
@@ -91,12 +200,12 @@ times(end + 1) = p.tFinal;
 status = 1;
 try
     if mg.derive
-        u = mdlDerive(u);
+        u = mg.fn.derive(u);
     end
     if mg.initial
-        [u, VAR] = mdlInitial(u, VAR);
+        [u, VAR] = mg.fn.initial(u, VAR);
         if mg.derive
-            u = mdlDerive(u);
+            u = mg.fn.derive(u);
         end
     end
 catch err
@@ -107,9 +216,17 @@ end
 fids = zeros(1, size(mg.lists, 1));
 for k = 1:numel(fids)
     file = sprintf('%s.%d', mg.name, k);
-    fids(k) = fopen(file, 'w');
+    path = file;
+    if ~isempty(st.out)
+        path = [st.out, '/', file];
+    end
+    dir = fileparts(path);              % a NAME with a directory, below 'out' (10.3)
+    if ~isempty(dir) && ~exist(dir, 'dir')
+        mkdir(dir);
+    end
+    fids(k) = fopen(path, 'w');
     if fids(k) < 0
-        mg_error(mg, sprintf('cannot create ''%s''', file));
+        mg_error(mg, sprintf('cannot create ''%s''', path));
         fclose_all(fids(1:k - 1));
         status = 2;
         return;
@@ -121,19 +238,19 @@ for k = 1:numel(fids)
     end
 end
 plotted = cell(1, numel(fids));
-[value, isterminal, direction] = EventDetection(p.tInitial, VAR, u);
+[value, isterminal, direction] = mg.fn.events(p.tInitial, VAR, u);
 opts = odeset('RelTol', p.relError, 'AbsTol', p.absError, 'MaxStep', p.tStep);
 if ~isempty(value)
-    opts = odeset(opts, 'Events', @(t, y) EventDetection(t, y, u));
+    opts = odeset(opts, 'Events', @(t, y) mg.fn.events(t, y, u));
 end
-f = @(t, y) mdlDerivatives(t, y, u);
+f = @(t, y) mg.fn.derivatives(t, y, u);
 if mg.solve
-    mdlSolve([], [], []);               % a new run: the rows' scales of A x = b at its first solve
+    mg.fn.solve([], [], []);               % a new run: the rows' scales of A x = b at its first solve
 end
 chunk = 50;                             % print intervals per call of ode45
 status = 0;
 try
-    mdlDerivatives(times(1), VAR, u);  % the derivatives at tInitial, for the first row
+    mg.fn.derivatives(times(1), VAR, u);  % the derivatives at tInitial, for the first row
     plotted = mg_rows(mg, fids, quiet, plotted, times(1), VAR', u);
 catch err
     mg_report(mg, err, times(1), VAR);
@@ -215,7 +332,7 @@ end
 function plotted = mg_rows(mg, fids, quiet, plotted, T, Y, u)
 % the rows of every table at the times T (states Y, one row each)
 for i = 1:numel(T)
-    col = mdlOutputs(T(i), Y(i, :)', u);
+    col = mg.fn.outputs(T(i), Y(i, :)', u);
     for k = 1:numel(fids)
         first = mg.lists{k, 5};
         factors = mg.lists{k, 4};

@@ -3,7 +3,8 @@
 # tables of the C program (language.md 10.6): for every script of inputs/ with an ODE, the
 # same header lines, rows and print times, and values within 1e-5 of each column's largest
 # (or of the C program's own integration error, lib/tables_agree.sh); each file is run
-# with the options of the C run (-q, no plots).
+# with the options of the C run (-q, no plots).  A script of several ODE statements (10.3)
+# is one program in each target: every run's tables (correct/fourbar.1 ...) are compared.
 set -u
 . "$(dirname "$0")/lib/common.sh"
 py=/usr/bin/python3
@@ -18,9 +19,10 @@ for f in "$top"/inputs/*.mg; do
     if [ -z "$prog" ]; then cd ..; continue; fi     # no ODE statement: no program
     n=$((n+1))
     ./"$prog" -q --no-plot >/dev/null 2>c.err || { echo "FAIL $b: the C program"; cat c.err; fail=1; cd ..; continue; }
+    tables=$(find . -type f | sed 's|^\./||' | grep -E '\.[0-9]+$' | sort)    # NAME.1 ..., correct/fourbar.1 ...
     rel=$(sed -n 's/.*relError = \([^,]*\).*/\1/p' "$prog.c" | head -1)
     "$mgc" -o "$prog.m" "$f" 2>m.err && "$mgc" -o "$prog.py" "$f" 2>py.err; rc=$?
-    if grep -q "several ODE statements\|SolveSetInput .* is supported by the C program only" m.err py.err; then
+    if grep -q "SolveSetInput .* is supported by the C program only" m.err py.err; then
         echo "skip $b: $(cat m.err)"; skipped=$((skipped+1)); cd ..; continue     # C only, for now
     fi
     [ $rc -eq 0 ] || { echo "FAIL $b: mgc -o"; cat m.err py.err; fail=1; cd ..; continue; }
@@ -32,7 +34,7 @@ for f in "$top"/inputs/*.mg; do
     (cd py && $py "$prog.py" -q --no-plot >out 2>err; echo $? >rc) &
     (cd m && octave --no-gui --norc --eval "exit($prog('quiet', true, 'plot', false))" >out 2>err; echo $? >rc)
     wait
-    for k in $(ls | grep -E "^$prog\.[0-9]+\$"); do
+    for k in $tables; do
         for t in m py; do
             if [ "$(cat $t/rc)" != 0 ]; then echo "FAIL $b $t: exit $(cat $t/rc)"; tail -5 $t/err; fail=1; continue; fi
             r=$(sh "$top/tests/e2e/lib/tables_agree.sh" "$k" "$t/$k" "tight/$k" "${abs:-1e-8}") || fail=1
@@ -41,6 +43,6 @@ for f in "$top"/inputs/*.mg; do
     done
     cd ..
 done
-echo "$n scripts with an ODE, each in C, Octave and Python; $skipped for C only (several ODE statements, SolveSetInput)"
+echo "$n scripts with an ODE, each in C, Octave and Python; $skipped for C only (SolveSetInput)"
 [ $n -gt 0 ] && exit $fail
 exit 1
