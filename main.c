@@ -294,10 +294,6 @@ static int mgc_main(int argc, char **argv)
             if (status)
                 unlink(arena_printf("%s.c", r.runs->name));
         }
-    } else if (r.model && !check_only && r.model->target != LANG_C && r.model->setinput) {
-        fprintf(stderr, "mgc: error: %s: SolveSetInput (language.md 10.7) is supported by the C program only, "
-                        "for now; NAME.m and NAME.py are not written\n", file);
-        status = 2;
     } else if (r.model && !check_only) {
         status = write_file(r.model, cg_ext[r.model->target], no_main, split, NULL);
         if (!status && no_main)

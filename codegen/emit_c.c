@@ -344,6 +344,7 @@ static void emit_solve_split(Walk *g, Uses *u, Ex **roots, int nr, int symmetric
 static const char *const c_arrays[] = {
     [CG_C] = "c", [CG_Y] = "y", [CG_DY] = "dy", [CG_COL] = "col",
     [CG_A] = "mg_A", [CG_B] = "mg_b", [CG_X] = "mg_x", [CG_JACM] = "jac",
+    [CG_SF] = "mg_f", [CG_SMAG] = "mg_mag", [CG_SJ] = "mg_J",
 };
 
 /* The functions of a run are written to a memory stream, so that the parts of their long
@@ -382,14 +383,41 @@ static const char *c_part(void *ctx, const char *text, int n, const char *const 
     return arena_printf("%s)", call);
 }
 
+/* SolveSetInput's residuals mg_f, term magnitudes mg_mag and Jacobian mg_J (walk_setinput) */
+static void c_setinput_begin(Walk *w)
+{
+    const MSetInput *si = w->orig->setinput;
+    FILE *f = w->f;
+    int n = si->n;
+    walk_comment_to(w, f, "", si->line, si->text);
+    fprintf(f, "/* SolveSetInput: mg_f = the equations, mg_mag = the largest of each one's terms, mg_J[i*%d + j] =\n"
+               " * d mg_f[i] / d x[j], with x:", n);
+    for (int j = 0; j < n; j++)
+        fprintf(f, " %s", si->x[j]->name);
+    fprintf(f, " */\nstatic int %s_setinput(const double *c, const double *y, double *mg_f, double *mg_J, double *mg_mag)\n{\n", P);
+    fprintf(f, "    const double t = ");
+    c_double(f, w->m->tInitial);
+    fprintf(f, ";\n    (void)t;\n    (void)y;\n    (void)c;\n");
+}
+
+/* fmax(fabs(v0), fmax(fabs(v1), ... fabs(vn-1))) */
+static const char *c_max_abs(Walk *w, int n, const char *const *v)
+{
+    (void)w;
+    const char *s = arena_printf("fabs(%s)", v[n - 1]);
+    for (int k = n - 2; k >= 0; k--)
+        s = arena_printf("fmax(fabs(%s), %s)", v[k], s);
+    return s;
+}
+
 static void c_fn_begin(Walk *w, CgFn fn)
 {
     static const char *const fn_names[] = {
         [CG_RHS] = "rhs", [CG_OUTPUT] = "output", [CG_SOLVE] = "solve", [CG_JAC] = "jac",
-        [CG_DERIVE] = "derive", [CG_INITIAL] = "initial",
+        [CG_DERIVE] = "derive", [CG_INITIAL] = "initial", [CG_SETINPUT] = "setinput",
     };
     CFns *b = w->ctx;
-    if (b && !b->file) {
+    if (b && !b->file && fn != CG_SETINPUT) {  /* model_setinput: written as it goes, without parts */
         b->file = w->f;
         b->body = NULL;
         b->blen = 0;
@@ -399,6 +427,9 @@ static void c_fn_begin(Walk *w, CgFn fn)
     FILE *f = w->f;
     const Model *m = w->m;
     switch (fn) {
+    case CG_SETINPUT:
+        c_setinput_begin(w);
+        return;
     case CG_RHS:
         fprintf(f, "/* the right-hand side: dy = f(t, y) */\n");
         fprintf(f, "static int %s_rhs(double t, const double *y, double *dy, const double *c)\n{\n", P);
@@ -1112,7 +1143,7 @@ static const CgEmitter c_emitter = {
     .local_kw = "const double ", .end = ";", .com_open = "/* ", .com_close = " */",
     .fn_begin = c_fn_begin, .fn_end = c_fn_end, .solve_call = c_solve_call, .solve = c_solve, .store = c_store, .solve_split = emit_solve_split,
     .rec = c_rec, .pivot = c_pivot, .rec_split = emit_rec_split,
-    .part = c_part,
+    .part = c_part, .max_abs = c_max_abs,
 };
 
 /* the Jacobian d dy_i / d y_j of an explicit system, symbolically (for --method bdf) */
@@ -1195,84 +1226,21 @@ void cg_emit_header(FILE *f, const Model *m)
     fprintf(f, "const mgrt_model *%s_model(void);\n\n#endif\n", p);
 }
 
-/* SolveSetInput (language.md 10.7): the residuals of its equations, the largest magnitude of
- * each one's terms, and their Jacobian with respect to the unknowns, for libmgrt's Newton's method */
+/* SolveSetInput (language.md 10.7): the function of the walk, for libmgrt's Newton's method,
+ * and the places of its unknowns in c and y */
 static int emit_setinput(Walk *g, int nset)
 {
-    const MSetInput *si = g->orig->setinput;
-    FILE *f = g->f;
-    if (!si || !si->n)
+    if (!walk_setinput(g))
         return 0;
-    int n = si->n, nr = 0;
-    int *nterm = xcalloc((size_t)n, sizeof *nterm);
-    int cap = n * n;
-    for (int i = 0; i < n; i++)
-        cap += si->eqs[i]->kind == EX_ADD ? si->eqs[i]->u.add.n + 1 : 1;
-    Ex **roots = xcalloc((size_t)cap, sizeof *roots);
-    for (int i = 0; i < n; i++) {
-        Ex *e = si->eqs[i];
-        if (e->kind == EX_ADD) {
-            for (int k = 0; k < e->u.add.n; k++)
-                roots[nr++] = ex_mul(ex_num(e->u.add.coefs[k]), e->u.add.terms[k]);
-            if (!num_is_zero(e->u.add.coef))
-                roots[nr++] = ex_num(e->u.add.coef);
-            nterm[i] = nr;
-        } else {
-            roots[nr++] = e;
-            nterm[i] = nr;
-        }
-    }
-    int nt = nr;
-    for (int i = 0; i < n; i++)
-        for (int j = 0; j < n; j++)
-            roots[nr++] = ex_diff(si->eqs[i], si->x[j]);
-    Uses u = {.m = g->m};
-    for (int k = 0; k < nr; k++)
-        uses_scan(&u, roots[k]);
-    walk_comment_to(g, f, "", si->line, si->text);
-    fprintf(f, "/* SolveSetInput: mg_f = the equations, mg_mag = the largest of each one's terms, mg_J[i*%d + j] =\n"
-               " * d mg_f[i] / d x[j], with x:", n);
-    for (int j = 0; j < n; j++)
-        fprintf(f, " %s", si->x[j]->name);
-    fprintf(f, " */\nstatic int %s_setinput(const double *c, const double *y, double *mg_f, double *mg_J, double *mg_mag)\n{\n", P);
-    fprintf(f, "    const double t = ");
-    c_double(f, g->m->tInitial);
-    fprintf(f, ";\n    (void)t;\n    (void)y;\n    (void)c;\n");
-    Cse *cs = walk_plan(g, &u, nr, roots);
-    walk_prologue(g, &u, 1, cs);
-    for (int k = 0; k < nt; k++)
-        fprintf(f, "    const double mg_t%d = %s;\n", k + 1, cse_expr(cs, f, "    ", roots[k]));
-    for (int i = 0, k = 0; i < n; i++) {
-        fprintf(f, "    mg_f[%d] =", i);
-        for (int q = k; q < nterm[i]; q++)
-            fprintf(f, "%s mg_t%d", q > k ? " +" : "", q + 1);
-        fprintf(f, ";\n    mg_mag[%d] = ", i);
-        for (int q = k; q < nterm[i] - 1; q++)
-            fprintf(f, "fmax(fabs(mg_t%d), ", q + 1);
-        fprintf(f, "fabs(mg_t%d)", nterm[i]);
-        for (int q = k; q < nterm[i] - 1; q++)
-            fputc(')', f);
-        fprintf(f, ";\n");
-        k = nterm[i];
-    }
-    for (int k = nt; k < nr; k++) {
-        const char *text = cse_expr(cs, f, "    ", roots[k]);
-        fprintf(f, "    mg_J[%d] = %s;\n", k - nt, text);
-    }
-    fprintf(f, "    return 0;\n}\n\n");
+    FILE *f = g->f;
+    int n = g->orig->setinput->n;
     fprintf(f, "static const int %s_setinput_slots[] = {", P);
     for (int j = 0; j < n; j++) {
-        int slot = walk_const_index(g, si->x[j]);
-        for (int i = 0; slot < 0 && i < g->m->nstate; i++)
-            if (g->m->states[i].sym == si->x[j])
-                slot = nset + i;
-        fprintf(f, "%s%d", j ? ", " : "", slot);
+        CgArr arr;
+        int k = walk_setinput_slot(g, j, &arr);
+        fprintf(f, "%s%d", j ? ", " : "", arr == CG_C ? k : nset + k);
     }
     fprintf(f, "};\nstatic const mgrt_setinput %s_setinput_system = {%d, %s_setinput_slots, %s_setinput};\n\n", P, n, P, P);
-    cse_free(cs);
-    uses_free(&u);
-    free(roots);
-    free(nterm);
     return 1;
 }
 

@@ -19,12 +19,13 @@ static const char *const m_reserved[] = {
     "t", "VAR", "u", "dy", "col", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh",
     "tanh", "exp", "log", "log10", "abs", "sign", "min", "max", "floor", "ceil", "round", "fix", "power",
     "sqrt", "pi", "Inf", "NaN", "zeros", "tril", "rcond", "isfinite", "any", "error", "value", "isterminal",
-    "direction", "mdlDerivatives", "mdlOutputs", "mdlSolve", "mdlDerive", "mdlInitial", "EventDetection",
+    "direction", "mdlDerivatives", "mdlOutputs", "mdlSolve", "mdlDerive", "mdlInitial", "mdlSetInput", "EventDetection",
     "i", "j", "e", "eps", "ans", "nargin", "nargout", "varargin", "status", NULL};
 
 static const char *const m_arrays[] = {
     [CG_C] = "u", [CG_Y] = "VAR", [CG_DY] = "dy", [CG_COL] = "col",
     [CG_A] = "mg_A", [CG_B] = "mg_b", [CG_X] = "mg_x", [CG_JACM] = "jac",
+    [CG_SF] = "mg_f", [CG_SMAG] = "mg_mag", [CG_SJ] = "mg_J",
 };
 
 static void m_string(FILE *f, const char *s)
@@ -67,9 +68,55 @@ static void m_fn_begin(Walk *w, CgFn fn)
         fprintf(f, "function [u, VAR] = mdlInitial(u, VAR)\n%% Input values given as EvaluateToNumber(...), computed at start\n");
         fprintf(f, "t = %s;\n", walk_double(w, m->tInitial));
         return;
+    case CG_SETINPUT: {
+        const MSetInput *si = w->orig->setinput;
+        int n = si->n;
+        fprintf(f, "function [mg_f, mg_J, mg_mag] = mdlSetInput(u, VAR)\n");
+        walk_comment_to(w, f, "", si->line, si->text);
+        fprintf(f, "%% the equations mg_f = 0 that SolveSetInput solves at start for x = [");
+        for (int j = 0; j < n; j++)
+            fprintf(f, "%s%s", j ? "; " : "", si->x[j]->name);
+        fprintf(f, "],\n%% their Jacobian mg_J(i, j) = d mg_f(i) / d x(j), and mg_mag(i), the largest of equation i's terms\n");
+        fprintf(f, "t = %s;\nmg_f = zeros(%d, 1);\nmg_mag = zeros(%d, 1);\nmg_J = zeros(%d, %d);\n", walk_double(w, m->tInitial),
+                n, n, n, n);
+        return;
+    }
     case CG_JAC:
         return;
     }
+}
+
+/* the largest magnitude of SolveSetInput's terms */
+static const char *m_max_abs(Walk *w, int n, const char *const *v)
+{
+    (void)w;
+    if (n == 1)
+        return arena_printf("abs(%s)", v[0]);
+    const char *s = v[0];
+    for (int k = 1; k < n; k++)
+        s = arena_printf("%s, %s", s, v[k]);
+    return arena_printf("max(abs([%s]))", s);
+}
+
+/* mg.setinput: SolveSetInput's unknowns, {name, 'u' (a constant) or 'VAR' (an initial value), index} */
+static void m_setinput_table(Walk *w)
+{
+    FILE *f = w->f;
+    const MSetInput *si = w->orig->setinput;
+    if (!si || !si->n) {
+        fprintf(f, "mg.setinput = cell(0, 3);\n");
+        return;
+    }
+    fprintf(f, "%% SolveSetInput (%s:%d) solves for these at start: {name, in u or VAR, index}\nmg.setinput = {\n",
+            w->m->source, si->line);
+    for (int j = 0; j < si->n; j++) {
+        CgArr arr;
+        int k = walk_setinput_slot(w, j, &arr);
+        fprintf(f, "    ");
+        m_string(f, si->x[j]->name);
+        fprintf(f, ", '%s', %d;\n", arr == CG_C ? "u" : "VAR", k + 1);
+    }
+    fprintf(f, "};\n");
 }
 
 static void m_fn_end(Walk *w, CgFn fn)
@@ -124,7 +171,7 @@ static const CgEmitter m_emitter = {
     .array = m_arrays, .open = "(", .close = ")", .base = 1, .flat = 0,
     .local_kw = "", .end = ";", .com_open = "% ", .com_close = "",
     .fn_begin = m_fn_begin, .fn_end = m_fn_end, .solve_call = m_solve_call, .solve = m_solve, .store = m_store, .solve_split = NULL,
-    .rec = m_rec, .pivot = m_pivot,
+    .rec = m_rec, .pivot = m_pivot, .max_abs = m_max_abs,
 };
 
 /* the quantity table of the help text */
@@ -235,6 +282,7 @@ void cg_emit_m(FILE *f, const Model *orig, int no_main, int split_nodes)
         initial |= m->states[i].init != NULL;
     fprintf(f, "mg.derive = %s;\nmg.initial = %s;\nmg.solve = %s;\n", walk_count_derived(m) + hoist_count(w.hs) ? "true" : "false",
             initial ? "true" : "false", m->nimp ? "true" : "false");
+    m_setinput_table(&w);
     fprintf(f, "status = mg_run(mg, varargin{:});\nif nargout == 0\n    clear status;\nend\nend\n\n");
     fprintf(f, "function [value, isterminal, direction] = EventDetection(t, VAR, u)\n"
                "%% Edit to stop the run when value crosses zero: value = t - 5.67 (or a height), isterminal = 1\n"
@@ -242,6 +290,7 @@ void cg_emit_m(FILE *f, const Model *orig, int no_main, int split_nodes)
                "value = [];\nisterminal = [];\ndirection = [];\nend\n\n");
     walk_derive(&w);
     walk_initial(&w);
+    walk_setinput(&w);
     walk_solve(&w);
     walk_rhs(&w);
     walk_output(&w);

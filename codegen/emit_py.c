@@ -20,11 +20,13 @@ static const char *const py_reserved[] = {
     "atan2", "sinh", "cosh", "tanh", "exp", "log", "log10", "fabs", "floor", "ceil", "trunc", "sqrt",
     "pow", "pi", "inf", "nan", "min", "max", "abs", "round", "float", "int", "len", "range", "print",
     "open", "list", "dict", "str", "sum", "rhs", "output", "derive", "initial", "main", "c0", "y0",
-    "NAME", "SOURCE", "CONSTS", "STATES", "PARAMS", "LISTS", "NDERIVED", "MgRun", "MgFail", NULL};
+    "NAME", "SOURCE", "CONSTS", "STATES", "PARAMS", "LISTS", "NDERIVED", "MgRun", "MgFail", "setinput",
+    "SETINPUT", NULL};
 
 static const char *const py_arrays[] = {
     [CG_C] = "c", [CG_Y] = "y", [CG_DY] = "dy", [CG_COL] = "col",
     [CG_A] = "mg_A", [CG_B] = "mg_b", [CG_X] = "mg_x", [CG_JACM] = "jac",
+    [CG_SF] = "mg_f", [CG_SMAG] = "mg_mag", [CG_SJ] = "mg_J",
 };
 
 static void py_string(FILE *f, const char *s)
@@ -66,15 +68,55 @@ static void py_fn_begin(Walk *w, CgFn fn)
         fprintf(f, "def initial(c, y):\n    \"\"\"Input values given as EvaluateToNumber(...), computed at start\"\"\"\n");
         fprintf(f, "    t = %s\n", walk_double(w, m->tInitial));
         return;
+    case CG_SETINPUT: {
+        const MSetInput *si = w->orig->setinput;
+        int n = si->n;
+        walk_comment_to(w, f, "", si->line, si->text);
+        fprintf(f, "def setinput(c, y):\n    \"\"\"the equations mg_f = 0 that SolveSetInput solves at start for x = [");
+        for (int j = 0; j < n; j++)
+            fprintf(f, "%s%s", j ? ", " : "", si->x[j]->name);
+        fprintf(f, "],\n    their Jacobian mg_J[i, j] = d mg_f[i] / d x[j], and mg_mag[i], the largest of equation i's terms\"\"\"\n");
+        fprintf(f, "    t = %s\n    mg_f = [0.0] * %d\n    mg_mag = [0.0] * %d\n    mg_J = np.zeros((%d, %d))\n",
+                walk_double(w, m->tInitial), n, n, n, n);
+        return;
+    }
     case CG_JAC:
         return;
     }
 }
 
+/* the largest magnitude of SolveSetInput's terms */
+static const char *py_max_abs(Walk *w, int n, const char *const *v)
+{
+    (void)w;
+    const char *s = arena_printf("abs(%s)", v[0]);
+    for (int k = 1; k < n; k++)
+        s = arena_printf("%s, abs(%s)", s, v[k]);
+    return n == 1 ? s : arena_printf("max(%s)", s);
+}
+
+/* SETINPUT: SolveSetInput's unknowns, (name, "c" (a constant) or "y" (an initial value), index) */
+static void py_setinput_table(Walk *w)
+{
+    FILE *f = w->f;
+    const MSetInput *si = w->orig->setinput;
+    fprintf(f, "# SolveSetInput (%s:%d) solves for these at start: (name, in c or y, index)\nSETINPUT = [\n",
+            w->m->source, si->line);
+    for (int j = 0; j < si->n; j++) {
+        CgArr arr;
+        int k = walk_setinput_slot(w, j, &arr);
+        fprintf(f, "    (");
+        py_string(f, si->x[j]->name);
+        fprintf(f, ", \"%s\", %d),\n", arr == CG_C ? "c" : "y", k);
+    }
+    fprintf(f, "]\n\n\n");
+}
+
 static void py_fn_end(Walk *w, CgFn fn)
 {
     static const char *const ret[] = {
-        [CG_RHS] = "dy", [CG_OUTPUT] = "col", [CG_SOLVE] = "mg_x", [CG_JAC] = "jac", [CG_DERIVE] = "c", [CG_INITIAL] = "c, y"};
+        [CG_RHS] = "dy", [CG_OUTPUT] = "col", [CG_SOLVE] = "mg_x", [CG_JAC] = "jac", [CG_DERIVE] = "c", [CG_INITIAL] = "c, y",
+        [CG_SETINPUT] = "mg_f, mg_J, mg_mag"};
     fprintf(w->f, "    return %s\n\n\n", ret[fn]);
 }
 
@@ -126,7 +168,7 @@ static const CgEmitter py_emitter = {
     .array = py_arrays, .open = "[", .close = "]", .base = 0, .flat = 0,
     .local_kw = "", .end = "", .com_open = "# ", .com_close = "",
     .fn_begin = py_fn_begin, .fn_end = py_fn_end, .solve_call = py_solve_call, .solve = py_solve, .store = py_store, .solve_split = NULL,
-    .rec = py_rec, .pivot = py_pivot,
+    .rec = py_rec, .pivot = py_pivot, .max_abs = py_max_abs,
 };
 
 /* the quantity table: a comment line each, then the data the driver reads */
@@ -259,6 +301,10 @@ void cg_emit_py(FILE *f, const Model *orig, int no_main, int split_nodes)
         fprintf(f, "derive = None\n\n\n");
     if (!walk_initial(&w))
         fprintf(f, "initial = None\n\n\n");
+    if (walk_setinput(&w))
+        py_setinput_table(&w);
+    else
+        fprintf(f, "setinput = None\nSETINPUT = []\n\n\n");
     walk_solve(&w);
     walk_rhs(&w);
     walk_output(&w);

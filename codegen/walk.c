@@ -220,10 +220,11 @@ int walk_symmetric(const Model *m)
 const char *walk_elem(const Walk *w, CgArr a, int i, int j)
 {
     const CgEmitter *em = w->em;
-    if (a != CG_A)
+    if (a != CG_A && a != CG_SJ)
         return arena_printf("%s%s%d%s", em->array[a], em->open, i + em->base, em->close);
+    int n = a == CG_A ? w->m->nimp : w->orig->setinput->n;
     if (em->flat)
-        return arena_printf("%s%s%d%s", em->array[a], em->open, i * w->m->nimp + j + em->base, em->close);
+        return arena_printf("%s%s%d%s", em->array[a], em->open, i * n + j + em->base, em->close);
     return arena_printf("%s%s%d, %d%s", em->array[a], em->open, i + em->base, j + em->base, em->close);
 }
 
@@ -672,6 +673,81 @@ int walk_output(Walk *w)
     free(roots);
     uses_free(&u);
     return 1;
+}
+
+/* The residuals are the equations as sums of terms mg_t1, mg_t2, ... (a term each, and the
+ * number), so that their magnitudes are those of the terms as the residual adds them. */
+int walk_setinput(Walk *w)
+{
+    const MSetInput *si = w->orig->setinput;
+    const CgEmitter *em = w->em;
+    if (!si || !si->n)
+        return 0;
+    int n = si->n, nr = 0;
+    int *nterm = xcalloc((size_t)n, sizeof *nterm);     /* the terms of equations 0 .. i, in all */
+    int cap = n * n;
+    for (int i = 0; i < n; i++)
+        cap += si->eqs[i]->kind == EX_ADD ? si->eqs[i]->u.add.n + 1 : 1;
+    Ex **roots = xcalloc((size_t)cap, sizeof *roots);
+    for (int i = 0; i < n; i++) {
+        Ex *e = si->eqs[i];
+        if (e->kind == EX_ADD) {
+            for (int k = 0; k < e->u.add.n; k++)
+                roots[nr++] = ex_mul(ex_num(e->u.add.coefs[k]), e->u.add.terms[k]);
+            if (!num_is_zero(e->u.add.coef))
+                roots[nr++] = ex_num(e->u.add.coef);
+        } else {
+            roots[nr++] = e;
+        }
+        nterm[i] = nr;
+    }
+    int nt = nr;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++)
+            roots[nr++] = ex_diff(si->eqs[i], si->x[j]);
+    Uses u = {.m = w->m};
+    for (int k = 0; k < nr; k++)
+        uses_scan(&u, roots[k]);
+    em->fn_begin(w, CG_SETINPUT);
+    Cse *cs = walk_plan(w, &u, nr, roots);
+    walk_prologue(w, &u, 1, cs);
+    const char **ids = xcalloc((size_t)nt, sizeof *ids);
+    for (int k = 0; k < nt; k++) {
+        ids[k] = arena_printf("mg_t%d", k + 1);
+        walk_decl(w, ids[k], cse_expr(cs, w->f, em->indent, roots[k]), NULL);
+    }
+    for (int i = 0, k = 0; i < n; i++) {
+        const char *sum = ids[k];
+        for (int q = k + 1; q < nterm[i]; q++)
+            sum = arena_printf("%s + %s", sum, ids[q]);
+        walk_assign(w, elem(w, CG_SF, i), sum, 0, NULL);
+        walk_assign(w, elem(w, CG_SMAG, i), em->max_abs(w, nterm[i] - k, ids + k), 0, NULL);
+        k = nterm[i];
+    }
+    for (int k = nt; k < nr; k++) {
+        const char *text = cse_expr(cs, w->f, em->indent, roots[k]);
+        walk_assign(w, walk_elem(w, CG_SJ, (k - nt) / n, (k - nt) % n), text, 0, NULL);
+    }
+    em->fn_end(w, CG_SETINPUT);
+    cse_free(cs);
+    uses_free(&u);
+    free(ids);
+    free(roots);
+    free(nterm);
+    return 1;
+}
+
+int walk_setinput_slot(Walk *w, int j, CgArr *arr)
+{
+    Sym *x = w->orig->setinput->x[j];
+    int k = walk_const_index(w, x);
+    *arr = CG_C;
+    for (int i = 0; k < 0 && i < w->m->nstate; i++)
+        if (w->m->states[i].sym == x) {
+            *arr = CG_Y;
+            return i;
+        }
+    return k;
 }
 
 /* ---- the hoisted model ---- */

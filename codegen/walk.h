@@ -25,7 +25,8 @@ typedef enum CgFn {
     CG_SOLVE,           /* ODE(eqs, unknowns): assemble A x = b and solve it */
     CG_JAC,             /* the Jacobian of an explicit system (C only) */
     CG_DERIVE,          /* the expression constants and parameters, once per run */
-    CG_INITIAL          /* Input values given as EvaluateToNumber(...), at start */
+    CG_INITIAL,         /* Input values given as EvaluateToNumber(...), at start */
+    CG_SETINPUT         /* SolveSetInput: residuals, term magnitudes, Jacobian (walk_setinput) */
 } CgFn;
 
 /* the arrays the functions read and write */
@@ -36,7 +37,9 @@ typedef enum CgArr {
     CG_COL,             /* output columns, of every list in order */
     CG_A, CG_B,         /* the coefficient matrix (row i, column j) and right-hand side */
     CG_X,               /* the unknowns of A x = b */
-    CG_JACM             /* Jacobian entry i + j*n */
+    CG_JACM,            /* Jacobian entry i + j*n */
+    CG_SF, CG_SMAG,     /* SolveSetInput: residual i, the largest magnitude of its terms */
+    CG_SJ               /* SolveSetInput: d residual i / d unknown j (flat: i*n + j) */
 } CgArr;
 
 /* target identifiers of symbols */
@@ -90,6 +93,8 @@ typedef struct CgEmitter {
     void (*pivot)(Walk *w, const char *id);
     /* the recursive form in several functions (C, --split); 0: not done, one function then */
     int (*rec_split)(Walk *w);
+    /* SolveSetInput: the largest of |v[0]|, ..., |v[n-1]| (n >= 1) as an expression */
+    const char *(*max_abs)(Walk *w, int n, const char *const *v);
 } CgEmitter;
 
 struct Walk {
@@ -157,5 +162,12 @@ int walk_initial(Walk *w);
 int walk_solve(Walk *w);
 int walk_rhs(Walk *w);
 int walk_output(Walk *w);
+/* SolveSetInput (language.md 10.7): the function of its residuals mg_f (CG_SF), the largest
+ * magnitude of each one's terms mg_mag (CG_SMAG) and their Jacobian mg_J (CG_SJ) with respect
+ * to the unknowns, from the model's constants and states, for each target's Newton's method */
+int walk_setinput(Walk *w);
+/* where SolveSetInput's unknown j lives: *arr = CG_C (a constant) or CG_Y (an initial value),
+ * and its 0-based index there */
+int walk_setinput_slot(Walk *w, int j, CgArr *arr);
 
 #endif

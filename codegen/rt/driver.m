@@ -93,6 +93,10 @@ try
     if mg.derive
         u = mdlDerive(u);
     end
+    [u, VAR, ok] = mg_setinput(mg, u, VAR);
+    if ~ok
+        return;
+    end
     if mg.initial
         [u, VAR] = mdlInitial(u, VAR);
         if mg.derive
@@ -196,6 +200,143 @@ end
 fclose_all(fids);
 if status == 0 && doplot
     mg_plots(mg, plotted);
+end
+end
+
+function [u, VAR, ok] = mg_setinput(mg, u, VAR)
+% SolveSetInput (language.md 10.7): Newton's method with mdlSetInput's Jacobian, from the values
+% after the arguments, until every residual is below 1e-12 (1 + its equation's largest term), at
+% most 50 steps, as the C program does; ok is false after the message (nothing is written then)
+ok = true;
+n = size(mg.setinput, 1);
+if n == 0
+    return;
+end
+for it = 0:50
+    try
+        [f, J, mag] = mdlSetInput(u, VAR);
+    catch err
+        fprintf(2, '%s: error: SolveSetInput: %s\n', mg.name, err.message);
+        ok = false;
+        return;
+    end
+    f(imag(f) ~= 0) = NaN;              % sqrt(-1): not a number, as in C
+    J(imag(J) ~= 0) = NaN;
+    mag(imag(mag) ~= 0) = NaN;
+    f = real(f);
+    worst = 0;
+    done = true;
+    for i = 1:n
+        a = abs(f(i));
+        if ~(a <= 1e-12 * (1 + mag(i)))
+            done = false;
+        end
+        if ~(a <= worst)
+            worst = a;
+        end
+    end
+    if done
+        return;
+    end
+    dx = [];
+    if it < 50 && isfinite(worst)
+        dx = mg_lu_solve(real(J), f);
+    end
+    if isempty(dx)
+        text = '';
+        for j = 1:n
+            if strcmp(mg.setinput{j, 2}, 'u')
+                v = u(mg.setinput{j, 3});
+            else
+                v = VAR(mg.setinput{j, 3});
+            end
+            text = [text, sprintf('%s%s = %s', repmat(', ', 1, j > 1), mg.setinput{j, 1}, mg_c_number('%g', v))];
+        end
+        fprintf(2, '%s: error: SolveSetInput did not converge: residual %s after %d iteration%s (%s)%s\n', mg.name, ...
+                mg_c_number('%.1E', worst), it, repmat('s', 1, it ~= 1), text, ...
+                repmat('; the Jacobian is singular there', 1, it < 50 && isfinite(worst)));
+        ok = false;
+        return;
+    end
+    for j = 1:n
+        k = mg.setinput{j, 3};
+        if strcmp(mg.setinput{j, 2}, 'u')
+            u(k) = u(k) - dx(j);
+        else
+            VAR(k) = VAR(k) - dx(j);
+        end
+    end
+    if mg.derive
+        u = mdlDerive(u);
+    end
+end
+end
+
+function s = mg_c_number(format, v)
+% v as C's printf writes it (nan, inf: NAN, INF with %E)
+if isfinite(v)
+    s = sprintf(format, v);
+elseif isnan(v)
+    s = 'nan';
+else
+    s = [repmat('-', 1, v < 0), 'inf'];
+end
+if any(format == 'E')
+    s = upper(s);
+end
+end
+
+function b = mg_lu_solve(A, b)
+% A \ b by libmgrt's LU decomposition with scaled partial pivoting, step for step (so that Newton's
+% method takes the C program's steps); [] when A is singular
+n = numel(b);
+scale = zeros(n, 1);
+for i = 1:n
+    s = 0;
+    for j = 1:n
+        if abs(A(i, j)) > s
+            s = abs(A(i, j));
+        end
+    end
+    if ~(s > 0) || ~isfinite(s)
+        b = [];
+        return;
+    end
+    scale(i) = s;
+end
+for k = 1:n
+    p = k;
+    for i = k + 1:n
+        if abs(A(i, k)) / scale(i) > abs(A(p, k)) / scale(p)
+            p = i;
+        end
+    end
+    if ~(abs(A(p, k)) > 1e-13 * scale(p))
+        b = [];
+        return;
+    end
+    if p ~= k
+        A([k, p], :) = A([p, k], :);
+        b([k, p]) = b([p, k]);
+        scale([k, p]) = scale([p, k]);
+    end
+    for i = k + 1:n
+        f = A(i, k) / A(k, k);
+        if f == 0
+            continue;
+        end
+        for j = k + 1:n
+            A(i, j) = A(i, j) - f * A(k, j);
+        end
+        b(i) = b(i) - f * b(k);
+    end
+end
+for i = n:-1:1
+    s = b(i);
+    for j = i + 1:n
+        s = s - A(i, j) * b(j);
+    end
+    b(i) = s / A(i, i);
 end
 end
 

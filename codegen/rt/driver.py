@@ -274,6 +274,9 @@ class MgRun:
         try:
             if derive:
                 derive(self.c)
+            msg = mg_setinput(self.c, self.y)
+            if msg:
+                return self.error(msg, 1)
             if initial:
                 initial(self.c, self.y)
                 if derive:
@@ -416,6 +419,82 @@ class MgRun:
             plt.close(fig)
 
 
+def mg_lu_solve(n, A, b):
+    """A x = b (A: n x n rows) by libmgrt's LU decomposition with scaled partial pivoting, step
+    for step (so that Newton's method takes the C program's steps); x, or None when singular."""
+    A = [[float(v) for v in row] for row in A]
+    b = [float(v) for v in b]
+    scale = [0.0] * n
+    for i in range(n):
+        s = 0.0
+        for j in range(n):
+            if abs(A[i][j]) > s:
+                s = abs(A[i][j])
+        if not s > 0 or not math.isfinite(s):
+            return None
+        scale[i] = s
+    for k in range(n):
+        p = k
+        for i in range(k + 1, n):
+            if abs(A[i][k]) / scale[i] > abs(A[p][k]) / scale[p]:
+                p = i
+        if not abs(A[p][k]) > 1e-13 * scale[p]:
+            return None
+        if p != k:
+            A[k], A[p] = A[p], A[k]
+            b[k], b[p] = b[p], b[k]
+            scale[k], scale[p] = scale[p], scale[k]
+        for i in range(k + 1, n):
+            f = A[i][k] / A[k][k]
+            if f == 0:
+                continue
+            for j in range(k + 1, n):
+                A[i][j] -= f * A[k][j]
+            b[i] -= f * b[k]
+    for i in range(n - 1, -1, -1):
+        s = b[i]
+        for j in range(i + 1, n):
+            s -= A[i][j] * b[j]
+        b[i] = s / A[i][i]
+    return b
+
+
+def mg_setinput(c, y):
+    """SolveSetInput (language.md 10.7): Newton's method with setinput's Jacobian on c and y (the
+    values after --set), until every residual is below 1e-12 (1 + its equation's largest term), at
+    most 50 steps, as the C program does.  None, or the error message (nothing is written then)."""
+    n = len(SETINPUT)
+    if not n:
+        return None
+    arrays = {"c": c, "y": y}
+    for it in range(51):
+        try:
+            f, J, mag = setinput(c, y)
+        except (MgFail, ArithmeticError, ValueError) as e:
+            return "SolveSetInput: " + mg_reason(e)
+        worst = 0.0
+        done = True
+        for i in range(n):
+            a = abs(f[i])
+            if not a <= 1e-12 * (1 + mag[i]):
+                done = False
+            if not a <= worst:
+                worst = a
+        if done:
+            return None
+        dx = mg_lu_solve(n, J, f) if it < 50 and math.isfinite(worst) else None
+        if dx is None:
+            return "SolveSetInput did not converge: residual %.1E after %d iteration%s (%s)%s" % (
+                worst, it, "" if it == 1 else "s",
+                ", ".join("%s = %g" % (name, arrays[a][k]) for name, a, k in SETINPUT),
+                "; the Jacobian is singular there" if it < 50 and math.isfinite(worst) else "")
+        for j, (name, a, k) in enumerate(SETINPUT):
+            arrays[a][k] -= dx[j]
+        if derive:
+            derive(c)
+    return None
+
+
 def mg_reason(e):
     if isinstance(e, MgFail):
         return str(e)
@@ -451,6 +530,7 @@ def mg_defaults():
         try:
             if derive:
                 derive(c)
+            mg_setinput(c, y)
             if initial:
                 initial(c, y)
                 if derive:

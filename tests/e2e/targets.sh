@@ -9,7 +9,7 @@ set -u
 py=/usr/bin/python3
 command -v octave >/dev/null 2>&1 || { echo "octave is not installed (make deps)"; exit 77; }
 $py -c "import numpy, scipy" 2>/dev/null || { echo "python3-numpy and python3-scipy are not installed (make deps)"; exit 77; }
-fail=0; n=0; skipped=0
+fail=0; n=0; skipped=0; nsi=0
 for f in "$top"/inputs/*.mg; do
     b=$(basename "$f" .mg)
     mkdir -p "$b" && cd "$b" || exit 1
@@ -20,10 +20,11 @@ for f in "$top"/inputs/*.mg; do
     ./"$prog" -q --no-plot >/dev/null 2>c.err || { echo "FAIL $b: the C program"; cat c.err; fail=1; cd ..; continue; }
     rel=$(sed -n 's/.*relError = \([^,]*\).*/\1/p' "$prog.c" | head -1)
     "$mgc" -o "$prog.m" "$f" 2>m.err && "$mgc" -o "$prog.py" "$f" 2>py.err; rc=$?
-    if grep -q "several ODE statements\|SolveSetInput .* is supported by the C program only" m.err py.err; then
+    if grep -q "several ODE statements" m.err py.err; then
         echo "skip $b: $(cat m.err)"; skipped=$((skipped+1)); cd ..; continue     # C only, for now
     fi
     [ $rc -eq 0 ] || { echo "FAIL $b: mgc -o"; cat m.err py.err; fail=1; cd ..; continue; }
+    grep -qi "^ *SolveSetInput" "$f" && nsi=$((nsi+1))        # solved at start in all three (10.7)
     tight_rel=$(awk -v x="${rel:-1e-8}" 'BEGIN { v = x / 1000; printf "%.17g\n", (v > 1e-15 ? v : 1e-15) }')
     abs=$(sed -n 's/.*\.absError = \([^,]*\).*/\1/p' "$prog.c" | head -1)
     tight_abs=$(awk -v x="${abs:-1e-8}" 'BEGIN { v = x / 1000; printf "%.17g\n", (v > 1e-17 ? v : 1e-17) }')
@@ -41,6 +42,6 @@ for f in "$top"/inputs/*.mg; do
     done
     cd ..
 done
-echo "$n scripts with an ODE, each in C, Octave and Python; $skipped for C only (several ODE statements, SolveSetInput)"
+echo "$n scripts with an ODE, each in C, Octave and Python ($nsi with SolveSetInput); $skipped for C only (several ODE statements)"
 [ $n -gt 0 ] && exit $fail
 exit 1
