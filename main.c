@@ -279,16 +279,9 @@ static int mgc_main(int argc, char **argv)
     else if (r.runs && !check_only) {
         /* several ODE statements (language.md 10.3): one program named after the file */
         const ModelRuns *p = r.runs;
-        int setinput = 0;
-        for (int i = 0; i < p->nrun; i++)
-            setinput |= p->runs[i]->setinput != NULL;
         if (no_main) {
             fprintf(stderr, "mgc: error: %s: a script with several ODE statements (or a NAME with a directory) "
                             "builds one program; --no-main is not supported for it\n", file);
-            status = 2;
-        } else if (p->target != LANG_C && setinput) {
-            fprintf(stderr, "mgc: error: %s: SolveSetInput (language.md 10.7) is supported by the C program only, "
-                            "for now; %s.%s is not written\n", file, p->name, cg_ext[p->target]);
             status = 2;
         }
         if (!status)
@@ -298,10 +291,6 @@ static int mgc_main(int argc, char **argv)
             if (status)
                 unlink(arena_printf("%s.c", p->name));
         }
-    } else if (r.model && !check_only && r.model->target != LANG_C && r.model->setinput) {
-        fprintf(stderr, "mgc: error: %s: SolveSetInput (language.md 10.7) is supported by the C program only, "
-                        "for now; NAME.m and NAME.py are not written\n", file);
-        status = 2;
     } else if (r.model && !check_only) {
         status = write_file(r.model, cg_ext[r.model->target], no_main, split, NULL);
         if (!status && no_main)

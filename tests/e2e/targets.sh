@@ -10,7 +10,7 @@ set -u
 py=/usr/bin/python3
 command -v octave >/dev/null 2>&1 || { echo "octave is not installed (make deps)"; exit 77; }
 $py -c "import numpy, scipy" 2>/dev/null || { echo "python3-numpy and python3-scipy are not installed (make deps)"; exit 77; }
-fail=0; n=0; skipped=0
+fail=0; n=0; nsi=0; nruns=0
 for f in "$top"/inputs/*.mg; do
     b=$(basename "$f" .mg)
     mkdir -p "$b" && cd "$b" || exit 1
@@ -22,10 +22,9 @@ for f in "$top"/inputs/*.mg; do
     tables=$(find . -type f | sed 's|^\./||' | grep -E '\.[0-9]+$' | sort)    # NAME.1 ..., correct/fourbar.1 ...
     rel=$(sed -n 's/.*relError = \([^,]*\).*/\1/p' "$prog.c" | head -1)
     "$mgc" -o "$prog.m" "$f" 2>m.err && "$mgc" -o "$prog.py" "$f" 2>py.err; rc=$?
-    if grep -q "SolveSetInput .* is supported by the C program only" m.err py.err; then
-        echo "skip $b: $(cat m.err)"; skipped=$((skipped+1)); cd ..; continue     # C only, for now
-    fi
     [ $rc -eq 0 ] || { echo "FAIL $b: mgc -o"; cat m.err py.err; fail=1; cd ..; continue; }
+    grep -qi "^ *SolveSetInput" "$f" && nsi=$((nsi+1))        # solved at start in all three (10.7)
+    [ "$(grep -ci "^ *ODE *(" "$f")" -gt 1 ] && nruns=$((nruns+1))   # one program of several runs (10.3)
     tight_rel=$(awk -v x="${rel:-1e-8}" 'BEGIN { v = x / 1000; printf "%.17g\n", (v > 1e-15 ? v : 1e-15) }')
     abs=$(sed -n 's/.*\.absError = \([^,]*\).*/\1/p' "$prog.c" | head -1)
     tight_abs=$(awk -v x="${abs:-1e-8}" 'BEGIN { v = x / 1000; printf "%.17g\n", (v > 1e-17 ? v : 1e-17) }')
@@ -43,6 +42,6 @@ for f in "$top"/inputs/*.mg; do
     done
     cd ..
 done
-echo "$n scripts with an ODE, each in C, Octave and Python; $skipped for C only (SolveSetInput)"
+echo "$n scripts with an ODE, each in C, Octave and Python ($nsi with SolveSetInput, $nruns with several runs)"
 [ $n -gt 0 ] && exit $fail
 exit 1
