@@ -281,7 +281,7 @@ static int mgc_main(int argc, char **argv)
         const ModelRuns *p = r.runs;
         if (no_main) {
             fprintf(stderr, "mgc: error: %s: a script with several ODE statements (or a NAME with a directory) "
-                            "builds one program; --no-main is not supported for it\n", file);
+                            "builds one C program; --no-main is not supported for it\n", file);
             status = 2;
         }
         if (!status)

@@ -250,6 +250,8 @@ class MgRun:
         print("  --no-plot                do not draw the OutputPlot lists")
         print("  --out DIR                write the files into DIR")
         print("  --max-rows N             the largest number of rows a file may get (default 10000000)")
+        if PROGRAM:
+            print("  --run NAME               perform only the run of that NAME")
         print("  --set NAME=VALUE [unit]  replace a constant, an initial value or an integration parameter\n")
         for title, rows in (("constants (SI)", self.m.CONSTS), ("initial values (SI)", self.m.STATES)):
             print("%s:" % title)

@@ -12,6 +12,8 @@
 #   ODE() out/pend.m: the program is pend.m (named after the file), its table out/pend.1;
 #   ODE statements that ask for different targets: the diagnostic at the later one, exit 1, no file;
 #   a script whose stem is no identifier: the error of 10.6, and -o NAME.m instead;
+#   an override of a quantity of a later run only (v = 0.5 m/s: x(1) = 0.5 + 0.5/e), the unit
+#     after it read by every run;
 #   the Python module's pieces per run: run1.rhs(t, run1.y0, run1.c0).
 set -u
 . "$(dirname "$0")/lib/common.sh"
@@ -165,6 +167,31 @@ check "a script stem that is no identifier: exit 1" test $rc -eq 1 -a ! -e my-pe
 check "  ... the error of 10.6 at the NAME" has err.txt "my-pend.mg:4:7: error: 'my-pend' cannot name a MATLAB function; use letters, digits and '_'"
 "$mgc" -o mypend.m my-pend.mg 2>/dev/null; rc=$?
 check "  ... -o mypend.m names it" test $rc -eq 0 -a -s mypend.m
+cd ..
+
+# a quantity of a later run only: the earlier run ignores its override (and the unit after it)
+mkdir -p later && cd later || exit 1
+cat > lv.mg <<'EOF2'
+Constant k = 1 1/s
+Variable x'
+x' = -k*x
+Input x = 1 m, tFinal = 1 s
+ODE() a.py
+Constant v = 0 m/s
+x' := -k*x + v
+ODE() b.py
+EOF2
+"$mgc" lv.mg 2>/dev/null && $py lv.py -q --set v=0.5 m/s; rc=$?
+check "--set v=0.5 m/s, v a constant of run 2 only: exit 0 (got $rc)" test $rc -eq 0
+check "  ... run 1: x(1) = e^-1 within 1e-6" awk 'NR == 106 { d = $2 - exp(-1); exit !(d < 1e-6 && d > -1e-6) }' a.1
+check "  ... run 2: x(1) = 0.5 + 0.5 e^-1 within 1e-6" awk 'NR == 106 { d = $2 - (0.5 + 0.5*exp(-1)); exit !(d < 1e-6 && d > -1e-6) }' b.1
+$py lv.py -q --set v=0.5 kg 2>err; rc=$?
+check "--set v=0.5 kg: exit 2, the C program's message" test $rc -eq 2 -a \
+    "$(cat err)" = "lv: error: --set v: unit 'kg' does not match the dimension of 'v' (m/s)"
+sed 's/\.py$/.m/' lv.mg > lvm.mg && "$mgc" lvm.mg 2>/dev/null && rm -f a.1 b.1
+oct . "lvm('quiet', true, 'v', 0.5)"; rc=$?
+check "Octave 'v', 0.5: status 0, run 2: x(1) = 0.5 + 0.5 e^-1" \
+    awk -v rc=$rc 'NR == 106 { d = $2 - (0.5 + 0.5*exp(-1)); exit !(rc == 0 && d < 1e-6 && d > -1e-6) }' b.1
 cd ..
 
 # ODE statements that ask for different targets
