@@ -7,6 +7,7 @@
 #   a link length changed ('LB', 0.36 / --set LB=0.36 m): new angles, the C's with the same --set;
 #   a listed name changed (qB): only the guess; still solved, to the same angles;
 #   a loop that cannot close (LB = 1 m): the C program's message of 10.7, exit 1, no table;
+#   inputs/fourbar.mg itself (two runs): each run's row 1 is the C's, and LB = 1 m stops it as in C;
 #   a constant as the unknown (a pendulum's length L = h / cos(q)), with an expression constant
 #     of it and an EvaluateToNumber Input of that (7.7: computed after the solve): the closed form;
 #   the equation-count and name checks are mgc's, the same for every target.
@@ -88,6 +89,34 @@ check "Python, --set LB=1 m: exit 1 (got $rc), the C program's message, no table
     sh -c "test $rc -eq 1 && test \"\$(grep SolveSetInput py/err1)\" = \"\$1\" && test ! -e py/fourbar.1" sh "$msg"
 (cd py && $py fourbar.py -q --no-plot --out far --set "LB=1 m" >out 2>&1)
 check "Python, --out far: not even the directory is made" test ! -e py/far
+
+# ---- inputs/fourbar.mg itself: two runs, each solved at its start (the second after its Input b :=) ----
+mkdir -p full/m full/py && cd full || exit 1
+"$mgc" "$top/inputs/fourbar.mg" >/dev/null 2>&1 && "$mgc" -o fourbar.m "$top/inputs/fourbar.mg" 2>m.err &&
+    "$mgc" -o fourbar.py "$top/inputs/fourbar.mg" 2>py.err
+check "inputs/fourbar.mg: mgc writes fourbar.m and fourbar.py" test $? -eq 0 -a ! -s m.err -a ! -s py.err
+cp fourbar.m m/ && cp fourbar.py py/
+./fourbar -q >/dev/null 2>&1
+oct m "fourbar('quiet', true, 'plot', false)"
+(cd py && $py fourbar.py -q --no-plot >out 2>err)
+for t in m py; do
+    for run in correct perturbed; do
+        check "$t: $run/fourbar.1 row 1 is the C program's ($(row1 $run/fourbar.1 | awk '{ print "qB = " $3 ", qC = " $4 ", Loop[1] = " $5 }'))" \
+            test -n "$(row1 $run/fourbar.1)" -a "$(row1 $t/$run/fourbar.1)" = "$(row1 $run/fourbar.1)"
+    done
+done
+rm -rf correct perturbed m/correct m/perturbed py/correct py/perturbed
+./fourbar -q --set "LB=1 m" >/dev/null 2>err1
+msg=$(siline err1)
+check "C, --set LB=1 m: run 1's message of 10.7 and nothing written ($msg)" \
+    sh -c "echo \"\$1\" | grep -q '^correct/fourbar: error: SolveSetInput did not converge: ' && test ! -e correct -a ! -e perturbed" sh "$msg"
+oct m "fourbar('LB', 1, 'quiet', true, 'plot', false)"; rc=$?
+check "Octave, 'LB', 1: exit 1 (got $rc), the C program's message, nothing written" \
+    sh -c "test $rc -eq 1 && test \"\$(grep SolveSetInput m/err)\" = \"\$1\" && test ! -e m/correct -a ! -e m/perturbed" sh "$msg"
+(cd py && $py fourbar.py -q --no-plot --set "LB=1 m" >out 2>err1); rc=$?
+check "Python, --set LB=1 m: exit 1 (got $rc), the C program's message, nothing written" \
+    sh -c "test $rc -eq 1 && test \"\$(grep SolveSetInput py/err1)\" = \"\$1\" && test ! -e py/correct -a ! -e py/perturbed" sh "$msg"
+cd ..
 
 # ---- a constant as the unknown, before the EvaluateToNumber Inputs ----
 mkdir -p len && cd len || exit 1
