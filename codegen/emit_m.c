@@ -242,6 +242,48 @@ static void m_lists(Walk *w)
     fprintf(f, "};\n");
 }
 
+/* NAME.in (10.4): the unit the script gave each value in ('' without one), with its SI factor,
+ * for the settable constants (the rows of mg.consts), the states and tInitial, tFinal, tStep */
+static void m_record_rows(Walk *w, const char *field, int n, const char *const *unit, const double *factor)
+{
+    FILE *f = w->f;
+    if (!n) {
+        fprintf(f, "mg.%s = cell(0, 2);\n", field);
+        return;
+    }
+    fprintf(f, "mg.%s = {", field);
+    for (int i = 0; i < n; i++) {
+        fputs(i ? "; " : "", f);
+        m_string(f, unit[i] ? unit[i] : "");
+        fprintf(f, ", %s", walk_double(w, unit[i] ? factor[i] : 1.0));
+    }
+    fprintf(f, "};\n");
+}
+
+static void m_record(Walk *w)
+{
+    const Model *m = w->m;
+    int n = 0, k = 0;
+    for (int i = 0; i < m->nconst; i++)
+        n += !m->consts[i].def;
+    const char **cu = arena_alloc((size_t)(n + m->nstate + 1) * sizeof *cu), **su = cu + n;
+    double *cf = arena_alloc((size_t)(n + m->nstate + 1) * sizeof *cf), *sf = cf + n;
+    for (int i = 0; i < m->nconst; i++)
+        if (!m->consts[i].def) {
+            cu[k] = m->consts[i].in_unit;
+            cf[k++] = m->consts[i].in_factor;
+        }
+    for (int i = 0; i < m->nstate; i++) {
+        su[i] = m->states[i].in_unit;
+        sf[i] = m->states[i].in_factor;
+    }
+    fprintf(w->f, "%% NAME.in ('record', true%s): the unit each value was given in ('' without one), its SI factor\n"
+                  "mg.record_always = %s;\n", m->record ? "; Animate: always" : "", m->record ? "true" : "false");
+    m_record_rows(w, "record_consts", n, cu, cf);
+    m_record_rows(w, "record_states", m->nstate, su, sf);
+    m_record_rows(w, "record_params", 3, m->param_unit, m->param_factor);
+}
+
 /* the model as the driver reads it: mg.name ... mg.fn (the lines of the main function, or of
  * run<k>_mg in a program of several runs) */
 static void m_data(Walk *w)
@@ -259,6 +301,7 @@ static void m_data(Walk *w)
     m_table(w, "mg.states = ", CG_Y, m->nstate);
     m_table(w, "mg.params = ", -1, 5);
     m_lists(w);
+    m_record(w);
     int initial = 0, derive = walk_count_derived(m) + hoist_count(w->hs) > 0;
     for (int i = 0; i < m->nconst; i++)
         initial |= m->consts[i].init != NULL;
@@ -320,7 +363,8 @@ void cg_emit_m(FILE *f, const Model *orig, int no_main, int split_nodes)
     fprintf(f, "%%   %s('NAME', VALUE, ...)  replaces constants, initial values and integration parameters,\n", m->name);
     fprintf(f, "%%                  in SI units (a state keeps its marks: 'x''' is x'); 'maxRows', N is the\n");
     fprintf(f, "%%                  run limit, 'quiet', true prints nothing, 'plot', false draws no plots,\n");
-    fprintf(f, "%%                  'out', DIR writes the files into the directory DIR\n");
+    fprintf(f, "%%                  'out', DIR writes the files into the directory DIR, 'record', true writes\n");
+    fprintf(f, "%%                  %s.in too (the values the run used; always with Animate)\n", m->name);
     fprintf(f, "%%   status = %s(...)  0; 1 after a failure of the run; 2 after an error in the arguments\n", m->name);
     fprintf(f, "%%   GNU Octave: octave --no-gui --eval %s\n%%\n", m->name);
     fprintf(f, "%%   %-20s %-12s %-24s %s\n", "Description", "Quantity", "Value", "Units");
@@ -360,7 +404,8 @@ void cg_emit_m_runs(FILE *f, const ModelRuns *p, int split_nodes)
     fprintf(f, "%%                  in SI units (a state keeps its marks: 'x''' is x'), in every run that has\n");
     fprintf(f, "%%                  them, over the script's values (those of an Input := too); 'maxRows', N is\n");
     fprintf(f, "%%                  the run limit, 'quiet', true prints nothing, 'plot', false draws no plots,\n");
-    fprintf(f, "%%                  'out', DIR writes the files below the directory DIR.  Missing values and\n");
+    fprintf(f, "%%                  'out', DIR writes the files below the directory DIR, 'record', true\n");
+    fprintf(f, "%%                  writes each run's NAME.in too (always with Animate).  Missing values and\n");
     fprintf(f, "%%                  the run limit are checked for every run before any run writes a file.\n");
     fprintf(f, "%%   status = %s(...)  0; 1 after a failure of a run; 2 after an error in the arguments\n", p->name);
     fprintf(f, "%%   GNU Octave: octave --no-gui --eval %s\n", p->name);

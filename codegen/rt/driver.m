@@ -70,6 +70,7 @@ st.u = [mg_column(mg.consts, 3); NaN(mg.nderived, 1)];
 st.VAR = mg_column(mg.states, 3);
 st.p = cell2struct(mg.params(:, 2), mg.params(:, 1), 1);
 st.maxRows = 1e7;
+st.record = false;
 st.quiet = false;
 st.doplot = true;
 st.out = '';
@@ -117,6 +118,8 @@ for k = 1:2:numel(args)
         st.maxRows = value;
     elseif strcmpi(name, 'quiet')
         st.quiet = logical(value);
+    elseif strcmpi(name, 'record')
+        st.record = logical(value);
     elseif strcmpi(name, 'plot')
         st.doplot = logical(value);
     elseif lenient
@@ -239,6 +242,13 @@ for k = 1:numel(fids)
     fprintf(fids(k), '%% FILE: %s\n%%\n%s\n%s\n\n', file, line3, line4);
     if k == 1 && ~quiet
         fprintf('%s\n%s\n\n', line3, line4);
+    end
+end
+if st.record || mg.record_always
+    if ~mg_record(mg, st, u, VAR, p)
+        fclose_all(fids);
+        status = 2;
+        return;
     end
 end
 plotted = cell(1, numel(fids));
@@ -387,6 +397,61 @@ for it = 0:50
         u = mdlDerive(u);
     end
 end
+end
+
+function ok = mg_record(mg, st, u, VAR, p)
+% NAME.in (language.md 10.4): the values the run used, in the units the script gave them
+path = [mg.name, '.in'];
+if ~isempty(st.out)
+    path = [st.out, '/', path];
+end
+fid = fopen(path, 'w');
+ok = fid >= 0;
+if ~ok
+    mg_error(mg, sprintf('cannot create ''%s''', path));
+    return;
+end
+dashes = repmat('-', 1, 58);
+fprintf(fid, 'File: %s.in\n%s+------------------\n', mg.name, dashes);
+fprintf(fid, '%-21s%-21s%-16s| Value\n%s|------------------\n', 'Description', 'Quantity', 'Units', dashes);
+groups = {'Constant', mg.consts, u, mg.record_consts; 'Initial Value', mg.states, VAR, mg.record_states};
+for g = 1:2
+    rows = groups{g, 2};
+    vals = groups{g, 3};
+    units = groups{g, 4};
+    [~, order] = sort(lower(rows(:, 1)));
+    for i = order'
+        unit = units{i, 1};
+        factor = 1;
+        if isempty(unit)
+            unit = 'UNITS';
+        else
+            factor = units{i, 2};
+        end
+        mg_record_line(fid, groups{g, 1}, rows{i, 1}, unit, vals(i) / factor);
+    end
+end
+fprintf(fid, '\n');
+pdesc = {'Initial Time', 'Final Time', 'Integration Step'};
+pname = {'tInitial', 'tFinal', 'tStep'};
+for i = 1:3
+    unit = mg.record_params{i, 1};
+    factor = 1;
+    if isempty(unit)
+        unit = 'sec';
+    else
+        factor = mg.record_params{i, 2};
+    end
+    mg_record_line(fid, pdesc{i}, pname{i}, unit, p.(pname{i}) / factor);
+end
+mg_record_line(fid, 'Absolute Error', 'absError', '', p.absError);
+mg_record_line(fid, 'Relative Error', 'relError', '', p.relError);
+fprintf(fid, '%s+------------------\n', dashes);
+fclose(fid);
+end
+
+function mg_record_line(fid, desc, name, unit, value)
+fprintf(fid, '%-21s%-21s%-16s|  %s\n', desc, name, unit, mg_c_number('%.15g', value));
 end
 
 function s = mg_c_number(format, v)

@@ -121,6 +121,7 @@ class MgRun:
         self.only_run = None
         self.want_help = False
         self.max_rows = 10000000
+        self.record = False
 
     def error(self, msg, status=2):
         sys.stdout.flush()
@@ -213,6 +214,8 @@ class MgRun:
                 self.quiet = True
             elif a == "--no-plot":
                 self.no_plot = True
+            elif a == "--record":
+                self.record = True
             elif a in ("-h", "--help"):
                 self.want_help = True
             elif key == "--out":
@@ -250,6 +253,7 @@ class MgRun:
         print("  --no-plot                do not draw the OutputPlot lists")
         print("  --out DIR                write the files into DIR")
         print("  --max-rows N             the largest number of rows a file may get (default 10000000)")
+        print("  --record                 also write %s.in, the values the run used (always with Animate)" % self.name)
         if PROGRAM:
             print("  --run NAME               perform only the run of that NAME")
         print("  --set NAME=VALUE [unit]  replace a constant, an initial value or an integration parameter\n")
@@ -333,6 +337,35 @@ class MgRun:
                 self.screen("%s\n%s\n\n" % (l3, l4))
             self.files.append(f)
         self.rows = [[] for _ in self.m.LISTS]
+        return 0
+
+    def write_record(self):
+        """NAME.in (language.md 10.4): the values the run used, in the units the script gave them"""
+        always, cu, su, pu = self.m.RECORD
+        path = "%s.in" % self.name
+        if self.out:
+            path = os.path.join(self.out, path)
+        dashes = "-" * 58
+        line = lambda d, n, u, v: "%-21s%-21s%-16s|  %.15g\n" % (d, n, u, v)
+        text = ["File: %s.in\n%s+------------------\n" % (self.name, dashes),
+                "%-21s%-21s%-16s| Value\n%s|------------------\n" % ("Description", "Quantity", "Units", dashes)]
+        for desc, rows, vals, units in (("Constant", self.m.CONSTS, self.c, cu), ("Initial Value", self.m.STATES, self.y, su)):
+            items = [(rows[i][0], units[i][0] or "UNITS", vals[i] / (units[i][1] if units[i][0] else 1.0))
+                     for i in range(len(rows))]
+            for n, u, v in sorted(items, key=lambda x: x[0].lower()):
+                text.append(line(desc, n, u, v))
+        text.append("\n")
+        for i, (desc, n) in enumerate((("Initial Time", "tInitial"), ("Final Time", "tFinal"), ("Integration Step", "tStep"))):
+            u, fac = pu[i]
+            text.append(line(desc, n, u or "sec", self.p[n] / (fac if u else 1.0)))
+        text.append(line("Absolute Error", "absError", "", self.p["absError"]))
+        text.append(line("Relative Error", "relError", "", self.p["relError"]))
+        text.append("%s+------------------\n" % dashes)
+        try:
+            with open(path, "w") as f:
+                f.write("".join(text))
+        except OSError as e:
+            return self.error("cannot write '%s': %s" % (path, e.strerror))
         return 0
 
     def screen(self, text):
@@ -577,6 +610,8 @@ if PROGRAM is None:
 
 def mg_perform(r):
     rc = r.derive() or r.open()
+    if rc == 0 and (r.record or r.m.RECORD[0]):
+        rc = r.write_record()
     if rc:
         return rc
     rc = r.integrate()
