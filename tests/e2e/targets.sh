@@ -7,9 +7,7 @@
 # is one program in each target: every run's tables (correct/fourbar.1 ...) are compared.
 set -u
 . "$(dirname "$0")/lib/common.sh"
-py=/usr/bin/python3
-command -v octave >/dev/null 2>&1 || { echo "octave is not installed (make deps)"; exit 77; }
-$py -c "import numpy, scipy" 2>/dev/null || { echo "python3-numpy and python3-scipy are not installed (make deps)"; exit 77; }
+. "$(dirname "$0")/lib/targets.sh"
 fail=0; n=0; nsi=0; nruns=0
 for f in "$top"/inputs/*.mg; do
     b=$(basename "$f" .mg)

@@ -17,9 +17,7 @@
 #   the Python module's pieces per run: run1.rhs(t, run1.y0, run1.c0).
 set -u
 . "$(dirname "$0")/lib/common.sh"
-py=/usr/bin/python3
-command -v octave >/dev/null 2>&1 || { echo "octave is not installed (make deps)"; exit 77; }
-$py -c "import numpy, scipy" 2>/dev/null || { echo "python3-numpy and python3-scipy are not installed (make deps)"; exit 77; }
+. "$(dirname "$0")/lib/targets.sh"
 has() { grep -qF -- "$2" "$1"; }
 oct() {  # oct DIR EXPR: run EXPR in GNU Octave in DIR; its status is what EXPR returns
     (cd "$1" && octave --no-gui --norc --eval "exit($2)" >oct.out 2>oct.err)
