@@ -542,6 +542,18 @@ int ev_program_target(Eval *ev, ModelRuns *p, Stmt **stmts)
     return 0;
 }
 
+/* how the program takes a value (10.1's warning): --set NAME=VALUE, or for NAME.m the
+ * name-value argument of 10.6 ('x''' is x' in MATLAB's quoting) */
+static const char *needs_value(const Model *m, const char *name)
+{
+    if (m->target != LANG_M)
+        return arena_printf("--set %s=VALUE", name);
+    const char *q = "";
+    for (const char *p = name; *p; p++)
+        q = arena_printf(*p == '\'' ? "%s''" : "%s%c", q, *p);
+    return arena_printf("the argument '%s', VALUE (SI units)", q);
+}
+
 Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
 {
     Build b = {ev, NULL, {0}, {0}, {0}, {0}, {0}, {0}};
@@ -658,7 +670,7 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
                 }
             }
             if (!st->has_value && no_warned(ev, st->sym))
-                diag_warning(e->loc, "'%s' has no value; the program needs --set %s=VALUE", st->sym->name, st->sym->name);
+                diag_warning(e->loc, "'%s' has no value; the program needs %s", st->sym->name, needs_value(m, st->sym->name));
             collect(&b, st->rate);
         }
     }
@@ -686,7 +698,7 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
 
     if (!m->has_tFinal) {
         /* a missing value like any other (10.1): the program needs --set tFinal=... */
-        diag_warning(ode->kw_loc.line ? ode->kw_loc : ode->loc, "tFinal is not given; the program needs --set tFinal=VALUE");
+        diag_warning(ode->kw_loc.line ? ode->kw_loc : ode->loc, "tFinal is not given; the program needs %s", needs_value(m, "tFinal"));
         if (!m->has_tStep)
             m->tStep = NAN;     /* (tFinal - tInitial)/100 with the tFinal of --set */
         else if (!(m->tStep > 0))
@@ -748,7 +760,7 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
         c->in_factor = e->in_unit ? e->in_factor : 1;
         c->line = e->loc.line;
         if (!e->has_value && !e->cdef && no_warned(ev, e->d[0]))
-            diag_warning(e->loc, "'%s' has no value; the program needs --set %s=VALUE", e->name, e->name);
+            diag_warning(e->loc, "'%s' has no value; the program needs %s", e->name, needs_value(m, e->name));
     }
     ev_model_dims(ev, m);
     idset_free(&b.seen);
