@@ -815,7 +815,10 @@ static int build(int nu, Sym **u, Ex **tau, RecProg **out, int mode)
     Aba A = {0}, *a = &A;
     a->nu = nu;
     a->u = u;
-    a->tau = tau;
+    if (tau) {                      /* a copy: its entries become steps */
+        a->tau = arena_alloc((size_t)(nu + 1) * sizeof *a->tau);
+        memcpy(a->tau, tau, (size_t)nu * sizeof *a->tau);
+    }
     a->nw = (nu + 63) / 64;
     a->ud = arena_alloc((size_t)(nu + 1) * sizeof *a->ud);
     a->ucap = 16;
@@ -1025,6 +1028,21 @@ static int build(int nu, Sym **u, Ex **tau, RecProg **out, int mode)
         }
     }
 
+    /* Lagrange's generalized forces of U, all in one segment of their own: in the bodies'
+     * segments they would make every body's shape differ (-D(U, qj) has its own numbers) */
+    if (a->tau) {
+        segment(a, "U");
+        a->note = "the generalized forces of the potential energy, -D(U, qj)";
+        for (int i = 0; i < n; i++)
+            for (int k = 0; k < bs[i].nj; k++) {
+                int r = bs[i].js[k];
+                a->prefix = bs[i].name;
+                if (!ex_is_zero(a->tau[r]))
+                    a->tau[r] = step(a, bs[i].nj == 1 ? "tau" : arena_printf("tau%d", k + 1), a->tau[r]);
+            }
+        a->note = NULL;
+    }
+
     /* articulated inertias, leaves to root */
     for (int i = n - 1; i >= 0; i--) {
         Body *b = &bs[i];
@@ -1107,8 +1125,7 @@ static int build(int nu, Sym **u, Ex **tau, RecProg **out, int mode)
             for (int k = 0; k < nj; k++)
                 z[k] = ex_neg(dot6(b->S[k], b->pA));
             for (int k = 0; a->tau && k < nj; k++)      /* Lagrange's -D(U, qj) */
-                if (!ex_is_zero(a->tau[b->js[k]]))
-                    z[k] = ex_add(step(a, nj == 1 ? "tau" : arena_printf("tau%d", k + 1), a->tau[b->js[k]]), z[k]);
+                z[k] = ex_add(a->tau[b->js[k]], z[k]);
             LDL_SOLVE(z);
 #undef LDL_SOLVE
             for (int k = 0; k < nj; k++)
