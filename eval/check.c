@@ -10,7 +10,7 @@
  *   check: A and B: max relative difference X over N random states
  * and at the end `max relative difference: X`, or `max relative difference: none (REASON)`
  * when no independent method applied. */
-#include "eval_int.h"
+#include "cmd.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -454,9 +454,10 @@ static int source_of(Eval *ev, Ast *eqs)
         Ent *e = ev_lookup(ev, eqs->text);
         return e && e->kind == E_ARRAY ? e->method : 0;
     }
-    if (eqs->kind == AST_METHOD && (name_eq(eqs->text, "GetDynamicsKane") || name_eq(eqs->text, "GetKaneDynamics")))
+    const Cmd *c = eqs->kind == AST_METHOD ? cmd_find(eqs->text, CK_METHOD) : NULL;
+    if (c && (c->flags & CMD_EOM_KANE))
         return 'K';
-    if (eqs->kind == AST_METHOD && name_eq(eqs->text, "GetDynamicsLagrange"))
+    if (c && (c->flags & CMD_EOM_LAGRANGE))
         return 'L';
     return 0;
 }

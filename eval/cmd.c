@@ -3,7 +3,6 @@
 #include "cmd.h"
 
 #include <stdio.h>
-#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -183,126 +182,55 @@ Val *cmd_array_of(int n, Ex **x)
     return v;
 }
 
-/* ---- the table ---- */
+/* ---- the table: the rows of base/command_list.h, each with its handler bound ---- */
 
-enum { MANY = INT_MAX };
-
-#define METHOD(name, recv, lo, hi, usage, fn, variant, flags) {name, CMD_METHOD, recv, lo, hi, usage, fn, NULL, variant, flags, NULL, NULL}
-#define METHOD_WHY(name, recv, lo, hi, usage, fn, variant, flags, why) {name, CMD_METHOD, recv, lo, hi, usage, fn, NULL, variant, flags, NULL, why}
-#define GETTER(name, recv, lo, hi, usage, what, why) {name, CMD_METHOD, recv, lo, hi, usage, cmd_set_getter, NULL, 0, 0, what, why}
-#define FUNC(name, lo, hi, usage, fn, variant, flags) {name, CMD_FUNC, 0, lo, hi, usage, fn, NULL, variant, flags, NULL, NULL}
-#define SCALAR(name, lo, hi, fn, flags) {name, CMD_SCALAR, 0, lo, hi, NULL, NULL, fn, 0, flags, NULL, NULL}
-#define ROTATIONS(prefix, fn)                                                                              \
-    METHOD(prefix "X", RV_FRAMES, 2, 2, "a frame and an angle", fn, 0, 0),                                 \
-    METHOD(prefix "Y", RV_FRAMES, 2, 2, "a frame and an angle", fn, 0, 0),                                 \
-    METHOD(prefix "Z", RV_FRAMES, 2, 2, "a frame and an angle", fn, 0, 0),                                 \
-    METHOD(prefix "PositiveX", RV_FRAMES, 2, 2, "a frame and an angle", fn, 0, 0),                         \
-    METHOD(prefix "PositiveY", RV_FRAMES, 2, 2, "a frame and an angle", fn, 0, 0),                         \
-    METHOD(prefix "PositiveZ", RV_FRAMES, 2, 2, "a frame and an angle", fn, 0, 0),                         \
-    METHOD(prefix "NegativeX", RV_FRAMES, 2, 2, "a frame and an angle", fn, 0, 0),                         \
-    METHOD(prefix "NegativeY", RV_FRAMES, 2, 2, "a frame and an angle", fn, 0, 0),                         \
-    METHOD(prefix "NegativeZ", RV_FRAMES, 2, 2, "a frame and an angle", fn, 0, 0),                         \
-    METHOD(prefix, RV_FRAMES, 3, MANY, "a frame, a rotation sequence and its angles", fn, 0, 0)
-
-static const char SEQ[] = "a frame, a rotation sequence and its angles";
-
+#define cmd_none NULL
+#define stmt_none NULL
 const Cmd cmd_table[] = {
-    /* kinematics (cmd_kin.c) */
-    ROTATIONS("Rotate", cmd_rotate),
-    ROTATIONS("SetRotationMatrix", cmd_rotate),
-    METHOD("SetRotationMatrixODE", RV_FRAMES, 3, MANY, SEQ, cmd_rotation_ode, 0, 0),
-    METHOD("SetAngularVelocity", RV_FRAMES, 2, 2, "a frame and a vector", cmd_angular, 0, 0),
-    METHOD("SetAngularAcceleration", RV_FRAMES, 2, 2, "a frame and a vector", cmd_angular, 0, 0),
-    METHOD("SetAngularVelocityAcceleration", RV_FRAMES, 2, 2, "a frame and a vector", cmd_angular, 0, 0),
-    METHOD("Translate", RV_POINTS, 2, 2, "a point and a position vector", cmd_translate, 0, 0),
-    METHOD("SetPosition", RV_POINTS, 2, 2, "a point and a position vector", cmd_translate, 0, 0),
-    METHOD("SetPositionVelocity", RV_POINTS, 2, 2, "a point and a position vector", cmd_translate, 0, 0),
-    METHOD("SetVelocity", RV_POINTS, 2, 3, "a frame and a vector (or a point)", cmd_set_velocity, 0, 0),
-    METHOD("SetAcceleration", RV_POINTS, 2, 3, "a frame and a vector (or a point)", cmd_set_velocity, 0, 0),
-    METHOD("SetVelocityAcceleration", RV_POINTS, 2, 3, "a frame and a vector (or a point)", cmd_set_velocity, 0, 0),
-    /* mass and inertia (cmd_mass.c) */
-    METHOD_WHY("SetMass", RV_PARTICLE | RV_BODY, 1, 1, "one mass", cmd_set_mass, 0, CMD_NO_N, "%s needs a particle or a rigid body"),
-    METHOD_WHY("SetInertia", RV_BODY, -1, 0, NULL, cmd_set_inertia, 0, CMD_NO_N, "%s needs a rigid body"),
-    METHOD_WHY("SetMassInertia", RV_BODY, -1, 0, NULL, cmd_set_inertia, 1, CMD_NO_N, "%s needs a rigid body"),
-    /* forces (cmd_force.c) */
-    METHOD("AddForce", RV_POINTS | RV_BODY, 1, 2, "a force vector, or a point and a force vector", cmd_add_force, 0, CMD_OWN_RECV),
-    METHOD("AddForceSpring", RV_POINTS | RV_BODY, 2, 3, "a point, a stiffness and an optional natural length", cmd_spring_damper, 0,
-           CMD_OWN_RECV),
-    METHOD("AddForceDamper", RV_POINTS | RV_BODY, 2, 2, "a point and a damping constant", cmd_spring_damper, 1, CMD_OWN_RECV),
-    METHOD_WHY("AddForceGravity", RV_MASSES, 1, 1, "a gravitational acceleration vector", cmd_gravity, 0, 0,
-               "it has no mass, so no gravity force"),
-    METHOD_WHY("AddTorque", RV_FRAMES, 1, 2, "a torque vector, or a frame and a torque vector", cmd_add_torque, 0, 0,
-               "apply a force to it, or a torque to a frame or body"),
-    /* getters (cmd_get.c) */
-    METHOD("GetAngularVelocity", RV_FRAMES, 1, 1, "a frame", cmd_frame_getter, 0, 0),
-    METHOD("GetAngularAcceleration", RV_FRAMES, 1, 1, "a frame", cmd_frame_getter, 1, 0),
-    METHOD("GetAngularSpeed", RV_FRAMES, 1, 1, "a frame", cmd_frame_getter, 2, 0),
-    METHOD("GetRotationMatrix", RV_FRAMES, 1, 1, "a frame", cmd_rotation_matrix, 0, 0),
-    METHOD("GetPartialAngularVelocity", RV_FRAMES, 1, 2, "a frame and a speed", cmd_partial_angular, 0, 0),
-    METHOD("GetPosition", RV_POINTS, 1, 1, "a point", cmd_point_position, 0, 0),
-    METHOD("GetDistance", RV_POINTS, 1, 1, "a point", cmd_point_position, 1, 0),
-    METHOD("GetDistanceSquared", RV_POINTS, 1, 1, "a point", cmd_point_position, 2, 0),
-    METHOD("GetVelocity", RV_POINTS, 1, 1, "a frame", cmd_point_velocity, 0, 0),
-    METHOD("GetAcceleration", RV_POINTS, 1, 1, "a frame", cmd_point_velocity, 1, 0),
-    METHOD("GetSpeed", RV_POINTS, 1, 1, "a frame", cmd_point_velocity, 2, 0),
-    METHOD("GetPartialVelocity", RV_POINTS, 1, 2, "a frame and a speed", cmd_partial_velocity, 0, 0),
-    GETTER("GetMass", RV_MASSES, 0, 0, "no arguments", NULL, "it has no mass"),
-    GETTER("GetKineticEnergy", RV_MASSES, 0, 0, "no arguments", "kinetic energy", "it has no mass, so no " "kinetic energy"),
-    GETTER("GetLinearMomentum", RV_MASSES, 0, 0, "no arguments", "linear momentum", "it has no mass, so no " "linear momentum"),
-    GETTER("GetAngularMomentum", RV_MASSES, 1, 1, "a point", "angular momentum", "it has no mass, so no " "angular momentum"),
-    GETTER("GetCmPosition", RV_MASSES, 1, 1, "a point", "mass centre", "it has no mass, so no " "mass centre"),
-    GETTER("GetForceGravityPotentialEnergy", RV_MASSES, 2, 2, "a gravity vector and a point", "gravity potential energy", "it has no mass, so no " "gravity potential energy"),
-    GETTER("GetPower", RV_MASSES | RV_POINT, 0, 0, "no arguments", NULL, "it has no mass"),
-    GETTER("GetDynamics", RV_MASSES | RV_POINT, 0, 1, "no arguments, or a point", NULL, "it has no mass"),
-    GETTER("GetResultantForce", RV_MASSES | RV_POINT, 0, 0, "no arguments", NULL, "it has no mass"),
-    GETTER("GetResultantMoment", RV_MASSES | RV_POINT, 1, 1, "a point", NULL, "it has no mass"),
-    /* dynamics (cmd_dyn.c) */
-    METHOD("GetDynamicsKane", RV_SYSTEM, 0, 0, "no arguments", cmd_kane, 0, CMD_OWN_RECV),
-    METHOD("GetKaneDynamics", RV_SYSTEM, 0, 0, "no arguments", cmd_kane, 0, CMD_OWN_RECV),
-    METHOD("GetDynamicsLagrange", RV_SYSTEM, 0, 1, "no arguments, or the potential energy (SystemPotential = U)", cmd_lagrange, 0,
-           CMD_OWN_RECV),
-    FUNC("GetDynamicsLagrange", 0, 1, "no arguments, or the potential energy (SystemPotential = U)", cmd_lagrange, 0, 0),
-    FUNC("SetGeneralizedSpeed", -1, 0, NULL, cmd_gen_speeds, 0, CMD_NO_N),
-    FUNC("SetGeneralizedSpeeds", -1, 0, NULL, cmd_gen_speeds, 0, CMD_NO_N),
-    FUNC("SetGeneralizedCoordinate", -1, 0, NULL, cmd_gen_coords, 0, CMD_NO_N),
-    FUNC("SetGeneralizedCoordinates", -1, 0, NULL, cmd_gen_coords, 0, CMD_NO_N),
-    /* functions (cmd_fn.c); a FUNC with CMD_COUNT_SELECTS is this entry only for that many arguments */
-    FUNC("System", 1, MANY, NULL, cmd_system, 0, CMD_COUNT_SELECTS),
-    FUNC("Dot", 2, 2, "2 arguments", cmd_dot_cross, 0, CMD_NO_N),
-    FUNC("Cross", 2, 2, "2 arguments", cmd_dot_cross, 1, CMD_NO_N),
-    FUNC("Express", 2, 2, "a vector or dyadic and a frame", cmd_express, 0, CMD_NO_N),
-    FUNC("GetMagnitude", 1, 1, "one vector", cmd_magnitude, 0, CMD_NO_N),
-    FUNC("GetMagnitudeSquared", 1, 1, "one vector", cmd_magnitude, 1, CMD_NO_N),
-    FUNC("GetUnitVector", 1, 1, "one vector", cmd_magnitude, 2, CMD_NO_N),
-    FUNC("GetAngleBetweenVectors", 2, 2, "2 vectors", cmd_angle_between, 0, CMD_NO_N),
-    FUNC("GetAngleBetweenUnitVectors", 2, 2, "2 vectors", cmd_angle_between, 1, CMD_NO_N),
-    FUNC("Dt", 1, MANY, NULL, cmd_dt_vec, 0, CMD_NO_N | CMD_COUNT_SELECTS),
-    FUNC("D", 2, 2, NULL, cmd_d_vec, 0, CMD_NO_N | CMD_COUNT_SELECTS),
-    FUNC("Explicit", 1, MANY, NULL, cmd_explicit_val, 0, CMD_NO_N | CMD_COUNT_SELECTS),
-    FUNC("Expand", 1, MANY, NULL, cmd_each, 0, CMD_NO_N | CMD_COUNT_SELECTS),
-    FUNC("Factor", 1, MANY, NULL, cmd_each, 0, CMD_NO_N | CMD_COUNT_SELECTS),
-    FUNC("FactorQuadratic", 1, MANY, NULL, cmd_each, 0, CMD_NO_N | CMD_COUNT_SELECTS),
-    FUNC("Evaluate", 1, MANY, NULL, cmd_each, 0, CMD_NO_N | CMD_COUNT_SELECTS),
-    FUNC("EvaluateToNumber", 1, MANY, NULL, cmd_each, 0, CMD_NO_N | CMD_COUNT_SELECTS),
-    FUNC("EvaluateAtInput", 1, MANY, NULL, cmd_each, 0, CMD_NO_N | CMD_COUNT_SELECTS),
-    /* symbolic commands of scalars (cmd_fn.c, called by ev_lower_call) */
-    SCALAR("Evaluate", 1, MANY, cmd_evaluate, CMD_RAW_ARGS),
-    SCALAR("sqrt", 1, 1, cmd_sqrt, 0),
-    SCALAR("Squared", 1, 1, cmd_sqrt, 0),
-    SCALAR("Dt", -1, 0, cmd_dt, 0),
-    SCALAR("D", 2, 2, cmd_d, 0),
-    SCALAR("Explicit", 1, MANY, cmd_explicit, 0),
-    SCALAR("Expand", 1, 1, cmd_expand, 0),
-    SCALAR("Factor", 1, MANY, cmd_factor, 0),
-    SCALAR("FactorQuadratic", 1, MANY, cmd_factor, 0),
-    SCALAR("EvaluateToNumber", 1, 1, cmd_to_number, 0),
-    SCALAR("EvaluateAtInput", 1, 1, cmd_to_number, 0),
-    {NULL, CMD_METHOD, 0, 0, 0, NULL, NULL, NULL, 0, 0, NULL, NULL}};
+#define KEYWORD(i, n, a, f, fl) {.name = n, .kind = CK_KEYWORD, .lo = -1, .args = a, .stfn = stmt_##f, .variant = KW_##i, .flags = fl},
+#define STATEMENT(n, l, h, a, t, f, v, fl, u) \
+    {.name = n, .kind = CK_STATEMENT, .tag = TAG_##t, .lo = l, .hi = h, .args = a, .usage = u, .stfn = stmt_##f, .variant = v, .flags = fl},
+#define METHOD(n, r, l, h, a, t, f, v, fl, u, wt, wy) \
+    {.name = n, .kind = CK_METHOD, .tag = TAG_##t, .recv = r, .lo = l, .hi = h, .args = a, .usage = u, .fn = cmd_##f, .variant = v, \
+     .flags = fl, .what = wt, .why = wy},
+#define FUNCTION(n, l, h, a, t, f, v, fl, u) \
+    {.name = n, .kind = CK_FUNCTION, .tag = TAG_##t, .lo = l, .hi = h, .args = a, .usage = u, .fn = cmd_##f, .variant = v, .flags = fl},
+#define SCALAR(n, l, h, a, t, f, v, fl) \
+    {.name = n, .kind = CK_SCALAR, .tag = TAG_##t, .lo = l, .hi = h, .args = a, .sfn = cmd_##f, .variant = v, .flags = fl},
+#define MATH(i, n, ar, a, cn, mn, pn) \
+    {.name = n, .kind = CK_MATH, .lo = (ar) < 0 ? 2 : (ar), .hi = (ar) < 0 ? CMD_MANY : (ar), .args = a, .variant = FN_##i},
+#define MATH_AS(n, ar, a, f, v) {.name = n, .kind = CK_MATH, .lo = ar, .hi = ar, .args = a, .sfn = cmd_##f, .variant = v},
+#include "command_list.h"
+    {.name = NULL}};
 
 const Cmd *cmd_find(const char *name, CmdKind kind)
 {
     for (const Cmd *c = cmd_table; c->name; c++)
-        if (c->kind == kind && name_eq(c->name, name))
+        if (c->kind == kind && c->tag == TAG_CORE && name_eq(c->name, name))
+            return c;
+    return NULL;
+}
+
+const Cmd *cmd_named(const char *name)
+{
+    for (const Cmd *c = cmd_table; c->name; c++)
+        if (name_eq(c->name, name))
+            return c;
+    return NULL;
+}
+
+const Cmd *cmd_keyword(Keyword kw)
+{
+    for (const Cmd *c = cmd_table; c->name; c++)
+        if (c->kind == CK_KEYWORD && c->variant == (int)kw)
+            return c;
+    return NULL;
+}
+
+const Cmd *cmd_tagged(const char *name, CmdTag tag)
+{
+    for (const Cmd *c = cmd_table; c->name; c++)
+        if (c->tag == tag && name_eq(c->name, name))
             return c;
     return NULL;
 }
@@ -351,14 +279,14 @@ static Val *not_a_command(Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
         diag_error(a->name_loc, "'%s' is %s; '%s' is a command of %s%s", cmd_val_name(r, a->a), cmd_object_desc(r),
                    c->name, cmd_receivers_text(c->recv), pts);
     }
-    else if (c || ev_is_later_cmd(a->text))
+    else if (c || cmd_tagged(a->text, TAG_LATER))
         diag_error(a->name_loc, "'%s' is not supported by this version of mgc", c ? c->name : a->text);
     else {
         /* language.md, "Diagnostics": an unknown command, with the nearest command of this receiver */
         unsigned cls = cmd_receiver_class(r);
         PtrVec names = {0};
         for (const Cmd *t = cmd_table; t->name; t++)
-            if (t->kind == CMD_METHOD && (t->recv & cls))
+            if (t->kind == CK_METHOD && t->tag == TAG_CORE && (t->recv & cls))
                 vec_push(&names, (void *)t->name);
         const char *hint = diag_hint(a->text, (const char *const *)names.v, names.n);
         if (r->kind == V_SET)
@@ -373,7 +301,7 @@ static Val *not_a_command(Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
 Val *ev_method(Eval *ev, Ast *a, LowerCtx *lc, int stmt)
 {
     (void)stmt;
-    const Cmd *c = cmd_find(a->text, CMD_METHOD);
+    const Cmd *c = cmd_find(a->text, CK_METHOD);
     cmd_ensure_mech(ev);
     if (!(c && (c->flags & CMD_NO_N)) && !cmd_need_N(a->loc, lc))
         return NULL;
@@ -395,7 +323,7 @@ Val *ev_method(Eval *ev, Ast *a, LowerCtx *lc, int stmt)
 Val *ev_mech_call(Eval *ev, Ast *a, LowerCtx *lc, int stmt, int *handled)
 {
     (void)stmt;
-    const Cmd *c = cmd_find(a->text, CMD_FUNC);
+    const Cmd *c = cmd_find(a->text, CK_FUNCTION);
     *handled = 0;
     if (!c || ((c->flags & CMD_COUNT_SELECTS) && (a->nargs < c->lo || a->nargs > c->hi)))
         return NULL;
@@ -412,20 +340,23 @@ Val *ev_mech_call(Eval *ev, Ast *a, LowerCtx *lc, int stmt, int *handled)
 void ev_list_commands(FILE *out)
 {
     for (const Cmd *c = cmd_table; c->name; c++) {
+        if (c->tag != TAG_CORE || (c->kind != CK_METHOD && c->kind != CK_FUNCTION && c->kind != CK_SCALAR))
+            continue;
         int dup = 0;
         for (const Cmd *d = cmd_table; d < c && !dup; d++)
-            dup = name_eq(d->name, c->name) && (d->kind == CMD_METHOD) == (c->kind == CMD_METHOD);
+            dup = d->tag == TAG_CORE && (d->kind == CK_METHOD || d->kind == CK_FUNCTION || d->kind == CK_SCALAR) &&
+                  name_eq(d->name, c->name) && (d->kind == CK_METHOD) == (c->kind == CK_METHOD);
         if (dup)
             continue;
-        const Cmd *s = c->kind == CMD_FUNC ? cmd_find(c->name, CMD_SCALAR) : NULL;
+        const Cmd *s = c->kind == CK_FUNCTION ? cmd_find(c->name, CK_SCALAR) : NULL;
         int lo = c->lo, hi = c->hi;
         if (s && s->lo >= 0 && (lo < 0 || s->lo < lo))
             lo = s->lo;
-        fprintf(out, "%s\t%s\t%s\t", c->name, c->kind == CMD_METHOD ? "method" : "function",
-                c->kind == CMD_METHOD ? cmd_receivers_text(c->recv) : "-");
+        fprintf(out, "%s\t%s\t%s\t", c->name, c->kind == CK_METHOD ? "method" : "function",
+                c->kind == CK_METHOD ? cmd_receivers_text(c->recv) : "-");
         if (lo < 0)
             fprintf(out, "any\n");
-        else if (hi == MANY)
+        else if (hi == CMD_MANY)
             fprintf(out, "%d..n\n", lo);
         else
             fprintf(out, "%d..%d\n", lo, hi);

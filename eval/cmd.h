@@ -12,58 +12,51 @@
 
 #include "eval_int.h"
 
-/* the receivers a command accepts (a set of these bits) */
-enum {
-    RV_FRAME = 1,               /* a frame that is not a body (N, RigidFrame) */
-    RV_BODY = 2,                /* a RigidBody */
-    RV_POINT = 4,               /* a point that is not a particle (Point, No, Bcm) */
-    RV_PARTICLE = 8,            /* a Particle */
-    RV_SYSTEM = 16,             /* System or System(...) */
-    RV_FRAMES = RV_FRAME | RV_BODY,
-    RV_POINTS = RV_POINT | RV_PARTICLE,
-    RV_MASSES = RV_BODY | RV_PARTICLE | RV_SYSTEM,
-    RV_OBJECTS = RV_FRAMES | RV_POINTS
-};
-
-/* how a command is written */
-typedef enum CmdKind {
-    CMD_METHOD,                 /* Receiver.Name(args) */
-    CMD_FUNC,                   /* Name(args), arguments of any kind (vectors, frames, ...) */
-    CMD_SCALAR                  /* Name(args), scalar arguments, a scalar result */
-} CmdKind;
-
-/* flags */
-enum {
-    CMD_NO_N = 1,               /* needs no NewtonianFrame (mass and inertia, language.md 1.1) */
-    CMD_OWN_RECV = 2,           /* the handler explains a receiver it does not accept */
-    CMD_RAW_ARGS = 4,           /* CMD_SCALAR: the handler reads the arguments itself */
-    CMD_COUNT_SELECTS = 8       /* FUNC: the entry is only for lo..hi arguments (else the SCALAR one) */
-};
-
+/* A row of the command table (base/command_list.h) with its handler bound (cmd.c) */
 typedef struct Cmd Cmd;
-/* METHOD and FUNC: r is the receiver (NULL for a FUNC); NULL for a statement or an error */
+/* METHOD and FUNCTION: r is the receiver (NULL for a FUNCTION); NULL for a statement or an error */
 typedef Val *CmdFn(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc);
-/* SCALAR: args[0..n-1] are the lowered arguments (NULL with CMD_RAW_ARGS) */
+/* SCALAR and MATH_AS: args[0..n-1] are the lowered arguments (NULL with CMD_RAW_ARGS) */
 typedef Ex *CmdScalarFn(Eval *ev, Ast *call, Ex **args, int n, const Cmd *c, LowerCtx *lc);
+/* KEYWORD (call NULL) and STATEMENT */
+typedef void CmdStmtFn(Eval *ev, Stmt *s, Ast *call, const Cmd *c);
 
 struct Cmd {
     const char *name;
     CmdKind kind;
+    CmdTag tag;
     unsigned recv;              /* METHOD: the receivers it accepts (RV_*) */
     int lo, hi;                 /* argument count, checked before the handler; lo < 0: the handler checks */
+    const char *args;           /* the kinds of the arguments (mgc --commands) */
     const char *usage;          /* the message "Name expects <usage>" for a wrong count */
-    CmdFn *fn;
-    CmdScalarFn *sfn;
-    int variant;                /* a choice within a handler (SetMassInertia's mass, Dot or Cross, ...) */
-    unsigned flags;
+    CmdFn *fn;                  /* METHOD, FUNCTION */
+    CmdScalarFn *sfn;           /* SCALAR, MATH_AS */
+    CmdStmtFn *stfn;            /* KEYWORD, STATEMENT, SETTING */
+    int variant;                /* a choice within a handler; KEYWORD: its Keyword; MATH: its FnId */
+    unsigned flags;             /* CMD_* (base/commands.h) */
     const char *what;           /* getters of 7.8: what a massless member of System(...) has none of */
     const char *why;            /* after "'P' is a point; " for a receiver not in recv (%s: the command) */
 };
 
+/* the variants of the shared handlers (the variant column of base/command_list.h) */
+enum { ROT_X = 0, ROT_Y = 1, ROT_Z = 2, ROT_SEQ = 3, ROT_AXIS = 3, ROT_NEG = 4, ROT_MATRIX = 8 };  /* cmd_rotate */
+enum { KIN_VEL = 1, KIN_ACC = 2 };                      /* cmd_angular, cmd_set_velocity */
+enum { TR_TRANSLATE, TR_SETPOS, TR_POSVEL };           /* cmd_translate */
+enum {                                                  /* cmd_set_getter */
+    GET_MASS, GET_KINETIC_ENERGY, GET_LINEAR_MOMENTUM, GET_ANGULAR_MOMENTUM, GET_CM_POSITION,
+    GET_GRAVITY_POTENTIAL, GET_POWER, GET_DYNAMICS, GET_RESULTANT_FORCE, GET_RESULTANT_MOMENT
+};
+
 /* the table, ended by a NULL name */
 extern const Cmd cmd_table[];
-/* the entry for name written as kind, or NULL */
+/* the CORE row for name written as kind, or NULL */
 const Cmd *cmd_find(const char *name, CmdKind kind);
+/* the first row of this name, of any kind and tag, or NULL */
+const Cmd *cmd_named(const char *name);
+/* the row of a statement keyword */
+const Cmd *cmd_keyword(Keyword kw);
+/* the first row of this name with this tag (LATER, IGNORED), or NULL */
+const Cmd *cmd_tagged(const char *name, CmdTag tag);
 /* the RV_* bit of a receiver's value, or 0 when it is no object */
 unsigned cmd_receiver_class(const Val *r);
 /* "a frame, a rigid body", for messages and listings */
@@ -108,7 +101,12 @@ CmdFn cmd_set_getter, cmd_frame_getter, cmd_rotation_matrix, cmd_partial_angular
 CmdFn cmd_kane, cmd_lagrange, cmd_gen_speeds, cmd_gen_coords;
 PtrVec cmd_independent_speeds(Eval *ev);
 /* cmd_fn.c */
-CmdFn cmd_each, cmd_system, cmd_dot_cross, cmd_express, cmd_magnitude, cmd_angle_between, cmd_dt_vec, cmd_d_vec, cmd_explicit_val;
-CmdScalarFn cmd_evaluate, cmd_sqrt, cmd_dt, cmd_d, cmd_explicit, cmd_expand, cmd_factor, cmd_to_number;
+CmdFn cmd_each, cmd_system, cmd_dot_cross, cmd_express, cmd_magnitude, cmd_angle_between, cmd_dt_vec, cmd_d_vec, cmd_explicit_val,
+    cmd_dtdt;
+CmdScalarFn cmd_evaluate, cmd_sqrt, cmd_dt, cmd_d, cmd_explicit, cmd_expand, cmd_factor, cmd_to_number, cmd_degrees_in,
+    cmd_degrees_out;
+/* eval.c: the statement keywords and the commands written as statements */
+CmdStmtFn stmt_constants, stmt_variables, stmt_specified, stmt_inputs, stmt_outputs, stmt_output_plots, stmt_unit_system,
+    stmt_objects, stmt_solve, stmt_echo, stmt_constrain, stmt_animate, stmt_setinput, stmt_unit_system_call, stmt_ignored;
 
 #endif

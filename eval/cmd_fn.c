@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* ---- functions of vectors (CMD_FUNC) ---- */
+/* ---- functions of vectors (FUNCTION rows) ---- */
 
 static int elements(const Val *x)
 {
@@ -365,6 +365,22 @@ Val *cmd_d_vec(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
     return val_vector(vec_diff(x->v, s->u.sym));
 }
 
+/* DtDt( expr ) and DtDt( v>, A ) (language.md 7.5): Dt( Dt( ... ) ), with the frame in both */
+Val *cmd_dtdt(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    (void)r;
+    (void)c;
+    Ast *inner = ast_new(AST_CALL, a->loc), *outer = ast_new(AST_CALL, a->loc);
+    inner->text = outer->text = "Dt";
+    inner->name_loc = outer->name_loc = a->name_loc;
+    for (int i = 0; i < a->nargs; i++)
+        ast_add_arg(inner, a->args[i]);
+    ast_add_arg(outer, inner);
+    for (int i = 1; i < a->nargs; i++)
+        ast_add_arg(outer, a->args[i]);
+    return ev_value(ev, outer, lc);
+}
+
 /* Explicit of a scalar, a vector or each element of an array */
 Val *cmd_explicit_val(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
 {
@@ -388,7 +404,7 @@ Val *cmd_explicit_val(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
     return x;
 }
 
-/* ---- symbolic commands of scalars (CMD_SCALAR, called by ev_lower_call) ---- */
+/* ---- symbolic commands of scalars (SCALAR rows, called by ev_lower_call) ---- */
 
 /* Evaluate(expr, x = value, ...) */
 Ex *cmd_evaluate(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
@@ -420,7 +436,7 @@ Ex *cmd_sqrt(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
 {
     (void)ev;
     (void)n;
-    int sq = name_eq(c->name, "sqrt");
+    int sq = c->variant == 0;          /* sqrt; 1: Squared */
     if (sq && args[0]->kind == EX_NUM && num_sign(args[0]->u.num) < 0) {
         diag_error(a->loc, "sqrt of a negative number");
         lc->failed = 1;

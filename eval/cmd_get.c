@@ -40,7 +40,7 @@ Val *cmd_set_getter(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
         one->n = 1;
         one->v[0] = (MObj){r->p, NULL};
         s = one;
-        if (name_eq(m, "GetDynamics") && !r->p->mass) {
+        if (c->variant == GET_DYNAMICS && !r->p->mass) {
             if (!r->p->mass_failed)
                 diag_error(call->a->loc, "'%s' has no mass; use %s.SetMass(...) first", r->p->name, r->p->name);
             r->p->mass_failed = 1;      /* reported once */
@@ -53,48 +53,56 @@ Val *cmd_set_getter(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
     Val *out = NULL;
     Ex *e;
     Vec *v;
-    if (name_eq(m, "GetMass")) {
+    Point *o;
+    switch (c->variant) {
+    case GET_MASS:
         if ((ok = set_mass(s, &e)))
             out = val_scalar(e);
-    } else if (name_eq(m, "GetKineticEnergy")) {
+        break;
+    case GET_KINETIC_ENERGY:
         if ((ok = set_kinetic_energy(s, &e)))
             out = val_scalar(e);
-    } else if (name_eq(m, "GetLinearMomentum")) {
+        break;
+    case GET_LINEAR_MOMENTUM:
         if ((ok = set_linear_momentum(s, &v)))
             out = val_vector(v);
-    } else if (name_eq(m, "GetAngularMomentum") || name_eq(m, "GetCmPosition") || name_eq(m, "GetResultantMoment")) {
-        Point *o = cmd_arg_point(ev, call->args[0], lc);
-        if (!o)
+        break;
+    case GET_ANGULAR_MOMENTUM: case GET_CM_POSITION: case GET_RESULTANT_MOMENT:
+        if (!(o = cmd_arg_point(ev, call->args[0], lc)))
             return NULL;
-        ok = name_eq(m, "GetAngularMomentum") ? set_angular_momentum(s, o, &v)
-           : name_eq(m, "GetCmPosition") ? set_cm_position(s, o, &v) : set_resultant_moment(s, o, &v);
+        ok = c->variant == GET_ANGULAR_MOMENTUM ? set_angular_momentum(s, o, &v)
+           : c->variant == GET_CM_POSITION ? set_cm_position(s, o, &v) : set_resultant_moment(s, o, &v);
         if (ok)
             out = val_vector(v);
-    } else if (name_eq(m, "GetForceGravityPotentialEnergy")) {
+        break;
+    case GET_GRAVITY_POTENTIAL: {
         Vec *g = cmd_arg_vec(ev, call->args[0], m, lc);
-        Point *o = cmd_arg_point(ev, call->args[1], lc);
+        o = cmd_arg_point(ev, call->args[1], lc);
         if (!g || !o)
             return NULL;
-        dims_expect(call->args[0]->loc, val_vector(g), NULL, dims_of(0, 1, -2), "GetForceGravityPotentialEnergy",
-                    "an acceleration", NULL);
+        dims_expect(call->args[0]->loc, val_vector(g), NULL, dims_of(0, 1, -2), m, "an acceleration", NULL);
         if ((ok = set_gravity_potential(s, g, o, &e)))
             out = val_scalar(e);
-    } else if (name_eq(m, "GetPower")) {
+        break;
+    }
+    case GET_POWER:
         if ((ok = set_power(s, &e)))
             out = val_scalar(e);
-    } else if (name_eq(m, "GetResultantForce")) {
+        break;
+    case GET_RESULTANT_FORCE:
         if ((ok = set_resultant_force(s, &v)))
             out = val_vector(v);
-    } else if (name_eq(m, "GetDynamics")) {
+        break;
+    case GET_DYNAMICS:
         if (call->nargs == 1) {
-            Point *o = cmd_arg_point(ev, call->args[0], lc);
-            if (!o)
+            if (!(o = cmd_arg_point(ev, call->args[0], lc)))
                 return NULL;
             ok = set_dynamics_moment(s, o, &v);
         } else
             ok = set_dynamics(s, &v);
         if (ok)
             out = val_vector(v);
+        break;
     }
     if (lc->failed)
         return NULL;

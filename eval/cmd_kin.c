@@ -95,28 +95,18 @@ static int check_orient(Frame *b, Frame *a, Ast *call, LowerCtx *lc)
     return 1;
 }
 
-static int rotate_cmd(Eval *ev, Frame *b, Ast *call, const char *m, LowerCtx *lc)
+/* RotateX / RotatePositiveX / RotateNegativeX / SetRotationMatrixX... / Rotate(A, seq, q...):
+ * variant ROT_X, ROT_Y, ROT_Z or ROT_SEQ, with ROT_NEG (the angle is -q) and ROT_MATRIX (B_A only) */
+static int rotate_cmd(Eval *ev, Frame *b, Ast *call, int variant, LowerCtx *lc)
 {
-    /* RotateX / RotatePositiveX / RotateNegativeX / SetRotationMatrixX... / Rotate(A, seq, q...) */
-    int matrix_only = strncasecmp(m, "SetRotationMatrix", 17) == 0;
-    const char *rest = m + (matrix_only ? 17 : 6);
-    int neg = 0;
-    if (strncasecmp(rest, "Positive", 8) == 0)
-        rest += 8;
-    else if (strncasecmp(rest, "Negative", 8) == 0) {
-        rest += 8;
-        neg = 1;
-    }
+    int matrix_only = (variant & ROT_MATRIX) != 0, neg = (variant & ROT_NEG) != 0, axis = variant & ROT_AXIS;
     if (b->fixed_in && !matrix_only) {
         diag_error(call->name_loc, "'%s' is fixed in '%s'; orient it with SetRotationMatrix* and constant angles", b->name,
                    b->fixed_in->name);
         lc->failed = 1;
         return 0;
     }
-    if (strlen(rest) == 1) {
-        int axis = rest[0] == 'x' || rest[0] == 'X' ? 0 : rest[0] == 'y' || rest[0] == 'Y' ? 1 : rest[0] == 'z' || rest[0] == 'Z' ? 2 : -1;
-        if (axis < 0)
-            return -1;
+    if (axis != ROT_SEQ) {
         Frame *a = cmd_arg_frame(ev, call->args[0], lc);
         Ex *q = cmd_arg_scalar(ev, call->args[1], call->text, lc);
         if (!a || !q || !check_orient(b, a, call, lc))
@@ -131,39 +121,36 @@ static int rotate_cmd(Eval *ev, Frame *b, Ast *call, const char *m, LowerCtx *lc
         respond_rotation(ev, b, a, 0);
         return 1;
     }
-    if (*rest == 0 && !neg) {
-        Frame *a = cmd_arg_frame(ev, call->args[0], lc);
-        if (!a)
-            return 0;
-        Ast *sq = call->args[1];
-        int body, axes[3], n = 0;
-        if (sq->kind == AST_NAME)
-            n = parse_sequence(sq->text, &body, axes);
-        if (!n) {
-            diag_error(sq->loc, "'%s' is not a rotation sequence", ast_source_text(sq->loc));
-            lc->failed = 1;
-            return 0;
-        }
-        if (call->nargs != 2 + n) {
-            diag_error(call->name_loc, "%s with %s expects %d angle%s", call->text, sq->text, n, n > 1 ? "s" : "");
-            lc->failed = 1;
-            return 0;
-        }
-        Ex *q[3];
-        for (int i = 0; i < n; i++) {
-            if (!(q[i] = cmd_arg_scalar(ev, call->args[2 + i], call->text, lc)))
-                return 0;
-            dims_angle(call->args[2 + i]->loc, val_scalar(q[i]), ast_source_text(call->args[2 + i]->loc));
-        }
-        if (!check_orient(b, a, call, lc))
-            return 0;
-        sequence_rotation(b, a, body, axes, n, q, !matrix_only, call->loc.line);
-        if (matrix_only)
-            b->w = b->fixed_in ? vec_zero() : NULL;
-        respond_rotation(ev, b, a, n > 1);
-        return 1;
+    Frame *a = cmd_arg_frame(ev, call->args[0], lc);
+    if (!a)
+        return 0;
+    Ast *sq = call->args[1];
+    int body, axes[3], n = 0;
+    if (sq->kind == AST_NAME)
+        n = parse_sequence(sq->text, &body, axes);
+    if (!n) {
+        diag_error(sq->loc, "'%s' is not a rotation sequence", ast_source_text(sq->loc));
+        lc->failed = 1;
+        return 0;
     }
-    return -1;
+    if (call->nargs != 2 + n) {
+        diag_error(call->name_loc, "%s with %s expects %d angle%s", call->text, sq->text, n, n > 1 ? "s" : "");
+        lc->failed = 1;
+        return 0;
+    }
+    Ex *q[3];
+    for (int i = 0; i < n; i++) {
+        if (!(q[i] = cmd_arg_scalar(ev, call->args[2 + i], call->text, lc)))
+            return 0;
+        dims_angle(call->args[2 + i]->loc, val_scalar(q[i]), ast_source_text(call->args[2 + i]->loc));
+    }
+    if (!check_orient(b, a, call, lc))
+        return 0;
+    sequence_rotation(b, a, body, axes, n, q, !matrix_only, call->loc.line);
+    if (matrix_only)
+        b->w = b->fixed_in ? vec_zero() : NULL;
+    respond_rotation(ev, b, a, n > 1);
+    return 1;
 }
 
 /* B.SetRotationMatrixODE( A, BodyXYZ, q1, q2, q3 ): B_A, and q1', q2', q3' from the
@@ -270,15 +257,14 @@ static int known_velocity(Point *o)
     return 0;
 }
 
-static int translate_cmd(Eval *ev, Point *p, Ast *call, const char *m, LowerCtx *lc)
+static int translate_cmd(Eval *ev, Point *p, Ast *call, const Cmd *c, LowerCtx *lc)
 {
-    int translate = name_eq(m, "Translate"), setpos = name_eq(m, "SetPosition"), posvel = name_eq(m, "SetPositionVelocity");
+    int translate = c->variant == TR_TRANSLATE, setpos = c->variant == TR_SETPOS, posvel = c->variant == TR_POSVEL;
     Point *o = cmd_arg_point(ev, call->args[0], lc);
     Vec *r = cmd_arg_vec(ev, call->args[1], call->text, lc);
     if (!o || !r)
         return 0;
-    dims_expect(call->args[1]->loc, val_vector(r), NULL, dims_of(0, 1, 0), translate ? "Translate" : setpos ? "SetPosition"
-                : posvel ? "SetPositionVelocity" : m, "a position", NULL);
+    dims_expect(call->args[1]->loc, val_vector(r), NULL, dims_of(0, 1, 0), c->name, "a position", NULL);
     if (o == p) {
         diag_error(call->args[0]->loc, "a point's position from itself is 0>");
         lc->failed = 1;
@@ -342,10 +328,10 @@ static int translate_cmd(Eval *ev, Point *p, Ast *call, const char *m, LowerCtx 
     return 1;
 }
 
-static int set_velocity_cmd(Eval *ev, Point *p, Ast *call, const char *m, LowerCtx *lc)
+static int set_velocity_cmd(Eval *ev, Point *p, Ast *call, int variant, LowerCtx *lc)
 {
-    int vel = cmd_has_word(m, "Velocity");
-    int acc = cmd_has_word(m, "Acceleration");
+    int vel = (variant & KIN_VEL) != 0;
+    int acc = (variant & KIN_ACC) != 0;
     if (call->nargs == 3) {
         diag_error(call->name_loc, "'%s with an explicit frame' is not supported by this version of mgc", call->text);
         lc->failed = 1;
@@ -481,9 +467,9 @@ int cmd_set_angular(Eval *ev, Frame *b, Frame *a, Vec *w, int vel, int acc, Loc 
     return 1;
 }
 
-static int angular_cmd(Eval *ev, Frame *b, Ast *call, const char *m, LowerCtx *lc)
+static int angular_cmd(Eval *ev, Frame *b, Ast *call, int variant, LowerCtx *lc)
 {
-    int vel = cmd_has_word(m, "Velocity"), acc = cmd_has_word(m, "Acceleration");
+    int vel = (variant & KIN_VEL) != 0, acc = (variant & KIN_ACC) != 0;
     Frame *a = cmd_arg_frame(ev, call->args[0], lc);
     Vec *w = cmd_arg_vec(ev, call->args[1], call->text, lc);
     if (!a || !w)
@@ -521,10 +507,7 @@ Val *cmd_rotate(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
 {
     if (r->f->oriented || r->f->w)
         freeze_lazy();
-    if (rotate_cmd(ev, r->f, call, c->name, lc) < 0) {
-        diag_error(call->name_loc, "'%s' is not supported by this version of mgc", call->text);
-        lc->failed = 1;
-    }
+    rotate_cmd(ev, r->f, call, c->variant, lc);
     return NULL;
 }
 
@@ -541,14 +524,14 @@ Val *cmd_translate(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
 {
     if (r->p->from || r->p->v || r->p->translated)
         freeze_lazy();
-    translate_cmd(ev, r->p, call, c->name, lc);
+    translate_cmd(ev, r->p, call, c, lc);
     return NULL;
 }
 
 Val *cmd_set_velocity(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
 {
     freeze_lazy();
-    set_velocity_cmd(ev, r->p, call, c->name, lc);
+    set_velocity_cmd(ev, r->p, call, c->variant, lc);
     return NULL;
 }
 
@@ -556,6 +539,6 @@ Val *cmd_angular(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
 {
     if (r->f->oriented || r->f->w)
         freeze_lazy();
-    angular_cmd(ev, r->f, call, c->name, lc);
+    angular_cmd(ev, r->f, call, c->variant, lc);
     return NULL;
 }

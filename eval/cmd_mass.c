@@ -99,7 +99,8 @@ static Ex *mass_arg(Eval *ev, Ast *a, LowerCtx *lc)
         }
         return ex_sym(e->d[0]);
     }
-    if (a->kind == AST_NAME && !a->suffix && !ev_lookup_in(ev, a->text, 0) && !name_eq(a->text, "pi") && !name_eq(a->text, "t")) {
+    if (a->kind == AST_NAME && !a->suffix && !ev_lookup_in(ev, a->text, 0) && ev_predefined(a->text) != PRE_PI &&
+        ev_predefined(a->text) != PRE_T) {
         Ent *e = ev_declare(ev, a->text, a->loc, E_CONST);
         if (!e) {
             lc->failed = 1;

@@ -1,6 +1,6 @@
 /* eval/eval.c - runs the statements in order: declarations, assignments,
  * Solve, Input/Output lists, Save; the symbol table. */
-#include "eval_int.h"
+#include "cmd.h"
 
 #include <limits.h>
 #include <math.h>
@@ -63,21 +63,27 @@ static void tab_insert(Eval *ev, Ent *e)
     ev->tabn++;
 }
 
-/* reserved in both namespaces, then among quantities only (0.3: RigidFrame T is valid) */
-static const char *const reserved[] = {"System", "Newtonian", "t", "pi", NULL};
+/* the predefined names of language.md 0.10, in the order of PRE_* (eval_int.h): reserved in
+ * both namespaces, then among quantities only (0.3: RigidFrame T is valid) */
+static const char *const predefined[] = {"System", "Newtonian", "t", "pi", NULL};
 enum { RESERVED_BOTH = 2 };
+
+int ev_predefined(const char *name)
+{
+    for (int i = 0; predefined[i]; i++)
+        if (name_eq(name, predefined[i]))
+            return i + 1;
+    return PRE_NONE;
+}
 
 int ev_reserved_in(Eval *ev, const char *name, Loc loc, int objects)
 {
     (void)ev;
     int bad = kw_lookup(name) != KW_NONE;
-    for (int i = 0; reserved[i] && !bad && (!objects || i < RESERVED_BOTH); i++)
-        bad = name_eq(name, reserved[i]);
+    int pre = ev_predefined(name);
+    bad |= pre != PRE_NONE && (!objects || pre <= RESERVED_BOTH);
     if (bad) {
-        const char *spelt = name;
-        for (int i = 0; reserved[i]; i++)
-            if (name_eq(name, reserved[i]))
-                spelt = reserved[i];
+        const char *spelt = pre != PRE_NONE ? predefined[pre - 1] : name;
         if (kw_lookup(name) != KW_NONE)
             spelt = kw_name(kw_lookup(name));
         diag_error(loc, "'%s' is a reserved name", spelt);
@@ -446,8 +452,10 @@ static void unit_system(Eval *ev, Stmt *s)
 }
 
 /* SetUnitSystem( kg, meter, sec ): the call form of the statement (9.4) */
-static void unit_system_call(Eval *ev, Ast *a)
+void stmt_unit_system_call(Eval *ev, Stmt *s, Ast *a, const Cmd *c)
 {
+    (void)s;
+    (void)c;
     static const char *const want[3] = {"kg", "m", "s"};
     int ok = a->nargs == 3;
     for (int i = 0; ok && i < 3; i++) {
@@ -464,51 +472,82 @@ int ev_sign_ok(const Ent *e, double x)
     return !(e->sign == '+' && x < 0) && !(e->sign == '-' && x > 0);
 }
 
+/* the handlers of the statement keywords (the KEYWORD rows of base/command_list.h) */
+void stmt_constants(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
+{
+    (void)call;
+    (void)c;
+    for (int i = 0; i < s->nitems; i++)
+        declare_constant(ev, s->items[i]);
+}
+
+void stmt_variables(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
+{
+    (void)call;
+    (void)c;
+    for (int i = 0; i < s->nitems; i++)
+        declare_variable(ev, s->items[i], E_VAR, s);
+}
+
+void stmt_specified(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
+{
+    (void)call;
+    (void)c;
+    for (int i = 0; i < s->nitems; i++)
+        declare_variable(ev, s->items[i], E_SPEC, s);
+}
+
+void stmt_inputs(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
+{
+    (void)call;
+    (void)c;
+    input_list(ev, s);
+}
+
+void stmt_outputs(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
+{
+    (void)call;
+    (void)c;
+    output_list(ev, s, 0);
+}
+
+void stmt_output_plots(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
+{
+    (void)call;
+    (void)c;
+    output_list(ev, s, 1);
+}
+
+void stmt_unit_system(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
+{
+    (void)call;
+    (void)c;
+    unit_system(ev, s);
+}
+
+/* NewtonianFrame, RigidFrame, RigidBody, Particle, Point and their plurals (cmd_decl.c) */
+void stmt_objects(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
+{
+    (void)call;
+    (void)c;
+    if (s->nitems == 0)
+        ev_declare_mech(ev, s->kw, NULL);
+    for (int i = 0; i < s->nitems; i++)
+        ev_declare_mech(ev, s->kw, s->items[i]);
+}
+
 static void keyword_stmt(Eval *ev, Stmt *s)
 {
-    if (s->kw != KW_CONSTANT && s->kw != KW_CONSTANTS)
+    const Cmd *c = cmd_keyword(s->kw);
+    if (!c || !c->stfn)
+        unreachable();          /* ODE, Save and Quit are statements of their own (exec) */
+    if (!(c->flags & CMD_SIGNS))
         for (int i = 0; i < s->nitems; i++)
             if (s->items[i]->sign) {
                 diag_error(s->items[i]->sign_loc, "a sign after a name is only allowed in a Constant declaration (Constant b+)");
                 return;
             }
-    switch (s->kw) {
-    case KW_CONSTANT: case KW_CONSTANTS:
-        for (int i = 0; i < s->nitems; i++)
-            declare_constant(ev, s->items[i]);
-        return;
-    case KW_VARIABLE: case KW_VARIABLES:
-        for (int i = 0; i < s->nitems; i++)
-            declare_variable(ev, s->items[i], E_VAR, s);
-        return;
-    case KW_SPECIFIED:
-        for (int i = 0; i < s->nitems; i++)
-            declare_variable(ev, s->items[i], E_SPEC, s);
-        return;
-    case KW_INPUT: case KW_SETINPUT:
-        input_list(ev, s);
-        return;
-    case KW_OUTPUT:
-        output_list(ev, s, 0);
-        return;
-    case KW_OUTPUTPLOT:
-        output_list(ev, s, 1);
-        return;
-    case KW_SETUNITSYSTEM: case KW_UNITSYSTEM:
-        unit_system(ev, s);
-        return;
-    case KW_NEWTONIANFRAME: case KW_NEWTONIAN: case KW_RIGIDFRAME: case KW_RIGIDFRAMES:
-    case KW_RIGIDBODY: case KW_RIGIDBODIES: case KW_PARTICLE: case KW_PARTICLES:
-    case KW_POINT: case KW_POINTS:
-        if (s->nitems == 0)
-            ev_declare_mech(ev, s->kw, NULL);
-        for (int i = 0; i < s->nitems; i++)
-            ev_declare_mech(ev, s->kw, s->items[i]);
-        return;
-    case KW_ODE: case KW_SAVE: case KW_QUIT: case KW_NONE: case KW_COUNT:
-        break;
-    }
-    unreachable();
+    c->stfn(ev, s, NULL, c);
 }
 
 /* ---- assignments ---- */
@@ -535,10 +574,10 @@ static void assign_array(Eval *ev, Stmt *s, Ast *n, Val *v)
     /* the results of GetDynamicsKane and GetDynamicsLagrange print one line per element,
      * any other array on one line (language.md 0.8) */
     Ast *r = s->rhs;
-    int per_element = (r->kind == AST_METHOD || r->kind == AST_CALL) &&
-                      (name_eq(r->text, "GetDynamicsKane") || name_eq(r->text, "GetKaneDynamics") ||
-                       name_eq(r->text, "GetDynamicsLagrange"));
-    e->method = !per_element ? 0 : name_eq(r->text, "GetDynamicsLagrange") ? 'L' : 'K';
+    const Cmd *from = r->kind == AST_METHOD || r->kind == AST_CALL ? cmd_named(r->text) : NULL;
+    unsigned eom = from ? from->flags & (CMD_EOM_KANE | CMD_EOM_LAGRANGE) : 0;
+    int per_element = eom != 0;
+    e->method = !per_element ? 0 : eom & CMD_EOM_LAGRANGE ? 'L' : 'K';
     e->rec = NULL;
     e->rec_lazy = 0;
     if (e->method && ev->pending_rec && ev->pending_eqs && v->rows == ev->pending_rec->nu) {
@@ -1264,10 +1303,6 @@ int ev_solve_exprs(Eval *ev, Stmt *s, Ex **eqs, Loc *locs, int n, Ast **unknowns
 /* Solve (dt = 0) and SolveDt (dt = 1) */
 static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
 {
-    if (call->nargs < 2) {
-        diag_error(call->name_loc, "%s expects equations and the unknowns to solve for", dt ? "SolveDt" : "Solve");
-        return;
-    }
     PtrVec eqs = {0}, locs = {0};
     int n = call->nargs - 1;
     Unknown *u = arena_alloc((size_t)n * sizeof *u);
@@ -1397,14 +1432,11 @@ static int animate_list(Eval *ev, Stmt *s, Ent *A, Ent *O, Ent *X, Loc loc)
     return 1;
 }
 
-static void animate_stmt(Eval *ev, Stmt *s, Ast *a)
+void stmt_animate(Eval *ev, Stmt *s, Ast *a, const Cmd *c)
 {
+    (void)c;
     Ent *ent[256];
     int n = a->nargs;
-    if (n < 2 || n > 256) {
-        diag_error(a->name_loc, "Animate expects a frame, a point and the objects to animate: Animate(N, No, A, B)");
-        return;
-    }
     for (int i = 0; i < n; i++) {
         Ast *x = a->args[i];
         Ent *e = x->kind == AST_NAME && !x->suffix ? ev_lookup(ev, x->text) : NULL;
@@ -1443,12 +1475,9 @@ static void animate_stmt(Eval *ev, Stmt *s, Ast *a)
 
 /* SolveSetInput( eqs, x1 = guess1 [unit], ... ) (10.7): each guess is an Input item; the
  * equations are solved for the names when the program starts (ode.c builds the system). */
-static void setinput_stmt(Eval *ev, Stmt *s, Ast *a)
+void stmt_setinput(Eval *ev, Stmt *s, Ast *a, const Cmd *c)
 {
-    if (a->nargs < 2) {
-        diag_error(a->name_loc, "SolveSetInput expects equations and 'name = guess' items");
-        return;
-    }
+    (void)c;
     PtrVec eqs = {0}, locs = {0};
     if (!equations(ev, a->args[0], &eqs, &locs))
         return;
@@ -1506,104 +1535,120 @@ static void setinput_stmt(Eval *ev, Stmt *s, Ast *a)
         vec_push(&ev->setinputs, si);
 }
 
+void stmt_solve(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
+{
+    solve_stmt(ev, s, call, c->variant);
+}
+
+/* Constrain( Dependent[u2, u3] ): SolveDt( Dependent, u2, u3 ) */
+void stmt_constrain(Eval *ev, Stmt *s, Ast *a, const Cmd *c)
+{
+    (void)c;
+    if (a->args[0]->kind != AST_INDEX) {
+        diag_error(a->name_loc, "Constrain expects Name[unknowns]");
+        return;
+    }
+    Ast *ix = a->args[0];
+    Ast *call = ast_new(AST_CALL, a->loc);
+    call->text = "SolveDt";
+    call->name_loc = a->name_loc;
+    ast_add_arg(call, ix->a);
+    for (int i = 0; i < ix->nargs; i++)
+        ast_add_arg(call, ix->args[i]);
+    solve_stmt(ev, s, call, 1);
+}
+
+/* Echo( expr {, expr} ): a scalar, vector, dyadic, matrix or array (11.2) */
+void stmt_echo(Eval *ev, Stmt *s, Ast *a, const Cmd *c)
+{
+    (void)s;
+    (void)c;
+    for (int i = 0; i < a->nargs; i++) {
+        LowerCtx lc = {0};
+        Val *v = ev_value(ev, a->args[i], &lc);
+        if (v && !lc.failed && (v->kind == V_FRAME || v->kind == V_POINT || v->kind == V_SET)) {
+            diag_error(a->args[i]->loc, "Echo expects a scalar, a vector, a dyadic, a matrix or an array, got %s",
+                       v->kind == V_SET ? "System" : val_kind_name(v->kind));
+            continue;
+        }
+        if (v && !lc.failed)
+            ev_respond_expr(ev, ast_source_text(a->args[i]->loc), v);
+    }
+}
+
+/* Help, Plot, SetWorkingDirectory, Run (11.2) */
+void stmt_ignored(Eval *ev, Stmt *s, Ast *a, const Cmd *c)
+{
+    (void)ev;
+    (void)s;
+    (void)c;
+    diag_warning(a->name_loc, "'%s' is ignored by mgc", a->text);
+}
+
+/* Expand( name ), Factor( name, ... ) as a statement (CMD_REDEFINES): the result replaces the
+ * name's definition (language.md 7.9); 1 if it did */
+static int redefine_stmt(Eval *ev, Ast *a)
+{
+    if (a->nargs < 1 || a->args[0]->kind != AST_NAME || a->args[0]->suffix)
+        return 0;
+    Ent *e = ev_lookup(ev, a->args[0]->text);
+    if (e && e->kind == E_ARRAY) {
+        /* FactorQuadratic(Dynamics, u1, u2): each element, which replaces the array's */
+        LowerCtx lc = {0};
+        Val *v = ev_value(ev, a, &lc);
+        if (v && v->kind == V_ARRAY && v->rows == e->val->rows) {
+            for (int i = 0; i < v->rows; i++) {
+                e->val->el[i] = v->el[i];
+                ev_respond(ev, arena_printf("%s[%d]", e->name, i + 1), v->el[i]);
+            }
+        }
+        return 1;
+    }
+    if (e && e->kind == E_NAME) {
+        LowerCtx lc = {0};
+        Ex *v = ev_lower(ev, a, &lc);
+        if (v) {
+            e->d[0]->def = v;
+            e->def[0] = v;
+            ex_defs_changed();
+            respond(ev, e->name, v);
+        }
+        return 1;
+    }
+    return 0;
+}
+
+/* a lone expression: a command written as a statement (the STATEMENT rows of
+ * base/command_list.h), or a value to print */
 static void expr_stmt(Eval *ev, Stmt *s)
 {
     Ast *a = s->rhs;
-    if (a->kind == AST_NAME && !a->suffix && name_eq(a->text, "Animate") && !ev_lookup(ev, a->text)) {
-        diag_error(a->loc, "Animate expects a frame, a point and the objects to animate: Animate(N, No, A, B)");
-        return;
+    if (a->kind == AST_NAME && !a->suffix) {
+        const Cmd *c = cmd_find(a->text, CK_STATEMENT);
+        if (c && (c->flags & CMD_BARE_USAGE) && !ev_lookup(ev, a->text)) {
+            diag_error(a->loc, "%s expects %s", c->name, c->usage);
+            return;
+        }
     }
-    if (a->kind == AST_NAME && ev_is_ignored_cmd(a->text)) {
+    if (a->kind == AST_NAME && cmd_tagged(a->text, TAG_IGNORED)) {
         diag_warning(a->loc, "'%s' is ignored by mgc", a->text);
         return;
     }
     if (a->kind == AST_CALL) {
-        if (name_eq(a->text, "SetUnitSystem") || name_eq(a->text, "UnitSystem")) {
-            unit_system_call(ev, a);
-            return;
-        }
-        if (ev_is_ignored_cmd(a->text)) {
-            diag_warning(a->name_loc, "'%s' is ignored by mgc", a->text);
-            return;
-        }
-        if (name_eq(a->text, "Animate")) {
-            animate_stmt(ev, s, a);
-            return;
-        }
-        if (name_eq(a->text, "SolveSetInput")) {
-            setinput_stmt(ev, s, a);
-            return;
-        }
-        if (name_eq(a->text, "Solve") || name_eq(a->text, "SolveDt")) {
-            solve_stmt(ev, s, a, name_eq(a->text, "SolveDt"));
-            return;
-        }
-        if (name_eq(a->text, "Constrain")) {
-            /* Constrain( Dependent[u2, u3] ): SolveDt( Dependent, u2, u3 ) */
-            if (a->nargs != 1 || a->args[0]->kind != AST_INDEX) {
-                diag_error(a->name_loc, "Constrain expects Name[unknowns]");
+        const Cmd *c = cmd_find(a->text, CK_STATEMENT);
+        if (!c)
+            c = cmd_tagged(a->text, TAG_IGNORED);
+        if (c && c->kind == CK_STATEMENT) {
+            if (c->lo >= 0 && (a->nargs < c->lo || a->nargs > c->hi)) {
+                diag_error(a->name_loc, "%s expects %s", c->name, c->usage);
                 return;
             }
-            Ast *ix = a->args[0];
-            Ast *call = ast_new(AST_CALL, a->loc);
-            call->text = "SolveDt";
-            call->name_loc = a->name_loc;
-            ast_add_arg(call, ix->a);
-            for (int i = 0; i < ix->nargs; i++)
-                ast_add_arg(call, ix->args[i]);
-            solve_stmt(ev, s, call, 1);
+            c->stfn(ev, s, a, c);
             return;
         }
-        if ((name_eq(a->text, "Expand") || name_eq(a->text, "Factor") || name_eq(a->text, "FactorQuadratic")) &&
-            a->nargs >= 1 && a->args[0]->kind == AST_NAME && !a->args[0]->suffix) {
-            /* the simplification commands replace a name's definition (language.md 7.9) */
-            Ent *e = ev_lookup(ev, a->args[0]->text);
-            if (e && e->kind == E_ARRAY) {
-                /* FactorQuadratic(Dynamics, u1, u2): each element, which replaces the array's */
-                LowerCtx lc = {0};
-                Val *v = ev_value(ev, a, &lc);
-                if (v && v->kind == V_ARRAY && v->rows == e->val->rows) {
-                    for (int i = 0; i < v->rows; i++) {
-                        e->val->el[i] = v->el[i];
-                        ev_respond(ev, arena_printf("%s[%d]", e->name, i + 1), v->el[i]);
-                    }
-                }
-                return;
-            }
-            if (e && e->kind == E_NAME) {
-                LowerCtx lc = {0};
-                Ex *v = ev_lower(ev, a, &lc);
-                if (v) {
-                    e->d[0]->def = v;
-                    e->def[0] = v;
-                    ex_defs_changed();
-                    respond(ev, e->name, v);
-                }
-                return;
-            }
-        }
-        if (name_eq(a->text, "Echo")) {
-            /* a scalar, vector, dyadic, matrix or array (11.2) */
-            for (int i = 0; i < a->nargs; i++) {
-                LowerCtx lc = {0};
-                Val *v = ev_value(ev, a->args[i], &lc);
-                if (v && !lc.failed && (v->kind == V_FRAME || v->kind == V_POINT || v->kind == V_SET)) {
-                    diag_error(a->args[i]->loc, "Echo expects a scalar, a vector, a dyadic, a matrix or an array, got %s",
-                               v->kind == V_SET ? "System" : val_kind_name(v->kind));
-                    continue;
-                }
-                if (v && !lc.failed)
-                    ev_respond_expr(ev, ast_source_text(a->args[i]->loc), v);
-            }
+        c = cmd_find(a->text, CK_FUNCTION);
+        if (c && (c->flags & CMD_REDEFINES) && redefine_stmt(ev, a))
             return;
-        }
-        if (name_eq(a->text, "SetGeneralizedSpeed") || name_eq(a->text, "SetGeneralizedSpeeds") ||
-            name_eq(a->text, "SetGeneralizedCoordinate") || name_eq(a->text, "SetGeneralizedCoordinates")) {
-            LowerCtx lc = {0};
-            int handled;
-            ev_mech_call(ev, a, &lc, 1, &handled);
-            return;
-        }
     }
     LowerCtx lc = {0};
     Val *v = a->kind == AST_METHOD ? ev_method(ev, a, &lc, 1) : ev_value(ev, a, &lc);

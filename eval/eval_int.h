@@ -123,6 +123,8 @@ typedef struct Eval {
 } Eval;
 
 /* symbol table */
+enum { PRE_NONE, PRE_SYSTEM, PRE_NEWTONIAN, PRE_T, PRE_PI };
+int  ev_predefined(const char *name);                           /* PRE_*: System, Newtonian, t, pi (0.10) */
 int  ev_is_object_kind(EntKind k);
 Ent *ev_lookup_in(Eval *ev, const char *name, int objects);    /* in one namespace (0.2) */
 Ent *ev_lookup(Eval *ev, const char *name);                     /* a quantity, else an object */
@@ -144,16 +146,13 @@ Ex *ev_lower(Eval *ev, Ast *a, LowerCtx *lc);
 Ex *ev_apply_defs(Eval *ev, Ex *e);
 int ev_numeric(Eval *ev, Ex *e, double *out, const char **missing);
 Ex *ev_subst_one(Ex *e, Sym *s, Ex *v);
-int ev_is_ignored_cmd(const char *name);
-int ev_is_later_cmd(const char *name);     /* a LATER command (language.md, "Diagnostics") */
 int ev_literal(Ex *e);                  /* only numbers, pi and functions of them */
 
 Ex *ev_lower_number(Ast *a);
 Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc);
 Ex *ev_lower_call_with(Eval *ev, Ast *a, Ex *first, LowerCtx *lc);
-Ast *ev_dtdt(Ast *a);
-int ev_sign_ok(const Ent *e, double x);
-int ev_const_sign(Ex *e);                   /* 1: a constant b+, -1: k-, else 0 (1.3) */    /* x suits the sign restriction of constant e (1.3) */                   /* DtDt(x [, A]) as Dt(Dt(x [, A]) [, A]) */
+int ev_sign_ok(const Ent *e, double x);     /* x suits the sign restriction of constant e (1.3) */
+int ev_const_sign(Ex *e);                   /* 1: a constant b+, -1: k-, else 0 (1.3) */
 Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc);
 
 /* values */

@@ -126,30 +126,6 @@ Ex *ev_lower_number(Ast *a)
     return ex_float(a->num, t);
 }
 
-static const char *const ignored_cmds[] = {"Help", "Plot", "SetWorkingDirectory", "Run", NULL};
-
-/* Commands and functions of language.md that this version does not build. */
-static const char *const known_cmds[] = {
-    "Linearize", "Zee", "FactorLinear", "GetTaylorSeries", "Factorial", "Spline", "randomInteger",
-    "AddTorqueDamper", "AddForceInverseSquare", "AddForceLinearActuator", "SetDt",
-    "GetForceSpringPotentialEnergy", "GetGeneralizedMomentum", "GetInertiaMatrix", NULL};
-
-int ev_is_later_cmd(const char *name)
-{
-    for (int i = 0; known_cmds[i]; i++)
-        if (name_eq(name, known_cmds[i]))
-            return 1;
-    return 0;
-}
-
-int ev_is_ignored_cmd(const char *name)
-{
-    for (int i = 0; ignored_cmds[i]; i++)
-        if (name_eq(name, ignored_cmds[i]))
-            return 1;
-    return 0;
-}
-
 static int arity_error(const char *name, int want, int got, Loc loc)
 {
     diag_error(loc, "%s expects %d argument%s, got %d", name, want, want == 1 ? "" : "s", got);
@@ -177,22 +153,6 @@ int ev_const_sign(Ex *e)
     return c->kind != E_CONST ? 0 : c->sign == '+' ? 1 : c->sign == '-' ? -1 : 0;
 }
 
-/* DtDt( expr ) and DtDt( v>, A ) (language.md 7.5): Dt( Dt( ... ) ), with the frame in both */
-Ast *ev_dtdt(Ast *a)
-{
-    if (a->kind != AST_CALL || !name_eq(a->text, "DtDt") || a->nargs < 1)
-        return a;
-    Ast *inner = ast_new(AST_CALL, a->loc), *outer = ast_new(AST_CALL, a->loc);
-    inner->text = outer->text = "Dt";
-    inner->name_loc = outer->name_loc = a->name_loc;
-    for (int i = 0; i < a->nargs; i++)
-        ast_add_arg(inner, a->args[i]);
-    ast_add_arg(outer, inner);
-    for (int i = 1; i < a->nargs; i++)
-        ast_add_arg(outer, a->args[i]);
-    return outer;
-}
-
 Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
 {
     return ev_lower_call_with(ev, a, NULL, lc);
@@ -202,12 +162,11 @@ Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
  * command applies to element by element, 0.8), or NULL */
 Ex *ev_lower_call_with(Eval *ev, Ast *a, Ex *first, LowerCtx *lc)
 {
-    a = ev_dtdt(a);
     const char *f = a->text;
     int n = a->nargs;
     Ex *args[64];
     int nlow = n < 64 ? n : 64;
-    const Cmd *c = cmd_find(f, CMD_SCALAR);
+    const Cmd *c = cmd_find(f, CK_SCALAR);
     if (c && c->lo >= 0 && (n < c->lo || n > c->hi)) {
         arity_error(c->name, n < c->lo ? c->lo : c->hi, n, a->name_loc);
         lc->failed = 1;
@@ -239,27 +198,30 @@ Ex *ev_lower_call_with(Eval *ev, Ast *a, Ex *first, LowerCtx *lc)
     for (int i = 0; i < nlow; i++)
         if (!args[i])
             return NULL;
-    int fn = fn_lookup(f);
-    if (fn >= 0) {
-        int want = fn_arity((FnId)fn);
+    const Cmd *m = cmd_find(f, CK_MATH);
+    if (m && m->sfn)
+        return m->sfn(ev, a, args, n, m, lc);          /* sqrtDegrees, ...: written with another */
+    if (m) {
+        FnId fn = (FnId)m->variant;
+        int want = fn_arity(fn);
         if (want == -1 && n < 2) {
-            diag_error(a->name_loc, "%s expects 2 or more arguments, got %d", fn_name((FnId)fn), n);
+            diag_error(a->name_loc, "%s expects 2 or more arguments, got %d", fn_name(fn), n);
             lc->failed = 1;
             return NULL;
         }
         if (want >= 0 && n != want) {
-            arity_error(fn_name((FnId)fn), want, n, a->name_loc);
+            arity_error(fn_name(fn), want, n, a->name_loc);
             lc->failed = 1;
             return NULL;
         }
-        switch ((FnId)fn) {
+        switch (fn) {
         case FN_SIN: case FN_COS: case FN_TAN: case FN_ASIN: case FN_ACOS: case FN_ATAN: case FN_SINH: case FN_COSH:
         case FN_TANH: case FN_EXP: case FN_LOG: case FN_LOG10:
-            dims_kind(a->args[0]->loc, val_scalar(args[0]), udim_none(), arena_printf("the argument of %s", fn_name((FnId)fn)));
+            dims_kind(a->args[0]->loc, val_scalar(args[0]), udim_none(), arena_printf("the argument of %s", fn_name(fn)));
             break;
         case FN_ATAN2: case FN_MIN: case FN_MAX:
             for (int i = 1; i < n; i++)
-                dims_same(a->args[i]->loc, fn_name((FnId)fn), val_scalar(args[0]), ast_source_text(a->args[0]->loc),
+                dims_same(a->args[i]->loc, fn_name(fn), val_scalar(args[0]), ast_source_text(a->args[0]->loc),
                           val_scalar(args[i]), ast_source_text(a->args[i]->loc));
             break;
         case FN_ABS: case FN_SIGN: case FN_FLOOR: case FN_CEIL: case FN_ROUND: case FN_INT: case FN_COUNT:
@@ -273,67 +235,69 @@ Ex *ev_lower_call_with(Eval *ev, Ast *a, Ex *first, LowerCtx *lc)
             lc->failed = 1;
             return NULL;
         }
-        return ex_fn((FnId)fn, n, args);
-    }
-    static const struct { const char *name; FnId fn; int deg; } degs[] = {
-        {"sinDegrees", FN_SIN, 1}, {"cosDegrees", FN_COS, 1}, {"tanDegrees", FN_TAN, 1},
-        {"asinDegrees", FN_ASIN, 2}, {"acosDegrees", FN_ACOS, 2}, {"atanDegrees", FN_ATAN, 2},
-        {"atan2Degrees", FN_ATAN2, 2},
-    };
-    for (size_t i = 0; i < sizeof degs / sizeof degs[0]; i++) {
-        if (!name_eq(f, degs[i].name))
-            continue;
-        int want = degs[i].fn == FN_ATAN2 ? 2 : 1;
-        if (n != want) {
-            arity_error(degs[i].name, want, n, a->name_loc);
-            lc->failed = 1;
-            return NULL;
-        }
-        Ex *k = ex_div(ex_sym(sym_pi()), ex_int(180));
-        if (degs[i].deg == 1 || degs[i].fn != FN_ATAN2)
-            dims_kind(a->args[0]->loc, val_scalar(args[0]), udim_none(), arena_printf("the argument of %s", degs[i].name));
-        if (degs[i].deg == 1)
-            return ex_fn1(degs[i].fn, ex_mul(args[0], k));
-        return ex_div(ex_fn(degs[i].fn, n, args), k);
+        return ex_fn(fn, n, args);
     }
     if (c)
         return c->sfn(ev, a, args, n, c, lc);
-    for (int i = 0; known_cmds[i]; i++)
-        if (name_eq(f, known_cmds[i])) {
-            diag_error(a->name_loc, "'%s' is not supported by this version of mgc", known_cmds[i]);
-            lc->failed = 1;
-            return NULL;
-        }
+    const Cmd *later = cmd_tagged(f, TAG_LATER);
+    if (later) {
+        diag_error(a->name_loc, "'%s' is not supported by this version of mgc", later->name);
+        lc->failed = 1;
+        return NULL;
+    }
     /* language.md, "Diagnostics": an unknown function, with the did-you-mean hint among the
-     * functions of section 8 and the commands written without a receiver */
-    static const char *const other_fns[] = {
-        "sinDegrees", "cosDegrees", "tanDegrees", "asinDegrees", "acosDegrees", "atanDegrees", "atan2Degrees",
-        "Solve", "SolveDt", "Echo", "Constrain",
-    };
-    enum { NOTHER = sizeof other_fns / sizeof other_fns[0] };
+     * math functions, the commands written as statements and the functions */
     int ntab = 0;
     for (const Cmd *t = cmd_table; t->name; t++)
         ntab++;
-    const char **cands = arena_alloc((size_t)(FN_COUNT + NOTHER + ntab) * sizeof *cands);
+    const char **cands = arena_alloc((size_t)(ntab + 1) * sizeof *cands);
     int nc = 0;
-    for (int i = 0; i < FN_COUNT; i++)
-        cands[nc++] = fn_name((FnId)i);
-    for (int i = 0; i < NOTHER; i++)
-        cands[nc++] = other_fns[i];
-    for (const Cmd *t = cmd_table; t->name; t++)
-        if (t->kind != CMD_METHOD)
-            cands[nc++] = t->name;
+    static const CmdKind order[] = {CK_MATH, CK_STATEMENT, CK_FUNCTION};
+    for (size_t k = 0; k < sizeof order / sizeof order[0]; k++)
+        for (const Cmd *t = cmd_table; t->name; t++)
+            if ((t->kind == order[k] || (order[k] == CK_FUNCTION && t->kind == CK_SCALAR)) && t->tag == TAG_CORE &&
+                !(t->flags & CMD_NO_HINT))
+                cands[nc++] = t->name;
     diag_error(a->name_loc, "'%s' is not a function%s", f, diag_hint(f, (const char *const *)cands, nc));
     lc->failed = 1;
     return NULL;
 }
 
+/* sinDegrees, cosDegrees, tanDegrees: the argument in degrees (MATH_AS rows, variant: the FnId) */
+Ex *cmd_degrees_in(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
+{
+    (void)ev;
+    if (n != c->lo) {
+        arity_error(c->name, c->lo, n, a->name_loc);
+        lc->failed = 1;
+        return NULL;
+    }
+    Ex *k = ex_div(ex_sym(sym_pi()), ex_int(180));
+    dims_kind(a->args[0]->loc, val_scalar(args[0]), udim_none(), arena_printf("the argument of %s", c->name));
+    return ex_fn1((FnId)c->variant, ex_mul(args[0], k));
+}
+
+/* asinDegrees, acosDegrees, atanDegrees, atan2Degrees: the result in degrees */
+Ex *cmd_degrees_out(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
+{
+    (void)ev;
+    if (n != c->lo) {
+        arity_error(c->name, c->lo, n, a->name_loc);
+        lc->failed = 1;
+        return NULL;
+    }
+    Ex *k = ex_div(ex_sym(sym_pi()), ex_int(180));
+    if (c->variant != FN_ATAN2)
+        dims_kind(a->args[0]->loc, val_scalar(args[0]), udim_none(), arena_printf("the argument of %s", c->name));
+    return ex_div(ex_fn((FnId)c->variant, n, args), k);
+}
+
 Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc)
 {
     const char *name = a->text;
-    if (name_eq(name, "t"))
+    if (ev_predefined(name) == PRE_T)
         return marks == 0 ? ex_sym(sym_t()) : marks == 1 ? ex_one : ex_zero;
-    if (name_eq(name, "pi")) {
+    if (ev_predefined(name) == PRE_PI) {
         if (marks)
             return ex_zero;
         return ex_sym(sym_pi());

@@ -1,6 +1,6 @@
 /* eval/ode.c - the ODE statement: resolves Input and Output lists, orders the
  * state vector (language.md 1.4), and builds the Model for codegen. */
-#include "eval_int.h"
+#include "cmd.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -42,8 +42,8 @@ static void input_item(Build *b, InputItem *in)
     Ast *n = t->kind == AST_MARK ? t->a : t;
     LowerCtx lc = {0};
     Ex *init = NULL;
-    if (it->value->kind == AST_CALL && it->value->nargs == 1 &&
-        (name_eq(it->value->text, "EvaluateToNumber") || name_eq(it->value->text, "EvaluateAtInput"))) {
+    const Cmd *c = it->value->kind == AST_CALL ? cmd_find(it->value->text, CK_FUNCTION) : NULL;
+    if (c && (c->flags & CMD_AT_INPUT) && it->value->nargs == 1) {
         /* computed when the program starts, from the constants and initial values */
         init = ev_lower(ev, it->value->args[0], &lc);
         if (!init)

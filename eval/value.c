@@ -300,7 +300,7 @@ static Val *named_value(Eval *ev, Ast *a, Ent *e, LowerCtx *lc);
 static Val *scalar_or_object(Eval *ev, Ast *a, LowerCtx *lc)
 {
     const char *s = a->text;
-    if (name_eq(s, "System")) {
+    if (ev_predefined(s) == PRE_SYSTEM) {
         if (!need_newtonian(a, lc))
             return NULL;
         Val *v = arena_alloc(sizeof *v);
@@ -308,14 +308,14 @@ static Val *scalar_or_object(Eval *ev, Ast *a, LowerCtx *lc)
         v->set = system_all();
         return v;
     }
-    if (name_eq(s, "Newtonian") && mech && mech->N) {
+    if (ev_predefined(s) == PRE_NEWTONIAN && mech && mech->N) {
         Val *v = arena_alloc(sizeof *v);
         v->kind = V_FRAME;
         v->f = mech->N;
         return v;
     }
     /* a name here is a quantity (0.2); t and pi are quantities, an object T does not hide them */
-    Ent *e = name_eq(s, "t") || name_eq(s, "pi") ? NULL : ev_lookup(ev, s);
+    Ent *e = ev_predefined(s) == PRE_T || ev_predefined(s) == PRE_PI ? NULL : ev_lookup(ev, s);
     if (e && ev_is_object_kind(e->kind)) {
         diag_error(a->loc, "'%s' is %s; a scalar is expected here", e->name,
                    e->kind == E_FRAME ? (e->body ? "a rigid body" : "a frame") : e->particle ? "a particle" : "a point");
@@ -329,7 +329,7 @@ static Val *scalar_or_object(Eval *ev, Ast *a, LowerCtx *lc)
  * among the objects */
 Val *ev_object_value(Eval *ev, Ast *a, LowerCtx *lc)
 {
-    if (a->kind == AST_NAME && !a->suffix && !name_eq(a->text, "System") && !name_eq(a->text, "Newtonian")) {
+    if (a->kind == AST_NAME && !a->suffix && ev_predefined(a->text) != PRE_SYSTEM && ev_predefined(a->text) != PRE_NEWTONIAN) {
         Ent *e = object(ev, a->text);
         if (e)
             return named_value(ev, a, e, lc);
@@ -799,7 +799,6 @@ static Val *value_node(Eval *ev, Ast *a, LowerCtx *lc)
     }
     case AST_CALL: {
         int handled = 0;
-        a = ev_dtdt(a);
         Val *v = ev_mech_call(ev, a, lc, 0, &handled);
         if (handled)
             return v;

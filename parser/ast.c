@@ -9,9 +9,14 @@
 
 static const char *const kw_names[] = {
     "",
-#define K(id, s) s,
-    KEYWORD_LIST(K)
-#undef K
+#define KEYWORD(id, name, args, fn, flags) name,
+#include "command_list.h"
+};
+
+static const unsigned kw_flags[] = {
+    0,
+#define KEYWORD(id, name, args, fn, flags) flags,
+#include "command_list.h"
 };
 
 const char *kw_name(Keyword k) { return kw_names[k]; }
@@ -22,6 +27,24 @@ Keyword kw_lookup(const char *text)
         if (name_eq(text, kw_names[k]))
             return (Keyword)k;
     return KW_NONE;
+}
+
+int kw_call_form(Keyword k) { return (kw_flags[k] & CMD_KW_CALL) != 0; }
+
+/* the rows whose words after the name are skipped (CMD_WORDS) */
+typedef struct WordsRow { const char *name; unsigned flags; } WordsRow;
+static const WordsRow words_rows[] = {
+#define STATEMENT(name, lo, hi, args, tag, fn, variant, flags, usage) {name, flags},
+#define SETTING(name) {name, CMD_WORDS},
+#include "command_list.h"
+};
+
+int kw_skips_words(const char *name)
+{
+    for (size_t i = 0; i < sizeof words_rows / sizeof words_rows[0]; i++)
+        if ((words_rows[i].flags & CMD_WORDS) && name_eq(name, words_rows[i].name))
+            return 1;
+    return 0;
 }
 
 Loc loc_span(Loc a, Loc b)

@@ -7,6 +7,7 @@
 #ifndef MGC_AST_H
 #define MGC_AST_H
 
+#include "commands.h"
 #include "diag.h"
 
 typedef enum AstKind {
@@ -63,31 +64,19 @@ typedef enum StmtKind {
     ST_QUIT
 } StmtKind;
 
-/* Statement keywords (recognised only at the start of a statement). */
-#define KEYWORD_LIST(K) \
-    K(KW_CONSTANT, "Constant") K(KW_CONSTANTS, "Constants") \
-    K(KW_VARIABLE, "Variable") K(KW_VARIABLES, "Variables") \
-    K(KW_SPECIFIED, "Specified") \
-    K(KW_NEWTONIANFRAME, "NewtonianFrame") K(KW_NEWTONIAN, "Newtonian") \
-    K(KW_RIGIDFRAME, "RigidFrame") K(KW_RIGIDFRAMES, "RigidFrames") \
-    K(KW_RIGIDBODY, "RigidBody") K(KW_RIGIDBODIES, "RigidBodies") \
-    K(KW_PARTICLE, "Particle") K(KW_PARTICLES, "Particles") \
-    K(KW_POINT, "Point") K(KW_POINTS, "Points") \
-    K(KW_INPUT, "Input") K(KW_OUTPUT, "Output") K(KW_OUTPUTPLOT, "OutputPlot") \
-    K(KW_SETUNITSYSTEM, "SetUnitSystem") K(KW_UNITSYSTEM, "UnitSystem") \
-    K(KW_ODE, "ODE") K(KW_SAVE, "Save") K(KW_QUIT, "Quit") \
-    K(KW_SETINPUT, "SetInput")
-
+/* Statement keywords (recognised only at the start of a statement): the KEYWORD rows of the
+ * command table, base/command_list.h. */
 typedef enum Keyword {
     KW_NONE,
-#define K(id, s) id,
-    KEYWORD_LIST(K)
-#undef K
+#define KEYWORD(id, name, args, fn, flags) KW_##id,
+#include "command_list.h"
     KW_COUNT
 } Keyword;
 
 const char *kw_name(Keyword k);
 Keyword kw_lookup(const char *text);           /* case-insensitive; KW_NONE if not a keyword */
+int kw_call_form(Keyword k);                   /* followed by '(' it is a call (SetUnitSystem) */
+int kw_skips_words(const char *name);          /* the words after it are skipped (Help, 11.2) */
 
 /* One item of a keyword statement: `expr [= expr] [unit]`. */
 typedef struct AstItem {

@@ -55,7 +55,7 @@ static int id_token(struct LexState *st, YYSTYPE *lval, const char *text, int le
     if (st->at_start) {
         Keyword k = kw_lookup(lval->tok.text);
         lval->tok.kw = k;
-        if (before_paren && (k == KW_SETUNITSYSTEM || k == KW_UNITSYSTEM))
+        if (before_paren && kw_call_form(k))
             return tok(st, NAME);
         if (k == KW_ODE) return tok(st, KODE);
         if (k == KW_SAVE) return tok(st, KSAVE);
@@ -150,15 +150,19 @@ NUMBER  ({D}+(\.{D}*)?{EXP}?|\.{D}+{EXP}?)
                             }
 {ID}">>"                    { yylval->tok.text = arena_strndup(yytext, yyleng - 2); return tok(yyextra, DNAME); }
 {ID}">"                     { yylval->tok.text = arena_strndup(yytext, yyleng - 1); return tok(yyextra, VNAME); }
-(?i:Help|Plot|SetWorkingDirectory|Run)[ \t]+[^ \t\r\n(=:%&;,'\[+*/^-][^%\n]*  {
-                                /* a session command without parentheses (11.2): the rest of the
-                                 * line up to a comment is skipped, so that a Windows path in
-                                 * `SetWorkingDirectory C:\Homework3` is not read as tokens */
+{ID}[ \t]+[^ \t\r\n(=:%&;,'\[+*/^-][^%\n]*  {
+                                /* a name and words after it: a session command without
+                                 * parentheses (11.2, the rows of base/command_list.h with
+                                 * CMD_WORDS) at the start of a statement skips the rest of the
+                                 * line up to a comment, so that a Windows path in
+                                 * `SetWorkingDirectory C:\Homework3` is not read as tokens;
+                                 * for any other name the words are read again */
                                 int n = 0;
                                 while (n < (int)yyleng && yytext[n] != ' ' && yytext[n] != '\t')
                                     n++;
                                 yylloc->end = yylloc->off + n;
-                                if (!yyextra->at_start) {
+                                char *name = arena_strndup(yytext, (size_t)n);
+                                if (!yyextra->at_start || !kw_skips_words(name)) {
                                     int drop = (int)yyleng - n;
                                     yyextra->off -= drop;
                                     yyextra->col -= drop;

@@ -973,33 +973,22 @@ Ex *ex_div(Ex *x, Ex *y)
 /* {==== functions ==== */
 
 static const char *const fn_names[] = {
-#define FN(id, name, cname, mname, pyname, arity) name,
-#include "fn_list.h"
-#undef FN
+#define MATH(id, name, arity, args, cname, mname, pyname) name,
+#include "command_list.h"
 };
 static const char *const fn_lnames[][LANG_COUNT] = {
-#define FN(id, name, cname, mname, pyname, arity) {cname, mname, pyname},
-#include "fn_list.h"
-#undef FN
+#define MATH(id, name, arity, args, cname, mname, pyname) {cname, mname, pyname},
+#include "command_list.h"
 };
 static const int fn_arities[] = {
-#define FN(id, name, cname, mname, pyname, arity) arity,
-#include "fn_list.h"
-#undef FN
+#define MATH(id, name, arity, args, cname, mname, pyname) arity,
+#include "command_list.h"
 };
 
 const char *fn_name(FnId fn) { return fn_names[fn]; }
 const char *fn_cname(FnId fn) { return fn_lnames[fn][LANG_C]; }
 const char *fn_lang_name(FnId fn, LangId lang) { return fn_lnames[fn][lang]; }
 int fn_arity(FnId fn) { return fn_arities[fn]; }
-
-int fn_lookup(const char *name)
-{
-    for (int i = 0; i < FN_COUNT; i++)
-        if (name_eq(name, fn_names[i]))
-            return i;
-    return -1;
-}
 
 double fn_apply(FnId fn, int n, const double *x)
 {

@@ -20,6 +20,7 @@
 #include <stdio.h>
 
 #include "base.h"
+#include "commands.h"
 
 typedef enum ExKind {
 #define EX_KIND(k) EX_##k,
@@ -27,10 +28,12 @@ typedef enum ExKind {
 #undef EX_KIND
 } ExKind;
 
+/* the math functions kept as nodes: the MATH rows of the command table (base/command_list.h),
+ * with their names in each target.  sqrt, Squared and the *Degrees functions are rewritten
+ * into these and powers when they are built. */
 typedef enum FnId {
-#define FN(id, name, cname, mname, pyname, arity) FN_##id,
-#include "fn_list.h"
-#undef FN
+#define MATH(id, name, arity, args, cname, mname, pyname) FN_##id,
+#include "command_list.h"
     FN_COUNT
 } FnId;
 
@@ -158,7 +161,6 @@ size_t ex_dag_size(int n, Ex **roots);       /* distinct nodes reachable from th
 const char *fn_name(FnId fn);
 const char *fn_cname(FnId fn);
 int  fn_arity(FnId fn);
-int  fn_lookup(const char *name);            /* -1 if not a node function */
 double fn_apply(FnId fn, int n, const double *x);
 /* A division by zero happened in exact arithmetic since the last call (which clears it). */
 int  ex_divided_by_zero(void);
@@ -225,7 +227,7 @@ typedef struct ExLang {
 } ExLang;
 extern const ExLang ex_langs[LANG_COUNT];
 const ExLang *ex_lang(LangId id);
-const char *fn_lang_name(FnId fn, LangId lang);  /* the target's column of fn_list.h */
+const char *fn_lang_name(FnId fn, LangId lang);  /* the target's column of the MATH rows */
 
 /* code; name gives the target's identifier of each symbol */
 typedef const char *(*SymCNameFn)(Sym *s, void *ctx);
