@@ -44,8 +44,8 @@ static void usage(FILE *f)
           "                  Gibbs-Appell, Lagrange) and print the largest relative difference; no files\n"
           "  -o NAME         name of the program (instead of the ODE statement's or the file's);\n"
           "                  -o NAME.m writes the MATLAB/Octave program, -o NAME.py the Python one\n"
-          "  --commands      list the commands mgc knows: name, method or function, receivers,\n"
-          "                  number of arguments\n"
+          "  --commands      list the statements, commands and functions mgc knows: name, kind,\n"
+          "                  tag, receivers, count and kinds of the arguments, usage (tab-separated)\n"
           "  --help, --version\n", EOM_AUTO_MIN_SPEEDS);
 }
 

@@ -14,9 +14,10 @@
  *   MATH(id, name, arity, args, cname, mname, pyname)
  *   MATH_AS(name, arity, args, fn, variant)
  *   SETTING(name)
+ *   PREDEFINED(id, name, flags)
  *
  *   name     the name, as the messages spell it (names compare without case)
- *   id       KEYWORD: the parser's KW_<id>; MATH: sym's FN_<id>
+ *   id       KEYWORD: the parser's KW_<id>; MATH: sym's FN_<id>; PREDEFINED: eval's PRE_<id>
  *   recv     the receivers a METHOD accepts (RV_*)
  *   lo, hi   the argument count, checked before the handler (lo < 0: the handler checks it;
  *            CMD_MANY: no limit); the message is `NAME expects USAGE`
@@ -63,6 +64,9 @@
 #ifndef SETTING
 #define SETTING(name)
 #endif
+#ifndef PREDEFINED
+#define PREDEFINED(id, name, flags)
+#endif
 
 /* ---- statement keywords (language.md 1, 10; recognised at the start of a statement) ---- */
 KEYWORD(CONSTANT, "Constant", "name[+|-][=scalar+unit]...", constants, CMD_SIGNS)
@@ -89,6 +93,12 @@ KEYWORD(ODE, "ODE", "[equations, variable...] [file]", none, 0)
 KEYWORD(SAVE, "Save", "file", none, 0)
 KEYWORD(QUIT, "Quit", "-", none, 0)
 KEYWORD(SETINPUT, "SetInput", "name=scalar+unit...", inputs, 0)
+
+/* ---- predefined names (0.10): reserved (CMD_BOTH: among objects too) ---- */
+PREDEFINED(SYSTEM, "System", CMD_BOTH)
+PREDEFINED(NEWTONIAN, "Newtonian", CMD_BOTH)
+PREDEFINED(T, "t", 0)
+PREDEFINED(PI, "pi", 0)
 
 /* ---- math functions (8), kept as expression nodes; then those written with them ---- */
 MATH(SIN, "sin", 1, "scalar", "sin", "sin", "sin")
@@ -314,3 +324,4 @@ METHOD("GetInertiaMatrix", RV_MASSES, -1, 0, "any...", LATER, none, 0, 0, NULL, 
 #undef MATH
 #undef MATH_AS
 #undef SETTING
+#undef PREDEFINED

@@ -17,7 +17,8 @@ typedef enum CmdKind {
     CK_FUNCTION,                /* FUNCTION: `Name( args )`, arguments of any kind (vectors, frames, ...) */
     CK_SCALAR,                  /* SCALAR: `Name( args )`, scalar arguments, a scalar result */
     CK_MATH,                    /* MATH, MATH_AS: a math function of language.md section 8 */
-    CK_SETTING                  /* SETTING: a session setting of MotionGenesis (11.2) */
+    CK_SETTING,                 /* SETTING: a session setting of MotionGenesis (11.2) */
+    CK_NAME                     /* PREDEFINED: a predefined name (0.10) */
 } CmdKind;
 
 /* what mgc does with it */
@@ -39,6 +40,10 @@ enum {
     RV_MASSES = RV_BODY | RV_PARTICLE | RV_SYSTEM,
     RV_OBJECTS = RV_FRAMES | RV_POINTS
 };
+/* each receiver: its bit, its word in `mgc --commands`, its text in messages */
+#define CMD_RECEIVERS(R)                                                                           \
+    R(RV_FRAME, "frame", "a frame") R(RV_BODY, "body", "a rigid body") R(RV_POINT, "point", "a point") \
+    R(RV_PARTICLE, "particle", "a particle") R(RV_SYSTEM, "system", "System")
 
 /* the argument count of a row: lo..hi, checked before the handler runs; lo < 0: the handler
  * checks it; hi CMD_MANY: any number from lo on */
@@ -61,7 +66,8 @@ enum {
                                  * `SetWorkingDirectory C:\Homework3` (11.2) */
     CMD_BARE_USAGE = 1 << 11,   /* STATEMENT: written without parentheses (and not a declared name),
                                  * it is the usage error `Name expects USAGE` */
-    CMD_NO_HINT = 1 << 12       /* not offered by the did-you-mean hint of an unknown function */
+    CMD_NO_HINT = 1 << 12,      /* not offered by the did-you-mean hint of an unknown function */
+    CMD_BOTH = 1 << 13          /* PREDEFINED: reserved among objects too (0.2, 0.3) */
 };
 
 #endif

@@ -200,6 +200,7 @@ const Cmd cmd_table[] = {
 #define MATH(i, n, ar, a, cn, mn, pn) \
     {.name = n, .kind = CK_MATH, .lo = (ar) < 0 ? 2 : (ar), .hi = (ar) < 0 ? CMD_MANY : (ar), .args = a, .variant = FN_##i},
 #define MATH_AS(n, ar, a, f, v) {.name = n, .kind = CK_MATH, .lo = ar, .hi = ar, .args = a, .sfn = cmd_##f, .variant = v},
+#define PREDEFINED(i, n, fl) {.name = n, .kind = CK_NAME, .lo = -1, .variant = PRE_##i, .flags = fl},
 #include "command_list.h"
     {.name = NULL}};
 
@@ -247,7 +248,10 @@ unsigned cmd_receiver_class(const Val *r)
 const char *cmd_receivers_text(unsigned recv)
 {
     static const struct { unsigned bit; const char *text; } names[] = {
-        {RV_FRAME, "a frame"}, {RV_BODY, "a rigid body"}, {RV_POINT, "a point"}, {RV_PARTICLE, "a particle"}, {RV_SYSTEM, "System"}};
+#define R(bit, word, text) {bit, text},
+        CMD_RECEIVERS(R)
+#undef R
+    };
     const char *out = "";
     int n = 0, k = 0;
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
@@ -335,30 +339,58 @@ Val *ev_mech_call(Eval *ev, Ast *a, LowerCtx *lc, int stmt, int *handled)
     return c->fn(ev, NULL, a, c, lc);
 }
 
-/* mgc --commands: one line per command, "Name<TAB>method<TAB>receivers<TAB>lo..hi" or
- * "Name<TAB>function<TAB>-<TAB>lo..hi" (hi "n": any number); read by tests/e2e/core_checklist.sh */
+/* ---- mgc --commands ---- */
+
+static const char *const kind_words[] = {
+    [CK_KEYWORD] = "keyword", [CK_STATEMENT] = "statement", [CK_METHOD] = "method", [CK_FUNCTION] = "function",
+    [CK_SCALAR] = "function", [CK_MATH] = "math", [CK_SETTING] = "setting", [CK_NAME] = "name"};
+static const char *const tag_words[] = {[TAG_CORE] = "CORE", [TAG_LATER] = "LATER", [TAG_IGNORED] = "ignored"};
+
+/* the receivers as words: "frame,body" */
+static const char *receiver_words(unsigned recv)
+{
+    static const struct { unsigned bit; const char *word; } words[] = {
+#define R(bit, word, text) {bit, word},
+        CMD_RECEIVERS(R)
+#undef R
+    };
+    const char *out = "";
+    for (size_t i = 0; i < sizeof words / sizeof words[0]; i++)
+        if (recv & words[i].bit)
+            out = arena_printf("%s%s%s", out, *out ? "," : "", words[i].word);
+    return *out ? out : "-";
+}
+
+/* mgc --commands: one line per name and kind, in the order of the table, seven fields
+ * separated by tabs (docs/commands.md):
+ *   NAME  KIND  TAG  RECEIVERS  COUNT  ARGS  USAGE
+ * KIND keyword, statement, method, function, math, setting or name (a FUNCTION and the SCALAR of
+ * its name are one function, with the lowest count of the two); TAG CORE, LATER or ignored;
+ * RECEIVERS the receivers of a method (frame, body, point, particle, system) or "-"; COUNT
+ * "lo..hi", "lo..n" (any number from lo), "any", or "-" for a name; ARGS the kinds of the arguments, "-" for
+ * none; USAGE what `NAME expects`, or "-".  Read by tests/e2e/commands.sh, name_lists.sh and
+ * the script generator. */
 void ev_list_commands(FILE *out)
 {
     for (const Cmd *c = cmd_table; c->name; c++) {
-        if (c->tag != TAG_CORE || (c->kind != CK_METHOD && c->kind != CK_FUNCTION && c->kind != CK_SCALAR))
-            continue;
-        int dup = 0;
+        const char *kind = kind_words[c->kind];
+        int dup = 0, lo = c->lo, hi = c->hi;
         for (const Cmd *d = cmd_table; d < c && !dup; d++)
-            dup = d->tag == TAG_CORE && (d->kind == CK_METHOD || d->kind == CK_FUNCTION || d->kind == CK_SCALAR) &&
-                  name_eq(d->name, c->name) && (d->kind == CK_METHOD) == (c->kind == CK_METHOD);
+            dup = name_eq(d->name, c->name) && kind_words[d->kind] == kind;
         if (dup)
             continue;
-        const Cmd *s = c->kind == CK_FUNCTION ? cmd_find(c->name, CK_SCALAR) : NULL;
-        int lo = c->lo, hi = c->hi;
-        if (s && s->lo >= 0 && (lo < 0 || s->lo < lo))
-            lo = s->lo;
-        fprintf(out, "%s\t%s\t%s\t", c->name, c->kind == CK_METHOD ? "method" : "function",
-                c->kind == CK_METHOD ? cmd_receivers_text(c->recv) : "-");
-        if (lo < 0)
-            fprintf(out, "any\n");
+        for (const Cmd *d = c + 1; d->name; d++)
+            if (name_eq(d->name, c->name) && kind_words[d->kind] == kind && d->lo >= 0 && (lo < 0 || d->lo < lo))
+                lo = d->lo;
+        fprintf(out, "%s\t%s\t%s\t%s\t", c->name, kind, tag_words[c->tag], c->kind == CK_METHOD ? receiver_words(c->recv) : "-");
+        if (c->kind == CK_NAME)
+            fprintf(out, "-");
+        else if (lo < 0)
+            fprintf(out, "any");
         else if (hi == CMD_MANY)
-            fprintf(out, "%d..n\n", lo);
+            fprintf(out, "%d..n", lo);
         else
-            fprintf(out, "%d..%d\n", lo, hi);
+            fprintf(out, "%d..%d", lo, hi);
+        fprintf(out, "\t%s\t%s\n", c->args && *c->args ? c->args : "-", c->usage ? c->usage : "-");
     }
 }

@@ -63,27 +63,23 @@ static void tab_insert(Eval *ev, Ent *e)
     ev->tabn++;
 }
 
-/* the predefined names of language.md 0.10, in the order of PRE_* (eval_int.h): reserved in
- * both namespaces, then among quantities only (0.3: RigidFrame T is valid) */
-static const char *const predefined[] = {"System", "Newtonian", "t", "pi", NULL};
-enum { RESERVED_BOTH = 2 };
-
+/* the predefined names of language.md 0.10 (the PREDEFINED rows of base/command_list.h):
+ * PRE_*, or PRE_NONE */
 int ev_predefined(const char *name)
 {
-    for (int i = 0; predefined[i]; i++)
-        if (name_eq(name, predefined[i]))
-            return i + 1;
-    return PRE_NONE;
+    const Cmd *c = cmd_find(name, CK_NAME);
+    return c ? c->variant : PRE_NONE;
 }
 
+/* reserved: a keyword, a predefined name among quantities, and System and Newtonian among
+ * objects too (0.3: RigidFrame T is valid) */
 int ev_reserved_in(Eval *ev, const char *name, Loc loc, int objects)
 {
     (void)ev;
-    int bad = kw_lookup(name) != KW_NONE;
-    int pre = ev_predefined(name);
-    bad |= pre != PRE_NONE && (!objects || pre <= RESERVED_BOTH);
+    const Cmd *pre = cmd_find(name, CK_NAME);
+    int bad = kw_lookup(name) != KW_NONE || (pre && (!objects || (pre->flags & CMD_BOTH)));
     if (bad) {
-        const char *spelt = pre != PRE_NONE ? predefined[pre - 1] : name;
+        const char *spelt = pre ? pre->name : name;
         if (kw_lookup(name) != KW_NONE)
             spelt = kw_name(kw_lookup(name));
         diag_error(loc, "'%s' is a reserved name", spelt);

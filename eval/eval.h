@@ -34,8 +34,8 @@ typedef struct EvalResult {
 
 EvalResult eval_program(Program *prog, const EvalOptions *opt);
 
-/* the table of commands (eval/cmd.c), one line each: name, method or function, the
- * receivers, the argument count (mgc --commands) */
+/* mgc --commands: the command table (base/command_list.h), one line per name and kind:
+ * NAME KIND TAG RECEIVERS COUNT ARGS USAGE, separated by tabs (docs/commands.md) */
 void ev_list_commands(FILE *out);
 
 #endif

@@ -123,7 +123,11 @@ typedef struct Eval {
 } Eval;
 
 /* symbol table */
-enum { PRE_NONE, PRE_SYSTEM, PRE_NEWTONIAN, PRE_T, PRE_PI };
+enum {
+    PRE_NONE,
+#define PREDEFINED(id, name, flags) PRE_##id,
+#include "command_list.h"
+};
 int  ev_predefined(const char *name);                           /* PRE_*: System, Newtonian, t, pi (0.10) */
 int  ev_is_object_kind(EntKind k);
 Ent *ev_lookup_in(Eval *ev, const char *name, int objects);    /* in one namespace (0.2) */

@@ -1,7 +1,8 @@
 #!/bin/sh
 # tests/e2e/name_lists.sh - the names of the statements, commands and functions live in one
-# table, base/command_list.h (docs/design.md, "The command table"): no other source file of the
-# compiler holds a list or a chain of them.  The names are those `mgc --commands` lists (its
+# table, base/command_list.h (docs/design.md, "The command table"), whose vocabulary (kinds,
+# receivers, flags) is base/commands.h: no other source file of the compiler holds a list or a
+# chain of them.  The names are those `mgc --commands` lists (its
 # first column); the sources are those of every stage that reads a script (base/, parser/, sym/,
 # units/, mech/, eval/, main.c), less the table itself.  codegen/ and runtime/ are not read:
 # they write C, MATLAB and Python, whose identifiers (sin, exp, min) are names of those
@@ -20,7 +21,7 @@ set -u
 cut -f1 commands.txt | sort -u >names.txt
 [ "$(wc -l <names.txt)" -ge 50 ] || { echo "mgc --commands lists only $(wc -l <names.txt) names"; exit 1; }
 files=$(cd "$top" && ls base/*.[ch] parser/*.[chly] sym/*.[ch] units/*.[ch] mech/*.[ch] eval/*.[ch] main.c 2>/dev/null |
-        grep -vx 'base/command_list.h')
+        grep -vx -e 'base/command_list.h' -e 'base/commands.h')
 [ -n "$files" ] || { echo "no sources found under $top"; exit 1; }
 here=$(pwd)
 (cd "$top" && awk '
