@@ -135,16 +135,40 @@ STATEMENT("Solve", 2, CMD_MANY, "equations, variable...", CORE, solve, 0, 0, "eq
 STATEMENT("SolveDt", 2, CMD_MANY, "equations, variable...", CORE, solve, 1, 0, "equations and the unknowns to solve for")
 STATEMENT("Echo", 0, CMD_MANY, "scalar|vector|dyadic|matrix|array...", CORE, echo, 0, 0, NULL)
 STATEMENT("Constrain", 1, 1, "name[variable...]", CORE, constrain, 0, 0, "Name[unknowns]")
-STATEMENT("Animate", 2, 256, "frame, point, object...", CORE, animate, 0, CMD_BARE_USAGE | CMD_NO_HINT,
+STATEMENT("Animate", 2, 256, "frame, point, object...", CORE, animate, 0, 0,
           "a frame, a point and the objects to animate: Animate(N, No, A, B)")
-STATEMENT("SolveSetInput", 2, CMD_MANY, "equations, name=scalar+unit...", CORE, setinput, 0, CMD_NO_HINT,
+STATEMENT("SolveSetInput", 2, CMD_MANY, "equations, name=scalar+unit...", CORE, setinput, 0, 0,
           "equations and 'name = guess' items")
-STATEMENT("SetUnitSystem", -1, 0, "word, word, word", CORE, unit_system_call, 0, CMD_NO_HINT, NULL)
-STATEMENT("UnitSystem", -1, 0, "word, word, word", CORE, unit_system_call, 0, CMD_NO_HINT, NULL)
+STATEMENT("SetUnitSystem", -1, 0, "word, word, word", CORE, unit_system_call, 0, 0, NULL)
+STATEMENT("UnitSystem", -1, 0, "word, word, word", CORE, unit_system_call, 0, 0, NULL)
 STATEMENT("Help", 0, CMD_MANY, "any...", IGNORED, ignored, 0, CMD_WORDS, NULL)
 STATEMENT("Plot", 0, CMD_MANY, "any...", IGNORED, ignored, 0, CMD_WORDS, NULL)
 STATEMENT("SetWorkingDirectory", 0, CMD_MANY, "any...", IGNORED, ignored, 0, CMD_WORDS, NULL)
 STATEMENT("Run", 0, CMD_MANY, "any...", IGNORED, ignored, 0, CMD_WORDS, NULL)
+
+/* ---- the session settings of MotionGenesis (11.2): any arguments, the words ON and OFF
+ * included, and the words after the name without parentheses; one warning per name ---- */
+SETTING("SetAutoZ")
+SETTING("SetAutoZee")
+SETTING("SetNoZeeSymbol")
+SETTING("SetAutoEpsilon")
+SETTING("SetAutoRhs")
+SETTING("SetAutoSimplify")
+SETTING("SetAutoFactor")
+SETTING("SetAutoExpress")
+SETTING("SetAutoDifferentiate")
+SETTING("SetAutoOverWrite")
+SETTING("SetAutoTaylorSeries")
+SETTING("SetAutoLinearize")
+SETTING("SetLineSpacing")
+SETTING("SetLineStepping")
+SETTING("SetLineWidth")
+SETTING("SetBasisSubscripts")
+SETTING("SetBeepSoundOnError")
+SETTING("SetPauseOnWarning")
+SETTING("SetScreenDisplay")
+SETTING("SetScratchDirectory")
+SETTING("SetPlotInterface")
 
 /* ---- rotational kinematics (3.2), cmd_kin.c ---- */
 METHOD("RotateX", RV_FRAMES, 2, 2, "frame, scalar", CORE, rotate, ROT_X, 0, "a frame and an angle", NULL, NULL)
@@ -296,8 +320,7 @@ SCALAR("Factor", 1, CMD_MANY, "scalar, [scalar...]", CORE, factor, 0, 0)
 SCALAR("FactorQuadratic", 1, CMD_MANY, "scalar, [scalar...]", CORE, factor, 0, 0)
 SCALAR("EvaluateToNumber", 1, 1, "scalar", CORE, to_number, 0, CMD_AT_INPUT)
 SCALAR("EvaluateAtInput", 1, 1, "scalar", CORE, to_number, 0, CMD_AT_INPUT)
-FUNCTION("DtDt", 1, CMD_MANY, "scalar|vector|array|matrix, [frame]", CORE, dtdt, 0, CMD_NO_N | CMD_COUNT_SELECTS | CMD_NO_HINT,
-         NULL)
+FUNCTION("DtDt", 1, CMD_MANY, "scalar|vector|array|matrix, [frame]", CORE, dtdt, 0, CMD_NO_N | CMD_COUNT_SELECTS, NULL)
 
 /* ---- LATER (language.md, "How to read this document") ---- */
 FUNCTION("Linearize", -1, 0, "scalar|vector|array|matrix, name=scalar...", LATER, none, 0, 0, NULL)
@@ -315,6 +338,10 @@ METHOD("GetForceSpringPotentialEnergy", RV_POINTS | RV_BODY, -1, 0, "point, scal
        NULL, NULL)
 METHOD("GetGeneralizedMomentum", RV_MASSES, -1, 0, "-", LATER, none, 0, 0, NULL, NULL, NULL)
 METHOD("GetInertiaMatrix", RV_MASSES, -1, 0, "any...", LATER, none, 0, 0, NULL, NULL, NULL)
+METHOD("GetEnergyCheckKane", RV_SYSTEM, -1, 0, "any...", LATER, none, 0, 0, NULL, NULL, NULL)
+METHOD("GetMomentOfInertia", RV_MASSES, -1, 0, "any...", LATER, none, 0, 0, NULL, NULL, NULL)
+METHOD("SetRodriguesParameterODE", RV_FRAMES, -1, 0, "frame, variable...", LATER, none, 0, 0, NULL, NULL, NULL)
+METHOD("SetPoissonParameterODE", RV_FRAMES, -1, 0, "frame, variable...", LATER, none, 0, 0, NULL, NULL, NULL)
 
 #undef KEYWORD
 #undef STATEMENT

@@ -64,10 +64,7 @@ enum {
     CMD_KW_CALL = 1 << 9,       /* KEYWORD: followed by '(' it is the STATEMENT of the same name */
     CMD_WORDS = 1 << 10,        /* the words after the name up to the end of the line are skipped,
                                  * `SetWorkingDirectory C:\Homework3` (11.2) */
-    CMD_BARE_USAGE = 1 << 11,   /* STATEMENT: written without parentheses (and not a declared name),
-                                 * it is the usage error `Name expects USAGE` */
-    CMD_NO_HINT = 1 << 12,      /* not offered by the did-you-mean hint of an unknown function */
-    CMD_BOTH = 1 << 13          /* PREDEFINED: reserved among objects too (0.2, 0.3) */
+    CMD_BOTH = 1 << 11          /* PREDEFINED: reserved among objects too (0.2, 0.3) */
 };
 
 #endif

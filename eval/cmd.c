@@ -200,6 +200,8 @@ const Cmd cmd_table[] = {
 #define MATH(i, n, ar, a, cn, mn, pn) \
     {.name = n, .kind = CK_MATH, .lo = (ar) < 0 ? 2 : (ar), .hi = (ar) < 0 ? CMD_MANY : (ar), .args = a, .variant = FN_##i},
 #define MATH_AS(n, ar, a, f, v) {.name = n, .kind = CK_MATH, .lo = ar, .hi = ar, .args = a, .sfn = cmd_##f, .variant = v},
+#define SETTING(n) {.name = n, .kind = CK_SETTING, .tag = TAG_IGNORED, .lo = 0, .hi = CMD_MANY, .args = "any...", .stfn = stmt_setting, \
+                   .flags = CMD_WORDS},
 #define PREDEFINED(i, n, fl) {.name = n, .kind = CK_NAME, .lo = -1, .variant = PRE_##i, .flags = fl},
 #include "command_list.h"
     {.name = NULL}};
@@ -273,9 +275,10 @@ static Val *not_a_command(Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
         diag_error(a->a->loc, "'%s' is %s; %s", cmd_val_name(r, a->a), cmd_object_desc(r), arena_printf(c->why, a->text));
     else if (c && r->kind == V_SET)
         diag_error(a->name_loc, "'%s' is not a command of System; it is a command of %s", c->name, cmd_receivers_text(c->recv));
-    else if (c && cmd_receiver_class(r)) {
-        /* a known command on the wrong kind of object: which objects take it, and for a point
-         * command on a frame or body, its points (B.GetVelocity(N) means Bcm's or Bo's) */
+    else if (c) {
+        /* a known command on the wrong kind of object (or on a value that is none): which objects
+         * take it, and for a point command on a frame or body, its points (B.GetVelocity(N) means
+         * Bcm's or Bo's) */
         const char *pts = "";
         if (r->kind == V_FRAME && (c->recv & RV_POINTS) && !(c->recv & RV_FRAMES))
             pts = r->f->body ? arena_printf(" (%scm.%s or %so.%s)", r->f->name, c->name, r->f->name, c->name)
@@ -283,8 +286,6 @@ static Val *not_a_command(Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
         diag_error(a->name_loc, "'%s' is %s; '%s' is a command of %s%s", cmd_val_name(r, a->a), cmd_object_desc(r),
                    c->name, cmd_receivers_text(c->recv), pts);
     }
-    else if (c || cmd_tagged(a->text, TAG_LATER))
-        diag_error(a->name_loc, "'%s' is not supported by this version of mgc", c ? c->name : a->text);
     else {
         /* language.md, "Diagnostics": an unknown command, with the nearest command of this receiver */
         unsigned cls = cmd_receiver_class(r);
@@ -306,8 +307,14 @@ Val *ev_method(Eval *ev, Ast *a, LowerCtx *lc, int stmt)
 {
     (void)stmt;
     const Cmd *c = cmd_find(a->text, CK_METHOD);
+    const Cmd *later = c ? NULL : cmd_tagged(a->text, TAG_LATER);
+    if (later) {                /* the name comes first (language.md, "Diagnostics") */
+        diag_error(a->name_loc, "'%s' is not supported by this version of mgc", later->name);
+        lc->failed = 1;
+        return NULL;
+    }
     cmd_ensure_mech(ev);
-    if (!(c && (c->flags & CMD_NO_N)) && !cmd_need_N(a->loc, lc))
+    if (c && !(c->flags & CMD_NO_N) && !cmd_need_N(a->loc, lc))
         return NULL;
     Val *r = ev_object_value(ev, a->a, lc);
     if (!r)

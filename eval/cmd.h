@@ -107,6 +107,7 @@ CmdScalarFn cmd_evaluate, cmd_sqrt, cmd_dt, cmd_d, cmd_explicit, cmd_expand, cmd
     cmd_degrees_out;
 /* eval.c: the statement keywords and the commands written as statements */
 CmdStmtFn stmt_constants, stmt_variables, stmt_specified, stmt_inputs, stmt_outputs, stmt_output_plots, stmt_unit_system,
-    stmt_objects, stmt_solve, stmt_echo, stmt_constrain, stmt_animate, stmt_setinput, stmt_unit_system_call, stmt_ignored;
+    stmt_objects, stmt_solve, stmt_echo, stmt_constrain, stmt_animate, stmt_setinput, stmt_unit_system_call, stmt_ignored,
+    stmt_setting;
 
 #endif

@@ -1572,13 +1572,23 @@ void stmt_echo(Eval *ev, Stmt *s, Ast *a, const Cmd *c)
     }
 }
 
-/* Help, Plot, SetWorkingDirectory, Run (11.2) */
+/* Help, Plot, SetWorkingDirectory, Run (11.2), with or without parentheses */
 void stmt_ignored(Eval *ev, Stmt *s, Ast *a, const Cmd *c)
 {
     (void)ev;
     (void)s;
-    (void)c;
-    diag_warning(a->name_loc, "'%s' is ignored by mgc", a->text);
+    diag_warning(a->kind == AST_CALL ? a->name_loc : a->loc, "'%s' is ignored by mgc", c->name);
+}
+
+/* a session setting of MotionGenesis (11.2): one warning per name */
+void stmt_setting(Eval *ev, Stmt *s, Ast *a, const Cmd *c)
+{
+    (void)s;
+    for (int i = 0; i < ev->settings.n; i++)
+        if (ev->settings.v[i] == c)
+            return;
+    vec_push(&ev->settings, (void *)c);
+    diag_warning(a->kind == AST_CALL ? a->name_loc : a->loc, "'%s' is ignored by mgc (a MotionGenesis session setting)", c->name);
 }
 
 /* Expand( name ), Factor( name, ... ) as a statement (CMD_REDEFINES): the result replaces the
@@ -1615,26 +1625,23 @@ static int redefine_stmt(Eval *ev, Ast *a)
 }
 
 /* a lone expression: a command written as a statement (the STATEMENT rows of
- * base/command_list.h), or a value to print */
+ * base/command_list.h), a name mgc ignores, or a value to print */
 static void expr_stmt(Eval *ev, Stmt *s)
 {
     Ast *a = s->rhs;
-    if (a->kind == AST_NAME && !a->suffix) {
-        const Cmd *c = cmd_find(a->text, CK_STATEMENT);
-        if (c && (c->flags & CMD_BARE_USAGE) && !ev_lookup(ev, a->text)) {
-            diag_error(a->loc, "%s expects %s", c->name, c->usage);
+    int bare = a->kind == AST_NAME && !a->suffix;
+    if (bare || a->kind == AST_CALL) {
+        const Cmd *ig = cmd_tagged(a->text, TAG_IGNORED);
+        if (ig) {
+            ig->stfn(ev, s, a, ig);
             return;
         }
-    }
-    if (a->kind == AST_NAME && cmd_tagged(a->text, TAG_IGNORED)) {
-        diag_warning(a->loc, "'%s' is ignored by mgc", a->text);
-        return;
-    }
-    if (a->kind == AST_CALL) {
         const Cmd *c = cmd_find(a->text, CK_STATEMENT);
-        if (!c)
-            c = cmd_tagged(a->text, TAG_IGNORED);
-        if (c && c->kind == CK_STATEMENT) {
+        if (c && bare && c->lo > 0 && c->usage && !ev_lookup(ev, a->text)) {
+            diag_error(a->loc, "%s expects %s", c->name, c->usage);      /* `Solve` alone */
+            return;
+        }
+        if (c && !bare) {
             if (c->lo >= 0 && (a->nargs < c->lo || a->nargs > c->hi)) {
                 diag_error(a->name_loc, "%s expects %s", c->name, c->usage);
                 return;
@@ -1642,7 +1649,9 @@ static void expr_stmt(Eval *ev, Stmt *s)
             c->stfn(ev, s, a, c);
             return;
         }
-        c = cmd_find(a->text, CK_FUNCTION);
+    }
+    if (a->kind == AST_CALL) {
+        const Cmd *c = cmd_find(a->text, CK_FUNCTION);
         if (c && (c->flags & CMD_REDEFINES) && redefine_stmt(ev, a))
             return;
     }

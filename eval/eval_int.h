@@ -99,6 +99,7 @@ typedef struct Eval {
     int multi;                  /* several ODE statements, or the last one's NAME holds a directory:
                                  * the NAMEs are the runs' table stems, not the program's name */
     PtrVec novalue;             /* Sym* already warned about: "'k' has no value" (once per name) */
+    PtrVec settings;            /* the session settings warned about (once per name, 11.2) */
     int after_ode_warned;
     Loc tfinal_loc;
     int saw_tfinal;

@@ -153,6 +153,32 @@ int ev_const_sign(Ex *e)
     return c->kind != E_CONST ? 0 : c->sign == '+' ? 1 : c->sign == '-' ? -1 : 0;
 }
 
+/* A call of a name that is no function: a LATER one, or an unknown one with the did-you-mean
+ * hint among the math functions, the statements, the settings and the functions.  Reported
+ * before anything about its arguments, which are not evaluated (language.md, "Diagnostics":
+ * the name of a call comes first). */
+static Ex *unknown_call(Ast *a, LowerCtx *lc)
+{
+    const Cmd *later = cmd_tagged(a->text, TAG_LATER);
+    lc->failed = 1;
+    if (later) {
+        diag_error(a->name_loc, "'%s' is not supported by this version of mgc", later->name);
+        return NULL;
+    }
+    int ntab = 0;
+    for (const Cmd *t = cmd_table; t->name; t++)
+        ntab++;
+    const char **cands = arena_alloc((size_t)(ntab + 1) * sizeof *cands);
+    int nc = 0;
+    static const CmdKind order[] = {CK_MATH, CK_STATEMENT, CK_SETTING, CK_FUNCTION};
+    for (size_t k = 0; k < sizeof order / sizeof order[0]; k++)
+        for (const Cmd *t = cmd_table; t->name; t++)
+            if ((t->kind == order[k] || (order[k] == CK_FUNCTION && t->kind == CK_SCALAR)) && t->tag != TAG_LATER)
+                cands[nc++] = t->name;
+    diag_error(a->name_loc, "'%s' is not a function%s", a->text, diag_hint(a->text, (const char *const *)cands, nc));
+    return NULL;
+}
+
 Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
 {
     return ev_lower_call_with(ev, a, NULL, lc);
@@ -166,7 +192,9 @@ Ex *ev_lower_call_with(Eval *ev, Ast *a, Ex *first, LowerCtx *lc)
     int n = a->nargs;
     Ex *args[64];
     int nlow = n < 64 ? n : 64;
-    const Cmd *c = cmd_find(f, CK_SCALAR);
+    const Cmd *c = cmd_find(f, CK_SCALAR), *m = cmd_find(f, CK_MATH);
+    if (!c && !m)
+        return unknown_call(a, lc);
     if (c && c->lo >= 0 && (n < c->lo || n > c->hi)) {
         arity_error(c->name, n < c->lo ? c->lo : c->hi, n, a->name_loc);
         lc->failed = 1;
@@ -179,9 +207,9 @@ Ex *ev_lower_call_with(Eval *ev, Ast *a, Ex *first, LowerCtx *lc)
             args[0] = first;
             continue;
         }
-        if (a->args[i]->kind == AST_EQ || a->args[i]->kind == AST_UNIT) {
+        if (a->args[i]->kind == AST_EQ || a->args[i]->kind == AST_UNIT || a->args[i]->kind == AST_SPAN) {
             diag_error(a->args[i]->loc, "unexpected '%s' in the arguments of %s",
-                       a->args[i]->kind == AST_EQ ? "=" : "unit", f);
+                       a->args[i]->kind == AST_EQ ? "=" : a->args[i]->kind == AST_SPAN ? "range" : "unit", f);
             lc->failed = 1;
             return NULL;
         }
@@ -198,9 +226,8 @@ Ex *ev_lower_call_with(Eval *ev, Ast *a, Ex *first, LowerCtx *lc)
     for (int i = 0; i < nlow; i++)
         if (!args[i])
             return NULL;
-    const Cmd *m = cmd_find(f, CK_MATH);
     if (m && m->sfn)
-        return m->sfn(ev, a, args, n, m, lc);          /* sqrtDegrees, ...: written with another */
+        return m->sfn(ev, a, args, n, m, lc);          /* sinDegrees, ...: written with another */
     if (m) {
         FnId fn = (FnId)m->variant;
         int want = fn_arity(fn);
@@ -237,30 +264,7 @@ Ex *ev_lower_call_with(Eval *ev, Ast *a, Ex *first, LowerCtx *lc)
         }
         return ex_fn(fn, n, args);
     }
-    if (c)
-        return c->sfn(ev, a, args, n, c, lc);
-    const Cmd *later = cmd_tagged(f, TAG_LATER);
-    if (later) {
-        diag_error(a->name_loc, "'%s' is not supported by this version of mgc", later->name);
-        lc->failed = 1;
-        return NULL;
-    }
-    /* language.md, "Diagnostics": an unknown function, with the did-you-mean hint among the
-     * math functions, the commands written as statements and the functions */
-    int ntab = 0;
-    for (const Cmd *t = cmd_table; t->name; t++)
-        ntab++;
-    const char **cands = arena_alloc((size_t)(ntab + 1) * sizeof *cands);
-    int nc = 0;
-    static const CmdKind order[] = {CK_MATH, CK_STATEMENT, CK_FUNCTION};
-    for (size_t k = 0; k < sizeof order / sizeof order[0]; k++)
-        for (const Cmd *t = cmd_table; t->name; t++)
-            if ((t->kind == order[k] || (order[k] == CK_FUNCTION && t->kind == CK_SCALAR)) && t->tag == TAG_CORE &&
-                !(t->flags & CMD_NO_HINT))
-                cands[nc++] = t->name;
-    diag_error(a->name_loc, "'%s' is not a function%s", f, diag_hint(f, (const char *const *)cands, nc));
-    lc->failed = 1;
-    return NULL;
+    return c->sfn(ev, a, args, n, c, lc);
 }
 
 /* sinDegrees, cosDegrees, tanDegrees: the argument in degrees (MATH_AS rows, variant: the FnId) */

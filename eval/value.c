@@ -520,6 +520,12 @@ static int index_value(Eval *ev, Ast *a, int *out, LowerCtx *lc)
 static Val *index_expr(Eval *ev, Ast *a, LowerCtx *lc)
 {
     Ast *b = a->a;
+    for (int i = 0; i < a->nargs; i++)
+        if (a->args[i]->kind == AST_SPAN) {     /* M[1:2, 3], M[2, :] (0.9) */
+            diag_error(a->args[i]->loc, "'range in an index' is not supported by this version of mgc");
+            lc->failed = 1;
+            return NULL;
+        }
     if (b->kind == AST_NAME && !b->suffix) {
         Ent *e = ev_lookup(ev, b->text);
         if (e && e->kind == E_FAILED) {
@@ -827,6 +833,10 @@ static Val *value_node(Eval *ev, Ast *a, LowerCtx *lc)
         break;
     case AST_EQ:
         diag_error(a->name_loc, "'=' is not allowed here");
+        lc->failed = 1;
+        return NULL;
+    case AST_SPAN:
+        diag_error(a->loc, "a range is not allowed here");
         lc->failed = 1;
         return NULL;
     case AST_UNIT:

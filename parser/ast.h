@@ -27,6 +27,7 @@ typedef enum AstKind {
     AST_MATRIX,     /* [rows]: args = rows, each an AST_ROW */
     AST_ROW,        /* args = elements */
     AST_EQ,         /* a = b (op '=') or a := b (op ':'), inside call arguments */
+    AST_SPAN,       /* a:b (a, b) or ':' alone (a, b NULL), inside call arguments and indices; name_loc: the ':' */
     AST_UNIT        /* a followed by a unit */
 } AstKind;
 

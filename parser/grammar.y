@@ -1,7 +1,10 @@
 /* parser/grammar.y - the statement and expression grammar of language.md.
  *
  * General on purpose: every statement form of the language parses here, and
- * eval/ gives it meaning (or the "not supported by this version" error).
+ * eval/ gives it meaning (or the "not supported by this version" error).  A
+ * call's arguments may be any expression, `name = value`, a value with a unit,
+ * a range `n1:n2` or `:` alone, and bare words: the command table decides what
+ * a command takes (language.md, "Diagnostics": the name of a call comes first).
  * Actions only call ast_* constructors. */
 %code top {
 #include <ctype.h>
@@ -322,6 +325,8 @@ arg
     | expr '=' expr unit    { Ast *v = ast_un(AST_UNIT, loc_span(@3, @4), $3); v->unit = $4;
                               $$ = ast_bin('=', $1, v); $$->kind = AST_EQ; $$->op = '='; $$->name_loc = @2; }
     | expr ASSIGN2 expr     { $$ = ast_bin(':', $1, $3); $$->kind = AST_EQ; $$->op = ':'; $$->name_loc = @2; }
+    | expr ':' expr         { $$ = ast_bin(':', $1, $3); $$->kind = AST_SPAN; $$->name_loc = @2; }
+    | ':'                   { $$ = ast_new(AST_SPAN, @1); $$->name_loc = @1; }
     ;
 
 %%

@@ -1,0 +1,9 @@
+% language.md, "Diagnostics": the name of a call comes first; a LATER call with name = value
+% arguments, a range or a word gives its LATER message, nothing about its arguments
+NewtonianFrame N
+RigidBody B
+x = Spline(a = 1)
+Linearize(F, x = 0)
+GetTaylorSeries(F, 0:1, x = 0)
+B.AddTorqueDamper(N, c, ON)
+y = sin(Factorial(undeclared))
