@@ -9,12 +9,14 @@ CC       ?= cc
 CFLAGS   ?= -O2 -g
 WARN      = -std=c11 -D_DEFAULT_SOURCE -Wall -Wextra -Werror -Wswitch-enum
 GENWARN   = -std=c11 -D_DEFAULT_SOURCE -Wno-unused-function -Wno-sign-compare
-INC       = -Ibase -Iparser -Isym -Iunits -Imech -Ieval -Icodegen -Iruntime -Ibuild
+INC       = -Ibase -Iparser -Isym -Iunits -Inumeric -Imech -Ieval -Icodegen -Iruntime -Ibuild
 SUNLIBS   = -lsundials_cvode -lsundials_nvecserial -lm
-DEPS      = flex bison libsundials-dev libgmp-dev gnuplot-nox octave python3-numpy python3-scipy python3-matplotlib
+# LAPACK through LAPACKE, for numeric/linalg.c (GetEigen, the numeric GetInverse): mgc only
+LAPACK    = -llapacke -llapack -lblas
+DEPS      = flex bison libsundials-dev libgmp-dev liblapacke-dev gnuplot-nox octave python3-numpy python3-scipy python3-matplotlib
 B         = build
 
-MGC_SRC   = $(wildcard base/*.c parser/*.c sym/*.c units/*.c mech/*.c eval/*.c codegen/*.c) main.c
+MGC_SRC   = $(wildcard base/*.c parser/*.c sym/*.c units/*.c numeric/*.c mech/*.c eval/*.c codegen/*.c) main.c
 MGC_OBJ   = $(patsubst %.c,$(B)/%.o,$(MGC_SRC)) $(B)/lexer.o $(B)/grammar.o
 RT_SRC    = $(wildcard runtime/*.c) units/units.c
 RT_OBJ    = $(patsubst %.c,$(B)/rt/%.o,$(RT_SRC))
@@ -54,7 +56,7 @@ $(B)/rt_text.h: codegen/rt/driver.py codegen/rt/driver.m tools/embed.sh
 $(B)/codegen/emit_py.o $(B)/codegen/emit_m.o: $(B)/rt_text.h
 
 mgc: $(MGC_OBJ)
-	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) -lgmp -lm -lpthread
+	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) -lgmp $(LAPACK) -lm -lpthread
 
 $(B)/libmgrt.a: $(RT_OBJ)
 	rm -f $@ && ar rcs $@ $(RT_OBJ)
@@ -80,13 +82,13 @@ clean:
 	rm -rf $(B) mgc
 
 # unit tests: tests/unit/test_NAME.c -> build/tests/test_NAME, linked with the compiler's
-# objects (less main.o), libmgrt and CVODE
+# objects (less main.o), libmgrt, CVODE and LAPACK
 LIB_OBJ   = $(filter-out $(B)/main.o,$(MGC_OBJ))
 UNIT_SRC  = $(wildcard tests/unit/test_*.c)
 UNIT_BIN  = $(patsubst tests/unit/%.c,$(B)/tests/%,$(UNIT_SRC))
 $(B)/tests/%: tests/unit/%.c $(LIB_OBJ) $(B)/libmgrt.a
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(WARN) $(INC) -o $@ $< $(LIB_OBJ) $(B)/libmgrt.a $(SUNLIBS) -lgmp
+	$(CC) $(CFLAGS) $(WARN) $(INC) -o $@ $< $(LIB_OBJ) $(B)/libmgrt.a $(SUNLIBS) -lgmp $(LAPACK)
 unit-tests: $(UNIT_BIN)
 .PHONY: unit-tests
 
@@ -120,7 +122,7 @@ asan: deps
 	@# need more than the default 8 MB of stack, as they need 2.5 MB without sanitizers
 	@ulimit -s 65536 2>/dev/null; $(SAN_ENV) CC="$(CURDIR)/$(ASAN_TOP)/cc" sh $(ASAN_TOP)/tests/run.sh
 $(ASAN_TOP)/mgc: $(MGC_OBJ)
-	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) -lgmp -lm -lpthread -lpthread
+	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) -lgmp $(LAPACK) -lm -lpthread -lpthread
 
 VALGRIND   = valgrind -q --leak-check=full --errors-for-leak-kinds=definite,possible
 valgrind: all
@@ -138,7 +140,7 @@ fuzz:
 	    CFLAGS="-O1 -g -fsanitize=fuzzer-no-link $(FUZZ_FLAGS)" $(FUZZ_B)/fuzz_mgc
 	@sh tests/fuzz/run.sh $(FUZZ_B) $(FUZZ_SECONDS)
 $(FUZZ_B)/fuzz_mgc: $(FUZZ_OBJ)
-	$(CC) $(CFLAGS) -fsanitize=fuzzer -o $@ $(FUZZ_OBJ) -lgmp -lm
+	$(CC) $(CFLAGS) -fsanitize=fuzzer -o $@ $(FUZZ_OBJ) -lgmp $(LAPACK) -lm
 -include $(wildcard $(B)/tests/fuzz/*.d)
 .PHONY: fuzz
 
