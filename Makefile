@@ -18,7 +18,7 @@ B         = build
 
 MGC_SRC   = $(wildcard base/*.c parser/*.c sym/*.c units/*.c numeric/*.c mech/*.c eval/*.c codegen/*.c) main.c
 MGC_OBJ   = $(patsubst %.c,$(B)/%.o,$(MGC_SRC)) $(B)/lexer.o $(B)/grammar.o
-RT_SRC    = $(wildcard runtime/*.c) units/units.c
+RT_SRC    = $(wildcard runtime/*.c) units/units.c numeric/lm.c
 RT_OBJ    = $(patsubst %.c,$(B)/rt/%.o,$(RT_SRC))
 
 all: mgc $(B)/libmgrt.a

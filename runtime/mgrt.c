@@ -6,6 +6,7 @@
  * mgrt_main returns its exit status and leaves no state behind.
  */
 #include "mgrt_int.h"
+#include "lm.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -291,53 +292,60 @@ static const char *slot_name(const mgrt_run *r, int slot)
     return slot < m->nconst ? m->consts[slot].name : m->states[slot - m->nconst].name;
 }
 
-/* Newton's method with the model's Jacobian, from the values after --set and the Inputs:
- * until every residual is below 1e-12 (1 + its equation's largest term), at most 50 steps.
- * 0, or 1 after the error (nothing has been written). */
+/* The equations at x, for numeric/lm.c: the unknowns written into c and y0, the derived
+ * constants computed again (the unknowns may be constants), then the model's function. */
+typedef struct SetInputEval {
+    mgrt_run *r;
+    const mgrt_setinput *si;
+} SetInputEval;
+
+static int set_input_eval(void *ctx, const double *x, double *f, double *J, double *mag)
+{
+    const SetInputEval *e = ctx;
+    for (int j = 0; j < e->si->n; j++)
+        *set_slot(e->r, e->si->slots[j]) = x[j];
+    mgrt_reset_fail();
+    if (e->r->model->derive && e->r->model->derive(e->r->c) < 0)
+        return -1;
+    return e->si->eval(e->r->c, e->r->y0, f, J, mag);
+}
+
+/* The damped least-squares solve of 10.7 (numeric/lm.h), from the values after --set and the
+ * Inputs.  0, or 1 after the error (nothing has been written). */
 static int solve_set_input(mgrt_run *r)
 {
     const mgrt_setinput *si = r->model->setinput;
     if (si == NULL || si->n == 0)
         return 0;
     int n = si->n, rc = 1;
-    double *f = xcalloc((size_t)n, sizeof *f), *mag = xcalloc((size_t)n, sizeof *mag);
-    double *J = xcalloc((size_t)(n * n), sizeof *J);
-    for (int it = 0;; it++) {
-        mgrt_reset_fail();
-        if (si->eval(r->c, r->y0, f, J, mag) < 0) {
-            mgrt_errorf(r, "SolveSetInput: %s", mgrt_fail_pending() ? mgrt_fail_text() : "the equations could not be evaluated");
-            break;
-        }
-        double worst = 0;
-        int done = 1;
-        for (int i = 0; i < n; i++) {
-            double a = fabs(f[i]);
-            if (!(a <= 1e-12 * (1 + mag[i])))
-                done = 0;
-            if (!(a <= worst))
-                worst = a;
-        }
-        if (done) {
-            rc = 0;
-            break;
-        }
-        if (it == 50 || !isfinite(worst) || mgrt_lu_solve(n, J, f) != 0) {
-            fflush(stdout);
-            fprintf(stderr, "%s: error: SolveSetInput did not converge: residual %.1E after %d iteration%s (",
-                    r->name, worst, it, it == 1 ? "" : "s");
-            for (int j = 0; j < n; j++)
-                fprintf(stderr, "%s%s = %g", j ? ", " : "", slot_name(r, si->slots[j]), *set_slot(r, si->slots[j]));
-            fprintf(stderr, ")%s\n", it < 50 && isfinite(worst) ? "; the Jacobian is singular there" : "");
-            break;
-        }
+    double *x = xcalloc((size_t)n, sizeof *x);
+    for (int j = 0; j < n; j++)
+        x[j] = *set_slot(r, si->slots[j]);
+    SetInputEval e = {r, si};
+    MgnumLmResult res;
+    int status = mgnum_lm_solve(n, n, x, set_input_eval, &e, &res);
+    for (int j = 0; j < n; j++)
+        *set_slot(r, si->slots[j]) = x[j];
+    switch (status) {
+    case MGNUM_LM_CONVERGED:
+        rc = derive_only(r);
+        break;
+    case MGNUM_LM_EVAL_FAILED:
+        mgrt_errorf(r, "SolveSetInput: %s", mgrt_fail_pending() ? mgrt_fail_text() : "the equations could not be evaluated");
+        break;
+    case MGNUM_LM_NO_MEMORY:
+        mgrt_errorf(r, "SolveSetInput: out of memory");
+        break;
+    default:
+        fflush(stdout);
+        fprintf(stderr, "%s: error: SolveSetInput did not converge: residual %.1E after %d iteration%s (",
+                r->name, res.residual, res.iterations, res.iterations == 1 ? "" : "s");
         for (int j = 0; j < n; j++)
-            *set_slot(r, si->slots[j]) -= f[j];
-        if (derive_only(r) != 0)
-            break;
+            fprintf(stderr, "%s%s = %g", j ? ", " : "", slot_name(r, si->slots[j]), x[j]);
+        fprintf(stderr, ")%s\n", status == MGNUM_LM_ZERO_JACOBIAN ? "; the Jacobian is zero there" : "");
+        break;
     }
-    free(f);
-    free(mag);
-    free(J);
+    free(x);
     return rc;
 }
 /* }==== */

@@ -86,9 +86,10 @@ typedef struct mgrt_model {
     const struct mgrt_record *record;
 } mgrt_model;
 
-/* SolveSetInput( eqs, x1 = guess1, ... ): Newton's method on eqs = 0 for n unknowns, each a
- * settable constant or an initial value, at the start of each run after --set, before the
- * Input values computed at start.  Derived constants are computed again after every step. */
+/* SolveSetInput( eqs, x1 = guess1, ... ): the damped least-squares solve of language.md 10.7
+ * (numeric/lm.h) of eqs = 0 for n unknowns, each a settable constant or an initial value, at the
+ * start of each run after --set, before the Input values computed at start.  Derived constants
+ * are computed again at every point the equations are evaluated at. */
 typedef struct mgrt_setinput {
     int n;                     /* equations = unknowns */
     const int *slots;          /* unknown j is c[slots[j]] when slots[j] < nconst, else y[slots[j] - nconst] */

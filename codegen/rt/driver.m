@@ -331,72 +331,218 @@ end
 end
 
 function [u, VAR, ok] = mg_setinput(mg, u, VAR)
-% SolveSetInput (language.md 10.7): Newton's method with mdlSetInput's Jacobian, from the values
-% after the arguments, until every residual is below 1e-12 (1 + its equation's largest term), at
-% most 50 steps, as the C program does; ok is false after the message (nothing is written then)
+% SolveSetInput (language.md 10.7): the damped least-squares solve (mg_lm_solve) with mdlSetInput's
+% residuals, Jacobian and largest terms, from the values after the arguments, the derived constants
+% computed again at every point, as the C program does; ok is false after the message (nothing is
+% written then)
 ok = true;
 n = size(mg.setinput, 1);
 if n == 0
     return;
 end
-for it = 0:50
-    try
-        [f, J, mag] = mg.fn.setinput(u, VAR);
-    catch err
-        fprintf(2, '%s: error: SolveSetInput: %s\n', mg.name, err.message);
-        ok = false;
-        return;
+x = zeros(n, 1);
+for j = 1:n
+    if strcmp(mg.setinput{j, 2}, 'u')
+        x(j) = u(mg.setinput{j, 3});
+    else
+        x(j) = VAR(mg.setinput{j, 3});
     end
-    f(imag(f) ~= 0) = NaN;              % sqrt(-1): not a number, as in C
-    J(imag(J) ~= 0) = NaN;
-    mag(imag(mag) ~= 0) = NaN;
-    f = real(f);
-    worst = 0;
-    done = true;
-    for i = 1:n
-        a = abs(f(i));
-        if ~(a <= 1e-12 * (1 + mag(i)))
-            done = false;
+end
+st.mg = mg;
+st.u = u;
+st.VAR = VAR;
+try
+    [x, status, it, w, st] = mg_lm_solve(n, n, x, @mg_setinput_eval, st);
+catch err
+    fprintf(2, '%s: error: SolveSetInput: %s\n', mg.name, err.message);
+    ok = false;
+    return;
+end
+[u, VAR] = mg_setinput_put(mg, st.u, st.VAR, x);
+if strcmp(status, 'converged')
+    return;
+end
+text = '';
+for j = 1:n
+    text = [text, sprintf('%s%s = %s', repmat(', ', 1, j > 1), mg.setinput{j, 1}, mg_c_number('%g', x(j)))];
+end
+fprintf(2, '%s: error: SolveSetInput did not converge: residual %s after %d iteration%s (%s)%s\n', mg.name, ...
+        mg_c_number('%.1E', w), it, repmat('s', 1, it ~= 1), text, ...
+        repmat('; the Jacobian is zero there', 1, strcmp(status, 'zero')));
+ok = false;
+end
+
+function [u, VAR] = mg_setinput_put(mg, u, VAR, x)
+% the unknowns x into u and VAR, then the derived constants
+for j = 1:size(mg.setinput, 1)
+    k = mg.setinput{j, 3};
+    if strcmp(mg.setinput{j, 2}, 'u')
+        u(k) = x(j);
+    else
+        VAR(k) = x(j);
+    end
+end
+if mg.derive
+    u = mg.fn.derive(u);
+end
+end
+
+function [f, J, mag, st] = mg_setinput_eval(x, st)
+% the equations at x; a complex value (sqrt of a negative number) is NaN, as in C
+[st.u, st.VAR] = mg_setinput_put(st.mg, st.u, st.VAR, x);
+[f, J, mag] = st.mg.fn.setinput(st.u, st.VAR);
+f(imag(f) ~= 0) = NaN;
+J(imag(J) ~= 0) = NaN;
+mag(imag(mag) ~= 0) = NaN;
+f = real(f);
+J = real(J);
+mag = real(mag);
+end
+
+function [x, status, it, w, st] = mg_lm_solve(m, n, x, ev, st)
+% The damped least-squares solve of language.md 10.7: numeric/lm.c's mgnum_lm_solve, operation for
+% operation, so that the steps and the message are the C program's.  [f, J, mag, st] = ev(x, st)
+% gives the m residuals, the m x n Jacobian and each equation's largest term; an error at the
+% guesses goes to the caller, one at a trial point rejects the step.  x becomes the solution or the
+% last point a step was taken to; status is 'converged', 'not converged' or 'zero' (the Jacobian is
+% zero at the guesses); w is the largest |f(i)| there.
+[f, J, mag, st] = ev(x, st);
+S = mg_sum_squares(f);
+lambda = 0;
+for j = 1:n
+    d = 0;
+    for i = 1:m
+        d = d + J(i, j) * J(i, j);
+    end
+    if ~(d <= lambda)
+        lambda = d;
+    end
+end
+lambda = lambda * 1e-3;
+it = 0;
+while true
+    w = 0;
+    for i = 1:m
+        if ~(abs(f(i)) <= w)
+            if isnan(f(i)) || isnan(w)
+                w = NaN;
+            else
+                w = abs(f(i));
+            end
         end
-        if ~(a <= worst)
-            worst = a;
+    end
+    done = true;
+    for i = 1:m
+        if ~(abs(f(i)) <= 1e-12 * (1 + mag(i)))
+            done = false;
         end
     end
     if done
+        status = 'converged';
         return;
     end
-    dx = [];
-    if it < 50 && isfinite(worst)
-        dx = mg_lu_solve(real(J), f);
-    end
-    if isempty(dx)
-        text = '';
-        for j = 1:n
-            if strcmp(mg.setinput{j, 2}, 'u')
-                v = u(mg.setinput{j, 3});
-            else
-                v = VAR(mg.setinput{j, 3});
-            end
-            text = [text, sprintf('%s%s = %s', repmat(', ', 1, j > 1), mg.setinput{j, 1}, mg_c_number('%g', v))];
-        end
-        fprintf(2, '%s: error: SolveSetInput did not converge: residual %s after %d iteration%s (%s)%s\n', mg.name, ...
-                mg_c_number('%.1E', worst), it, repmat('s', 1, it ~= 1), text, ...
-                repmat('; the Jacobian is singular there', 1, it < 50 && isfinite(worst)));
-        ok = false;
+    if ~all(isfinite(f)) || ~all(isfinite(J(:))) || ~isfinite(lambda)
+        status = 'not converged';
         return;
     end
+    if ~(lambda > 0)
+        status = 'zero';
+        return;
+    end
+    if it == 100
+        status = 'not converged';
+        return;
+    end
+    it = it + 1;
+    A = zeros(n, n);
+    b = zeros(n, 1);
     for j = 1:n
-        k = mg.setinput{j, 3};
-        if strcmp(mg.setinput{j, 2}, 'u')
-            u(k) = u(k) - dx(j);
-        else
-            VAR(k) = VAR(k) - dx(j);
+        for k = 1:j
+            s = 0;
+            for i = 1:m
+                s = s + J(i, j) * J(i, k);
+            end
+            A(j, k) = s;
+        end
+        A(j, j) = A(j, j) + lambda;
+        g = 0;
+        for i = 1:m
+            g = g + J(i, j) * f(i);
+        end
+        b(j) = -g;
+    end
+    [b, solved] = mg_cholesky_solve(n, A, b);
+    if solved
+        xt = x + b;
+        taken = false;
+        try
+            [ft, Jt, magt, st] = ev(xt, st);
+            taken = all(isfinite(ft)) && all(isfinite(Jt(:)));
+        catch
+        end
+        if taken
+            St = mg_sum_squares(ft);
+            if St < S
+                x = xt;
+                f = ft;
+                J = Jt;
+                mag = magt;
+                S = St;
+                lambda = lambda / 10;
+                continue;
+            end
         end
     end
-    if mg.derive
-        u = mdlDerive(u);
+    lambda = lambda * 10;
+end
+end
+
+function s = mg_sum_squares(f)
+s = 0;
+for i = 1:numel(f)
+    s = s + f(i) * f(i);
+end
+end
+
+function [b, ok] = mg_cholesky_solve(n, A, b)
+% A x = b for the symmetric positive definite A (its lower triangle read and overwritten by the
+% Cholesky factor), b becomes x: numeric/lm.c's cholesky_solve, operation for operation; ok is
+% false when a pivot is not above 1E-13 times its diagonal element or not finite
+ok = false;
+for j = 1:n
+    ajj = A(j, j);
+    d = ajj;
+    for k = 1:j - 1
+        d = d - A(j, k) * A(j, k);
+    end
+    if ~(d > 1e-13 * ajj) || ~isfinite(d)
+        return;
+    end
+    d = sqrt(d);
+    A(j, j) = d;
+    for i = j + 1:n
+        s = A(i, j);
+        for k = 1:j - 1
+            s = s - A(i, k) * A(j, k);
+        end
+        A(i, j) = s / d;
     end
 end
+for i = 1:n
+    s = b(i);
+    for k = 1:i - 1
+        s = s - A(i, k) * b(k);
+    end
+    b(i) = s / A(i, i);
+end
+for i = n:-1:1
+    s = b(i);
+    for k = i + 1:n
+        s = s - A(k, i) * b(k);
+    end
+    b(i) = s / A(i, i);
+end
+ok = true;
 end
 
 function ok = mg_record(mg, st, u, VAR, p)
@@ -465,60 +611,6 @@ else
 end
 if any(format == 'E')
     s = upper(s);
-end
-end
-
-function b = mg_lu_solve(A, b)
-% A \ b by libmgrt's LU decomposition with scaled partial pivoting, step for step (so that Newton's
-% method takes the C program's steps); [] when A is singular
-n = numel(b);
-scale = zeros(n, 1);
-for i = 1:n
-    s = 0;
-    for j = 1:n
-        if abs(A(i, j)) > s
-            s = abs(A(i, j));
-        end
-    end
-    if ~(s > 0) || ~isfinite(s)
-        b = [];
-        return;
-    end
-    scale(i) = s;
-end
-for k = 1:n
-    p = k;
-    for i = k + 1:n
-        if abs(A(i, k)) / scale(i) > abs(A(p, k)) / scale(p)
-            p = i;
-        end
-    end
-    if ~(abs(A(p, k)) > 1e-13 * scale(p))
-        b = [];
-        return;
-    end
-    if p ~= k
-        A([k, p], :) = A([p, k], :);
-        b([k, p]) = b([p, k]);
-        scale([k, p]) = scale([p, k]);
-    end
-    for i = k + 1:n
-        f = A(i, k) / A(k, k);
-        if f == 0
-            continue;
-        end
-        for j = k + 1:n
-            A(i, j) = A(i, j) - f * A(k, j);
-        end
-        b(i) = b(i) - f * b(k);
-    end
-end
-for i = n:-1:1
-    s = b(i);
-    for j = i + 1:n
-        s = s - A(i, j) * b(j);
-    end
-    b(i) = s / A(i, i);
 end
 end
 

@@ -481,80 +481,144 @@ class MgRun:
             plt.close(fig)
 
 
-def mg_lu_solve(n, A, b):
-    """A x = b (A: n x n rows) by libmgrt's LU decomposition with scaled partial pivoting, step
-    for step (so that Newton's method takes the C program's steps); x, or None when singular."""
-    A = [[float(v) for v in row] for row in A]
-    b = [float(v) for v in b]
-    scale = [0.0] * n
+def mg_cholesky_solve(n, A, b):
+    """A x = b for the symmetric positive definite A (n x n rows; its lower triangle read and
+    overwritten by the Cholesky factor), b becomes x: numeric/lm.c's cholesky_solve, operation for
+    operation.  False when a pivot is not above 1E-13 times its diagonal element or not finite."""
+    for j in range(n):
+        ajj = A[j][j]
+        d = ajj
+        for k in range(j):
+            d -= A[j][k] * A[j][k]
+        if not d > 1e-13 * ajj or not math.isfinite(d):
+            return False
+        d = math.sqrt(d)
+        A[j][j] = d
+        for i in range(j + 1, n):
+            s = A[i][j]
+            for k in range(j):
+                s -= A[i][k] * A[j][k]
+            A[i][j] = s / d
     for i in range(n):
-        s = 0.0
-        for j in range(n):
-            if abs(A[i][j]) > s:
-                s = abs(A[i][j])
-        if not s > 0 or not math.isfinite(s):
-            return None
-        scale[i] = s
-    for k in range(n):
-        p = k
-        for i in range(k + 1, n):
-            if abs(A[i][k]) / scale[i] > abs(A[p][k]) / scale[p]:
-                p = i
-        if not abs(A[p][k]) > 1e-13 * scale[p]:
-            return None
-        if p != k:
-            A[k], A[p] = A[p], A[k]
-            b[k], b[p] = b[p], b[k]
-            scale[k], scale[p] = scale[p], scale[k]
-        for i in range(k + 1, n):
-            f = A[i][k] / A[k][k]
-            if f == 0:
-                continue
-            for j in range(k + 1, n):
-                A[i][j] -= f * A[k][j]
-            b[i] -= f * b[k]
+        s = b[i]
+        for k in range(i):
+            s -= A[i][k] * b[k]
+        b[i] = s / A[i][i]
     for i in range(n - 1, -1, -1):
         s = b[i]
-        for j in range(i + 1, n):
-            s -= A[i][j] * b[j]
+        for k in range(i + 1, n):
+            s -= A[k][i] * b[k]
         b[i] = s / A[i][i]
-    return b
+    return True
+
+
+def mg_finite(v):
+    return all(math.isfinite(a) for a in v)
+
+
+def mg_sum_squares(f):
+    s = 0.0
+    for a in f:
+        s += a * a
+    return s
+
+
+def mg_lm_solve(m, n, x, ev):
+    """The damped least-squares solve of language.md 10.7: numeric/lm.c's mgnum_lm_solve, operation
+    for operation, so that the steps and the message are the C program's.  ev(x) gives (f, J, mag):
+    m residuals, the m x n Jacobian (rows), each equation's largest term; an exception at the guesses
+    goes to the caller, one at a trial point rejects the step.  x (a list) becomes the solution or
+    the last point a step was taken to.  Returns (status, iterations, residual): status "converged",
+    "not converged" or "zero" (the Jacobian is zero at the guesses)."""
+    f, J, mag = ev(x)
+    S = mg_sum_squares(f)
+    lam = 0.0
+    for j in range(n):
+        d = 0.0
+        for i in range(m):
+            d += J[i][j] * J[i][j]
+        if not d <= lam:
+            lam = d
+    lam *= 1e-3
+    it = 0
+    while True:
+        w = 0.0
+        for a in f:
+            if not abs(a) <= w:
+                w = nan if a != a or w != w else abs(a)
+        if all(abs(f[i]) <= 1e-12 * (1 + mag[i]) for i in range(m)):
+            return "converged", it, w
+        if not (mg_finite(f) and all(mg_finite(row) for row in J) and math.isfinite(lam)):
+            return "not converged", it, w
+        if not lam > 0:
+            return "zero", it, w
+        if it == 100:
+            return "not converged", it, w
+        it += 1
+        A = [[0.0] * n for _ in range(n)]
+        b = [0.0] * n
+        for j in range(n):
+            for k in range(j + 1):
+                s = 0.0
+                for i in range(m):
+                    s += J[i][j] * J[i][k]
+                A[j][k] = s
+            A[j][j] += lam
+            g = 0.0
+            for i in range(m):
+                g += J[i][j] * f[i]
+            b[j] = -g
+        if mg_cholesky_solve(n, A, b):
+            xt = [x[j] + b[j] for j in range(n)]
+            try:
+                ft, Jt, magt = ev(xt)
+                ok = mg_finite(ft) and all(mg_finite(row) for row in Jt)
+            except (MgFail, ArithmeticError, ValueError):
+                ok = False
+            if ok:
+                St = mg_sum_squares(ft)
+                if St < S:
+                    x[:] = xt
+                    f, J, mag, S = ft, Jt, magt, St
+                    lam /= 10
+                    continue
+        lam *= 10
 
 
 def mg_setinput(m, c, y):
-    """SolveSetInput (language.md 10.7) of the model m: Newton's method with m.setinput's Jacobian on c and y (the
-    values after --set), until every residual is below 1e-12 (1 + its equation's largest term), at
-    most 50 steps, as the C program does.  None, or the error message (nothing is written then)."""
+    """SolveSetInput (language.md 10.7) of the model m on c and y (the values after --set): the
+    damped least-squares solve (mg_lm_solve) with m.setinput's residuals, Jacobian and largest
+    terms, the derived constants computed again at every point, as the C program does.  None, or
+    the error message (nothing is written then); c and y hold the solution, or the last point a
+    step was taken to."""
     n = len(m.SETINPUT)
     if not n:
         return None
     arrays = {"c": c, "y": y}
-    for it in range(51):
-        try:
-            f, J, mag = m.setinput(c, y)
-        except (MgFail, ArithmeticError, ValueError) as e:
-            return "SolveSetInput: " + mg_reason(e)
-        worst = 0.0
-        done = True
-        for i in range(n):
-            a = abs(f[i])
-            if not a <= 1e-12 * (1 + mag[i]):
-                done = False
-            if not a <= worst:
-                worst = a
-        if done:
-            return None
-        dx = mg_lu_solve(n, J, f) if it < 50 and math.isfinite(worst) else None
-        if dx is None:
-            return "SolveSetInput did not converge: residual %.1E after %d iteration%s (%s)%s" % (
-                worst, it, "" if it == 1 else "s",
-                ", ".join("%s = %g" % (name, arrays[a][k]) for name, a, k in m.SETINPUT),
-                "; the Jacobian is singular there" if it < 50 and math.isfinite(worst) else "")
+
+    def put(x):
         for j, (name, a, k) in enumerate(m.SETINPUT):
-            arrays[a][k] -= dx[j]
+            arrays[a][k] = x[j]
         if m.derive:
             m.derive(c)
-    return None
+
+    def ev(x):
+        put(x)
+        f, J, mag = m.setinput(c, y)
+        return ([float(v) for v in f], [[float(J[i][j]) for j in range(n)] for i in range(n)],
+                [float(v) for v in mag])
+
+    x = [float(arrays[a][k]) for name, a, k in m.SETINPUT]
+    try:
+        status, it, w = mg_lm_solve(n, n, x, ev)
+    except (MgFail, ArithmeticError, ValueError) as e:
+        return "SolveSetInput: " + mg_reason(e)
+    put(x)
+    if status == "converged":
+        return None
+    return "SolveSetInput did not converge: residual %.1E after %d iteration%s (%s)%s" % (
+        w, it, "" if it == 1 else "s", ", ".join("%s = %g" % (name, x[j]) for j, (name, a, k) in enumerate(m.SETINPUT)),
+        "; the Jacobian is zero there" if status == "zero" else "")
 
 
 def mg_reason(e):

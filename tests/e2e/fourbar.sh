@@ -1,10 +1,13 @@
 #!/bin/sh
 # tests/e2e/fourbar.sh - inputs/fourbar.mg (issue 15): SolveSetInput (language.md 10.7) gives
-# angles that close the loop to 1e-12 of the longest link (L1 = 0.4 m) at t = 0; over the run
+# angles that close the loop at t = 0 to 10.7's test, 1e-12 (1 + the largest term: L1 = 0.4 m),
+# that is 1.4e-12 m; over the run
 # with consistent values the loop residual stays below 1e-8 of it; a --set of a guess is still
 # solved; a --set of a link length changes the solved angles; both runs' tables are written in
 # their directories; the perturbed run's loop error decays as Dp (1 + b t) exp(-b t), the
-# solution of e'' + 2 b e' + b^2 e = 0 from e = Dp, e' = 0, with the b of its `Input b :=`.
+# solution of e'' + 2 b e' + b^2 e = 0 from e = Dp, e' = 0, with the b of its `Input b :=`;
+# LB = 1 m cannot close the loop (LB - LC = 0.7 m > |Q - Ae| = 0.36 m): the message of 10.7
+# after 100 iterations, at the least-squares point, where coupler and rocker lie along Ae -> Q.
 set -u
 . "$(dirname "$0")/lib/common.sh"
 has() { grep -qF -- "$2" "$1"; }
@@ -20,7 +23,7 @@ check "fourbar.mg compiles without a diagnostic" test $? -eq 0 -a ! -s err.txt
 check "run 1 writes correct/fourbar.1" test -s correct/fourbar.1
 check "run 2 writes perturbed/fourbar.1" test -s perturbed/fourbar.1
 r0=$(maxloop correct/fourbar.1 1 1)
-check "t = 0: the loop closes to 1e-12 of the longest link (4e-13 m; got $r0 m)" below "$r0" 4e-13
+check "t = 0: the loop closes to 10.7's test (1.4e-12 m; got $r0 m)" below "$r0" 1.4e-12
 rall=$(maxloop correct/fourbar.1 1 201)
 check "the consistent run: the loop residual stays below 1e-8 of L1 (4e-9 m; got $rall m over 201 rows)" below "$rall" 4e-9
 # the solved angles: Be = Ae + LB Bx> = Q + LC Cx> with qA = 60 deg
@@ -35,7 +38,7 @@ check "--set qB=10 deg (a guess): still solved, to the same angles" test "$(col 
 ./fourbar -q --run correct/fourbar --set "LB=0.36 m"
 qB2=$(col correct/fourbar.1 1 3); r2=$(maxloop correct/fourbar.1 1 1)
 check "--set LB=0.36 m: other angles (qB = $qB2 deg, not $qB)" test "$qB2" != "$qB"
-check "--set LB=0.36 m: the loop still closes at t = 0 ($r2 m)" below "$r2" 4e-13
+check "--set LB=0.36 m: the loop still closes at t = 0 ($r2 m, below 1.4e-12 m)" below "$r2" 1.4e-12
 check "--set LB=0.36 m: qB in closed form" awk -v b="$qB2" -v c="$(col correct/fourbar.1 1 4)" 'BEGIN {
     d = atan2(1, 1) / 45; ax = 0.1*cos(60*d); ay = 0.1*sin(60*d)
     ex = ax + 0.36*cos(b*d) - 0.4 - 0.3*cos(c*d); ey = ay + 0.36*sin(b*d) - 0.3*sin(c*d)
@@ -48,7 +51,15 @@ check "the perturbed run's error decays as Dp (1 + b t) exp(-b t), b = 40 1/s (r
 rm -rf correct perturbed
 ./fourbar -q --set "LB=1 m" 2>err.txt
 check "--set LB=1 m (no closed loop): exit 1" test $? -eq 1
-check "  ... the message of 10.7" grep -Eq "^correct/fourbar: error: SolveSetInput did not converge: residual [0-9.]+E[-+][0-9]+ after 50 iterations \(qB = [-0-9.e]+, qC = [-0-9.e]+, qB' = [-0-9.e]+, qC' = [-0-9.e]+\)$" err.txt
+check "  ... the message of 10.7" grep -Eq "^correct/fourbar: error: SolveSetInput did not converge: residual [0-9.]+E[-+][0-9]+ after 100 iterations \(qB = [-0-9.e]+, qC = [-0-9.e]+, qB' = [-0-9.e]+, qC' = [-0-9.e]+\)$" err.txt
+# the least squares of |Ae + LB Bx> - Q - LC Cx>|: Bx> = Cx> along Q - Ae, |loop| = 0.7 m - |Q - Ae|
+check "  ... at the least-squares point: qB = qC = the direction of Q - Ae, |loop| = LB - LC - |Q - Ae|" awk '{
+    if (!match($0, /residual [^ ]+ /)) exit 1; r = substr($0, RSTART + 9, RLENGTH - 10) + 0
+    if (!match($0, /qB = [^,]+,/)) exit 1; b = substr($0, RSTART + 5, RLENGTH - 6) + 0
+    if (!match($0, /qC = [^,]+,/)) exit 1; c = substr($0, RSTART + 5, RLENGTH - 6) + 0
+    d = atan2(1, 1) / 45; ux = 0.4 - 0.1*cos(60*d); uy = -0.1*sin(60*d); a = atan2(uy, ux)
+    g = 0.7 - sqrt(ux*ux + uy*uy)       # the gap; its larger component is the residual
+    exit !((b - a)^2 < 1e-11 && (c - a)^2 < 1e-11 && (r - g * cos(a))^2 < 0.01^2) }' err.txt
 [ $fail -eq 0 ] || cat err.txt
 check "  ... and nothing written" test ! -e correct -a ! -e perturbed
 

@@ -77,7 +77,7 @@ rm -f c/fourbar.1 m/fourbar.1 py/fourbar.1
 (cd c && ./fourbar -q --set "LB=1 m" >/dev/null 2>err1); rc=$?
 msg=$(siline c/err1)
 check "C, --set LB=1 m: exit 1 (got $rc) and the message of 10.7" \
-    sh -c "test $rc -eq 1 && echo \"\$1\" | grep -Eqx \"fourbar: error: SolveSetInput did not converge: residual [0-9.]+E[-+][0-9]+ after 50 iterations \\(qB = [-0-9.e]+, qC = [-0-9.e]+, qB' = [-0-9.e]+, qC' = [-0-9.e]+\\)\"" sh "$msg"
+    sh -c "test $rc -eq 1 && echo \"\$1\" | grep -Eqx \"fourbar: error: SolveSetInput did not converge: residual [0-9.]+E[-+][0-9]+ after 100 iterations \\(qB = [-0-9.e]+, qC = [-0-9.e]+, qB' = [-0-9.e]+, qC' = [-0-9.e]+\\)\"" sh "$msg"
 echo "C: $msg"
 oct m "fourbar('LB', 1, 'quiet', true, 'plot', false)"; rc=$?
 check "Octave, 'LB', 1: exit 1 (got $rc), the C program's message, no table" \
