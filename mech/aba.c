@@ -55,6 +55,7 @@ typedef struct Aba {
     Ex **tau;                       /* generalized forces of the speeds besides the applied ones, or NULL */
     Ex **ud;                        /* the speeds' rates */
     int *uslot, *dslot;             /* speed index + 1 by symbol id: of u, of its rate */
+    Sym **uds;                      /* the rates' symbols, by speed */
     size_t ucap;
     FRec *fr;
     PRec *pr;
@@ -96,13 +97,11 @@ static int speed_index(Aba *a, Sym *s)
     return k - 1;
 }
 
-static Sym **ud_syms;               /* for slot_of over dslot */
-
 static int is_rate(Aba *a, Sym *s)
 {
     size_t j = id_hash(s->id, a->ucap);
     while (a->dslot[j]) {
-        if (ud_syms[a->dslot[j] - 1] == s)
+        if (a->uds[a->dslot[j] - 1] == s)
             return 1;
         j = (j + 1) & (a->ucap - 1);
     }
@@ -803,16 +802,9 @@ static Frame *position_frame(Point *P)
     return F->newtonian ? NULL : F;
 }
 
-/* mode 0: a particle turns with its parent (links rotated from N, absolute angles); mode 1:
- * with the frame its position is written in (a link rotated from the one before, relative
- * angles) */
-static int build(int nu, Sym **u, Ex **tau, RecProg **out, int mode)
+/* the speeds u, their rates and the tables by symbol; 0: a rate is defined (not a symbol) */
+static int speeds_init(Aba *a, int nu, Sym **u, Ex **tau)
 {
-    ObjSet *os = system_all();
-    int n = os->n, ok = 0;
-    if (n == 0)
-        return mech_fail("the system has no particles or bodies");
-    Aba A = {0}, *a = &A;
     a->nu = nu;
     a->u = u;
     if (tau) {                      /* a copy: its entries become steps */
@@ -826,18 +818,16 @@ static int build(int nu, Sym **u, Ex **tau, RecProg **out, int mode)
         a->ucap *= 2;
     a->uslot = xcalloc(a->ucap, sizeof *a->uslot);
     a->dslot = xcalloc(a->ucap, sizeof *a->dslot);
-    ud_syms = arena_alloc((size_t)(nu + 1) * sizeof *ud_syms);
+    a->uds = arena_alloc((size_t)(nu + 1) * sizeof *a->uds);
     for (int r = 0; r < nu; r++) {
         int *sl = slot_of(a->uslot, a->ucap, u, u[r]->id);
         if (!*sl)
             *sl = r + 1;
         a->ud[r] = ex_dt(ex_sym(u[r]));
-        if (a->ud[r]->kind != EX_SYM) {
-            mech_fail("the rate of the speed '%s' is defined", u[r]->name);
-            goto done;
-        }
-        ud_syms[r] = a->ud[r]->u.sym;
-        size_t j = id_hash(ud_syms[r]->id, a->ucap);
+        if (a->ud[r]->kind != EX_SYM)
+            return mech_fail("the rate of the speed '%s' is defined", u[r]->name);
+        a->uds[r] = a->ud[r]->u.sym;
+        size_t j = id_hash(a->uds[r]->id, a->ucap);
         while (a->dslot[j])
             j = (j + 1) & (a->ucap - 1);
         a->dslot[j] = r + 1;
@@ -845,42 +835,46 @@ static int build(int nu, Sym **u, Ex **tau, RecProg **out, int mode)
     a->nid = mech->next_id + 1;
     a->fr = xcalloc((size_t)a->nid, sizeof *a->fr);
     a->pr = xcalloc((size_t)a->nid, sizeof *a->pr);
+    return 1;
+}
 
-    /* the bodies, their kinematics and speeds */
-    Body *bs = arena_alloc((size_t)n * sizeof *bs);
-    for (int i = 0; i < n; i++) {
+/* the bodies of os (mode: build's), their kinematics and speeds, into bs */
+static int bodies_init(Aba *a, ObjSet *os, int mode, Body *bs)
+{
+    for (int i = 0; i < os->n; i++) {
         Body *b = &bs[i];
         b->b = os->v[i].b;
         b->name = b->b ? b->b->name : os->v[i].p->name;
         b->cm = b->b ? b->b->cm : os->v[i].p;
         Ex *m = b->b ? b->b->mass : os->v[i].p->mass;
-        if (!m) {
-            mech_fail("'%s' has no mass", b->name);
-            goto done;
-        }
+        if (!m)
+            return mech_fail("'%s' has no mass", b->name);
         b->mass = apply(m);
         b->inertia = b->b && b->b->inertia ? b->b->inertia : NULL;
         segment(a, b->name);
-        if (!b->cm) {
-            mech_fail("the mass centre of '%s' is not known", b->name);
-            goto done;
-        }
+        if (!b->cm)
+            return mech_fail("the mass centre of '%s' is not known", b->name);
         PRec *c = point_get(a, b->cm);
         if (!c)
-            goto done;
+            return 0;
         b->deps = bits_new(a);
         bits_or(a, b->deps, c->deps);
         b->frame = b->b ? b->b : mode == 1 ? position_frame(b->cm) : NULL;
         if (b->frame) {
             FRec *f = frame_beta(a, b->frame);
             if (!f)
-                goto done;
+                return 0;
             bits_or(a, b->deps, f->deps);
         }
         b->nd = popcount(a, b->deps);
         b->F = b->T = v3_zero();
     }
-    /* parents first: in the order of their number of speeds (stable) */
+    return 1;
+}
+
+/* the bodies in a new array, parents first: in the order of their number of speeds (stable) */
+static Body *bodies_sorted(Body *bs, int n)
+{
     int *order = arena_alloc((size_t)n * sizeof *order);
     for (int i = 0; i < n; i++)
         order[i] = i;
@@ -893,57 +887,62 @@ static int build(int nu, Sym **u, Ex **tau, RecProg **out, int mode)
     Body *tb = arena_alloc((size_t)n * sizeof *tb);
     for (int k = 0; k < n; k++)
         tb[k] = bs[order[k]];
-    bs = tb;
-    int *owner = xmalloc((size_t)(nu + 1) * sizeof *owner);
-    for (int r = 0; r < nu; r++)
-        owner[r] = -1;
-    for (int i = 0; i < n; i++) {
-        Body *b = &bs[i];
-        int par = -1;
-        for (int r = 0; r < nu; r++)
-            if (bit(b->deps, r) && owner[r] >= 0 && (par < 0 || bs[owner[r]].nd > bs[par].nd))
-                par = owner[r];
-        b->parent = par;
-        for (int r = 0; r < nu; r++) {
-            if (par >= 0 && bit(bs[par].deps, r)) {
-                continue;
-            }
-            if (!bit(b->deps, r))
-                continue;
-            if (owner[r] >= 0) {
-                mech_fail("the speed '%s' belongs to the joints of both '%s' and '%s'", u[r]->name, bs[owner[r]].name, b->name);
-                free(owner);
-                goto done;
-            }
-            if (b->nj == 6) {
-                free(owner);
-                mech_fail("the joint of '%s' has more than 6 speeds", b->name);
-                goto done;
-            }
-            b->js[b->nj++] = r;
-        }
-        if (par >= 0)
-            for (int r = 0; r < nu; r++)
-                if (bit(bs[par].deps, r) && !bit(b->deps, r)) {
-                    mech_fail("'%s' does not move with all the speeds of '%s', whose joint it would follow; not a tree",
-                              b->name, bs[par].name);
-                    free(owner);
-                    goto done;
-                }
-        for (int k = 0; k < b->nj; k++)
-            owner[b->js[k]] = i;
-        if (!b->frame)
-            b->frame = par >= 0 ? bs[par].frame : mech->N;
-    }
-    for (int r = 0; r < nu; r++)
-        if (owner[r] < 0) {
-            free(owner);
-            mech_fail("no body moves with the speed '%s'", u[r]->name);
-            goto done;
-        }
-    free(owner);
+    return tb;
+}
 
-    /* each body's joint: motion subspace and bias of its acceleration relative to its parent */
+/* body i's parent (the owner of its speeds with the most speeds) and joint speeds (the rest);
+ * owner: the body of each speed so far */
+static int body_joint(Aba *a, Body *bs, int i, int *owner)
+{
+    Body *b = &bs[i];
+    int par = -1;
+    for (int r = 0; r < a->nu; r++)
+        if (bit(b->deps, r) && owner[r] >= 0 && (par < 0 || bs[owner[r]].nd > bs[par].nd))
+            par = owner[r];
+    b->parent = par;
+    for (int r = 0; r < a->nu; r++) {
+        if (par >= 0 && bit(bs[par].deps, r)) {
+            continue;
+        }
+        if (!bit(b->deps, r))
+            continue;
+        if (owner[r] >= 0)
+            return mech_fail("the speed '%s' belongs to the joints of both '%s' and '%s'", a->u[r]->name, bs[owner[r]].name,
+                             b->name);
+        if (b->nj == 6)
+            return mech_fail("the joint of '%s' has more than 6 speeds", b->name);
+        b->js[b->nj++] = r;
+    }
+    if (par >= 0)
+        for (int r = 0; r < a->nu; r++)
+            if (bit(bs[par].deps, r) && !bit(b->deps, r))
+                return mech_fail("'%s' does not move with all the speeds of '%s', whose joint it would follow; not a tree",
+                                 b->name, bs[par].name);
+    for (int k = 0; k < b->nj; k++)
+        owner[b->js[k]] = i;
+    if (!b->frame)
+        b->frame = par >= 0 ? bs[par].frame : mech->N;
+    return 1;
+}
+
+/* the tree: every body's parent and joint speeds, every speed a body's */
+static int bodies_tree(Aba *a, Body *bs, int n)
+{
+    int *owner = xmalloc((size_t)(a->nu + 1) * sizeof *owner), ok = 1;
+    for (int r = 0; r < a->nu; r++)
+        owner[r] = -1;
+    for (int i = 0; i < n && ok; i++)
+        ok = body_joint(a, bs, i, owner);
+    for (int r = 0; r < a->nu && ok; r++)
+        if (owner[r] < 0)
+            ok = mech_fail("no body moves with the speed '%s'", a->u[r]->name);
+    free(owner);
+    return ok;
+}
+
+/* each body's joint: motion subspace and bias of its acceleration relative to its parent */
+static int joints(Aba *a, Body *bs, int n)
+{
     for (int i = 0; i < n; i++) {
         Body *b = &bs[i];
         a->prefix = b->name;
@@ -953,17 +952,15 @@ static int build(int nu, Sym **u, Ex **tau, RecProg **out, int mode)
         Body *p = b->parent >= 0 ? &bs[b->parent] : NULL;
         FRec *fp = p ? &a->fr[p->frame->id] : &a->fr[mech->N->id];
         PRec *cp = p ? &a->pr[p->cm->id] : NULL;
-        if (p && cp->root != c->root) {
-            mech_fail("the position of '%s' from '%s' is not known", b->cm->name, p->cm->name);
-            goto done;
-        }
+        if (p && cp->root != c->root)
+            return mech_fail("the position of '%s' from '%s' is not known", b->cm->name, p->cm->name);
         b->r = p ? step3(a, "d", v3_sub(c->r, cp->r)) : v3_zero();
         for (int k = 0; k < b->nj; k++) {
             V3 sw = v3_zero(), sv;
             if (!frame_partial(a, b->frame, b->js[k], &sw))
-                goto done;
+                return 0;
             if (!point_partial(a, b->cm, b->js[k], &sv))
-                goto done;
+                return 0;
             const char *sn = b->nj == 1 ? "S" : arena_printf("S%d", k + 1);
             sw = step3(a, arena_printf("%sw", sn), sw);
             sv = step3(a, arena_printf("%sv", sn), sv);
@@ -981,12 +978,12 @@ static int build(int nu, Sym **u, Ex **tau, RecProg **out, int mode)
             b->c[3 + x] = cv.c[x];
         }
     }
-    if (!check_tree(a, bs, n))
-        goto done;
-    if (!applied(a, bs, n))
-        goto done;
+    return 1;
+}
 
-    /* the mass matrices and bias forces */
+/* the mass matrices and bias forces: IA = diag(I, m) in N, pA = (w x I.w - T, -F) */
+static int inertias(Aba *a, Body *bs, int n)
+{
     for (int i = 0; i < n; i++) {
         Body *b = &bs[i];
         a->prefix = b->name;
@@ -1002,7 +999,7 @@ static int build(int nu, Sym **u, Ex **tau, RecProg **out, int mode)
             for (int k = 0; k < D->n; k++) {
                 FRec *f1 = frame_M(a, D->t[k].f), *f2 = frame_M(a, D->t[k].g);
                 if (!f1 || !f2)
-                    goto done;
+                    return 0;
                 Ex *cf = apply(D->t[k].c);
                 for (int x = 0; x < 3; x++)
                     for (int y = 0; y <= x; y++)
@@ -1027,150 +1024,166 @@ static int build(int nu, Sym **u, Ex **tau, RecProg **out, int mode)
             b->pA[3 + x] = ex_neg(b->F.c[x]);
         }
     }
+    return 1;
+}
 
-    /* Lagrange's generalized forces of U, all in one segment of their own: in the bodies'
-     * segments they would make every body's shape differ (-D(U, qj) has its own numbers) */
-    if (a->tau) {
-        segment(a, "U");
-        a->note = "the generalized forces of the potential energy, -D(U, qj)";
-        for (int i = 0; i < n; i++)
-            for (int k = 0; k < bs[i].nj; k++) {
-                int r = bs[i].js[k];
-                a->prefix = bs[i].name;
-                if (!ex_is_zero(a->tau[r]))
-                    a->tau[r] = step(a, bs[i].nj == 1 ? "tau" : arena_printf("tau%d", k + 1), a->tau[r]);
-            }
-        a->note = NULL;
+/* Lagrange's generalized forces of U, all in one segment of their own: in the bodies'
+ * segments they would make every body's shape differ (-D(U, qj) has its own numbers) */
+static void potential_forces(Aba *a, Body *bs, int n)
+{
+    segment(a, "U");
+    a->note = "the generalized forces of the potential energy, -D(U, qj)";
+    for (int i = 0; i < n; i++)
+        for (int k = 0; k < bs[i].nj; k++) {
+            int r = bs[i].js[k];
+            a->prefix = bs[i].name;
+            if (!ex_is_zero(a->tau[r]))
+                a->tau[r] = step(a, bs[i].nj == 1 ? "tau" : arena_printf("tau%d", k + 1), a->tau[r]);
+        }
+    a->note = NULL;
+}
+
+/* a joint's D = S^T IA S = L diag(d) L^T, factored (L below the diagonal) */
+typedef struct Ldl { int nj; Ex *L[6][6], *d[6]; } Ldl;
+
+/* y = D^-1 y in place */
+static void ldl_solve(const Ldl *f, Ex **y)
+{
+    int nj = f->nj;
+    for (int k = 0; k < nj; k++)
+        for (int j = 0; j < k; j++)
+            y[k] = ex_sub(y[k], ex_mul(f->L[k][j], y[j]));
+    for (int k = 0; k < nj; k++)
+        y[k] = ex_div(y[k], f->d[k]);
+    for (int k = nj - 1; k >= 0; k--)
+        for (int j = k + 1; j < nj; j++)
+            y[k] = ex_sub(y[k], ex_mul(f->L[j][k], y[j]));
+}
+
+/* body b's joint in the articulated pass: U = IA S, D = S^T U factored, Y = U D^-1,
+ * z = D^-1 (tau - S^T pA), and Ia = IA - Y U^T, the inertia its parent sees */
+static int joint_solve(Aba *a, Body *b, Ex *Ia[6][6])
+{
+    int nj = b->nj;
+    for (int x = 0; x < 6; x++)
+        for (int k = 0; k < nj; k++) {
+            Ex *col[6];
+            for (int y = 0; y < 6; y++)
+                col[y] = b->S[k][y];
+            b->U[x][k] = step(a, nj == 1 ? arena_printf("U%d", x + 1) : arena_printf("U%d%d", x + 1, k + 1),
+                              dot6(b->IA[x], col));
+        }
+    /* D = S^T U = L diag(d) L^T */
+    Ex *D[6][6];
+    Ldl f = {.nj = nj};
+    for (int k = 0; k < nj; k++)
+        for (int l = 0; l <= k; l++) {
+            Ex *col[6];
+            for (int y = 0; y < 6; y++)
+                col[y] = b->U[y][l];
+            D[k][l] = dot6(b->S[k], col);
+        }
+    for (int k = 0; k < nj; k++) {
+        Ex *s = D[k][k];
+        for (int j = 0; j < k; j++)
+            s = ex_sub(s, ex_mul(ex_mul(f.L[k][j], f.L[k][j]), f.d[j]));
+        if (ex_is_zero(s))
+            return mech_fail("the joint of '%s' moves no mass (a zero pivot)", b->name);
+        f.d[k] = step(a, nj == 1 ? "D" : arena_printf("D%d", k + 1), s);
+        if (f.d[k]->kind == EX_SYM && a->st[a->nst - 1].sym == f.d[k]->u.sym)
+            a->st[a->nst - 1].pivot = 1;
+        for (int l = k + 1; l < nj; l++) {
+            Ex *e = D[l][k];
+            for (int j = 0; j < k; j++)
+                e = ex_sub(e, ex_mul(ex_mul(f.L[l][j], f.L[k][j]), f.d[j]));
+            f.L[l][k] = step(a, arena_printf("L%d%d", l + 1, k + 1), ex_div(e, f.d[k]));
+        }
     }
+    for (int x = 0; x < 6; x++) {
+        Ex *y[6];
+        for (int k = 0; k < nj; k++)
+            y[k] = b->U[x][k];
+        ldl_solve(&f, y);
+        for (int k = 0; k < nj; k++)
+            b->Y[x][k] = step(a, nj == 1 ? arena_printf("Y%d", x + 1) : arena_printf("Y%d%d", x + 1, k + 1), y[k]);
+    }
+    Ex *z[6];
+    for (int k = 0; k < nj; k++)
+        z[k] = ex_neg(dot6(b->S[k], b->pA));
+    for (int k = 0; a->tau && k < nj; k++)      /* Lagrange's -D(U, qj) */
+        z[k] = ex_add(a->tau[b->js[k]], z[k]);
+    ldl_solve(&f, z);
+    for (int k = 0; k < nj; k++)
+        b->z[k] = step(a, nj == 1 ? "z" : arena_printf("z%d", k + 1), z[k]);
+    for (int x = 0; x < 6; x++)
+        for (int y = 0; y <= x; y++) {
+            Ex *s = b->IA[x][y];
+            for (int k = 0; k < nj; k++)
+                s = ex_sub(s, ex_mul(b->Y[x][k], b->U[y][k]));
+            Ia[x][y] = Ia[y][x] = s;
+        }
+    return 1;
+}
 
-    /* articulated inertias, leaves to root */
-    for (int i = n - 1; i >= 0; i--) {
-        Body *b = &bs[i];
-        a->prefix = b->name;
-        segment(a, b->name);
-        if (b->nj) {
-            PtrVec jn = {0};
-            for (int k = 0; k < b->nj; k++)
-                vec_push(&jn, (void *)u[b->js[k]]->name);
-            char *t = arena_printf("body %s, joint", b->name);
-            for (int k = 0; k < jn.n; k++)
-                t = arena_printf("%s %s", t, (const char *)jn.v[k]);
-            a->note = t;
-        } else
-            a->note = arena_printf("body %s, no joint of its own", b->name);
-        for (int x = 0; x < 6; x++)
-            for (int y = 0; y <= x; y++)
-                b->IA[x][y] = b->IA[y][x] = step(a, arena_printf("IA%d%d", y + 1, x + 1), b->IA[x][y]);
-        for (int x = 0; x < 6; x++)
-            b->pA[x] = step(a, arena_printf("pA%d", x + 1), b->pA[x]);
-        int nj = b->nj;
-        Ex *Ia[6][6], *pa[6];
-        if (nj) {
-            for (int x = 0; x < 6; x++)
-                for (int k = 0; k < nj; k++) {
-                    Ex *col[6];
-                    for (int y = 0; y < 6; y++)
-                        col[y] = b->S[k][y];
-                    b->U[x][k] = step(a, nj == 1 ? arena_printf("U%d", x + 1) : arena_printf("U%d%d", x + 1, k + 1),
-                                      dot6(b->IA[x], col));
-                }
-            /* D = S^T U = L diag(d) L^T */
-            Ex *D[6][6], *L[6][6], *d[6];
-            for (int k = 0; k < nj; k++)
-                for (int l = 0; l <= k; l++) {
-                    Ex *col[6];
-                    for (int y = 0; y < 6; y++)
-                        col[y] = b->U[y][l];
-                    D[k][l] = dot6(b->S[k], col);
-                }
-            for (int k = 0; k < nj; k++) {
-                Ex *s = D[k][k];
-                for (int j = 0; j < k; j++)
-                    s = ex_sub(s, ex_mul(ex_mul(L[k][j], L[k][j]), d[j]));
-                if (ex_is_zero(s)) {
-                    mech_fail("the joint of '%s' moves no mass (a zero pivot)", b->name);
-                    goto done;
-                }
-                d[k] = step(a, nj == 1 ? "D" : arena_printf("D%d", k + 1), s);
-                if (d[k]->kind == EX_SYM && a->st[a->nst - 1].sym == d[k]->u.sym)
-                    a->st[a->nst - 1].pivot = 1;
-                for (int l = k + 1; l < nj; l++) {
-                    Ex *e = D[l][k];
-                    for (int j = 0; j < k; j++)
-                        e = ex_sub(e, ex_mul(ex_mul(L[l][j], L[k][j]), d[j]));
-                    L[l][k] = step(a, arena_printf("L%d%d", l + 1, k + 1), ex_div(e, d[k]));
-                }
-            }
-            /* y = D^-1 x in place */
-#define LDL_SOLVE(y)                                                         \
-    do {                                                                     \
-        for (int k_ = 0; k_ < nj; k_++)                                      \
-            for (int j_ = 0; j_ < k_; j_++)                                  \
-                (y)[k_] = ex_sub((y)[k_], ex_mul(L[k_][j_], (y)[j_]));       \
-        for (int k_ = 0; k_ < nj; k_++)                                      \
-            (y)[k_] = ex_div((y)[k_], d[k_]);                                \
-        for (int k_ = nj - 1; k_ >= 0; k_--)                                 \
-            for (int j_ = k_ + 1; j_ < nj; j_++)                             \
-                (y)[k_] = ex_sub((y)[k_], ex_mul(L[j_][k_], (y)[j_]));       \
-    } while (0)
-            for (int x = 0; x < 6; x++) {
-                Ex *y[6];
-                for (int k = 0; k < nj; k++)
-                    y[k] = b->U[x][k];
-                LDL_SOLVE(y);
-                for (int k = 0; k < nj; k++)
-                    b->Y[x][k] = step(a, nj == 1 ? arena_printf("Y%d", x + 1) : arena_printf("Y%d%d", x + 1, k + 1), y[k]);
-            }
-            Ex *z[6];
-            for (int k = 0; k < nj; k++)
-                z[k] = ex_neg(dot6(b->S[k], b->pA));
-            for (int k = 0; a->tau && k < nj; k++)      /* Lagrange's -D(U, qj) */
-                z[k] = ex_add(a->tau[b->js[k]], z[k]);
-            LDL_SOLVE(z);
-#undef LDL_SOLVE
-            for (int k = 0; k < nj; k++)
-                b->z[k] = step(a, nj == 1 ? "z" : arena_printf("z%d", k + 1), z[k]);
-            for (int x = 0; x < 6; x++)
-                for (int y = 0; y <= x; y++) {
-                    Ex *s = b->IA[x][y];
-                    for (int k = 0; k < nj; k++)
-                        s = ex_sub(s, ex_mul(b->Y[x][k], b->U[y][k]));
-                    Ia[x][y] = Ia[y][x] = s;
-                }
-        } else {
-            for (int x = 0; x < 6; x++)
-                for (int y = 0; y < 6; y++)
-                    Ia[x][y] = b->IA[x][y];
-        }
-        if (b->parent < 0)
-            continue;
-        for (int x = 0; x < 6; x++)
-            for (int y = 0; y <= x; y++)
-                Ia[x][y] = Ia[y][x] = step(a, arena_printf("Ia%d%d", y + 1, x + 1), Ia[x][y]);
-        for (int x = 0; x < 6; x++) {
-            Ex *s = ex_add(b->pA[x], dot6(Ia[x], b->c));
-            for (int k = 0; k < nj; k++)
-                s = ex_add(s, ex_mul(b->U[x][k], b->z[k]));
-            pa[x] = step(a, arena_printf("pa%d", x + 1), s);
-        }
-        /* to the parent: X^T Ia X and X^T pa */
-        Body *p = &bs[b->parent];
-        Ex *T[6][6];
-        xtmx(b->r, Ia, T);
+/* body b's articulated inertia and bias force, then what its parent p gets of them:
+ * X^T Ia X and X^T pa */
+static int articulate(Aba *a, Body *b, Body *p)
+{
+    a->prefix = b->name;
+    segment(a, b->name);
+    if (b->nj) {
+        PtrVec jn = {0};
+        for (int k = 0; k < b->nj; k++)
+            vec_push(&jn, (void *)a->u[b->js[k]]->name);
+        char *t = arena_printf("body %s, joint", b->name);
+        for (int k = 0; k < jn.n; k++)
+            t = arena_printf("%s %s", t, (const char *)jn.v[k]);
+        a->note = t;
+    } else
+        a->note = arena_printf("body %s, no joint of its own", b->name);
+    for (int x = 0; x < 6; x++)
+        for (int y = 0; y <= x; y++)
+            b->IA[x][y] = b->IA[y][x] = step(a, arena_printf("IA%d%d", y + 1, x + 1), b->IA[x][y]);
+    for (int x = 0; x < 6; x++)
+        b->pA[x] = step(a, arena_printf("pA%d", x + 1), b->pA[x]);
+    int nj = b->nj;
+    Ex *Ia[6][6], *pa[6];
+    if (nj) {
+        if (!joint_solve(a, b, Ia))
+            return 0;
+    } else {
         for (int x = 0; x < 6; x++)
             for (int y = 0; y < 6; y++)
-                p->IA[x][y] = ex_add(p->IA[x][y], T[x][y]);
-        V3 n = {{pa[0], pa[1], pa[2]}}, F = {{pa[3], pa[4], pa[5]}};
-        n = v3_add(n, v3_cross(b->r, F));
-        for (int x = 0; x < 3; x++) {
-            p->pA[x] = ex_add(p->pA[x], n.c[x]);
-            p->pA[3 + x] = ex_add(p->pA[3 + x], F.c[x]);
-        }
+                Ia[x][y] = b->IA[x][y];
     }
-    a->note = NULL;
+    if (!p)
+        return 1;
+    for (int x = 0; x < 6; x++)
+        for (int y = 0; y <= x; y++)
+            Ia[x][y] = Ia[y][x] = step(a, arena_printf("Ia%d%d", y + 1, x + 1), Ia[x][y]);
+    for (int x = 0; x < 6; x++) {
+        Ex *s = ex_add(b->pA[x], dot6(Ia[x], b->c));
+        for (int k = 0; k < nj; k++)
+            s = ex_add(s, ex_mul(b->U[x][k], b->z[k]));
+        pa[x] = step(a, arena_printf("pa%d", x + 1), s);
+    }
+    Ex *T[6][6];
+    xtmx(b->r, Ia, T);
+    for (int x = 0; x < 6; x++)
+        for (int y = 0; y < 6; y++)
+            p->IA[x][y] = ex_add(p->IA[x][y], T[x][y]);
+    V3 n = {{pa[0], pa[1], pa[2]}}, F = {{pa[3], pa[4], pa[5]}};
+    n = v3_add(n, v3_cross(b->r, F));
+    for (int x = 0; x < 3; x++) {
+        p->pA[x] = ex_add(p->pA[x], n.c[x]);
+        p->pA[3 + x] = ex_add(p->pA[3 + x], F.c[x]);
+    }
+    return 1;
+}
 
-    /* accelerations, root to leaves */
-    Ex **acc = arena_alloc((size_t)(nu + 1) * sizeof *acc);
+/* the accelerations, root to leaves: acc[r], the rate of speed r */
+static void accelerations(Aba *a, Body *bs, int n, Ex **acc)
+{
     for (int i = 0; i < n; i++) {
         Body *b = &bs[i];
         a->prefix = b->name;
@@ -1195,7 +1208,7 @@ static int build(int nu, Sym **u, Ex **tau, RecProg **out, int mode)
             Ex *s = b->z[k];
             for (int x = 0; x < 6; x++)
                 s = ex_sub(s, ex_mul(b->Y[x][k], ap[x]));
-            acc[b->js[k]] = step(a, arena_printf("%s_acc", u[b->js[k]]->name), s);
+            acc[b->js[k]] = step(a, arena_printf("%s_acc", a->u[b->js[k]]->name), s);
         }
         for (int x = 0; x < 6; x++) {
             Ex *s = ap[x];
@@ -1210,78 +1223,119 @@ static int build(int nu, Sym **u, Ex **tau, RecProg **out, int mode)
             for (int x = 0; x < 6; x++)
                 b->A[x] = step(a, arena_printf("A%d", x + 1), b->A[x]);
     }
+}
 
-    /* the program: the steps the accelerations need, in order */
-    {
-        RecProg *rp = arena_alloc(sizeof *rp);
-        char *need = xcalloc((size_t)a->nst + 1, 1);
-        int *slot = a->memo;        /* reuse: step index + 1 by symbol id */
-        size_t cap = 16;
-        while (cap < 2 * (size_t)a->nst + 2)
-            cap *= 2;
-        slot = xcalloc(cap, sizeof *slot);
-        for (int k = 0; k < a->nst; k++) {
-            size_t j = id_hash(a->st[k].sym->id, cap);
-            while (slot[j])
-                j = (j + 1) & (cap - 1);
-            slot[j] = k + 1;
-        }
-        PtrVec todo = {0};
-        for (int r = 0; r < nu; r++)
-            vec_push(&todo, acc[r]);
-        IdSet seen = {0};
-        while (todo.n) {
-            Ex *e = todo.v[--todo.n];
-            if (e->kind == EX_NUM || !idset_add(&seen, e->id))
-                continue;
-            if (e->kind == EX_SYM) {
-                size_t j = id_hash(e->u.sym->id, cap);
-                while (slot[j] && a->st[slot[j] - 1].sym != e->u.sym)
-                    j = (j + 1) & (cap - 1);
-                if (slot[j] && !need[slot[j] - 1]) {
-                    need[slot[j] - 1] = 1;
-                    vec_push(&todo, a->st[slot[j] - 1].def);
-                }
-                continue;
-            }
-            Ex *pair[2];
-            Ex *const *ops;
-            int m = ex_operands(e, pair, &ops);
-            for (int k = 0; k < m; k++)
-                vec_push(&todo, ops[k]);
-        }
-        idset_free(&seen);
-        free(slot);
-        rp->s = arena_alloc((size_t)(a->nst + 1) * sizeof *rp->s);
-        const char *note = NULL;
-        for (int k = 0; k < a->nst; k++) {
-            if (a->st[k].note)
-                note = a->st[k].note;
-            if (!need[k])
-                continue;
-            rp->s[rp->n] = a->st[k];
-            rp->s[rp->n].note = note;
-            note = NULL;
-            rp->n++;
-        }
-        free(need);
-        rp->nu = nu;
-        rp->u = u;
-        rp->acc = acc;
-        rp->nbody = n;
-        for (int i = 0; i < n; i++)
-            rp->njoint += bs[i].nj > 0;
-        *out = rp;
+/* the steps the accelerations need (need[k]), from acc back through the definitions */
+static char *needed_steps(Aba *a, Ex **acc)
+{
+    char *need = xcalloc((size_t)a->nst + 1, 1);
+    size_t cap = 16;                /* step index + 1 by symbol id */
+    while (cap < 2 * (size_t)a->nst + 2)
+        cap *= 2;
+    int *slot = xcalloc(cap, sizeof *slot);
+    for (int k = 0; k < a->nst; k++) {
+        size_t j = id_hash(a->st[k].sym->id, cap);
+        while (slot[j])
+            j = (j + 1) & (cap - 1);
+        slot[j] = k + 1;
     }
-    ok = 1;
-done:
+    PtrVec todo = {0};
+    for (int r = 0; r < a->nu; r++)
+        vec_push(&todo, acc[r]);
+    IdSet seen = {0};
+    while (todo.n) {
+        Ex *e = todo.v[--todo.n];
+        if (e->kind == EX_NUM || !idset_add(&seen, e->id))
+            continue;
+        if (e->kind == EX_SYM) {
+            size_t j = id_hash(e->u.sym->id, cap);
+            while (slot[j] && a->st[slot[j] - 1].sym != e->u.sym)
+                j = (j + 1) & (cap - 1);
+            if (slot[j] && !need[slot[j] - 1]) {
+                need[slot[j] - 1] = 1;
+                vec_push(&todo, a->st[slot[j] - 1].def);
+            }
+            continue;
+        }
+        Ex *pair[2];
+        Ex *const *ops;
+        int m = ex_operands(e, pair, &ops);
+        for (int k = 0; k < m; k++)
+            vec_push(&todo, ops[k]);
+    }
+    idset_free(&seen);
+    free(slot);
+    return need;
+}
+
+/* the program: the steps the accelerations need, in order, each body's note on its first */
+static RecProg *program(Aba *a, Body *bs, int n, Ex **acc)
+{
+    RecProg *rp = arena_alloc(sizeof *rp);
+    char *need = needed_steps(a, acc);
+    rp->s = arena_alloc((size_t)(a->nst + 1) * sizeof *rp->s);
+    const char *note = NULL;
+    for (int k = 0; k < a->nst; k++) {
+        if (a->st[k].note)
+            note = a->st[k].note;
+        if (!need[k])
+            continue;
+        rp->s[rp->n] = a->st[k];
+        rp->s[rp->n].note = note;
+        note = NULL;
+        rp->n++;
+    }
+    free(need);
+    rp->nu = a->nu;
+    rp->u = a->u;
+    rp->acc = acc;
+    rp->nbody = n;
+    for (int i = 0; i < n; i++)
+        rp->njoint += bs[i].nj > 0;
+    return rp;
+}
+
+/* the algorithm's phases in order (bs: the bodies of os, filled in) */
+static RecProg *phases(Aba *a, ObjSet *os, int mode, Body *bs)
+{
+    int n = os->n;
+    if (!bodies_init(a, os, mode, bs))
+        return NULL;
+    bs = bodies_sorted(bs, n);
+    if (!bodies_tree(a, bs, n) || !joints(a, bs, n) || !check_tree(a, bs, n) || !applied(a, bs, n) || !inertias(a, bs, n))
+        return NULL;
+    if (a->tau)
+        potential_forces(a, bs, n);
+    for (int i = n - 1; i >= 0; i--)    /* articulated inertias, leaves to root */
+        if (!articulate(a, &bs[i], bs[i].parent >= 0 ? &bs[bs[i].parent] : NULL))
+            return NULL;
+    a->note = NULL;
+    Ex **acc = arena_alloc((size_t)(a->nu + 1) * sizeof *acc);
+    accelerations(a, bs, n, acc);
+    return program(a, bs, n, acc);
+}
+
+/* mode 0: a particle turns with its parent (links rotated from N, absolute angles); mode 1:
+ * with the frame its position is written in (a link rotated from the one before, relative
+ * angles) */
+static int build(int nu, Sym **u, Ex **tau, RecProg **out, int mode)
+{
+    ObjSet *os = system_all();
+    if (os->n == 0)
+        return mech_fail("the system has no particles or bodies");
+    Aba A = {0}, *a = &A;
+    RecProg *rp = NULL;
+    if (speeds_init(a, nu, u, tau))
+        rp = phases(a, os, mode, arena_alloc((size_t)os->n * sizeof(Body)));
+    if (rp)
+        *out = rp;
     free(a->uslot);
     free(a->dslot);
     free(a->fr);
     free(a->pr);
     free(a->st);
     free(a->memo);
-    return ok;
+    return rp != NULL;
 }
 
 int mech_recursive(int nu, Sym **u, Ex **tau, RecProg **out)
