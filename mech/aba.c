@@ -623,11 +623,22 @@ static int body_of_frame(Aba *a, Body *bs, int n, Frame *F, int *out)
     return mech_fail("a torque acts on '%s', which is not a rigid body", F->name);
 }
 
+/* an applied force's or torque's vector v in N's components, as steps what of the object name */
+static int load_steps(Aba *a, const char *name, Vec *v, const char *what, V3 *out)
+{
+    a->prefix = name;
+    segment(a, name);
+    if (!ncomp(a, vec_apply(v), out))
+        return 0;
+    *out = step3(a, what, *out);
+    return 1;
+}
+
 /* the applied forces and torques, each body's as one force at its mass centre and a moment */
 static int applied(Aba *a, Body *bs, int n)
 {
-    for (int i = 0; i < mech->forces.n; i++) {
-        Force *f = mech->forces.v[i];
+    for (int i = 0; i < mech->forces.all.n; i++) {
+        Force *f = mech->forces.all.v[i];
         if (vec_is_zero(f->F))
             continue;
         int on, from = -1;
@@ -636,11 +647,8 @@ static int applied(Aba *a, Body *bs, int n)
         if (on < 0 && from < 0)
             continue;
         V3 F;
-        a->prefix = f->on->name;
-        segment(a, f->on->name);
-        if (!ncomp(a, vec_apply(f->F), &F))
+        if (!load_steps(a, f->on->name, f->F, "F", &F))
             return 0;
-        F = step3(a, "F", F);
         for (int side = 0; side < 2; side++) {
             int k = side ? from : on;
             Point *P = side ? f->from : f->on;
@@ -657,8 +665,8 @@ static int applied(Aba *a, Body *bs, int n)
                 bs[k].T = v3_add(bs[k].T, v3_cross(v3_sub(p->r, c->r), Fk));
         }
     }
-    for (int i = 0; i < mech->torques.n; i++) {
-        Torque *t = mech->torques.v[i];
+    for (int i = 0; i < mech->torques.all.n; i++) {
+        Torque *t = mech->torques.all.v[i];
         if (vec_is_zero(t->T))
             continue;
         int on, from = -1;
@@ -667,11 +675,8 @@ static int applied(Aba *a, Body *bs, int n)
         if (on < 0 && from < 0)
             continue;
         V3 T;
-        a->prefix = t->on->name;
-        segment(a, t->on->name);
-        if (!ncomp(a, vec_apply(t->T), &T))
+        if (!load_steps(a, t->on->name, t->T, "T", &T))
             return 0;
-        T = step3(a, "T", T);
         if (on >= 0)
             bs[on].T = v3_add(bs[on].T, T);
         if (from >= 0)

@@ -61,14 +61,23 @@ struct Point {
     void *user;
 };
 
-typedef struct Force { Point *on, *from; Vec *F; } Force;      /* from == NULL: external */
+/* the applied forces and torques (mech/force.c): F on `on` and -F on `from` (from == NULL:
+ * external), one record per (on, from) */
+typedef struct Force { Point *on, *from; Vec *F; } Force;
 typedef struct Torque { Frame *on, *from; Vec *T; } Torque;
+
+/* records keyed by a pair of ids: the forces and the torques by (on, from), mech/force.c */
+typedef struct Registry {
+    PtrVec all;                         /* the records, in the order they were made */
+    int *key;                           /* record i's pair: key[2i], key[2i + 1] */
+    int *slot;                          /* index + 1 of a record, hashed by its pair (load <= 1/2) */
+    size_t cap;
+} Registry;
 
 typedef struct Mech {
     Frame *N;
-    PtrVec frames, points, forces, torques;
-    int *fslot, *tslot;                 /* forces/torques by (on, from): index + 1, hashed */
-    size_t fcap, tcap;
+    PtrVec frames, points;
+    Registry forces, torques;           /* of Force, of Torque */
     int next_id;
     Ex *(*apply)(Ex *e, void *ctx);     /* the current definitions (eval's ev_apply_defs) */
     void *apply_ctx;
