@@ -27,7 +27,7 @@
  *   fn       the handler, a token that eval/cmd_table.c binds: cmd_<fn> for METHOD, FUNCTION,
  *            SCALAR and MATH_AS rows, stmt_<fn> for KEYWORD and STATEMENT rows; `none`: none
  *   variant  a choice within a shared handler (which getter, which axis, ...), an expression
- *            in the handler's constants (eval/cmd.h); only eval/ reads it
+ *            in the handlers' constants (ROT_X, GET_MASS, ...: base/commands.h)
  *   flags    CMD_* (base/commands.h)
  *   usage    what the command expects, for `NAME expects USAGE` (NULL: the handler says it)
  *   what     getters of 7.8: what a massless member of System(...) has none of

@@ -9,6 +9,8 @@
 #ifndef MGC_COMMANDS_H
 #define MGC_COMMANDS_H
 
+#include <stdio.h>
+
 /* what a row is, by the macro that writes it */
 typedef enum CmdKind {
     CK_KEYWORD,                 /* KEYWORD: a statement keyword, `Constant a, b` */
@@ -66,5 +68,83 @@ enum {
                                  * `SetWorkingDirectory C:\Homework3` (11.2) */
     CMD_BOTH = 1 << 11          /* PREDEFINED: reserved among objects too (0.2, 0.3) */
 };
+
+/* ---- the ids that rows give ---- */
+
+/* the statement keywords (the parser's token values): KEYWORD rows */
+typedef enum Keyword {
+    KW_NONE,
+#define KEYWORD(id, name, args, fn, flags) KW_##id,
+#include "command_list.h"
+    KW_COUNT
+} Keyword;
+
+/* the math functions kept as expression nodes (sym/): MATH rows.  sqrt, Squared and the
+ * *Degrees functions are rewritten into these and powers when they are built. */
+typedef enum FnId {
+#define MATH(id, name, arity, args, cname, mname, pyname) FN_##id,
+#include "command_list.h"
+    FN_COUNT
+} FnId;
+
+/* the predefined names (eval/): PREDEFINED rows */
+enum {
+    PRE_NONE,
+#define PREDEFINED(id, name, flags) PRE_##id,
+#include "command_list.h"
+};
+
+/* the variants of eval's shared handlers (the variant column) */
+enum { ROT_X = 0, ROT_Y = 1, ROT_Z = 2, ROT_SEQ = 3, ROT_AXIS = 3, ROT_NEG = 4, ROT_MATRIX = 8 };  /* cmd_rotate */
+enum { KIN_VEL = 1, KIN_ACC = 2 };                      /* cmd_angular, cmd_set_velocity */
+enum { TR_TRANSLATE, TR_SETPOS, TR_POSVEL };           /* cmd_translate */
+enum {                                                  /* cmd_set_getter */
+    GET_MASS, GET_KINETIC_ENERGY, GET_LINEAR_MOMENTUM, GET_ANGULAR_MOMENTUM, GET_CM_POSITION,
+    GET_GRAVITY_POTENTIAL, GET_POWER, GET_DYNAMICS, GET_RESULTANT_FORCE, GET_RESULTANT_MOMENT
+};
+
+/* ---- the rows (base/commands.c), without their handlers (eval/cmd_table.c binds them) ---- */
+
+typedef struct Cmd {
+    const char *name;
+    CmdKind kind;
+    CmdTag tag;
+    unsigned recv;              /* METHOD: the receivers it accepts (RV_*) */
+    int lo, hi;                 /* argument count, checked before the handler; lo < 0: the handler checks */
+    const char *args;           /* the kinds of the arguments (mgc --commands) */
+    const char *usage;          /* the message "Name expects <usage>" for a wrong count */
+    int variant;                /* a choice within a handler; KEYWORD: its Keyword; MATH: its FnId;
+                                 * PREDEFINED: its PRE_* */
+    unsigned flags;             /* CMD_* */
+    const char *what;           /* getters of 7.8: what a massless member of System(...) has none of */
+    const char *why;            /* after "'P' is a point; " for a receiver not in recv (%s: the command) */
+} Cmd;
+
+extern const Cmd cmd_rows[];    /* in the order of base/command_list.h, ended by a NULL name */
+enum { CMD_NROWS =
+#define KEYWORD(id, name, args, fn, flags) +1
+#define STATEMENT(name, lo, hi, args, tag, fn, variant, flags, usage) +1
+#define METHOD(name, recv, lo, hi, args, tag, fn, variant, flags, usage, what, why) +1
+#define FUNCTION(name, lo, hi, args, tag, fn, variant, flags, usage) +1
+#define SCALAR(name, lo, hi, args, tag, fn, variant, flags) +1
+#define MATH(id, name, arity, args, cname, mname, pyname) +1
+#define MATH_AS(name, arity, args, fn, variant) +1
+#define SETTING(name) +1
+#define PREDEFINED(id, name, flags) +1
+#include "command_list.h"
+};
+
+/* the CORE row of name written as kind, or NULL (names compare without case) */
+const Cmd *cmd_find(const char *name, CmdKind kind);
+/* the first row of this name, of any kind and tag, or NULL */
+const Cmd *cmd_named(const char *name);
+/* the first row of this name with this tag (LATER, IGNORED), or NULL */
+const Cmd *cmd_tagged(const char *name, CmdTag tag);
+/* the row of a statement keyword */
+const Cmd *cmd_keyword(Keyword kw);
+/* "a frame, a rigid body or System", for messages */
+const char *cmd_receivers_text(unsigned recv);
+/* mgc --commands: the table, one line per name and kind (docs/commands.md) */
+void cmd_print_table(FILE *out);
 
 #endif

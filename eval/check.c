@@ -10,7 +10,10 @@
  *   check: A and B: max relative difference X over N random states
  * and at the end `max relative difference: X`, or `max relative difference: none (REASON)`
  * when no independent method applied. */
-#include "cmd.h"
+#include "check.h"
+
+#include "lower.h"
+#include "symtab.h"
 
 #include <math.h>
 #include <stdio.h>

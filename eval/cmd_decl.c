@@ -1,6 +1,8 @@
 /* eval/cmd_decl.c - declarations of frames, points, particles and bodies
  * (language.md 1), and assignments to kinematic, force and vector names. */
-#include "cmd.h"
+#include "cmd_decl.h"
+
+#include "cmd_kin.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,6 +1,6 @@
 /* eval/cmd_dyn.c - dynamics (language.md 7): generalized speeds and coordinates,
  * GetDynamicsKane, GetDynamicsLagrange. */
-#include "cmd.h"
+#include "cmd_dyn.h"
 
 #include <ctype.h>
 
@@ -317,7 +317,7 @@ static Val *lagrange_cmd(Eval *ev, Ast *call, LowerCtx *lc)
     return cmd_array_of(q.n, L);
 }
 
-/* ---- the handlers of the table (cmd.c) ---- */
+/* ---- the handlers of the rows (bound in cmd_table.c) ---- */
 
 Val *cmd_kane(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
 {

@@ -1,7 +1,7 @@
 /* eval/cmd_fn.c - the functions of vectors and the symbolic commands
  * (language.md 7.5, 7.9, 11): System(...), Dot, Cross, Express, GetMagnitude,
  * Dt, D, Explicit, Evaluate, Expand, Factor, EvaluateToNumber. */
-#include "cmd.h"
+#include "cmd_fn.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -538,4 +538,35 @@ Ex *cmd_to_number(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc
         return NULL;
     }
     return ex_float(v, NULL);
+}
+
+/* ---- math functions written with others (MATH_AS rows, 8) ---- */
+
+/* sinDegrees, cosDegrees, tanDegrees: the argument in degrees (MATH_AS rows, variant: the FnId) */
+Ex *cmd_degrees_in(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
+{
+    (void)ev;
+    if (n != c->lo) {
+        cmd_arity_error(c->name, c->lo, n, a->name_loc);
+        lc->failed = 1;
+        return NULL;
+    }
+    Ex *k = ex_div(ex_sym(sym_pi()), ex_int(180));
+    dims_kind(a->args[0]->loc, val_scalar(args[0]), udim_none(), arena_printf("the argument of %s", c->name));
+    return ex_fn1((FnId)c->variant, ex_mul(args[0], k));
+}
+
+/* asinDegrees, acosDegrees, atanDegrees, atan2Degrees: the result in degrees */
+Ex *cmd_degrees_out(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
+{
+    (void)ev;
+    if (n != c->lo) {
+        cmd_arity_error(c->name, c->lo, n, a->name_loc);
+        lc->failed = 1;
+        return NULL;
+    }
+    Ex *k = ex_div(ex_sym(sym_pi()), ex_int(180));
+    if (c->variant != FN_ATAN2)
+        dims_kind(a->args[0]->loc, val_scalar(args[0]), udim_none(), arena_printf("the argument of %s", c->name));
+    return ex_div(ex_fn((FnId)c->variant, n, args), k);
 }

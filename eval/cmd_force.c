@@ -1,6 +1,6 @@
 /* eval/cmd_force.c - forces and torques (language.md 5): AddForce, AddForceSpring,
  * AddForceDamper, AddForceGravity, AddTorque. */
-#include "cmd.h"
+#include "cmd_force.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -171,7 +171,7 @@ static int add_torque_cmd(Eval *ev, Val *r, Ast *call, LowerCtx *lc)
 }
 
 
-/* ---- the handlers of the table (cmd.c) ---- */
+/* ---- the handlers of the rows (bound in cmd_table.c) ---- */
 
 Val *cmd_add_force(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
 {

@@ -1,32 +1,13 @@
 /* eval/cmd_get.c - the getters (language.md 4, 7.8): of frames and points, and of
  * sets of particles and bodies. */
-#include "cmd.h"
+#include "cmd_get.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
-ObjSet *cmd_as_set(Val *r, Ast *recv, const char *what, LowerCtx *lc)
-{
-    if (r->kind == V_SET)
-        return r->set;
-    if ((r->kind == V_POINT && r->p->particle) || (r->kind == V_FRAME && r->f->body)) {
-        ObjSet *s = arena_alloc(sizeof *s);
-        s->v = arena_alloc(sizeof *s->v);
-        s->n = 1;
-        s->v[0] = r->kind == V_POINT ? (MObj){r->p, NULL} : (MObj){NULL, r->f};
-        return s;
-    }
-    const char *n = r->kind == V_VECTOR ? arena_printf("%s", ast_source_text(recv->loc)) : cmd_val_name(r, recv);
-    const char *kind = r->kind == V_POINT ? "a point" : r->kind == V_FRAME ? "a frame" : val_kind_name(r->kind);
-    if (what)
-        diag_error(recv->loc, "'%s' is %s; it has no mass, so no %s", n, kind, what);
-    else
-        diag_error(recv->loc, "'%s' is %s; it has no mass", n, kind);
-    lc->failed = 1;
-    return NULL;
-}
+#include "cmd_dyn.h"
 
 /* System.GetKineticEnergy(), B.GetMass(), ...: of a set, a particle or a body; GetPower,
  * GetDynamics and the resultants also of a point (forces act on points too) */
@@ -110,8 +91,6 @@ Val *cmd_set_getter(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
         return cmd_fail(call->name_loc, lc);
     return out;
 }
-
-/* ---- generalized speeds and coordinates, Kane, Lagrange ---- */
 
 /* ---- frames ---- */
 

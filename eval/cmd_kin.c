@@ -1,6 +1,6 @@
 /* eval/cmd_kin.c - kinematics (language.md 3, 4): rotations, SetRotationMatrixODE,
  * Translate, SetPosition, Set*Velocity/Acceleration of points and frames. */
-#include "cmd.h"
+#include "cmd_kin.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -400,7 +400,7 @@ static int set_velocity_cmd(Eval *ev, Point *p, Ast *call, int variant, LowerCtx
     return 1;
 }
 
-/* ---- forces ---- */
+/* ---- angular velocities ---- */
 
 /* w_B_A> (vel), alf_B_A> (acc only) or both (vel and acc: alf = Dt(w>, B)) set to w, for A
  * B's parent or a frame above it (language.md 3.2's re-set rule): B.SetAngular*(A, w>) and the
@@ -477,7 +477,7 @@ static int angular_cmd(Eval *ev, Frame *b, Ast *call, int variant, LowerCtx *lc)
     return cmd_set_angular(ev, b, a, w, vel, acc, call->args[0]->loc, call->name_loc, NULL, lc);
 }
 
-/* ---- the handlers of the table (cmd.c) ---- */
+/* ---- the handlers of the rows (bound in cmd_table.c) ---- */
 
 /* Before a definition of a point's position or velocity, or a frame's orientation or angular
  * velocity, changes: the velocities and accelerations that Translate left to be formed on

@@ -1,6 +1,6 @@
 /* eval/cmd_mass.c - mass and inertia (language.md 2): SetMass, SetInertia,
  * SetMassInertia and their name = value arguments. */
-#include "cmd.h"
+#include "cmd_mass.h"
 
 #include <stdio.h>
 #include <stdlib.h>

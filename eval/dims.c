@@ -8,7 +8,7 @@
  * sources and reports the mismatches, deferred so that they come after all
  * other diagnostics, in line order.  A name with no unit source has an
  * unknown dimension and is never checked. */
-#include "eval_int.h"
+#include "dims.h"
 
 #include <stdarg.h>
 #include <stdio.h>
@@ -419,4 +419,45 @@ UDim dims_of(int mass, int length, int time)
     d = udim_mul(d, udim_pow(udim_base(UD_M), mass, 1));
     d = udim_mul(d, udim_pow(udim_base(UD_L), length, 1));
     return udim_mul(d, udim_pow(udim_base(UD_T), time, 1));
+}
+
+/* an AST unit (language.md 9.2) as a factor and a dimension */
+int ev_unit(Eval *ev, AstUnit *u, UnitValue *out)
+{
+    (void)ev;
+    switch (u->kind) {
+    case UN_NAME: {
+        if (unit_lookup(u->name, out))
+            return 1;
+        char msg[256];
+        diag_error(u->loc, "%s", unit_unknown_message(u->name, msg, sizeof msg));
+        return 0;
+    }
+    case UN_ONE:
+        if (strcmp(u->name, "1") != 0) {
+            diag_error(u->loc, "a unit must start with a unit name or 1");
+            return 0;
+        }
+        return unit_parse("1", out, NULL, 0);
+    case UN_MUL:
+    case UN_DIV: {
+        UnitValue a, b;
+        if (!ev_unit(ev, u->a, &a) || !ev_unit(ev, u->b, &b))
+            return 0;
+        *out = u->kind == UN_MUL ? unit_mul(a, b) : unit_div(a, b);
+        return 1;
+    }
+    case UN_POW: {
+        UnitValue a;
+        if (!ev_unit(ev, u->a, &a))
+            return 0;
+        if (u->den <= 0 || u->den > 1000 || u->num < -1000 || u->num > 1000) {
+            diag_error(u->loc, "malformed unit exponent");
+            return 0;
+        }
+        *out = unit_pow(a, u->num, u->den);
+        return 1;
+    }
+    }
+    unreachable();
 }

@@ -1,5 +1,7 @@
-/* eval/eval_int.h - eval's internal data: entities, the symbol table, the
- * transcript.  Only the files of eval/ include this. */
+/* eval/eval_int.h - eval's data, shared by its files: entities, values, the state of a run
+ * (the symbol table, the lists the ODE statement reads, the transcript).  Types only: each
+ * file of eval/ declares its functions in its own header (docs/design.md, "eval/ in layers").
+ * Only the files of eval/ include this. */
 #ifndef MGC_EVAL_INT_H
 #define MGC_EVAL_INT_H
 
@@ -72,6 +74,20 @@ typedef struct Ent {
     double in_factor;
 } Ent;
 
+/* the scratch state of one expression: failed (an error was reported), quiet_unknown (an
+ * unknown name is not reported), the nesting depth */
+typedef struct LowerCtx { int failed; int quiet_unknown; int depth, too_deep; } LowerCtx;
+
+/* the calls of commands, bound by the dispatch above the layers that evaluate expressions
+ * (cmd_table.c, cmd_table_calls): the values of Name( args ) and X.Name( args ), and the
+ * scalar form of Name( args ) with its first argument given (or NULL) */
+struct Eval;
+typedef struct EvCalls {
+    Val *(*call)(struct Eval *ev, Ast *a, LowerCtx *lc);
+    Val *(*method)(struct Eval *ev, Ast *a, LowerCtx *lc);
+    Ex *(*scalar)(struct Eval *ev, Ast *a, Ex *first, LowerCtx *lc);
+} EvCalls;
+
 typedef struct InputItem { AstItem *item; Stmt *stmt; int seen; } InputItem;   /* seen: read by an earlier ODE */
 /* one SolveSetInput statement: its equations as they stood there, and the unknowns' names */
 typedef struct SetInputStmt { Stmt *stmt; int n; Ex **eqs; Ast **x; } SetInputStmt;
@@ -81,6 +97,7 @@ typedef struct OutList { Stmt *stmt; int plot; int animate; const char **names, 
 
 typedef struct Eval {
     const EvalOptions *opt;
+    const EvCalls *calls;       /* the commands (cmd_table.c) */
     Program *prog;
     long node_limit;            /* of a statement's expansion (language.md 0.12) */
     int too_large;              /* its 'expression too large' is reported */
@@ -122,93 +139,5 @@ typedef struct Eval {
     Ex **pending_eqs;
     int pending_lazy;
 } Eval;
-
-/* symbol table */
-enum {
-    PRE_NONE,
-#define PREDEFINED(id, name, flags) PRE_##id,
-#include "command_list.h"
-};
-int  ev_predefined(const char *name);                           /* PRE_*: System, Newtonian, t, pi (0.10) */
-int  ev_is_object_kind(EntKind k);
-Ent *ev_lookup_in(Eval *ev, const char *name, int objects);    /* in one namespace (0.2) */
-Ent *ev_lookup(Eval *ev, const char *name);                     /* a quantity, else an object */
-Ent *ev_lookup_obj(Eval *ev, const char *name);                 /* an object, else a quantity */
-int  ev_reserved_in(Eval *ev, const char *name, Loc loc, int objects);
-Ent *ev_declare(Eval *ev, const char *name, Loc loc, EntKind kind);
-int  ev_reserved(Eval *ev, const char *name, Loc loc);
-Sym *ev_deriv_sym(Ent *e, int k);
-
-/* transcript */
-void tr_echo_through(Eval *ev, int line);
-void tr_response(Eval *ev, const char *name, const char *value);
-void tr_finish(Eval *ev);
-void tr_put(Eval *ev, const char *s);
-
-/* lowering */
-typedef struct LowerCtx { int failed; int quiet_unknown; int depth, too_deep; } LowerCtx;
-Ex *ev_lower(Eval *ev, Ast *a, LowerCtx *lc);
-Ex *ev_apply_defs(Eval *ev, Ex *e);
-int ev_numeric(Eval *ev, Ex *e, double *out, const char **missing);
-Ex *ev_subst_one(Ex *e, Sym *s, Ex *v);
-int ev_literal(Ex *e);                  /* only numbers, pi and functions of them */
-
-Ex *ev_lower_number(Ast *a);
-Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc);
-Ex *ev_lower_call_with(Eval *ev, Ast *a, Ex *first, LowerCtx *lc);
-int ev_sign_ok(const Ent *e, double x);     /* x suits the sign restriction of constant e (1.3) */
-int ev_const_sign(Ex *e);                   /* 1: a constant b+, -1: k-, else 0 (1.3) */
-Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc);
-
-/* values */
-Val *ev_value(Eval *ev, Ast *a, LowerCtx *lc);
-Val *ev_object_value(Eval *ev, Ast *a, LowerCtx *lc);   /* an expression where an object is meant (0.2) */
-Val *val_scalar(Ex *s);
-Val *val_vector(Vec *v);
-const char *val_kind_name(VKind k);
-char *val_text(Val *v);
-Val *ev_method(Eval *ev, Ast *a, LowerCtx *lc, int stmt);
-Val *ev_mech_call(Eval *ev, Ast *a, LowerCtx *lc, int stmt, int *handled);
-void ev_respond(Eval *ev, const char *name, Val *v);
-void ev_respond_expr(Eval *ev, const char *text, Val *v);   /* Echo, a lone expression */
-int  ev_assign_mech(Eval *ev, Stmt *s, Ast *lhs, int *handled);
-Ent *ev_declare_mech(Eval *ev, Keyword kw, AstItem *it);
-int  ev_solve_exprs(Eval *ev, Stmt *s, Ex **eqs, Loc *locs, int n, Ast **unknowns, Loc where);
-
-/* units */
-int ev_unit(Eval *ev, AstUnit *u, UnitValue *out);
-
-/* ODE(eqs, unknowns): the linear system A x = b; returns its size, or -1 */
-int ev_implicit_system(Eval *ev, Stmt *ode, Sym ***x, Ex ***A, Ex ***b);
-/* ODE(Kane, unknowns) in GetDynamicsKane's recursive form: its size, 0 (not used), -1 */
-int ev_recursive_system(Eval *ev, Stmt *ode, Sym ***x, MRec **rec);
-
-/* dimensions (dims.c) */
-void dims_reset(UnitsMode m);
-void dims_sum(Ast *node, int n, Ast **terms, Val **vals);   /* a chain of + and -, all its terms */
-void dims_def(Loc loc, Ent *e, int k, Val *v);
-void dims_eq(Loc loc, Val *l, Val *r);
-void dims_kind(Loc loc, Val *v, UDim want, const char *what);
-void dims_unit(Loc loc, Val *v, UDim want, const char *unit, const char *name);
-void dims_angle(Loc loc, Val *v, const char *text);
-void dims_same(Loc loc, const char *fn, Val *a, const char *ta, Val *b, const char *tb);
-void dims_pow(Loc loc, Val *base, Val *exp, const char *text);
-void dims_expect(Loc loc, Val *v, const UDim *got, UDim want, const char *who, const char *desc, const char *arg);
-void dims_check(Eval *ev);
-UDim dims_of(int mass, int length, int time);
-const char *dims_header(Val *v);
-
-/* the ODE statement */
-void ev_input_dims(Eval *ev);
-
-/* mgc --check (check.c) */
-void ev_check_solve(Eval *ev, Ast *eqs, Ex **eqx, Sym **x, Ex **sol, int n);
-void ev_check_system(Eval *ev, Ast *eqs, Sym **x, Ex **A, Ex **b, int n);
-/* the recursive form (unknowns rx) against the dense A x = b of the same equations */
-void ev_check_recursive(Eval *ev, const MRec *r, Sym **rx, int nr, Sym **x, Ex **A, Ex **b, int n);
-void ev_check_finish(Eval *ev);
-Model *ev_build_model(Eval *ev, Stmt *ode, const char *name);
-int ev_program_target(Eval *ev, ModelRuns *p, Stmt **stmts);
-void ev_model_dims(Eval *ev, Model *m);     /* the SI dimensions of its constants and states, again */
 
 #endif

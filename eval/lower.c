@@ -1,29 +1,14 @@
-/* eval/lower.c - syntax tree to symbolic expressions: names resolved,
- * definitions substituted (language.md 1.4), built-in functions (section 8),
- * and the symbolic commands that are expressions (D, Dt, Explicit, ...). */
-#include "cmd.h"
+/* eval/lower.c - syntax tree to symbolic expressions: names resolved, definitions substituted
+ * (language.md 1.4), numeric values of constants, literals. */
+#include "lower.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-/* The next derivative of a variable's or specified's symbol (for Dt). */
-Sym *ev_deriv_sym(Ent *e, int k)
-{
-    if (k > MAX_ORDER)
-        k = MAX_ORDER;
-    if (!e->d[k]) {
-        char *name = arena_alloc(strlen(e->name) + (size_t)k + 1);
-        strcpy(name, e->name);
-        memset(name + strlen(e->name), '\'', (size_t)k);
-        Sym *s = sym_new(name, e->kind == E_SPEC ? SYM_SPEC : SYM_VAR, k, e->d[0]);
-        s->user = e;
-        e->d[k] = s;
-        if (k > 0 && e->d[k - 1])
-            e->d[k - 1]->deriv = s;
-    }
-    return e->d[k];
-}
+#include "dims.h"
+#include "symtab.h"
+#include "value.h"
 
 /* substitute every current definition of a derivative (and of dependent
  * variables and specified quantities), recursively */
@@ -126,13 +111,8 @@ Ex *ev_lower_number(Ast *a)
     return ex_float(a->num, t);
 }
 
-static int arity_error(const char *name, int want, int got, Loc loc)
-{
-    diag_error(loc, "%s expects %d argument%s, got %d", name, want, want == 1 ? "" : "s", got);
-    return 0;
-}
-
 typedef struct OneSub { Sym *s; Ex *v; } OneSub;
+
 static Ex *one_map(Sym *s, void *ctx)
 {
     OneSub *o = ctx;
@@ -151,149 +131,6 @@ int ev_const_sign(Ex *e)
         return 0;
     const Ent *c = e->u.sym->user;
     return c->kind != E_CONST ? 0 : c->sign == '+' ? 1 : c->sign == '-' ? -1 : 0;
-}
-
-/* A call of a name that is no function: a LATER one, or an unknown one with the did-you-mean
- * hint among the math functions, the statements, the settings and the functions.  Reported
- * before anything about its arguments, which are not evaluated (language.md, "Diagnostics":
- * the name of a call comes first). */
-static Ex *unknown_call(Ast *a, LowerCtx *lc)
-{
-    const Cmd *later = cmd_tagged(a->text, TAG_LATER);
-    lc->failed = 1;
-    if (later) {
-        diag_error(a->name_loc, "'%s' is not supported by this version of mgc", later->name);
-        return NULL;
-    }
-    int ntab = 0;
-    for (const Cmd *t = cmd_table; t->name; t++)
-        ntab++;
-    const char **cands = arena_alloc((size_t)(ntab + 1) * sizeof *cands);
-    int nc = 0;
-    static const CmdKind order[] = {CK_MATH, CK_STATEMENT, CK_SETTING, CK_FUNCTION};
-    for (size_t k = 0; k < sizeof order / sizeof order[0]; k++)
-        for (const Cmd *t = cmd_table; t->name; t++)
-            if ((t->kind == order[k] || (order[k] == CK_FUNCTION && t->kind == CK_SCALAR)) && t->tag != TAG_LATER)
-                cands[nc++] = t->name;
-    diag_error(a->name_loc, "'%s' is not a function%s", a->text, diag_hint(a->text, (const char *const *)cands, nc));
-    return NULL;
-}
-
-Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
-{
-    return ev_lower_call_with(ev, a, NULL, lc);
-}
-
-/* first: the value of the first argument, already lowered (an element of an array that a
- * command applies to element by element, 0.8), or NULL */
-Ex *ev_lower_call_with(Eval *ev, Ast *a, Ex *first, LowerCtx *lc)
-{
-    const char *f = a->text;
-    int n = a->nargs;
-    Ex *args[64];
-    int nlow = n < 64 ? n : 64;
-    const Cmd *c = cmd_find(f, CK_SCALAR), *m = cmd_find(f, CK_MATH);
-    if (!c && !m)
-        return unknown_call(a, lc);
-    if (c && c->lo >= 0 && (n < c->lo || n > c->hi)) {
-        arity_error(c->name, n < c->lo ? c->lo : c->hi, n, a->name_loc);
-        lc->failed = 1;
-        return NULL;
-    }
-    if (c && (c->flags & CMD_RAW_ARGS))
-        return c->sfn(ev, a, first ? &first : NULL, n, c, lc);
-    for (int i = 0; i < nlow; i++) {
-        if (i == 0 && first) {
-            args[0] = first;
-            continue;
-        }
-        if (a->args[i]->kind == AST_EQ || a->args[i]->kind == AST_UNIT || a->args[i]->kind == AST_SPAN) {
-            diag_error(a->args[i]->loc, "unexpected '%s' in the arguments of %s",
-                       a->args[i]->kind == AST_EQ ? "=" : a->args[i]->kind == AST_SPAN ? "range" : "unit", f);
-            lc->failed = 1;
-            return NULL;
-        }
-        Val *v = ev_value(ev, a->args[i], lc);
-        args[i] = NULL;
-        if (v && v->kind != V_SCALAR) {
-            diag_error(a->args[i]->loc, "%s expects a scalar, got %s", f, val_kind_name(v->kind));
-            lc->failed = 1;
-        } else if (v)
-            args[i] = v->s;
-    }
-    if (lc->failed)
-        return NULL;
-    for (int i = 0; i < nlow; i++)
-        if (!args[i])
-            return NULL;
-    if (m && m->sfn)
-        return m->sfn(ev, a, args, n, m, lc);          /* sinDegrees, ...: written with another */
-    if (m) {
-        FnId fn = (FnId)m->variant;
-        int want = fn_arity(fn);
-        if (want == -1 && n < 2) {
-            diag_error(a->name_loc, "%s expects 2 or more arguments, got %d", fn_name(fn), n);
-            lc->failed = 1;
-            return NULL;
-        }
-        if (want >= 0 && n != want) {
-            arity_error(fn_name(fn), want, n, a->name_loc);
-            lc->failed = 1;
-            return NULL;
-        }
-        switch (fn) {
-        case FN_SIN: case FN_COS: case FN_TAN: case FN_ASIN: case FN_ACOS: case FN_ATAN: case FN_SINH: case FN_COSH:
-        case FN_TANH: case FN_EXP: case FN_LOG: case FN_LOG10:
-            dims_kind(a->args[0]->loc, val_scalar(args[0]), udim_none(), arena_printf("the argument of %s", fn_name(fn)));
-            break;
-        case FN_ATAN2: case FN_MIN: case FN_MAX:
-            for (int i = 1; i < n; i++)
-                dims_same(a->args[i]->loc, fn_name(fn), val_scalar(args[0]), ast_source_text(a->args[0]->loc),
-                          val_scalar(args[i]), ast_source_text(a->args[i]->loc));
-            break;
-        case FN_ABS: case FN_SIGN: case FN_FLOOR: case FN_CEIL: case FN_ROUND: case FN_INT: case FN_COUNT:
-            break;
-        }
-        int sg;
-        if (fn == FN_ABS && (sg = ev_const_sign(args[0])) != 0)
-            return sg > 0 ? args[0] : ex_neg(args[0]);      /* Constant b+: abs(b) is b (1.3) */
-        if ((fn == FN_LOG || fn == FN_LOG10) && args[0]->kind == EX_NUM && num_sign(args[0]->u.num) < 0) {
-            diag_error(a->loc, "log of a negative number");
-            lc->failed = 1;
-            return NULL;
-        }
-        return ex_fn(fn, n, args);
-    }
-    return c->sfn(ev, a, args, n, c, lc);
-}
-
-/* sinDegrees, cosDegrees, tanDegrees: the argument in degrees (MATH_AS rows, variant: the FnId) */
-Ex *cmd_degrees_in(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
-{
-    (void)ev;
-    if (n != c->lo) {
-        arity_error(c->name, c->lo, n, a->name_loc);
-        lc->failed = 1;
-        return NULL;
-    }
-    Ex *k = ex_div(ex_sym(sym_pi()), ex_int(180));
-    dims_kind(a->args[0]->loc, val_scalar(args[0]), udim_none(), arena_printf("the argument of %s", c->name));
-    return ex_fn1((FnId)c->variant, ex_mul(args[0], k));
-}
-
-/* asinDegrees, acosDegrees, atanDegrees, atan2Degrees: the result in degrees */
-Ex *cmd_degrees_out(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
-{
-    (void)ev;
-    if (n != c->lo) {
-        arity_error(c->name, c->lo, n, a->name_loc);
-        lc->failed = 1;
-        return NULL;
-    }
-    Ex *k = ex_div(ex_sym(sym_pi()), ex_int(180));
-    if (c->variant != FN_ATAN2)
-        dims_kind(a->args[0]->loc, val_scalar(args[0]), udim_none(), arena_printf("the argument of %s", c->name));
-    return ex_div(ex_fn((FnId)c->variant, n, args), k);
 }
 
 Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc)
@@ -379,3 +216,14 @@ Ex *ev_lower(Eval *ev, Ast *a, LowerCtx *lc)
 }
 
 int ev_literal(Ex *e) { return is_literal(e); }
+
+/* the scalar forms of Name( args ): the dispatch above binds them (cmd_table.c) */
+Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
+{
+    return ev->calls->scalar(ev, a, NULL, lc);
+}
+
+Ex *ev_lower_call_with(Eval *ev, Ast *a, Ex *first, LowerCtx *lc)
+{
+    return ev->calls->scalar(ev, a, first, lc);
+}

@@ -1,6 +1,13 @@
 /* eval/ode.c - the ODE statement: resolves Input and Output lists, orders the
  * state vector (language.md 1.4), and builds the Model for codegen. */
-#include "cmd.h"
+#include "ode.h"
+
+#include "check.h"
+#include "dims.h"
+#include "lower.h"
+#include "solve.h"
+#include "symtab.h"
+#include "value.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -33,6 +40,113 @@ static const char *param_names[] = {"tInitial", "tFinal", "tStep", "integStp", "
 
 /* ---- Input ---- */
 
+/* the value of an Input item: x in the units written, f their SI factor, init the expression
+ * of `Input x = EvaluateToNumber(expr)` (computed when the program starts) or NULL */
+typedef struct InValue { double x, f; Ex *init; int has_unit; UnitValue u; } InValue;
+
+/* tInitial, tFinal, tStep (integStp), absError, relError */
+static void input_param(Build *b, AstItem *it, int param, int marks, int has_value, InValue *iv)
+{
+    Ast *t = it->target;
+    if (marks) {
+        diag_error(t->loc, "'%s' has no time derivative", param_names[param]);
+        return;
+    }
+    if (!has_value)
+        return;
+    if (param >= 4 && iv->has_unit) {
+        diag_error(it->unit->loc, "'%s' takes no unit", param_names[param]);
+        return;
+    }
+    double x = iv->x * iv->f;
+    Model *m = b->m;
+    if (param <= 3) {
+        int slot = param == 3 ? 2 : param;
+        m->param_unit[slot] = iv->has_unit ? ast_source_text(it->unit->loc) : NULL;
+        m->param_factor[slot] = iv->f;
+    }
+    switch (param) {
+    case 0: m->tInitial = x; break;
+    case 1: m->tFinal = x; m->has_tFinal = 1; break;
+    case 2: case 3: m->tStep = x; m->has_tStep = 1; break;
+    case 4: m->absError = x; break;
+    case 5: m->relError = x; break;
+    }
+}
+
+/* the initial value of a state: x or one of its derivatives below the defined one */
+static void input_state(Build *b, AstItem *it, Ent *e, int marks, InValue *iv)
+{
+    Eval *ev = b->ev;
+    Ast *t = it->target;
+    int low = lowest_defined(e);
+    if (e->kind == E_SPEC || marks > e->order || (low >= 0 && marks >= low)) {
+        diag_error(t->loc, "'%s' is not a state; it is computed from its equation", ev_deriv_sym(e, marks)->name);
+        return;
+    }
+    if (iv->init && ex_depends_on(iv->init, ev_deriv_sym(e, marks))) {
+        diag_error(it->value->loc, "the Input value of '%s' depends on itself", ev_deriv_sym(e, marks)->name);
+        return;
+    }
+    for (int i = 0; i < b->inits.n; i++) {
+        Init *old = b->inits.v[i];
+        if (old->e == e && old->k == marks) {
+            old->v = iv->x * iv->f;
+            old->init = iv->init;
+            old->unit = iv->has_unit ? ast_source_text(it->unit->loc) : NULL;
+            old->factor = iv->f;
+            return;
+        }
+    }
+    Init *in2 = arena_alloc(sizeof *in2);
+    *in2 = (Init){e, marks, iv->x * iv->f, iv->init, iv->has_unit ? ast_source_text(it->unit->loc) : NULL, iv->f};
+    vec_push(&b->inits, in2);
+    if (iv->has_unit) {
+        UDim d = udim_mul(iv->u.dim, udim_pow(udim_base(UD_T), marks, 1));
+        if (!e->dim_known) {
+            e->dim_known = 1;
+            e->dim = d;
+        } else if (!udim_eq(d, e->dim) && ev->opt->units != UNITS_OFF) {
+            char buf[64];
+            UDim have = udim_div(e->dim, udim_pow(udim_base(UD_T), marks, 1));
+            diag_defer(it->unit->loc, ev->opt->units == UNITS_WARN, "unit '%s' does not match the dimension of '%s' (%s)",
+                       ast_source_text(it->unit->loc), ev_deriv_sym(e, marks)->name, udim_str(have, buf, sizeof buf));
+        }
+    }
+}
+
+/* the value of a constant */
+static void input_constant(AstItem *it, Ent *e, int marks, InValue *iv)
+{
+    Ast *t = it->target;
+    Ast *n = t->kind == AST_MARK ? t->a : t;
+    if (e->cdef) {
+        diag_error(n->loc, "'%s' is defined by an expression; it cannot be given an Input value", e->name);
+        return;
+    }
+    if (marks) {
+        diag_error(t->loc, "'%s' is a constant; it has no time derivative", e->name);
+        return;
+    }
+    if (!iv->init && !ev_sign_ok(e, iv->x * iv->f)) {
+        diag_error(it->value->loc, "'%s' must not be %s", e->name, e->sign == '+' ? "negative" : "positive");
+        return;
+    }
+    e->has_value = 1;
+    e->value = iv->x * iv->f;
+    e->init = iv->init;
+    e->in_unit = iv->has_unit ? ast_source_text(it->unit->loc) : NULL;
+    e->in_factor = iv->f;
+    if (iv->init && ex_depends_on(iv->init, e->d[0])) {
+        diag_error(it->value->loc, "the Input value of '%s' depends on itself", e->name);
+        return;
+    }
+    if (iv->has_unit && !e->dim_known) {
+        e->dim_known = 1;
+        e->dim = iv->u.dim;
+    }
+}
+
 static void input_item(Build *b, InputItem *in)
 {
     Eval *ev = b->ev;
@@ -41,29 +155,26 @@ static void input_item(Build *b, InputItem *in)
     int marks = t->kind == AST_MARK ? t->marks : 0;
     Ast *n = t->kind == AST_MARK ? t->a : t;
     LowerCtx lc = {0};
-    Ex *init = NULL;
+    InValue iv = {.f = 1};
     const Cmd *c = it->value->kind == AST_CALL ? cmd_find(it->value->text, CK_FUNCTION) : NULL;
     if (c && (c->flags & CMD_AT_INPUT) && it->value->nargs == 1) {
         /* computed when the program starts, from the constants and initial values */
-        init = ev_lower(ev, it->value->args[0], &lc);
+        Ex *init = ev_lower(ev, it->value->args[0], &lc);
         if (!init)
             return;
-        init = ev_apply_defs(ev, ex_explicit(init));
+        iv.init = ev_apply_defs(ev, ex_explicit(init));
         if (it->unit) {
             diag_error(it->unit->loc, "an EvaluateToNumber value takes no unit: the result is in SI units");
             return;
         }
-        collect(b, init);
+        collect(b, iv.init);
     }
-    Ex *v = init ? ex_zero : ev_lower(ev, it->value, &lc);
-    double x = 0, f = 1;
-    UnitValue u;
-    int has_unit = 0;
+    Ex *v = iv.init ? ex_zero : ev_lower(ev, it->value, &lc);
     if (it->unit) {
-        if (!ev_unit(ev, it->unit, &u))
+        if (!ev_unit(ev, it->unit, &iv.u))
             return;
-        f = u.factor;
-        has_unit = 1;
+        iv.f = iv.u.factor;
+        iv.has_unit = 1;
     }
     int param = -1;
     for (int i = 0; param_names[i]; i++)
@@ -71,36 +182,13 @@ static void input_item(Build *b, InputItem *in)
             param = i;
     if (v) {
         const char *missing;
-        if (!ev_numeric(ev, v, &x, &missing)) {
+        if (!ev_numeric(ev, v, &iv.x, &missing)) {
             diag_error(it->value->loc, "'%s' has no value; an Input value must be a number", missing);
             return;
         }
     }
     if (param >= 0) {
-        if (marks) {
-            diag_error(t->loc, "'%s' has no time derivative", param_names[param]);
-            return;
-        }
-        if (!v)
-            return;
-        if (param >= 4 && has_unit) {
-            diag_error(it->unit->loc, "'%s' takes no unit", param_names[param]);
-            return;
-        }
-        x *= f;
-        Model *m = b->m;
-        if (param <= 3) {
-            int slot = param == 3 ? 2 : param;
-            m->param_unit[slot] = has_unit ? ast_source_text(it->unit->loc) : NULL;
-            m->param_factor[slot] = f;
-        }
-        switch (param) {
-        case 0: m->tInitial = x; break;
-        case 1: m->tFinal = x; m->has_tFinal = 1; break;
-        case 2: case 3: m->tStep = x; m->has_tStep = 1; break;
-        case 4: m->absError = x; break;
-        case 5: m->relError = x; break;
-        }
+        input_param(b, it, param, marks, v != NULL, &iv);
         return;
     }
     Ent *e = ev_lookup(ev, n->text);
@@ -113,72 +201,14 @@ static void input_item(Build *b, InputItem *in)
     e->used = 1;
     switch (e->kind) {
     case E_CONST:
-        if (e->cdef) {
-            diag_error(n->loc, "'%s' is defined by an expression; it cannot be given an Input value", e->name);
-            return;
-        }
-        if (marks) {
-            diag_error(t->loc, "'%s' is a constant; it has no time derivative", e->name);
-            return;
-        }
-        if (!init && !ev_sign_ok(e, x * f)) {
-            diag_error(it->value->loc, "'%s' must not be %s", e->name, e->sign == '+' ? "negative" : "positive");
-            return;
-        }
-        e->has_value = 1;
-        e->value = x * f;
-        e->init = init;
-        e->in_unit = has_unit ? ast_source_text(it->unit->loc) : NULL;
-        e->in_factor = f;
-        if (init && ex_depends_on(init, e->d[0])) {
-            diag_error(it->value->loc, "the Input value of '%s' depends on itself", e->name);
-            return;
-        }
-        if (has_unit && !e->dim_known) {
-            e->dim_known = 1;
-            e->dim = u.dim;
-        }
+        input_constant(it, e, marks, &iv);
         return;
     case E_NAME:
         diag_error(n->loc, "'%s' is defined by an assignment; it cannot be given an Input value", e->name);
         return;
-    case E_VAR: case E_SPEC: {
-        int low = lowest_defined(e);
-        if (e->kind == E_SPEC || marks > e->order || (low >= 0 && marks >= low)) {
-            diag_error(t->loc, "'%s' is not a state; it is computed from its equation", ev_deriv_sym(e, marks)->name);
-            return;
-        }
-        if (init && ex_depends_on(init, ev_deriv_sym(e, marks))) {
-            diag_error(it->value->loc, "the Input value of '%s' depends on itself", ev_deriv_sym(e, marks)->name);
-            return;
-        }
-        for (int i = 0; i < b->inits.n; i++) {
-            Init *old = b->inits.v[i];
-            if (old->e == e && old->k == marks) {
-                old->v = x * f;
-                old->init = init;
-                old->unit = has_unit ? ast_source_text(it->unit->loc) : NULL;
-                old->factor = f;
-                return;
-            }
-        }
-        Init *in2 = arena_alloc(sizeof *in2);
-        *in2 = (Init){e, marks, x * f, init, has_unit ? ast_source_text(it->unit->loc) : NULL, f};
-        vec_push(&b->inits, in2);
-        if (has_unit) {
-            UDim d = udim_mul(u.dim, udim_pow(udim_base(UD_T), marks, 1));
-            if (!e->dim_known) {
-                e->dim_known = 1;
-                e->dim = d;
-            } else if (!udim_eq(d, e->dim) && ev->opt->units != UNITS_OFF) {
-                char buf[64];
-                UDim have = udim_div(e->dim, udim_pow(udim_base(UD_T), marks, 1));
-                diag_defer(it->unit->loc, ev->opt->units == UNITS_WARN, "unit '%s' does not match the dimension of '%s' (%s)",
-                           ast_source_text(it->unit->loc), ev_deriv_sym(e, marks)->name, udim_str(have, buf, sizeof buf));
-            }
-        }
+    case E_VAR: case E_SPEC:
+        input_state(b, it, e, marks, &iv);
         return;
-    }
     case E_FRAME: case E_POINT: case E_ARRAY: case E_VEC: case E_DYAD:
         diag_error(n->loc, "'%s' is not a constant or a state; it cannot be given an Input value", e->name);
         return;
@@ -554,24 +584,14 @@ static const char *needs_value(const Model *m, const char *name)
     return arena_printf("the argument '%s', VALUE (SI units)", q);
 }
 
-Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
+/* ODE(eqs, unknowns): the recursive form, or the linear system A x = b; 0 after an error */
+static int model_system(Build *b, Stmt *ode)
 {
-    Build b = {ev, NULL, {0}, {0}, {0}, {0}, {0}, {0}};
-    Model *m = arena_alloc(sizeof *m);
-    b.m = m;
-    m->absError = 1.0E-8;
-    m->relError = 1.0E-8;
-    m->tInitial = 0;
-    m->name = program_name(ev, ode, out_name, &m->c_only, &m->target);
-    m->param_factor[0] = m->param_factor[1] = m->param_factor[2] = 1;
-    m->ode_line = ode->line;
-    const char *src = ev->opt->path;
-    const char *slash = strrchr(src, '/');
-    m->source = slash ? slash + 1 : src;
-
+    Eval *ev = b->ev;
+    Model *m = b->m;
     int nrec = ode->nargs ? ev_recursive_system(ev, ode, &m->imp_x, &m->rec) : 0;
     if (nrec < 0)
-        return NULL;
+        return 0;
     if (nrec > 0) {
         /* the recursive form; --check compares it with the dense one, then checks that */
         if (ev->opt->check) {
@@ -579,7 +599,7 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
             Ex **A, **bb;
             int n = ev_implicit_system(ev, ode, &x, &A, &bb);
             if (n < 0)
-                return NULL;
+                return 0;
             ev_check_recursive(ev, m->rec, m->imp_x, nrec, x, A, bb, n);
             ev_check_system(ev, ode->args[0], x, A, bb, n);
         }
@@ -587,13 +607,13 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
         m->imp_line = ode->line;
         m->imp_text = ast_source_raw(ode->loc);
         for (int k = 0; k < m->rec->n; k++)
-            collect(&b, m->rec->def[k]);
+            collect(b, m->rec->def[k]);
         for (int i = 0; i < nrec; i++)
-            collect(&b, m->rec->x[i]);
+            collect(b, m->rec->x[i]);
     } else if (ode->nargs) {
         int n = ev_implicit_system(ev, ode, &m->imp_x, &m->imp_A, &m->imp_b);
         if (n < 0)
-            return NULL;
+            return 0;
         if (ev->opt->check)
             ev_check_system(ev, ode->args[0], m->imp_x, m->imp_A, m->imp_b, n);
         m->nimp = n;
@@ -611,19 +631,19 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
                     *up = *lo;
             }
         for (int i = 0; i < n * n; i++)
-            collect(&b, m->imp_A[i]);
+            collect(b, m->imp_A[i]);
         for (int i = 0; i < n; i++)
-            collect(&b, m->imp_b[i]);
+            collect(b, m->imp_b[i]);
     }
-    for (int i = 0; i < ev->inputs.n; i++) {
-        InputItem *in = ev->inputs.v[i];
-        diag_mute(in->seen);            /* an earlier ODE statement reported its errors */
-        input_item(&b, in);
-        diag_mute(0);
-        in->seen = 1;
-    }
+    return 1;
+}
 
-    /* states: order 0 of every variable first (declaration order), then order 1, ... */
+/* the states: order 0 of every variable first (declaration order), then order 1, ... (1.4),
+ * each with its rate and its Input value */
+static void model_states(Build *b, Stmt *ode)
+{
+    Eval *ev = b->ev;
+    Model *m = b->m;
     int maxorder = 0;
     for (int i = 0; i < ev->ents.n; i++) {
         Ent *e = ev->ents.v[i];
@@ -659,8 +679,8 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
                 st->rate_line = e->def_line[low];
                 st->rate_text = e->def_text[low];
             }
-            for (int j = 0; j < b.inits.n; j++) {
-                Init *in = b.inits.v[j];
+            for (int j = 0; j < b->inits.n; j++) {
+                Init *in = b->inits.v[j];
                 if (in->e == e && in->k == k) {
                     st->has_value = 1;
                     st->value = in->v;
@@ -671,10 +691,17 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
             }
             if (!st->has_value && no_warned(ev, st->sym))
                 diag_warning(e->loc, "'%s' has no value; the program needs %s", st->sym->name, needs_value(m, st->sym->name));
-            collect(&b, st->rate);
+            collect(b, st->rate);
         }
     }
-    set_input_system(&b, ode);
+}
+
+/* the output lists: the Output and OutputPlot lists (with none: t and every state, in SI
+ * units), then Animate's */
+static void model_outputs(Build *b)
+{
+    Eval *ev = b->ev;
+    Model *m = b->m;
     int nout = 0;
     for (int i = 0; i < ev->outlists.n; i++)
         nout += !((OutList *)ev->outlists.v[i])->animate;
@@ -689,13 +716,17 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
         m->lists = xmalloc(sizeof *m->lists);
         m->lists[m->nlist++] = l;
     }
-    output_lists(&b);
+    output_lists(b);
     m->record = ev->animate;
     for (int i = 0; i < m->nlist; i++)
         arena_track(m->lists[i].cols);
     arena_track(m->lists);
     arena_track(m->states);
+}
 
+/* tInitial, tFinal, tStep, absError, relError (10.1) */
+static void model_times(Model *m, Stmt *ode)
+{
     if (!m->has_tFinal) {
         /* a missing value like any other (10.1): the program needs --set tFinal=... */
         diag_warning(ode->kw_loc.line ? ode->kw_loc : ode->loc, "tFinal is not given; the program needs %s", needs_value(m, "tFinal"));
@@ -713,8 +744,11 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
     }
     if (!(m->absError > 0) || !(m->relError >= 0))
         diag_error(ode->loc, "absError must be positive and relError not negative");
+}
 
-    /* a specified quantity the program needs must be defined */
+/* a specified quantity the program needs must be defined */
+static void model_specified(Eval *ev, Model *m, Stmt *ode)
+{
     for (int i = 0; i < ev->ents.n; i++) {
         Ent *e = ev->ents.v[i];
         if (e->kind != E_SPEC || e->def[0])
@@ -735,19 +769,25 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
         if (used)
             diag_error(ode->kw_loc.line ? ode->kw_loc : ode->loc, "specified '%s' is never defined", e->name);
     }
+}
 
-    /* names and constants */
-    m->nname = b.names.n;
-    m->names = arena_alloc((size_t)(b.names.n + 1) * sizeof *m->names);
-    for (int i = 0; i < b.names.n; i++) {
-        Ent *e = b.names.v[i];
+/* the assigned names the program computes (dependency order) and the constants it uses
+ * (declaration order) */
+static void model_names(Build *b)
+{
+    Eval *ev = b->ev;
+    Model *m = b->m;
+    m->nname = b->names.n;
+    m->names = arena_alloc((size_t)(b->names.n + 1) * sizeof *m->names);
+    for (int i = 0; i < b->names.n; i++) {
+        Ent *e = b->names.v[i];
         m->names[i] = (MName){e->d[0], e->def[0], e->def_line[0], e->def_text[0]};
     }
     /* constants in declaration order */
-    m->consts = arena_alloc((size_t)(b.consts.n + 1) * sizeof *m->consts);
+    m->consts = arena_alloc((size_t)(b->consts.n + 1) * sizeof *m->consts);
     for (int i = 0; i < ev->ents.n; i++) {
         Ent *e = ev->ents.v[i];
-        if (!e->d[0] || e->d[0]->kind != SYM_CONST || !idset_has(&b.cused, e->d[0]->id))
+        if (!e->d[0] || e->d[0]->kind != SYM_CONST || !idset_has(&b->cused, e->d[0]->id))
             continue;
         MConst *c = &m->consts[m->nconst++];
         c->sym = e->d[0];
@@ -762,6 +802,37 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
         if (!e->has_value && !e->cdef && no_warned(ev, e->d[0]))
             diag_warning(e->loc, "'%s' has no value; the program needs %s", e->name, needs_value(m, e->name));
     }
+}
+
+Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
+{
+    Build b = {ev, NULL, {0}, {0}, {0}, {0}, {0}, {0}};
+    Model *m = arena_alloc(sizeof *m);
+    b.m = m;
+    m->absError = 1.0E-8;
+    m->relError = 1.0E-8;
+    m->tInitial = 0;
+    m->name = program_name(ev, ode, out_name, &m->c_only, &m->target);
+    m->param_factor[0] = m->param_factor[1] = m->param_factor[2] = 1;
+    m->ode_line = ode->line;
+    const char *src = ev->opt->path;
+    const char *slash = strrchr(src, '/');
+    m->source = slash ? slash + 1 : src;
+    if (!model_system(&b, ode))
+        return NULL;
+    for (int i = 0; i < ev->inputs.n; i++) {
+        InputItem *in = ev->inputs.v[i];
+        diag_mute(in->seen);            /* an earlier ODE statement reported its errors */
+        input_item(&b, in);
+        diag_mute(0);
+        in->seen = 1;
+    }
+    model_states(&b, ode);
+    set_input_system(&b, ode);
+    model_outputs(&b);
+    model_times(m, ode);
+    model_specified(ev, m, ode);
+    model_names(&b);
     ev_model_dims(ev, m);
     idset_free(&b.seen);
     idset_free(&b.used);

@@ -1,7 +1,7 @@
 /* eval/transcript.c - the echo transcript of language.md 11.1: source lines
  * numbered (n), responses `-> (n) name = value`, an empty line after a line
  * with responses. */
-#include "eval_int.h"
+#include "transcript.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,7 +1,12 @@
 /* eval/value.c - values of expressions beyond scalars: vectors, dyadics,
  * matrices, arrays, frames, points and sets of objects; kinematic names
  * (p_O_P>, v_P_N>, w_B_A>, B_A, Force_P>); vector functions. */
-#include "eval_int.h"
+#include "value.h"
+
+#include "dims.h"
+#include "lower.h"
+#include "symtab.h"
+#include "transcript.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -717,7 +722,7 @@ Val *ev_value(Eval *ev, Ast *a, LowerCtx *lc)
     Val *v = value_node(ev, a, lc);
     depth--;
     if (ex_budget_spent()) {
-        /* the node limit: reported where the expansion went over it (eval.c, ev_node_limit) */
+        /* the node limit: reported where the expansion went over it (eval.c, over_limit) */
         if (!ev->too_large)
             diag_error(a->loc, "expression too large");
         ev->too_large = 1;
@@ -803,16 +808,10 @@ static Val *value_node(Eval *ev, Ast *a, LowerCtx *lc)
             return NULL;
         return binary(ev, a, x, y, lc);
     }
-    case AST_CALL: {
-        int handled = 0;
-        Val *v = ev_mech_call(ev, a, lc, 0, &handled);
-        if (handled)
-            return v;
-        Ex *e = ev_lower_call(ev, a, lc);
-        return e ? val_scalar(e) : NULL;
-    }
+    case AST_CALL:
+        return ev->calls->call(ev, a, lc);          /* the command table (cmd_table.c) */
     case AST_METHOD:
-        return ev_method(ev, a, lc, 0);
+        return ev->calls->method(ev, a, lc);
     case AST_INDEX:
         return index_expr(ev, a, lc);
     case AST_MATRIX:

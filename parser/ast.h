@@ -66,14 +66,7 @@ typedef enum StmtKind {
 } StmtKind;
 
 /* Statement keywords (recognised only at the start of a statement): the KEYWORD rows of the
- * command table, base/command_list.h. */
-typedef enum Keyword {
-    KW_NONE,
-#define KEYWORD(id, name, args, fn, flags) KW_##id,
-#include "command_list.h"
-    KW_COUNT
-} Keyword;
-
+ * command table (Keyword, base/commands.h). */
 const char *kw_name(Keyword k);
 Keyword kw_lookup(const char *text);           /* case-insensitive; KW_NONE if not a keyword */
 int kw_call_form(Keyword k);                   /* followed by '(' it is a call (SetUnitSystem) */

@@ -28,14 +28,8 @@ typedef enum ExKind {
 #undef EX_KIND
 } ExKind;
 
-/* the math functions kept as nodes: the MATH rows of the command table (base/command_list.h),
- * with their names in each target.  sqrt, Squared and the *Degrees functions are rewritten
- * into these and powers when they are built. */
-typedef enum FnId {
-#define MATH(id, name, arity, args, cname, mname, pyname) FN_##id,
-#include "command_list.h"
-    FN_COUNT
-} FnId;
+/* FnId, the math functions kept as nodes: the MATH rows of the command table (base/commands.h),
+ * with their names in each target (fn_lang_name) */
 
 typedef struct Num {
     int flt;                    /* 0: rational p/q (q > 0, reduced); 1: float f */

@@ -1,0 +1,22 @@
+/* eval/solve.h - the linear solver of Solve, SolveDt and ODE(eqs, unknowns), and the recursive
+ * form of ODE(Kane, ...). */
+#ifndef MGC_EVAL_SOLVE_H
+#define MGC_EVAL_SOLVE_H
+
+#include "eval_int.h"
+
+/* an unknown: a variable's or specified's derivative */
+typedef struct Unknown { Ent *e; int k; Sym *sym; Loc loc; } Unknown;
+int solve_unknown(Eval *ev, Ast *a, Unknown *u);                 /* the unknown named by a; 0 after the error */
+/* the equations of Solve's first argument, each meaning "= 0" (their locations in locs) */
+int solve_equations(Eval *ev, Ast *eqa, PtrVec *eqs, PtrVec *locs);
+/* eqs = 0 solved symbolically for the unknowns; NULL after the error */
+Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc where);
+/* Solve eqs = 0 for the unknowns (ASTs of their names) and define them */
+int ev_solve_exprs(Eval *ev, Stmt *s, Ex **eqs, Loc *locs, int n, Ast **unknowns, Loc where);
+/* ODE(eqs, unknowns): the linear system A x = b; returns its size, or -1 */
+int ev_implicit_system(Eval *ev, Stmt *ode, Sym ***x, Ex ***A, Ex ***b);
+/* ODE(Kane, unknowns) in GetDynamicsKane's recursive form: its size, 0 (not used), -1 */
+int ev_recursive_system(Eval *ev, Stmt *ode, Sym ***x, MRec **rec);
+
+#endif
