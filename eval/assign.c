@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cmd_decl.h"
+#include "ent.h"
 
 static void assign_array(Eval *ev, Stmt *s, Ast *n, Val *v)
 {
@@ -211,13 +212,8 @@ void ev_assign(Eval *ev, Stmt *s)
             if (ev_reserved(ev, n->text, n->loc))
                 return;
             Ent *e = ev_declare(ev, n->text, n->loc, E_NAME);
-            if (!e)
-                return;
-            e->d[0]->def = v->s;
-            e->def[0] = v->s;
-            e->def_line[0] = s->line;
-            e->def_text[0] = ast_source_raw(s->loc);
-            cmd_respond_ex(ev, e->name, v->s);
+            if (e)
+                ent_define(ev, e, 0, v->s, s, s->op, n->loc);
             return;
         }
     }
@@ -241,11 +237,7 @@ void ev_assign(Eval *ev, Stmt *s)
             return;
         }
         e = ev_declare(ev, n->text, n->loc, E_NAME);
-        e->d[0]->def = v;
-        e->def[0] = v;
-        e->def_line[0] = s->line;
-        e->def_text[0] = ast_source_raw(s->loc);
-        cmd_respond_ex(ev, e->name, v);
+        ent_define(ev, e, 0, v, s, s->op, n->loc);
         return;
     }
     switch (e->kind) {
@@ -254,40 +246,14 @@ void ev_assign(Eval *ev, Stmt *s)
             diag_error(lhs->loc, "'%s' is an assigned quantity; its derivatives follow from its definition", e->name);
             return;
         }
-        if (s->op == '=')
-            diag_warning(n->loc, "'%s' is redefined; use ':=' to redefine on purpose", e->name);
-        if (ex_depends_on(v, e->d[0])) {
-            diag_error(s->rhs->loc, "'%s' is defined in terms of itself", e->name);
-            return;
-        }
-        e->d[0]->def = v;
-        e->def[0] = v;
-        e->def_line[0] = s->line;
-        e->def_text[0] = ast_source_raw(s->loc);
-        ex_defs_changed();
-        cmd_respond_ex(ev, e->name, v);
+        ent_define(ev, e, 0, v, s, s->op, n->loc);
         return;
     case E_CONST:
         if (marks) {
             diag_error(lhs->loc, "'%s' is a constant; it has no time derivative", e->name);
             return;
         }
-        if (ex_depends_on(v, e->d[0])) {
-            diag_error(s->rhs->loc, "'%s' is defined in terms of itself", e->name);
-            return;
-        }
-        if ((e->has_value || e->cdef) && s->op == '=')
-            diag_warning(n->loc, "'%s' is a constant with a value; the assignment replaces it", e->name);
-        e->kind = E_NAME;
-        e->d[0]->kind = SYM_NAME;
-        e->d[0]->def = v;
-        e->def[0] = v;
-        e->def_line[0] = s->line;
-        e->def_text[0] = ast_source_raw(s->loc);
-        e->has_value = 0;
-        e->cdef = NULL;
-        ex_defs_changed();
-        cmd_respond_ex(ev, e->name, v);
+        ent_define(ev, e, 0, v, s, s->op, n->loc);         /* the constant becomes an assigned name */
         return;
     case E_VAR:
     case E_SPEC:
@@ -300,7 +266,7 @@ void ev_assign(Eval *ev, Stmt *s)
             return;
         }
         dims_def(s->op_loc, e, marks, val_scalar(v));
-        ev_define_deriv(ev, e, marks, v, s, s->op, n->loc);
+        ent_define(ev, e, marks, v, s, s->op, n->loc);
         return;
     case E_FRAME: case E_POINT: case E_ARRAY: case E_VEC: case E_DYAD:
         diag_error(n->loc, "'%s' is already declared (as '%s' at line %d)", n->text, e->name, e->loc.line);

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "ent.h"
 
 /* Solve (dt = 0) and SolveDt (dt = 1) */
 static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
@@ -45,7 +46,7 @@ static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
     }
     for (int i = 0; i < n; i++) {
         Ent *e = u[i].e;
-        ev_define_deriv(ev, e, u[i].k, x[i], s, '=', u[i].loc);
+        ent_define(ev, e, u[i].k, x[i], s, '=', u[i].loc);
         e->solved = 1;
     }
     if (!dt)
@@ -54,10 +55,9 @@ static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
     for (int i = 0; i < n; i++) {
         Ent *e = u[i].e;
         for (int k = u[i].k + 1; k <= e->order; k++) {
-            e->def[k] = NULL;
-            ex_defs_changed();
+            ent_undefine(e, k);
             Ex *d = ev_apply_defs(ev, ex_dt(ev_apply_defs(ev, e->def[k - 1])));
-            ev_define_deriv(ev, e, k, d, s, ':', u[i].loc);
+            ent_define(ev, e, k, d, s, ':', u[i].loc);
         }
     }
 }

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cmd_decl.h"
+#include "ent.h"
 
 /* the name and marks of a declaration target: NAME, NAME'', RANGE, RANGE'' */
 typedef struct Target { Ast *name; Ast *range; int marks; } Target;
@@ -160,7 +161,7 @@ static void declare_variable(Eval *ev, AstItem *it, EntKind kind, Stmt *s)
         LowerCtx lc = {0};
         Ex *v = ev_lower(ev, it->value, &lc);
         if (v)
-            ev_define_deriv(ev, e, kind == E_SPEC ? 0 : t.marks, v, s, '=', it->value->loc);
+            ent_define(ev, e, kind == E_SPEC ? 0 : t.marks, v, s, '=', it->value->loc);
     }
 }
 
@@ -372,12 +373,8 @@ int stmt_redefine(Eval *ev, Ast *a)
     if (e && e->kind == E_NAME) {
         LowerCtx lc = {0};
         Ex *v = ev_lower(ev, a, &lc);
-        if (v) {
-            e->d[0]->def = v;
-            e->def[0] = v;
-            ex_defs_changed();
-            cmd_respond_ex(ev, e->name, v);
-        }
+        if (v)
+            ent_define(ev, e, 0, v, NULL, 0, a->loc);     /* the definition's line and text stay */
         return 1;
     }
     return 0;

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "dims.h"
+#include "ent.h"
 #include "lower.h"
 #include "symtab.h"
 #include "value.h"
@@ -452,6 +453,6 @@ int ev_solve_exprs(Eval *ev, Stmt *s, Ex **eqs, Loc *locs, int n, Ast **unknowns
     if (!x)
         return 0;
     for (int i = 0; i < n; i++)
-        ev_define_deriv(ev, u[i].e, u[i].k, x[i], s, '=', u[i].loc);
+        ent_define(ev, u[i].e, u[i].k, x[i], s, '=', u[i].loc);
     return 1;
 }

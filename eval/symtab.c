@@ -1,11 +1,9 @@
 /* eval/symtab.c - the symbol table (language.md 0.2: two namespaces, objects and quantities,
  * each case-insensitive; declaration order kept apart from the hash table), the predefined and
- * reserved names, the symbols of derivatives, and the writer of definitions. */
+ * reserved names, the symbols of derivatives. */
 #include "symtab.h"
 
 #include <string.h>
-
-#include "transcript.h"
 
 /* The next derivative of a variable's or specified's symbol (for Dt). */
 Sym *ev_deriv_sym(Ent *e, int k)
@@ -166,30 +164,6 @@ Sym *ev_deriv_hook(Sym *s)
 const char *ev_marks_name(Ent *e, int k)
 {
     return ev_deriv_sym(e, k)->name;
-}
-
-static void respond(Eval *ev, const char *name, Ex *value)
-{
-    if (ev->want_tr)            /* no text for a transcript nobody reads */
-        tr_response(ev, name, ex_to_text(value));
-}
-
-void ev_define_deriv(Eval *ev, Ent *e, int k, Ex *value, Stmt *s, int op, Loc loc)
-{
-    /* x^(k) may not depend on x^(j), j >= k: they are found from its definition */
-    for (int j = k; j <= MAX_ORDER; j++)
-        if (e->d[j] && ex_depends_on(value, e->d[j])) {
-            diag_error(s->kind == ST_ASSIGN ? s->rhs->loc : loc, "'%s' is defined in terms of itself",
-                       ev_marks_name(e, k));
-            return;
-        }
-    if (e->def[k] && op == '=')
-        diag_warning(loc, "'%s' is redefined; use ':=' to redefine on purpose", ev_marks_name(e, k));
-    e->def[k] = value;
-    e->def_line[k] = s->line;
-    e->def_text[k] = ast_source_raw(s->loc);
-    ex_defs_changed();
-    respond(ev, ev_marks_name(e, k), value);
 }
 
 int ev_sign_ok(const Ent *e, double x)

@@ -19,7 +19,5 @@ Sym *ev_deriv_sym(Ent *e, int k);                               /* the symbol of
 Sym *ev_deriv_hook(Sym *s);                                     /* the next derivative (sym's Dt hook) */
 const char *ev_marks_name(Ent *e, int k);                       /* "x''" */
 int  ev_sign_ok(const Ent *e, double x);    /* x suits the sign restriction of constant e (1.3) */
-/* define e^(k) = value (a variable's or specified's derivative) by the statement s */
-void ev_define_deriv(Eval *ev, Ent *e, int k, Ex *value, Stmt *s, int op, Loc loc);
 
 #endif

@@ -1,0 +1,78 @@
+/* eval/ent.c - the one writer of definitions.  Every change of a definition, a variable's or
+ * specified's derivative `x'' = ...` or an assigned name `KE = ...`, goes through ent_define
+ * (or ent_undefine): the self-reference check, the redefinition warning, both copies of an
+ * assigned name's definition (its entity's and its symbol's, which sym/ reads), the line and
+ * text of the definition for the comments of the C, the memo of the definitions applied
+ * (ex_defs_changed: docs/design.md, "Large systems") and the response of the transcript. */
+#include "ent.h"
+
+#include "symtab.h"
+#include "transcript.h"
+
+static int self_reference(Ent *e, int k, Ex *value)
+{
+    if (e->kind == E_NAME || e->kind == E_CONST)
+        return ex_depends_on(value, e->d[0]);
+    /* x^(k) may not depend on x^(j), j >= k: they are found from its definition */
+    for (int j = k; j <= MAX_ORDER; j++)
+        if (e->d[j] && ex_depends_on(value, e->d[j]))
+            return 1;
+    return 0;
+}
+
+int ent_define(Eval *ev, Ent *e, int k, Ex *value, Stmt *s, int op, Loc loc)
+{
+    const char *name = ev_marks_name(e, k);
+    Loc at = s && s->kind == ST_ASSIGN ? s->rhs->loc : loc;
+    int fresh = e->kind == E_NAME && !e->def[0];     /* a name given its first value: nothing read it */
+    switch (e->kind) {
+    case E_NAME:
+        if (e->def[0] && op == '=')
+            diag_warning(loc, "'%s' is redefined; use ':=' to redefine on purpose", name);
+        if (self_reference(e, 0, value)) {
+            diag_error(at, "'%s' is defined in terms of itself", name);
+            return 0;
+        }
+        break;
+    case E_CONST:
+        if (self_reference(e, 0, value)) {
+            diag_error(at, "'%s' is defined in terms of itself", name);
+            return 0;
+        }
+        if ((e->has_value || e->cdef) && op == '=')
+            diag_warning(loc, "'%s' is a constant with a value; the assignment replaces it", name);
+        e->kind = E_NAME;               /* an assigned name from now on (0.7) */
+        e->d[0]->kind = SYM_NAME;
+        e->has_value = 0;
+        e->cdef = NULL;
+        break;
+    case E_VAR: case E_SPEC:
+        if (self_reference(e, k, value)) {
+            diag_error(at, "'%s' is defined in terms of itself", name);
+            return 0;
+        }
+        if (e->def[k] && op == '=')
+            diag_warning(loc, "'%s' is redefined; use ':=' to redefine on purpose", name);
+        break;
+    case E_FAILED: case E_FRAME: case E_POINT: case E_ARRAY: case E_VEC: case E_DYAD:
+        unreachable();
+    }
+    e->def[k] = value;
+    if (e->kind == E_NAME)
+        e->d[0]->def = value;
+    if (s) {
+        e->def_line[k] = s->line;
+        e->def_text[k] = ast_source_raw(s->loc);
+    }
+    if (!fresh)
+        ex_defs_changed();
+    if (ev->want_tr)            /* no text for a transcript nobody reads */
+        tr_response(ev, name, ex_to_text(value));
+    return 1;
+}
+
+void ent_undefine(Ent *e, int k)
+{
+    e->def[k] = NULL;
+    ex_defs_changed();
+}

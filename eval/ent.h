@@ -1,0 +1,17 @@
+/* eval/ent.h - the one writer of definitions (docs/design.md, "Large systems": every change of
+ * a definition must call ex_defs_changed). */
+#ifndef MGC_EVAL_ENT_H
+#define MGC_EVAL_ENT_H
+
+#include "eval_int.h"
+
+/* e's definition becomes value: the derivative e^(k) of a variable or specified, or an assigned
+ * name (k = 0; a constant assigned becomes one), by the statement s (NULL: the line and text of
+ * the definition stay, as for Expand( name )).  op '=' warns, at loc, when it replaces a
+ * definition; a value that depends on e itself is an error (at the right side of an
+ * assignment, else at loc), and nothing is written: 0. */
+int ent_define(Eval *ev, Ent *e, int k, Ex *value, Stmt *s, int op, Loc loc);
+/* e^(k) has no definition any more (SolveDt's derivatives, found again) */
+void ent_undefine(Ent *e, int k);
+
+#endif
