@@ -1,6 +1,6 @@
 /* main.c - mgc: parse, evaluate (mechanics, equations), emit C, build.
  *
- *   mgc [--echo] [--units=error|warn|off] [--no-build] [-o NAME] FILE
+ *   mgc [OPTIONS] FILE        (mgc --help: the options, from the table opts[] below)
  *
  * Each stage consumes only the previous one's data: parser/ gives a Program,
  * eval/ a Model, codegen/ the C text; then the system C compiler links it with
@@ -20,34 +20,6 @@
 #include "eval.h"
 
 #define MGC_VERSION "0.1.0"
-
-static void usage(FILE *f)
-{
-    fprintf(f, "usage: mgc [--echo] [--check] [--units=error|warn|off] [--no-build] [--no-main] [--split=N]\n"
-          "           [--eom=auto|dense|recursive] [-o NAME] FILE\n"
-          "  Reads a MotionGenesis script FILE (.mg or .txt), writes NAME.c for its ODE\n"
-          "  statement and builds ./NAME with CVODE (ODE() NAME.m and NAME.py: the\n"
-          "  MATLAB/Octave and Python programs instead, which mgc does not run).\n"
-          "  --echo          print the transcript of the script's responses\n"
-          "  --units=MODE    dimension mismatches are errors (default), warnings, or not checked\n"
-          "  --no-build      write NAME.c only\n"
-          "  --no-main       write NAME.c without main() and NAME.h, its C interface, to embed\n"
-          "                  the model in another program (implies --no-build)\n"
-          "  --split=N       assemble the coefficient matrix of ODE(eqs, unknowns) in several C\n"
-          "                  functions when its expressions exceed N distinct nodes (default 3000;\n"
-          "                  0: one function), which keeps large models quick to compile\n"
-          "  --eom=FORM      the equations of motion of ODE(Kane, ...) and ODE(Lag, ...) of a tree:\n"
-          "                  recursive (the articulated-body algorithm, O(n) per evaluation),\n"
-          "                  dense (the mass matrix, factored at each evaluation), or auto\n"
-          "                  (default: recursive above %d speeds, where it is the faster)\n"
-          "  --check         derive the motion of every Solve and ODE(eqs, unknowns) again (Kane,\n"
-          "                  Gibbs-Appell, Lagrange) and print the largest relative difference; no files\n"
-          "  -o NAME         name of the program (instead of the ODE statement's or the file's);\n"
-          "                  -o NAME.m writes the MATLAB/Octave program, -o NAME.py the Python one\n"
-          "  --commands      list the commands mgc knows: name, method or function, receivers,\n"
-          "                  number of arguments\n"
-          "  --help, --version\n", EOM_AUTO_MIN_SPEEDS);
-}
 
 static char *read_file(const char *path, size_t *len)
 {
@@ -173,84 +145,209 @@ static int write_file(const Model *m, const char *ext, int no_main, int split, c
     return 0;
 }
 
-static int mgc_main(int argc, char **argv)
+/* ---- the command line: one table of the options, which parses them and prints the usage ---- */
+
+/* what the options set */
+typedef struct Cli {
+    EvalOptions opt;
+    int no_build, check_only, no_main, split;
+    const char *file;
+} Cli;
+
+/* what an option's handler returns */
+enum { OPT_OK, OPT_EXIT,                /* go on; stop with status 0 (--help, --version) */
+       OPT_FAIL,                        /* stop with status 2 (it printed why) */
+       OPT_UNKNOWN };                   /* not a value it takes: an unknown option */
+
+typedef struct Opt {
+    /* as typed: "--echo"; ending in '=', the value follows ("--eom=auto"); "-o": the next
+     * argument is the value */
+    const char *name;
+    int next;                           /* takes the next argument */
+    int syn;                            /* its place in the synopsis (1, 2, ...); 0: not there */
+    const char *syn_text;               /* as the synopsis writes it */
+    const char *label;                  /* its column in the list; NULL: not listed */
+    const char *help;                   /* the list's text: lines separated by \n, %d: number */
+    int number;
+    int (*set)(Cli *c, const char *value);
+} Opt;
+
+static int set_echo(Cli *c, const char *v) { (void)v; c->opt.echo = 1; return OPT_OK; }
+static int set_no_build(Cli *c, const char *v) { (void)v; c->no_build = 1; return OPT_OK; }
+static int set_out(Cli *c, const char *v) { c->opt.out_name = v; return OPT_OK; }
+
+static int set_check(Cli *c, const char *v)
 {
-    EvalOptions opt = {0};
-    int no_build = 0, check_only = 0, no_main = 0, split = CG_SPLIT_DEFAULT;
-    const char *file = NULL;
+    (void)v;
+    c->opt.check = 1;
+    c->no_build = 1;
+    c->check_only = 1;
+    return OPT_OK;
+}
+
+static int set_no_main(Cli *c, const char *v)
+{
+    (void)v;
+    c->no_main = 1;
+    c->no_build = 1;
+    return OPT_OK;
+}
+
+/* v's place among the n words, or -1 */
+static int word_of(const char *v, const char *const *words, int n)
+{
+    for (int k = 0; k < n; k++)
+        if (strcmp(v, words[k]) == 0)
+            return k;
+    return -1;
+}
+
+static int set_units(Cli *c, const char *v)
+{
+    static const char *const modes[] = {[UNITS_ERROR] = "error", [UNITS_WARN] = "warn", [UNITS_OFF] = "off"};
+    int k = word_of(v, modes, (int)(sizeof modes / sizeof *modes));
+    if (k < 0)
+        return OPT_UNKNOWN;
+    c->opt.units = (UnitsMode)k;
+    return OPT_OK;
+}
+
+static int set_eom(Cli *c, const char *v)
+{
+    static const char *const forms[] = {[EOM_AUTO] = "auto", [EOM_DENSE] = "dense", [EOM_RECURSIVE] = "recursive"};
+    c->opt.eom = word_of(v, forms, (int)(sizeof forms / sizeof *forms));
+    if (c->opt.eom >= 0)
+        return OPT_OK;
+    fprintf(stderr, "mgc: error: --eom takes auto, dense or recursive, not '%s'\n", v);
+    return OPT_FAIL;
+}
+
+static int set_split(Cli *c, const char *v)
+{
+    char *end;
+    long n = strtol(v, &end, 10);
+    if (end == v || *end || n < 0 || n > 1000000000) {
+        fprintf(stderr, "mgc: error: --split needs a number of nodes (0 or more), not '%s'\n", v);
+        return OPT_FAIL;
+    }
+    c->split = (int)n;
+    return OPT_OK;
+}
+
+static void usage(FILE *f);
+
+static int show_help(Cli *c, const char *v) { (void)c; (void)v; usage(stdout); return OPT_EXIT; }
+static int show_commands(Cli *c, const char *v) { (void)c; (void)v; ev_list_commands(stdout); return OPT_EXIT; }
+static int show_version(Cli *c, const char *v) { (void)c; (void)v; printf("mgc %s\n", MGC_VERSION); return OPT_EXIT; }
+
+static const Opt opts[] = {
+    {"--echo", 0, 1, "[--echo]", "--echo", "print the transcript of the script's responses", 0, set_echo},
+    {"--units=", 0, 3, "[--units=error|warn|off]", "--units=MODE",
+     "dimension mismatches are errors (default), warnings, or not checked", 0, set_units},
+    {"--no-build", 0, 4, "[--no-build]", "--no-build", "write NAME.c only", 0, set_no_build},
+    {"--no-main", 0, 5, "[--no-main]", "--no-main",
+     "write NAME.c without main() and NAME.h, its C interface, to embed\n"
+     "the model in another program (implies --no-build)", 0, set_no_main},
+    {"--split=", 0, 6, "[--split=N]", "--split=N",
+     "assemble the coefficient matrix of ODE(eqs, unknowns) in several C\n"
+     "functions when its expressions exceed N distinct nodes (default 3000;\n"
+     "0: one function), which keeps large models quick to compile", 0, set_split},
+    {"--eom=", 0, 7, "[--eom=auto|dense|recursive]", "--eom=FORM",
+     "the equations of motion of ODE(Kane, ...) and ODE(Lag, ...) of a tree:\n"
+     "recursive (the articulated-body algorithm, O(n) per evaluation),\n"
+     "dense (the mass matrix, factored at each evaluation), or auto\n"
+     "(default: recursive above %d speeds, where it is the faster)", EOM_AUTO_MIN_SPEEDS, set_eom},
+    {"--check", 0, 2, "[--check]", "--check",
+     "derive the motion of every Solve and ODE(eqs, unknowns) again (Kane,\n"
+     "Gibbs-Appell, Lagrange) and print the largest relative difference; no files", 0, set_check},
+    {"-o", 1, 8, "[-o NAME]", "-o NAME",
+     "name of the program (instead of the ODE statement's or the file's);\n"
+     "-o NAME.m writes the MATLAB/Octave program, -o NAME.py the Python one", 0, set_out},
+    {"--commands", 0, 0, NULL, "--commands",
+     "list the commands mgc knows: name, method or function, receivers,\n"
+     "number of arguments", 0, show_commands},
+    {"--help", 0, 0, NULL, "--help, --version", NULL, 0, show_help},
+    {"-h", 0, 0, NULL, NULL, NULL, 0, show_help},
+    {"--version", 0, 0, NULL, NULL, NULL, 0, show_version},
+};
+enum { NOPTS = sizeof opts / sizeof *opts, SYN_WIDTH = 100, SYN_INDENT = 10, HELP_COL = 18 };
+
+static void usage(FILE *f)
+{
+    /* the synopsis: the options in their synopsis places, wrapped before SYN_WIDTH columns */
+    int col = fprintf(f, "usage: mgc");
+    for (int k = 1; k <= NOPTS; k++)
+        for (int i = 0; i < NOPTS; i++)
+            if (opts[i].syn == k) {
+                if (col + 1 + (int)strlen(opts[i].syn_text) > SYN_WIDTH) {
+                    fprintf(f, "\n%*s", SYN_INDENT, "");
+                    col = SYN_INDENT;
+                }
+                col += fprintf(f, " %s", opts[i].syn_text);
+            }
+    fprintf(f, " FILE\n"
+               "  Reads a MotionGenesis script FILE (.mg or .txt), writes NAME.c for its ODE\n"
+               "  statement and builds ./NAME with CVODE (ODE() NAME.m and NAME.py: the\n"
+               "  MATLAB/Octave and Python programs instead, which mgc does not run).\n");
+    /* the list: each label, then its text from column HELP_COL */
+    for (int i = 0; i < NOPTS; i++) {
+        const Opt *o = &opts[i];
+        if (!o->label)
+            continue;
+        if (!o->help) {
+            fprintf(f, "  %s\n", o->label);
+            continue;
+        }
+        fprintf(f, "  %-*s", HELP_COL - 2, o->label);
+        for (const char *p = o->help; *p; p++)
+            if (*p == '\n')
+                fprintf(f, "\n%*s", HELP_COL, "");
+            else if (p[0] == '%' && p[1] == 'd')
+                fprintf(f, "%d", o->number), p++;
+            else
+                fputc(*p, f);
+        fputc('\n', f);
+    }
+}
+
+/* argv into c; OPT_OK, or how mgc stops (OPT_EXIT: status 0, OPT_FAIL: status 2) */
+static int parse_args(Cli *c, int argc, char **argv)
+{
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
-        if (strcmp(a, "--echo") == 0)
-            opt.echo = 1;
-        else if (strcmp(a, "--check") == 0) {
-            opt.check = 1;
-            no_build = 1;
-            check_only = 1;
-        }
-        else if (strcmp(a, "--no-build") == 0)
-            no_build = 1;
-        else if (strncmp(a, "--eom=", 6) == 0) {
-            if (strcmp(a + 6, "auto") == 0)
-                opt.eom = EOM_AUTO;
-            else if (strcmp(a + 6, "dense") == 0)
-                opt.eom = EOM_DENSE;
-            else if (strcmp(a + 6, "recursive") == 0)
-                opt.eom = EOM_RECURSIVE;
-            else {
-                fprintf(stderr, "mgc: error: --eom takes auto, dense or recursive, not '%s'\n", a + 6);
-                return 2;
+        int rc = OPT_UNKNOWN;
+        for (int k = 0; k < NOPTS && rc == OPT_UNKNOWN; k++) {
+            const Opt *o = &opts[k];
+            size_t n = strlen(o->name);
+            if (o->name[n - 1] == '=' ? strncmp(a, o->name, n) == 0 : strcmp(a, o->name) == 0) {
+                if (o->next && i + 1 >= argc)
+                    break;                  /* -o without its NAME */
+                rc = o->set(c, o->next ? argv[++i] : a + (o->name[n - 1] == '=' ? n : strlen(a)));
+                break;
             }
         }
-        else if (strcmp(a, "--no-main") == 0) {
-            no_main = 1;
-            no_build = 1;
-        }
-        else if (strncmp(a, "--split=", 8) == 0) {
-            char *end;
-            long v = strtol(a + 8, &end, 10);
-            if (end == a + 8 || *end || v < 0 || v > 1000000000) {
-                fprintf(stderr, "mgc: error: --split needs a number of nodes (0 or more), not '%s'\n", a + 8);
-                return 2;
-            }
-            split = (int)v;
-        }
-        else if (strcmp(a, "--units=error") == 0)
-            opt.units = UNITS_ERROR;
-        else if (strcmp(a, "--units=warn") == 0)
-            opt.units = UNITS_WARN;
-        else if (strcmp(a, "--units=off") == 0)
-            opt.units = UNITS_OFF;
-        else if (strcmp(a, "-o") == 0 && i + 1 < argc)
-            opt.out_name = argv[++i];
-        else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            usage(stdout);
-            return 0;
-        } else if (strcmp(a, "--commands") == 0) {
-            ev_list_commands(stdout);
-            return 0;
-        } else if (strcmp(a, "--version") == 0) {
-            printf("mgc %s\n", MGC_VERSION);
-            return 0;
-        } else if (a[0] == '-' && a[1]) {
+        if (rc == OPT_EXIT || rc == OPT_FAIL)
+            return rc;
+        if (rc == OPT_OK)
+            continue;
+        if (a[0] == '-' && a[1]) {
             fprintf(stderr, "mgc: error: unknown option '%s'; see mgc --help\n", a);
-            return 2;
-        } else if (file) {
-            fprintf(stderr, "mgc: error: more than one input file ('%s' and '%s')\n", file, a);
-            return 2;
-        } else
-            file = a;
+            return OPT_FAIL;
+        }
+        if (c->file) {
+            fprintf(stderr, "mgc: error: more than one input file ('%s' and '%s')\n", c->file, a);
+            return OPT_FAIL;
+        }
+        c->file = a;
     }
-    if (!file) {
-        usage(stderr);
-        return 2;
-    }
-    if (opt.out_name) {
-        for (const char *p = opt.out_name; *p; p++)
-            if (*p == '/' ) {
-                fprintf(stderr, "mgc: error: -o takes a program name, not a path\n");
-                return 2;
-            }
-    }
+    return OPT_OK;
+}
+
+/* the script c->file: parse, evaluate, write the program and build it; the exit status */
+static int compile(Cli *c)
+{
+    const char *file = c->file;
+    EvalOptions *opt = &c->opt;
     size_t n = strlen(file);
     if (n > 3 && strcmp(file + n - 3, ".al") == 0) {
         fprintf(stderr, "%s: error: the Autolev dialect is not supported by this version of mgc\n", file);
@@ -267,40 +364,58 @@ static int mgc_main(int argc, char **argv)
     char *dot = strrchr(base, '.');
     if (dot && dot != base)
         *dot = 0;
-    opt.path = file;
-    opt.base = base;
+    opt->path = file;
+    opt->base = base;
 
     diag_init(file, text, len);
     Program *prog = parse_file(file, text, len);
-    EvalResult r = eval_program(prog, &opt);
+    EvalResult r = eval_program(prog, opt);
     int status = 0;
     if (r.errors)
         status = 1;
-    else if (r.runs && !check_only) {
+    else if (r.runs && !c->check_only) {
         /* several ODE statements (language.md 10.3): one program named after the file */
         const ModelRuns *p = r.runs;
-        if (no_main) {
+        if (c->no_main) {
             fprintf(stderr, "mgc: error: %s: a script with several ODE statements (or a NAME with a directory) "
                             "builds one C program; --no-main is not supported for it\n", file);
             status = 2;
         }
         if (!status)
-            status = write_file(NULL, cg_ext[p->target], 0, split, p);
-        if (!status && !no_build && !p->c_only && p->target == LANG_C) {
+            status = write_file(NULL, cg_ext[p->target], 0, c->split, p);
+        if (!status && !c->no_build && !p->c_only && p->target == LANG_C) {
             status = build(p->name);
             if (status)
                 unlink(arena_printf("%s.c", p->name));
         }
-    } else if (r.model && !check_only) {
-        status = write_file(r.model, cg_ext[r.model->target], no_main, split, NULL);
-        if (!status && no_main)
-            status = write_file(r.model, "h", 1, split, NULL);
-        if (!status && !no_build && !r.model->c_only && r.model->target == LANG_C) {
+    } else if (r.model && !c->check_only) {
+        status = write_file(r.model, cg_ext[r.model->target], c->no_main, c->split, NULL);
+        if (!status && c->no_main)
+            status = write_file(r.model, "h", 1, c->split, NULL);
+        if (!status && !c->no_build && !r.model->c_only && r.model->target == LANG_C) {
             status = build(r.model->name);
             if (status)                     /* no .c file and no program after an error */
                 unlink(arena_printf("%s.c", r.model->name));
         }
     }
+    return status;
+}
+
+static int mgc_main(int argc, char **argv)
+{
+    Cli c = {.split = CG_SPLIT_DEFAULT};
+    int rc = parse_args(&c, argc, argv);
+    if (rc != OPT_OK)
+        return rc == OPT_EXIT ? 0 : 2;
+    if (!c.file) {
+        usage(stderr);
+        return 2;
+    }
+    if (c.opt.out_name && strchr(c.opt.out_name, '/')) {
+        fprintf(stderr, "mgc: error: -o takes a program name, not a path\n");
+        return 2;
+    }
+    int status = compile(&c);
     ex_subst_defs_free();
     arena_free_all();
     return status;
