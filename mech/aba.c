@@ -727,22 +727,31 @@ static void run_steps(Vals *V)
         V->v[k] = ex_eval(V->a->st[k].def, value_cb, V);
 }
 
+/* the steps by symbol: index + 1, hashed by the symbol's id in *cap slots (free it) */
+static int *step_slots(Aba *a, size_t *cap)
+{
+    size_t c = 16;
+    while (c < 2 * (size_t)a->nst + 2)
+        c *= 2;
+    int *slot = xcalloc(c, sizeof *slot);
+    for (int k = 0; k < a->nst; k++) {
+        size_t j = id_hash(a->st[k].sym->id, c);
+        while (slot[j])
+            j = (j + 1) & (c - 1);
+        slot[j] = k + 1;
+    }
+    *cap = c;
+    return slot;
+}
+
 static int check_tree(Aba *a, Body *bs, int n)
 {
     Vals V[2];
     double *du = xmalloc((size_t)(a->nu + 1) * sizeof *du);
     for (int r = 0; r < a->nu; r++)
         du[r] = hash01(a->u[r]->name, 11) - 1.0;
-    size_t cap = 16;
-    while (cap < 2 * (size_t)a->nst + 2)
-        cap *= 2;
-    int *slot = xcalloc(cap, sizeof *slot);
-    for (int k = 0; k < a->nst; k++) {
-        size_t j = id_hash(a->st[k].sym->id, cap);
-        while (slot[j])
-            j = (j + 1) & (cap - 1);
-        slot[j] = k + 1;
-    }
+    size_t cap;
+    int *slot = step_slots(a, &cap);
     for (int p = 0; p < 2; p++) {
         V[p] = (Vals){a, xmalloc((size_t)(a->nst + 1) * sizeof(double)), slot, cap, p, du};
         run_steps(&V[p]);
@@ -1234,16 +1243,8 @@ static void accelerations(Aba *a, Body *bs, int n, Ex **acc)
 static char *needed_steps(Aba *a, Ex **acc)
 {
     char *need = xcalloc((size_t)a->nst + 1, 1);
-    size_t cap = 16;                /* step index + 1 by symbol id */
-    while (cap < 2 * (size_t)a->nst + 2)
-        cap *= 2;
-    int *slot = xcalloc(cap, sizeof *slot);
-    for (int k = 0; k < a->nst; k++) {
-        size_t j = id_hash(a->st[k].sym->id, cap);
-        while (slot[j])
-            j = (j + 1) & (cap - 1);
-        slot[j] = k + 1;
-    }
+    size_t cap;
+    int *slot = step_slots(a, &cap);
     PtrVec todo = {0};
     for (int r = 0; r < a->nu; r++)
         vec_push(&todo, acc[r]);
