@@ -180,8 +180,9 @@ END {
 }
 
 # ---- the checker on a planted tree ----
-plant=$(pwd)/planted
-rm -rf "$plant" && mkdir -p "$plant/mech" && cd "$plant" || exit 2
+plant=$(mktemp -d "${TMPDIR:-/tmp}/fn_length.XXXXXX") || exit 2
+trap 'rm -rf "$plant"' EXIT
+mkdir -p "$plant/mech" && cd "$plant" || exit 2
 lines() { i=0; while [ $i -lt "$1" ]; do echo "    x += $i; /* { */"; i=$((i + 1)); done; }
 cases() { i=0; while [ $i -lt "$1" ]; do printf '    case K%d:\n        return "}%d";\n' $i $i; i=$((i + 1)); done; }
 {
@@ -207,7 +208,6 @@ expect '^TOO LONG  mech/planted.c:841: long_case: 176 lines'
 expect '^6 functions in 1 files (1 of one line, 0 multi-line'
 [ "$(echo "$got" | grep -c '^TOO LONG\|^kind switch')" -eq 4 ] && [ $prc -eq 1 ] ||
     { echo "FAIL: on the planted tree the checker reported more than the 4 planted functions, or exited $prc, not 1"; exit 1; }
-cd .. || exit 2
 
 # ---- mgc's sources ----
 if root=$(git -C "$top" rev-parse --show-toplevel 2>/dev/null) && cd "$root"; then
