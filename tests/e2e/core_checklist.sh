@@ -1,7 +1,7 @@
 #!/bin/sh
 # tests/e2e/core_checklist.sh - the checklist of CORE rows (tests/core_checklist.txt) covers every
-# CORE row of language.md, read from the spec itself ($MGC_TOP/../shared/docs/language.md, else
-# /work/shared/docs/language.md): a row without a line fails, a line whose NAME is not in its row or
+# CORE row of language.md, read from the spec itself (docs/language.md, the repository's copy of the
+# team's, which tests/e2e/language_copy.sh keeps equal to it): a row without a line fails, a line whose NAME is not in its row or
 # not in its script fails, a script that no test runs fails, a line for a row that is gone fails.
 #
 # The CORE rows are the rows of every table whose Tag column says CORE, and every row of the tables
@@ -10,9 +10,8 @@
 # a number (the precedence levels of 0.6, the continuation rows of 9.3's unit table).
 set -u
 top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
-spec="$top/../shared/docs/language.md"
-[ -f "$spec" ] || spec=/work/shared/docs/language.md
-[ -f "$spec" ] || { echo "language.md not found"; exit 77; }
+spec="$top/docs/language.md"
+[ -f "$spec" ] || { echo "docs/language.md not found"; exit 77; }
 cat "$top"/tests/e2e/*.sh >runners.txt
 awk -v top="$top" -v runners=runners.txt '
 function trim(s) { sub(/^[ \t]+/, "", s); sub(/[ \t\r]+$/, "", s); return s }

@@ -4,8 +4,8 @@
 # and function of language.md's tables should be in tests/fuzz/mgc.dict and every CORE one used
 # by some seed (tests/fuzz/spec_words.sh prints the coverage): a gap there is a note, not a
 # failure, so that a new section of language.md does not stop everyone's make test; add the
-# words (spec_words.sh SPEC dict mgc.dict) and a seed to tests/fuzz/seeds/. The spec's part is
-# skipped without language.md (a clean clone without ../shared).
+# words (spec_words.sh SPEC dict mgc.dict) and a seed to tests/fuzz/seeds/. The spec is
+# docs/language.md (the repository's copy); its part is skipped without it.
 set -u
 . "$(dirname "$0")/lib/common.sh"
 sh "$top/tests/fuzz/corpus.sh" corpus >corpus.log 2>&1
@@ -18,11 +18,8 @@ check "corpus: a here-document of the shell tests (run_limits.sh's pend.mg) is a
     test -f corpus/e2e__run_limits__1_pend.mg
 check "corpus: an e2e seed is the here-document, without its delimiter" \
     sh -c '! grep -q "^EOF2\$" corpus/e2e__run_limits__1_pend.mg && grep -q "^ODE() pend\$" corpus/e2e__run_limits__1_pend.mg'
-spec=""
-for s in "$top/../shared/docs/language.md" /work/shared/docs/language.md; do
-    [ -f "$s" ] && { spec=$s; break; }
-done
-if [ -z "$spec" ]; then
+spec="$top/docs/language.md"
+if [ ! -f "$spec" ]; then
     echo "no language.md: the spec's part is skipped"
     exit $fail
 fi

@@ -10,16 +10,14 @@
 #                                   `cat > NAME.mg <<'END' ... END`   e2e__TEST__NAME
 #   language.md                     every code example (``` blocks) but command lines, transcripts
 #                                   and output files, so new sections join by themselves  spec__LINE
-# language.md is $MGC_TOP/../shared/docs/language.md, else /work/shared/docs/language.md ($MGC_SPEC
+# language.md is $MGC_TOP/docs/language.md, the repository's copy of the team's ($MGC_SPEC
 # overrides). Used by make fuzz (tests/fuzz/run.sh) and the mutation test (tests/e2e/mutants.sh).
 set -u
 out=${1:?usage: corpus.sh DIR}
 top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
 spec=${MGC_SPEC:-}
 if [ -z "$spec" ]; then
-    for s in "$top/../shared/docs/language.md" /work/shared/docs/language.md; do
-        [ -f "$s" ] && { spec=$s; break; }
-    done
+    [ -f "$top/docs/language.md" ] && spec="$top/docs/language.md"
 fi
 mkdir -p "$out" || exit 2
 find "$out" -maxdepth 1 -type f -name '*.mg' -exec rm -f {} +
@@ -81,7 +79,7 @@ if [ -n "$spec" ]; then
         }
         inside { body[++n] = $0 }' "$spec"
 else
-    echo "corpus: language.md not found (MGC_SPEC, \$MGC_TOP/../shared/docs, /work/shared/docs)" >&2
+    echo "corpus: language.md not found (MGC_SPEC, \$MGC_TOP/docs/language.md)" >&2
 fi
 for p in inputs errors seeds regress tests e2e spec; do
     printf '  %-8s %4d\n' "$p" "$(count $p)"
