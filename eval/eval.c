@@ -1738,11 +1738,19 @@ static void node_budget(Eval *ev)
 {
     ex_node_budget(ev->node_limit);
     ev->too_large = 0;
+    ex_clear_overflow();
 }
 
-/* 1 if the statement at loc went over the limit (reported once) */
+/* 1 if the statement at loc went over the limit (reported once), or made a rational that
+ * overflows 64 bits where ev_value did not see it (language.md 0.4: reported, never rounded
+ * silently) */
 static int over_limit(Eval *ev, Loc loc)
 {
+    if (ex_overflowed()) {
+        ex_clear_overflow();
+        diag_error(loc, "number too large for exact arithmetic");
+        return 1;
+    }
     if (!ex_budget_spent())
         return 0;
     if (!ev->too_large)

@@ -710,6 +710,14 @@ Val *ev_value(Eval *ev, Ast *a, LowerCtx *lc)
     depth++;
     Val *v = value_node(ev, a, lc);
     depth--;
+    if (ex_overflowed()) {
+        /* language.md 0.4: a rational beyond 64 bits anywhere below (Expand's coefficients,
+         * a derivative's, ...) went on as a float; reported at the innermost expression */
+        ex_clear_overflow();
+        diag_error(a->loc, "number too large for exact arithmetic");
+        lc->failed = 1;
+        return NULL;
+    }
     if (ex_budget_spent()) {
         /* the node limit: reported where the expansion went over it (eval.c, ev_node_limit) */
         if (!ev->too_large)
