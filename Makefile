@@ -1,7 +1,10 @@
 # mgc - MotionGenesis-language compiler.  One non-recursive Makefile.
 #   make          build ./mgc and runtime/libmgrt.a
-#   make demo     set up, then compile and run inputs/orbit.mg
-#   make test     set up, then run every test (summary line "N passed, M failed")
+#   make demo     set up (make deps), then compile and run inputs/orbit.mg
+#   make test     set up (make deps), then the quick tier of tests: at most 90 s on 2 cores
+#                 (tests/README.md; summary line "N passed, M failed")
+#   make check    set up (make deps-check), then every test, both tiers; CI (.ci/run) runs
+#                 make test, make check, then make asan, make valgrind and make fuzz
 #   make install PREFIX=/usr/local
 
 PREFIX   ?= /usr/local
@@ -11,8 +14,25 @@ WARN      = -std=c11 -D_DEFAULT_SOURCE -Wall -Wextra -Werror -Wswitch-enum
 GENWARN   = -std=c11 -D_DEFAULT_SOURCE -Wno-unused-function -Wno-sign-compare
 INC       = -Ibase -Iparser -Isym -Iunits -Imech -Ieval -Icodegen -Iruntime -Ibuild
 SUNLIBS   = -lsundials_cvode -lsundials_nvecserial -lm
-DEPS      = flex bison libsundials-dev libgmp-dev gnuplot-nox octave python3-numpy python3-scipy python3-matplotlib
+MGC_LIBS  = -lm -lpthread
 B         = build
+
+# Debian packages (tools/deps.sh installs the missing ones as root, or prints the apt-get line).
+#   DEPS_C        the C path: mgc's build, the programs it writes and their plots, and every
+#                 test of the quick tier (make deps: make demo, make test)
+#   DEPS_LINEAR   the linear analysis: liblapacke-dev goes here (and -llapacke into MGC_LIBS
+#                 or SUNLIBS, whichever links it) when the eigenvalue work lands
+#   DEPS_TARGETS  the MATLAB/Octave and Python targets' tests, all in the slow tier (make
+#                 deps-check: make check)
+#   DEPS_VALGRIND, DEPS_FUZZ   make valgrind, make fuzz
+# .ci/run reads these lines to install everything in one apt-get.
+DEPS_C        = gcc libc6-dev flex bison libsundials-dev gnuplot-nox
+DEPS_LINEAR   =
+DEPS_TARGETS  = octave python3-numpy python3-scipy python3-matplotlib
+DEPS_VALGRIND = valgrind
+DEPS_FUZZ     = clang libclang-rt-14-dev
+DEPS          = $(DEPS_C) $(DEPS_LINEAR)
+DEPS_CHECK    = $(DEPS) $(DEPS_TARGETS)
 
 MGC_SRC   = $(wildcard base/*.c parser/*.c sym/*.c units/*.c mech/*.c eval/*.c codegen/*.c) main.c
 MGC_OBJ   = $(patsubst %.c,$(B)/%.o,$(MGC_SRC)) $(B)/lexer.o $(B)/grammar.o
@@ -21,10 +41,12 @@ RT_OBJ    = $(patsubst %.c,$(B)/rt/%.o,$(RT_SRC))
 
 all: mgc $(B)/libmgrt.a
 
-.PHONY: all deps demo test install clean asan valgrind bench
-# installs missing Debian packages as root, or names the apt-get line
+.PHONY: all deps deps-check demo test check install clean asan valgrind bench
+# install the missing Debian packages as root, or name the apt-get line
 deps:
 	@sh tools/deps.sh $(DEPS)
+deps-check:
+	@sh tools/deps.sh $(DEPS_CHECK)
 
 $(B)/grammar.h: $(B)/grammar.c
 	@test -f $@ || { rm -f $<; $(MAKE) $<; }
@@ -54,7 +76,7 @@ $(B)/rt_text.h: codegen/rt/driver.py codegen/rt/driver.m tools/embed.sh
 $(B)/codegen/emit_py.o $(B)/codegen/emit_m.o: $(B)/rt_text.h
 
 mgc: $(MGC_OBJ)
-	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) -lgmp -lm -lpthread
+	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) $(MGC_LIBS)
 
 $(B)/libmgrt.a: $(RT_OBJ)
 	rm -f $@ && ar rcs $@ $(RT_OBJ)
@@ -64,8 +86,13 @@ $(B)/libmgrt.a: $(RT_OBJ)
 demo: deps all
 	cd $(B) && ../mgc ../inputs/orbit.mg && ./orbit
 
+# the quick tier (tests/README.md: a test is quick unless it says `# tier: slow`)
 test: deps all unit-tests
-	@sh tests/run.sh
+	@sh tests/run.sh --quick
+
+# every test, both tiers
+check: deps-check all unit-tests
+	@sh tests/run.sh --all
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/include
@@ -86,7 +113,7 @@ UNIT_SRC  = $(wildcard tests/unit/test_*.c)
 UNIT_BIN  = $(patsubst tests/unit/%.c,$(B)/tests/%,$(UNIT_SRC))
 $(B)/tests/%: tests/unit/%.c $(LIB_OBJ) $(B)/libmgrt.a
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(WARN) $(INC) -o $@ $< $(LIB_OBJ) $(B)/libmgrt.a $(SUNLIBS) -lgmp
+	$(CC) $(CFLAGS) $(WARN) $(INC) -o $@ $< $(LIB_OBJ) $(B)/libmgrt.a $(SUNLIBS)
 unit-tests: $(UNIT_BIN)
 .PHONY: unit-tests
 
@@ -98,7 +125,7 @@ generated: mgc
 
 # ---- checking tools (issue 7): sanitizers, valgrind, fuzzing ----------------------------
 #   make asan       mgc, libmgrt and the unit tests built with ASan+UBSan into build-asan/,
-#                   then the whole test suite run with them (tests/run.sh of a mirror tree
+#                   then every test, both tiers, run with them (tests/run.sh of a mirror tree
 #                   build-asan/, whose mgc and build/ are the sanitized ones); the programs
 #                   mgc generates are compiled with the same sanitizers (CC is a wrapper)
 #   make valgrind   mgc on inputs/*.mg and tests/errors/*.mg, and two generated programs,
@@ -109,7 +136,7 @@ SAN_FLAGS  = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-
 SAN_ENV    = ASAN_OPTIONS=exitcode=86:detect_leaks=1:detect_stack_use_after_return=1 \
              UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=87
 ASAN_TOP   = build-asan
-asan: deps
+asan: deps-check
 	@mkdir -p $(ASAN_TOP)
 	@$(MAKE) --no-print-directory B=$(ASAN_TOP)/build CFLAGS="-O1 -g $(SAN_FLAGS)" \
 	    $(ASAN_TOP)/mgc $(ASAN_TOP)/build/libmgrt.a unit-tests
@@ -118,13 +145,13 @@ asan: deps
 	@echo "asan: the test suite with mgc, libmgrt and the generated programs under ASan+UBSan"
 	@# sanitized frames are about 4 times larger: 10000 levels of expression (language.md 0.12)
 	@# need more than the default 8 MB of stack, as they need 2.5 MB without sanitizers
-	@ulimit -s 65536 2>/dev/null; $(SAN_ENV) CC="$(CURDIR)/$(ASAN_TOP)/cc" sh $(ASAN_TOP)/tests/run.sh
+	@ulimit -s 65536 2>/dev/null; $(SAN_ENV) CC="$(CURDIR)/$(ASAN_TOP)/cc" sh $(ASAN_TOP)/tests/run.sh --all
 $(ASAN_TOP)/mgc: $(MGC_OBJ)
-	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) -lgmp -lm -lpthread -lpthread
+	$(CC) $(CFLAGS) -o $@ $(MGC_OBJ) $(MGC_LIBS)
 
 VALGRIND   = valgrind -q --leak-check=full --errors-for-leak-kinds=definite,possible
 valgrind: all
-	@sh tools/deps.sh valgrind
+	@sh tools/deps.sh $(DEPS_VALGRIND)
 	@sh tests/fuzz/valgrind.sh "$(VALGRIND)"
 
 FUZZ_SECONDS ?= 60
@@ -133,12 +160,12 @@ FUZZ_FLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-
 FUZZ_OBJ   = $(filter-out $(B)/main.o $(B)/sym/expr.o $(B)/sym/diff.o $(B)/sym/num.o $(B)/mech/vec.o,$(MGC_OBJ)) \
              $(patsubst %.c,$(B)/%.o,$(wildcard tests/fuzz/*.c))
 fuzz:
-	@sh tools/deps.sh clang libclang-rt-14-dev
+	@sh tools/deps.sh $(DEPS_FUZZ)
 	@$(MAKE) --no-print-directory B=$(FUZZ_B) CC=clang \
 	    CFLAGS="-O1 -g -fsanitize=fuzzer-no-link $(FUZZ_FLAGS)" $(FUZZ_B)/fuzz_mgc
 	@sh tests/fuzz/run.sh $(FUZZ_B) $(FUZZ_SECONDS)
 $(FUZZ_B)/fuzz_mgc: $(FUZZ_OBJ)
-	$(CC) $(CFLAGS) -fsanitize=fuzzer -o $@ $(FUZZ_OBJ) -lgmp -lm
+	$(CC) $(CFLAGS) -fsanitize=fuzzer -o $@ $(FUZZ_OBJ) $(MGC_LIBS)
 -include $(wildcard $(B)/tests/fuzz/*.d)
 .PHONY: fuzz
 

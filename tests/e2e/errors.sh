@@ -24,59 +24,68 @@ export LC_ALL=C
 # a hang is a failure too (language.md 0.12), not a stuck test suite
 limit=""; command -v timeout >/dev/null 2>&1 && limit="timeout 120"
 n=0; pass=0; fail=0; known=0
-mkdir -p work
+rm -rf work && mkdir -p work
+# A case costs six processes (one awk reads the .expect, another makes every check of the
+# diagnostics, the shell finds the files left), so that 140 cases take seconds, not tens.
 for mg in "$top"/tests/errors/*.mg; do
     [ -e "$mg" ] || continue
     b=$(basename "$mg" .mg)
     exp="${mg%.mg}.expect"
     n=$((n+1))
-    why=""
+    why=""; note=""
     if [ ! -f "$exp" ]; then
         why="no $b.expect"
     else
-        want_rc=$(sed -n 's/^# *exit *//p' "$exp" | head -1); want_rc=${want_rc:-1}
-        want_err=$(sed -n 's/^# *errors *//p' "$exp" | head -1)
-        args=$(sed -n 's/^# *args *//p' "$exp" | head -1)
-        note=$(sed -n 's/^# *mismatch: *//p' "$exp" | head -1)
+        # the first `# exit`, `# errors`, `# args` and `# mismatch:` lines of the .expect
+        { read -r want_rc; read -r want_err; read -r args; read -r note; } <<END_OF_FIELDS
+$(awk 'function first(k, re,   v) { if (!(k in got) && $0 ~ re) { v = $0; sub(re " *", "", v); got[k] = v } }
+       { first(1, "^# *exit"); first(2, "^# *errors"); first(3, "^# *args"); first(4, "^# *mismatch:") }
+       END { for (k = 1; k <= 4; k++) print got[k] }' "$exp")
+END_OF_FIELDS
+        want_rc=${want_rc:-1}
         d="work/$b"
-        rm -rf "$d" && mkdir -p "$d" && cp "$mg" "$d/"
+        mkdir "$d" && cp "$mg" "$d/"
         # shellcheck disable=SC2086
         (cd "$d" && exec $limit "$mgc" $args "$b.mg") >"work/$b.out" 2>"work/$b.err"
         rc=$?
-        grep -aE "$pat" "work/$b.err" >"work/$b.diag"
-        grep -v '^#' "$exp" >"work/$b.want"
         if [ "$rc" -ne "$want_rc" ]; then
             why="exit status $rc, expected $want_rc"
-        elif [ -s "work/$b.want" ] && [ "$(head -1 "work/$b.diag")" != "$(head -1 "work/$b.want")" ]; then
-            why="first diagnostic is not the expected one"
-        elif ! awk 'NR == FNR { w[++nw] = $0; next } i < nw && $0 == w[i + 1] { i++ } END { exit i < nw }' \
-                "work/$b.want" "work/$b.diag"; then
-            why="the expected diagnostics do not all appear, in this order"
-        elif [ -n "$want_err" ] && [ "$(grep -c ': error: ' "work/$b.diag")" -ne "$want_err" ]; then
-            why="$(grep -c ': error: ' "work/$b.diag") errors, expected $want_err"
-        elif [ -s "work/$b.out" ]; then
-            why="output on stdout"
         else
-            # every diagnostic: the source line it names, then a caret line under its column
-            why=$(awk -v pat="$pat" '
-                NR == FNR { src[FNR] = $0; sub(/\r$/, "", src[FNR]); next }
+            outnz=0; [ -s "work/$b.out" ] && outnz=1
+            # the diagnostic lines of stderr (pat) against the lines of the .expect that are not
+            # `#` lines; then every diagnostic line followed by the source line it names and a
+            # caret line under its column
+            why=$(awk -v pat="$pat" -v want_err="$want_err" -v outnz=$outnz '
+                FILENAME == ARGV[1] { if ($0 !~ /^#/) w[++nw] = $0; next }
+                FILENAME == ARGV[2] { src[FNR] = $0; sub(/\r$/, "", src[FNR]); next }
+                $0 ~ pat { dg[++nd] = $0; if ($0 ~ /: error: /) nerr++ }
+                cwhy != "" { next }
                 state == 1 {
-                    if (src[line] ~ /^[\t -~]*$/ && $0 != src[line]) { print "line " FNR " of stderr is not line " line " of the script"; bad = 1; exit }
+                    if (src[line] ~ /^[\t -~]*$/ && $0 != src[line]) { cwhy = "line " FNR " of stderr is not line " line " of the script"; next }
                     state = 2; next
                 }
                 state == 2 {
-                    if ($0 !~ /^[\t ]*\^+[\t ]*$/) { print "no caret line after the source line (stderr line " FNR ")"; bad = 1; exit }
-                    if (index($0, "^") != col) { print "the caret is at column " index($0, "^") ", the diagnostic says " col; bad = 1; exit }
+                    if ($0 !~ /^[\t ]*\^+[\t ]*$/) { cwhy = "no caret line after the source line (stderr line " FNR ")"; next }
+                    if (index($0, "^") != col) { cwhy = "the caret is at column " index($0, "^") ", the diagnostic says " col; next }
                     state = 0
                 }
-                $0 ~ pat {
-                    split($0, f, ":"); line = f[2] + 0; col = f[3] + 0; state = 1
-                }
-                END { if (!bad && state) print "diagnostic at the end of stderr without its source and caret lines" }
-            ' "$mg" "work/$b.err")
+                $0 ~ pat { split($0, f, ":"); line = f[2] + 0; col = f[3] + 0; state = 1 }
+                END {
+                    if (nw > 0 && dg[1] != w[1]) { print "first diagnostic is not the expected one"; exit }
+                    for (i = 1; i <= nd; i++) if (j < nw && dg[i] == w[j + 1]) j++
+                    if (j < nw) { print "the expected diagnostics do not all appear, in this order"; exit }
+                    if (want_err != "" && nerr + 0 != want_err + 0) { print nerr + 0 " errors, expected " want_err; exit }
+                    if (outnz) { print "output on stdout"; exit }
+                    if (cwhy != "") { print cwhy; exit }
+                    if (state) print "diagnostic at the end of stderr without its source and caret lines"
+                }' "$exp" "$mg" "work/$b.err")
             if [ -z "$why" ] && [ "$rc" -ne 0 ]; then
-                left=$(cd "$d" && ls -A | grep -vx "$b.mg")
-                [ -n "$left" ] && why="files left after a failed run: $(echo $left)"
+                left=""
+                for x in "$d"/* "$d"/.[!.]* "$d"/..?*; do
+                    [ -e "$x" ] || continue
+                    [ "${x##*/}" = "$b.mg" ] || left="$left ${x##*/}"
+                done
+                [ -n "$left" ] && why="files left after a failed run:$left"
             fi
         fi
     fi
@@ -91,8 +100,8 @@ for mg in "$top"/tests/errors/*.mg; do
             echo "FAIL $b: $why"
         fi
         if [ -f "${exp:-}" ]; then
-            sed 's/^/     want | /' "work/$b.want"
-            sed 's/^/     got  | /' "work/$b.diag" | head -8
+            grep -v '^#' "$exp" | sed 's/^/     want | /'
+            grep -aE "$pat" "work/$b.err" 2>/dev/null | sed 's/^/     got  | /' | head -8
         fi
     fi
 done

@@ -24,9 +24,10 @@ flat() {
 flat flat20k 20000
 check "20,000-term sum: the script has 20,000 terms" \
     sh -c 'test $(sed -n 2p flat20k.mg | grep -o "sin(x)" | wc -l) -eq 20000'
-"$mgc" --no-build flat20k.mg >out.txt 2>err.txt
+# mgc builds the program too (gcc -O2 on the C in parts: seconds); it runs further down
+"$mgc" flat20k.mg >out.txt 2>err.txt
 rc=$?
-check "20,000-term sum: mgc exit 0" test $rc -eq 0
+check "20,000-term sum: mgc exit 0, the program built" test $rc -eq 0 -a -x flat20k
 check "20,000-term sum: no diagnostic" test ! -s err.txt
 # codegen computes a long sum in parts of 200 terms (codegen/cse.c), each a function of its
 # own in C: 100 parts, whose terms are the 20,000 terms, and no line is a whole sum
@@ -55,8 +56,8 @@ Input x = 0.1, x' = 0, tFinal = 1, tStep = 0.1
 Output t, x
 ODE() closed
 EOF2
-"$mgc" flat20k.mg >out.txt 2>err.txt && "$mgc" closed.mg >>out.txt 2>>err.txt
-check "20,000-term sum and its closed form: built" test $? -eq 0
+"$mgc" closed.mg >out.txt 2>err.txt
+check "20,000-term sum and its closed form: built" test $? -eq 0 -a -x flat20k
 ./flat20k -q && ./closed -q
 check "20,000-term sum: the program runs" test $? -eq 0
 # both integrate the same ODE to relError 1e-8: the columns agree to 1e-6 (relative)

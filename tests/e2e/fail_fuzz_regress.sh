@@ -1,6 +1,7 @@
 #!/bin/sh
-# tests/e2e/fail_fuzz_regress.sh - every input that once crashed or hung mgc (tests/fuzz/regress/
-# and tests/fuzz/slow/, found by `make fuzz` or by hand) now gets diagnostics or compiles: mgc exits
+# tests/e2e/fail_fuzz_regress.sh [DIR...] - every input that once crashed mgc (tests/fuzz/regress/,
+# found by `make fuzz` or by hand; or the files of the DIRs: fail_fuzz_slow.sh gives it
+# tests/fuzz/slow/, the inputs that once hung it) now gets diagnostics or compiles: mgc exits
 # 0 or 1 within 30 s of CPU time (150 s under the sanitizers of `make asan`, which run mgc 3 to 5
 # times slower), with no sanitizer report or internal error, and leaves no C file after errors.
 # The limit is CPU time (ulimit -t; SIGXCPU fails the input), so a loaded machine does not fail
@@ -10,7 +11,8 @@ set -u
 fail=0; n=0
 limit=30
 [ -n "${ASAN_OPTIONS:-}" ] && limit=150
-for f in "$top"/tests/fuzz/regress/* "$top"/tests/fuzz/slow/*; do
+[ $# -gt 0 ] || set -- "$top/tests/fuzz/regress"
+for d in "$@"; do for f in "$d"/*; do
     [ -f "$f" ] || continue
     case "$f" in *.txt|*.md) continue;; esac
     n=$((n+1))
@@ -26,6 +28,6 @@ for f in "$top"/tests/fuzz/regress/* "$top"/tests/fuzz/slow/*; do
     fi
     if [ -n "$why" ]; then echo "FAIL $b: $why"; grep -E 'ERROR|SUMMARY|error' err.txt | head -5; fail=1
     else echo "ok   $b (exit $rc)"; fi
-done
+done; done
 echo "fuzz regressions: $n inputs"
 exit $fail

@@ -24,10 +24,11 @@ if [ "${1:-}" = "--batch" ]; then
     shift; res=$1; shift
     work=$(mktemp -d "${TMPDIR:-/tmp}/mgc-mutant.XXXXXX")
     for f in "$@"; do
-        rm -rf "$work"/* 2>/dev/null
+        # empty the work directory if the last mutant left files (no process otherwise)
+        for x in "$work"/*; do [ -e "$x" ] && rm -rf "$work"/* 2>/dev/null; break; done
         (cd "$work" && exec timeout -s KILL "$limit" "$mgc" --no-build "$f") >"$work.out" 2>"$work.err"
         rc=$?
-        b=$(basename "$f")
+        b=${f##*/}
         case $rc in
         0) echo "ok0 $f" ;;
         1) if grep -Eq "^[^:]*$b:[0-9]+:[0-9]+: error: " "$work.err"; then echo "ok1 $f"
@@ -55,7 +56,8 @@ per=$(( (total + nseeds - 1) / nseeds ))
 j=0
 for s in "$dir"/corpus/*.mg; do
     j=$((j + 1))
-    awk -v seed=$((seed * 7919 + j)) -v n=$per -v out="$dir/m/$(basename "$s" .mg)" -f "$top/tests/fuzz/mutate.awk" "$s"
+    b=${s##*/}
+    awk -v seed=$((seed * 7919 + j)) -v n=$per -v out="$dir/m/${b%.mg}" -f "$top/tests/fuzz/mutate.awk" "$s"
 done
 nm=$(ls "$dir/m" | wc -l)
 start=$(date +%s)

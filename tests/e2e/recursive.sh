@@ -1,4 +1,5 @@
 #!/bin/sh
+# tier: slow
 # tests/e2e/recursive.sh - the recursive form of ODE(Kane, unknowns) and ODE(Lag, ...) (mgc --eom, mech/aba.c:
 # the articulated-body algorithm as straight-line steps) against the dense form of the same
 # equations (the mass matrix factored numerically), and against physics:

@@ -1,4 +1,5 @@
 #!/bin/sh
+# tier: slow
 # tests/e2e/targets.sh - NAME.m under GNU Octave and NAME.py under /usr/bin/python3 write the
 # tables of the C program (language.md 10.6): for every script of inputs/ with an ODE, the
 # same header lines, rows and print times, and values within 1e-5 of each column's largest

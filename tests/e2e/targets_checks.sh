@@ -1,4 +1,5 @@
 #!/bin/sh
+# tier: slow
 # tests/e2e/targets_checks.sh - NAME.m (GNU Octave) and NAME.py (/usr/bin/python3) beyond the
 # tables of targets.sh (language.md 10.6):
 #   the acceptance values of inputs/orbit.mg (acceptance-orbit.md 1.5) in both;

@@ -1,4 +1,5 @@
 #!/bin/sh
+# tier: slow
 # tests/e2e/targets_runs.sh - several ODE statements and NAMEs with a directory (language.md 10.3)
 # in NAME.m (GNU Octave) and NAME.py (/usr/bin/python3), 10.6's "the same model, the one the C
 # program would run":

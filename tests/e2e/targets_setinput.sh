@@ -1,4 +1,5 @@
 #!/bin/sh
+# tier: slow
 # tests/e2e/targets_setinput.sh - SolveSetInput (language.md 10.7) in NAME.m (GNU Octave) and
 # NAME.py (/usr/bin/python3), as in the C program:
 #   inputs/fourbar.mg cut to its first ODE statement (ODE(...) fourbar, fourbar.m, fourbar.py):
