@@ -12,31 +12,32 @@ CC       ?= cc
 CFLAGS   ?= -O2 -g
 WARN      = -std=c11 -D_DEFAULT_SOURCE -Wall -Wextra -Werror -Wswitch-enum
 GENWARN   = -std=c11 -D_DEFAULT_SOURCE -Wno-unused-function -Wno-sign-compare
-INC       = -Ibase -Iparser -Isym -Iunits -Imech -Ieval -Icodegen -Iruntime -Ibuild
+INC       = -Ibase -Iparser -Isym -Iunits -Inumeric -Imech -Ieval -Icodegen -Iruntime -Ibuild
 SUNLIBS   = -lsundials_cvode -lsundials_nvecserial -lm
-MGC_LIBS  = -lm -lpthread
+# LAPACK through LAPACKE, for numeric/linalg.c (GetEigen, the numeric GetInverse): mgc only
+LAPACK    = -llapacke -llapack -lblas
+MGC_LIBS  = $(LAPACK) -lm -lpthread
 B         = build
 
 # Debian packages (tools/deps.sh installs the missing ones as root, or prints the apt-get line).
 #   DEPS_C        the C path: mgc's build, the programs it writes and their plots, and every
 #                 test of the quick tier (make deps: make demo, make test)
-#   DEPS_LINEAR   the linear analysis: liblapacke-dev goes here (and -llapacke into MGC_LIBS
-#                 or SUNLIBS, whichever links it) when the eigenvalue work lands
+#   DEPS_LINEAR   the linear analysis: LAPACKE (numeric/linalg.c; LAPACK above)
 #   DEPS_TARGETS  the MATLAB/Octave and Python targets' tests, all in the slow tier (make
 #                 deps-check: make check)
 #   DEPS_VALGRIND, DEPS_FUZZ   make valgrind, make fuzz
 # .ci/run reads these lines to install everything in one apt-get.
 DEPS_C        = gcc libc6-dev flex bison libsundials-dev gnuplot-nox
-DEPS_LINEAR   =
+DEPS_LINEAR   = liblapacke-dev
 DEPS_TARGETS  = octave python3-numpy python3-scipy python3-matplotlib
 DEPS_VALGRIND = valgrind
 DEPS_FUZZ     = clang libclang-rt-14-dev
 DEPS          = $(DEPS_C) $(DEPS_LINEAR)
 DEPS_CHECK    = $(DEPS) $(DEPS_TARGETS)
 
-MGC_SRC   = $(wildcard base/*.c parser/*.c sym/*.c units/*.c mech/*.c eval/*.c codegen/*.c) main.c
+MGC_SRC   = $(wildcard base/*.c parser/*.c sym/*.c units/*.c numeric/*.c mech/*.c eval/*.c codegen/*.c) main.c
 MGC_OBJ   = $(patsubst %.c,$(B)/%.o,$(MGC_SRC)) $(B)/lexer.o $(B)/grammar.o
-RT_SRC    = $(wildcard runtime/*.c) units/units.c
+RT_SRC    = $(wildcard runtime/*.c) units/units.c numeric/lm.c
 RT_OBJ    = $(patsubst %.c,$(B)/rt/%.o,$(RT_SRC))
 
 all: mgc $(B)/libmgrt.a
@@ -107,13 +108,13 @@ clean:
 	rm -rf $(B) mgc
 
 # unit tests: tests/unit/test_NAME.c -> build/tests/test_NAME, linked with the compiler's
-# objects (less main.o), libmgrt and CVODE
+# objects (less main.o), libmgrt, CVODE and LAPACK
 LIB_OBJ   = $(filter-out $(B)/main.o,$(MGC_OBJ))
 UNIT_SRC  = $(wildcard tests/unit/test_*.c)
 UNIT_BIN  = $(patsubst tests/unit/%.c,$(B)/tests/%,$(UNIT_SRC))
 $(B)/tests/%: tests/unit/%.c $(LIB_OBJ) $(B)/libmgrt.a
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(WARN) $(INC) -o $@ $< $(LIB_OBJ) $(B)/libmgrt.a $(SUNLIBS)
+	$(CC) $(CFLAGS) $(WARN) $(INC) -o $@ $< $(LIB_OBJ) $(B)/libmgrt.a $(SUNLIBS) $(LAPACK)
 unit-tests: $(UNIT_BIN)
 .PHONY: unit-tests
 
