@@ -5,6 +5,7 @@
 # builds in seconds (codegen computes it in parts) and runs, against the closed form; 200,000 nested
 # parentheses, 200,000 unary minus signs and 10,001 levels of function calls are `expression
 # too large` (exit 1, no crash: mgc runs on a large stack), and 9,999 levels still compile.
+# The same sum as NAME.py: targets_limits.sh (slow tier).
 set -u
 . "$(dirname "$0")/lib/common.sh"
 mkdir -p limits && cd limits || exit 1
@@ -70,17 +71,6 @@ check "20,000-term sum: x(1) = 0.16154 (x'' ~ sin(x)/(1-x))" awk 'FNR == 16 { ex
 
 mkdir -p again && (cd again && "$mgc" --no-build ../flat20k.mg -o flat20k.c >/dev/null 2>&1)
 check "20,000-term sum: the C is the same bytes again" cmp -s flat20k.c again/flat20k.c
-# the Python target computes it in parts too (locals of 200 terms): the same x(1) within 1e-5
-py=/usr/bin/python3
-if [ -x $py ] && $py -c "import numpy, scipy" 2>/dev/null; then
-    mkdir -p py && cp flat20k.mg py/ && (cd py && "$mgc" -o flat20k.py flat20k.mg >/dev/null 2>&1 && $py flat20k.py -q --no-plot >/dev/null 2>&1)
-    check "20,000-term sum: flat20k.py runs" test -s py/flat20k.1
-    check "20,000-term sum: flat20k.py has no line over 10,000 characters" \
-        awk '{ if (length($0) > 10000) bad = 1 } END { exit bad }' py/flat20k.py
-    check "20,000-term sum: Python's x(1) agrees with C's within 1e-5" awk '
-        FILENAME == ARGV[1] && FNR == 16 { c = $2 } FILENAME == ARGV[2] && FNR == 16 { p = $2 }
-        END { d = c - p; if (d < 0) d = -d; exit !(c > 0 && d <= 1e-5 * c) }' flat20k.1 py/flat20k.1
-fi
 
 # a long product in parts: P(x) = prod_{k=1..400} cos(x/k) against exp(sum_k log(cos(x/k))), a
 # 400-term sum in parts too, over a short run (x' = P(x), x(0) = 0.5)

@@ -1,4 +1,5 @@
 #!/bin/sh
+# tier: slow
 # tests/e2e/fourbar_assembly.sh - the four-bar of language.md 10.7 in the C, MATLAB/Octave and
 # Python programs: La = 1 m, Lb = 2 m, Lc = 2 m, Ln = 1 m along Ny> from A's pivot, qA = 30 deg,
 # guesses qB = 30 deg, qC = 35 deg.  The loop closes where qB = 60 deg + asin(1/4), qC = 60 deg -

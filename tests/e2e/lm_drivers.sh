@@ -1,4 +1,5 @@
 #!/bin/sh
+# tier: slow
 # tests/e2e/lm_drivers.sh - the damped least-squares solve of language.md 10.7 in the three
 # implementations: numeric/lm.c (libmgrt, mgc), mg_lm_solve of codegen/rt/driver.py (NAME.py,
 # /usr/bin/python3) and of codegen/rt/driver.m (NAME.m, GNU Octave), taken out of the drivers
