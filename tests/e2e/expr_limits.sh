@@ -5,6 +5,7 @@
 # builds in seconds (codegen computes it in parts) and runs, against the closed form; 200,000 nested
 # parentheses, 200,000 unary minus signs and 10,001 levels of function calls are `expression
 # too large` (exit 1, no crash: mgc runs on a large stack), and 9,999 levels still compile.
+# The same sum as NAME.py: targets_limits.sh (slow tier).
 set -u
 . "$(dirname "$0")/lib/common.sh"
 mkdir -p limits && cd limits || exit 1
@@ -24,9 +25,10 @@ flat() {
 flat flat20k 20000
 check "20,000-term sum: the script has 20,000 terms" \
     sh -c 'test $(sed -n 2p flat20k.mg | grep -o "sin(x)" | wc -l) -eq 20000'
-"$mgc" --no-build flat20k.mg >out.txt 2>err.txt
+# mgc builds the program too (gcc -O2 on the C in parts: seconds); it runs further down
+"$mgc" flat20k.mg >out.txt 2>err.txt
 rc=$?
-check "20,000-term sum: mgc exit 0" test $rc -eq 0
+check "20,000-term sum: mgc exit 0, the program built" test $rc -eq 0 -a -x flat20k
 check "20,000-term sum: no diagnostic" test ! -s err.txt
 # codegen computes a long sum in parts of 200 terms (codegen/cse.c), each a function of its
 # own in C: 100 parts, whose terms are the 20,000 terms, and no line is a whole sum
@@ -55,8 +57,8 @@ Input x = 0.1, x' = 0, tFinal = 1, tStep = 0.1
 Output t, x
 ODE() closed
 EOF2
-"$mgc" flat20k.mg >out.txt 2>err.txt && "$mgc" closed.mg >>out.txt 2>>err.txt
-check "20,000-term sum and its closed form: built" test $? -eq 0
+"$mgc" closed.mg >out.txt 2>err.txt
+check "20,000-term sum and its closed form: built" test $? -eq 0 -a -x flat20k
 ./flat20k -q && ./closed -q
 check "20,000-term sum: the program runs" test $? -eq 0
 # both integrate the same ODE to relError 1e-8: the columns agree to 1e-6 (relative)
@@ -69,17 +71,6 @@ check "20,000-term sum: x(1) = 0.16154 (x'' ~ sin(x)/(1-x))" awk 'FNR == 16 { ex
 
 mkdir -p again && (cd again && "$mgc" --no-build ../flat20k.mg -o flat20k.c >/dev/null 2>&1)
 check "20,000-term sum: the C is the same bytes again" cmp -s flat20k.c again/flat20k.c
-# the Python target computes it in parts too (locals of 200 terms): the same x(1) within 1e-5
-py=/usr/bin/python3
-if [ -x $py ] && $py -c "import numpy, scipy" 2>/dev/null; then
-    mkdir -p py && cp flat20k.mg py/ && (cd py && "$mgc" -o flat20k.py flat20k.mg >/dev/null 2>&1 && $py flat20k.py -q --no-plot >/dev/null 2>&1)
-    check "20,000-term sum: flat20k.py runs" test -s py/flat20k.1
-    check "20,000-term sum: flat20k.py has no line over 10,000 characters" \
-        awk '{ if (length($0) > 10000) bad = 1 } END { exit bad }' py/flat20k.py
-    check "20,000-term sum: Python's x(1) agrees with C's within 1e-5" awk '
-        FILENAME == ARGV[1] && FNR == 16 { c = $2 } FILENAME == ARGV[2] && FNR == 16 { p = $2 }
-        END { d = c - p; if (d < 0) d = -d; exit !(c > 0 && d <= 1e-5 * c) }' flat20k.1 py/flat20k.1
-fi
 
 # a long product in parts: P(x) = prod_{k=1..400} cos(x/k) against exp(sum_k log(cos(x/k))), a
 # 400-term sum in parts too, over a short run (x' = P(x), x(0) = 0.5)
