@@ -1,4 +1,5 @@
 #!/bin/sh
+# tier: slow
 # tests/e2e/targets_setinput.sh - SolveSetInput (language.md 10.7) in NAME.m (GNU Octave) and
 # NAME.py (/usr/bin/python3), as in the C program:
 #   inputs/fourbar.mg cut to its first ODE statement (ODE(...) fourbar, fourbar.m, fourbar.py):
@@ -77,7 +78,7 @@ rm -f c/fourbar.1 m/fourbar.1 py/fourbar.1
 (cd c && ./fourbar -q --set "LB=1 m" >/dev/null 2>err1); rc=$?
 msg=$(siline c/err1)
 check "C, --set LB=1 m: exit 1 (got $rc) and the message of 10.7" \
-    sh -c "test $rc -eq 1 && echo \"\$1\" | grep -Eqx \"fourbar: error: SolveSetInput did not converge: residual [0-9.]+E[-+][0-9]+ after 50 iterations \\(qB = [-0-9.e]+, qC = [-0-9.e]+, qB' = [-0-9.e]+, qC' = [-0-9.e]+\\)\"" sh "$msg"
+    sh -c "test $rc -eq 1 && echo \"\$1\" | grep -Eqx \"fourbar: error: SolveSetInput did not converge: residual [0-9.]+E[-+][0-9]+ after 100 iterations \\(qB = [-0-9.e]+, qC = [-0-9.e]+, qB' = [-0-9.e]+, qC' = [-0-9.e]+\\)\"" sh "$msg"
 echo "C: $msg"
 oct m "fourbar('LB', 1, 'quiet', true, 'plot', false)"; rc=$?
 check "Octave, 'LB', 1: exit 1 (got $rc), the C program's message, no table" \
