@@ -119,20 +119,38 @@ int dyad_express(Dyad *d, Frame *f, Dyad **out)
     return 1;
 }
 
-char *dyad_to_text(Dyad *d)
+/* as vectors print (vec_to_zline), except that a sum in parentheses keeps its blanks */
+void dyad_to_zline(ZpLine *l, Dyad *d)
 {
-    if (d->n == 0)
-        return "0>>";
+    if (d->n == 0) {
+        zp_text(l, "0>>");
+        return;
+    }
     static const char ax[3] = {'x', 'y', 'z'};
-    char *out = "";
     for (int i = 0; i < d->n; i++) {
         DTerm *t = &d->t[i];
-        char *ct = ex_to_text(t->c);
-        int neg = ct[0] == '-' && t->c->kind != EX_ADD;
+        int neg = zp_negative(t->c);
         Ex *c = neg ? ex_neg(t->c) : t->c;
-        char *cs = ex_is_one(c) ? "" : c->kind == EX_ADD ? arena_printf("(%s)*", ex_to_text(c)) : arena_printf("%s*", ex_to_text(c));
-        out = arena_printf("%s%s%s%s%c>*%s%c>", out, i == 0 ? (neg ? "-" : "") : (neg ? " - " : " + "), cs,
-                           t->f->name, ax[t->i], t->g->name, ax[t->j]);
+        const char *sep = i == 0 ? (neg ? "-" : "") : (neg ? " - " : " + ");
+        if (*sep)
+            zp_text(l, sep);
+        if (!ex_is_one(c)) {
+            if (c->kind == EX_ADD) {
+                zp_text(l, "(");
+                zp_value(l, c);
+                zp_text(l, ")*");
+            } else {
+                zp_factor(l, c);
+                zp_text(l, "*");
+            }
+        }
+        zp_text(l, arena_printf("%s%c>*%s%c>", t->f->name, ax[t->i], t->g->name, ax[t->j]));
     }
-    return out;
+}
+
+char *dyad_to_text(Dyad *d)
+{
+    ZpLine *l = zp_line();
+    dyad_to_zline(l, d);
+    return zp_plain(l);
 }

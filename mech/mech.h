@@ -10,6 +10,7 @@
 #define MGC_MECH_H
 
 #include "expr.h"
+#include "zprint.h"
 
 typedef struct Frame Frame;
 typedef struct Point Point;
@@ -115,6 +116,7 @@ int  vec_dt(Vec *a, Frame *f, Vec **out);                  /* time derivative in
 Vec *vec_diff(Vec *a, Sym *x);                             /* partial derivative of the measures */
 int  vec_magnitude(Vec *a, Ex **out);
 char *vec_to_text(Vec *a);
+void vec_to_zline(ZpLine *l, Vec *a);                      /* its text as pieces of a response (11.1) */
 
 /* dyadics */
 Dyad *dyad_zero(void);
@@ -126,6 +128,7 @@ int  dyad_dot_vec(Dyad *d, Vec *v, Vec **out);             /* d . v */
 int  vec_dot_dyad(Vec *v, Dyad *d, Vec **out);             /* v . d */
 int  dyad_express(Dyad *d, Frame *f, Dyad **out);
 char *dyad_to_text(Dyad *d);
+void dyad_to_zline(ZpLine *l, Dyad *d);
 
 /* rotations */
 void mat3_mul(Ex *A[3][3], Ex *B[3][3], Ex *C[3][3]);     /* C = A B (C may be A or B) */

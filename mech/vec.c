@@ -485,54 +485,31 @@ int vec_magnitude(Vec *a, Ex **out)
 
 static const char axis_name[3] = {'x', 'y', 'z'};
 
-/* the text of e as it prints inside parentheses: no blanks around + and - */
-static char *nested_text(Ex *e)
+/* "coef*Nx> + ..." in the notation of language.md 11.1: a coefficient whose text begins
+ * with '-' (not a sum) prints as " - " and its negation, a sum in parentheses */
+void vec_to_zline(ZpLine *l, Vec *a)
 {
-    char *t = ex_to_text(e), *o = t;
-    for (char *p = t; *p; p++) {
-        if (p[0] == ' ' && (p[1] == '+' || p[1] == '-') && p[2] == ' ') {
-            *o++ = p[1];
-            p += 2;
-        } else
-            *o++ = *p;
+    if (a->n == 0) {
+        zp_text(l, "0>");
+        return;
     }
-    *o = 0;
-    return t;
-}
-
-/* "coef*Nx> + ..." in the notation of language.md 11.1 */
-char *vec_to_text(Vec *a)
-{
-    if (a->n == 0)
-        return "0>";
-    size_t cap = 256, n = 0;
-    char *buf = xmalloc(cap);
-    buf[0] = 0;
     for (int i = 0; i < a->n; i++) {
         Ex *c = a->t[i].c;
-        char *ct = ex_to_text(c);
-        int neg = ct[0] == '-' && c->kind != EX_ADD;
-        char *body = neg ? ex_to_text(ex_neg(c)) : ct;
-        char unit[256];
-        snprintf(unit, sizeof unit, "%s%c>", a->t[i].f->name, axis_name[a->t[i].i]);
-        char *piece;
-        if (ex_is_one(neg ? ex_neg(c) : c))
-            piece = arena_printf("%s", unit);
-        else if ((neg ? ex_neg(c) : c)->kind == EX_ADD)
-            piece = arena_printf("(%s)*%s", nested_text(neg ? ex_neg(c) : c), unit);
-        else
-            piece = arena_printf("%s*%s", body, unit);
+        int neg = zp_negative(c);
+        Ex *body = neg ? ex_neg(c) : c;
         const char *sep = i == 0 ? (neg ? "-" : "") : (neg ? " - " : " + ");
-        size_t k = strlen(sep) + strlen(piece);
-        if (n + k + 1 > cap) {
-            cap = 2 * (n + k + 1);
-            buf = xrealloc(buf, cap);
-        }
-        strcpy(buf + n, sep);
-        strcat(buf + n, piece);
-        n += k;
+        if (*sep)
+            zp_text(l, sep);
+        const char *unit = arena_printf("%s%s%c>", ex_is_one(body) ? "" : "*", a->t[i].f->name, axis_name[a->t[i].i]);
+        if (!ex_is_one(body))
+            zp_factor(l, body);
+        zp_text(l, unit);
     }
-    char *r = arena_strdup(buf);
-    free(buf);
-    return r;
+}
+
+char *vec_to_text(Vec *a)
+{
+    ZpLine *l = zp_line();
+    vec_to_zline(l, a);
+    return zp_plain(l);
 }

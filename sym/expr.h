@@ -212,6 +212,24 @@ int  ex_linear(Ex *e, Sym *x, Ex **a, Ex **b);
 
 /* printing */
 char *ex_to_text(Ex *e);                     /* MotionGenesis notation (arena string) */
+/* MotionGenesis notation with subexpressions named (sym/zprint.c, language.md 11.1 "Large
+ * responses").  name: the name printed for a node, or NULL; alias: the node printed in its
+ * place (a wide sum split into named parts), or NULL; length: when counting, the length of
+ * a node's text at (prec, top) if known (returns 1), so that it is not walked again.  Any
+ * hook may be NULL.  prec is the precedence the text sits at: EX_PREC_TOP for a whole value,
+ * EX_PREC_FACTOR for a factor of a product; top: a whole value, with ' + ' between its
+ * terms.  own: e is the node being defined, printed as its text rather than its name. */
+typedef struct ExTextHooks {
+    const char *(*name)(Ex *e, void *ctx);
+    Ex *(*alias)(Ex *e, void *ctx);
+    int (*length)(Ex *e, int prec, int top, size_t *len, void *ctx);
+    void *ctx;
+} ExTextHooks;
+enum { EX_PREC_TOP = 0, EX_PREC_FACTOR = 2, EX_PREC_COUNT = 5 };   /* precedences run 0 .. 4 */
+/* the length of the text, without writing it; stops early once it passes stop */
+size_t ex_text_length(Ex *e, int prec, int top, int own, const ExTextHooks *h, size_t stop);
+/* the text (malloc'd; *len its length, if len) */
+char *ex_text_hooked(Ex *e, int prec, int top, int own, const ExTextHooks *h, size_t *len);
 
 /* The target languages of code (codegen/): what their printers differ in.  Every
  * target prints + - * / the same way, small integer powers as products (x*x), and

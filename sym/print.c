@@ -6,11 +6,17 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct Buf { char *s; size_t n, cap; } Buf;
+/* count: only n grows (the length of the text, nothing written); over: n passed stop */
+typedef struct Buf { char *s; size_t n, cap; int count, over; size_t stop; } Buf;
 
 static void put(Buf *b, const char *s)
 {
     size_t k = strlen(s);
+    if (b->count) {
+        b->n += k;
+        b->over |= b->n > b->stop;
+        return;
+    }
     if (b->n + k + 1 > b->cap) {
         b->cap = (b->n + k + 1) * 2;
         b->s = xrealloc(b->s, b->cap);
@@ -33,7 +39,17 @@ typedef struct Printer {
     ExCNameFn node_name;        /* C: identifiers of common subexpressions, or NULL */
     Ex *root;                   /* the node being printed, never replaced by its own name */
     void *ctx;
+    const ExTextHooks *hooks;   /* MotionGenesis text with named subexpressions, or NULL */
 } Printer;
+
+/* the node printed in e's place (a wide node split by sym/zprint.c) */
+static Ex *aliased(Printer *p, Ex *e)
+{
+    Ex *a;
+    if (p->hooks && p->hooks->alias && e->kind != EX_NUM && e->kind != EX_SYM && (a = p->hooks->alias(e, p->ctx)))
+        return a;
+    return e;
+}
 
 /* the identifier that stands for e, if any */
 static const char *named(Printer *p, Ex *e)
@@ -289,6 +305,8 @@ static void print_term(Printer *p, Num c, Ex *t, int first, int top)
     /* c*t as one product, so that rational coefficients print as p*t/q
      * (a term of a sum is a product with coefficient 1, or a lone factor) */
     Num one = num_int(1);
+    if (!named(p, t))
+        t = aliased(p, t);
     if (t->kind == EX_MUL && !named(p, t))
         print_prod(p, c, t->u.mul.n, t->u.mul.bases, t->u.mul.exps, P_MUL);
     else
@@ -297,10 +315,22 @@ static void print_term(Printer *p, Num c, Ex *t, int first, int top)
 
 static void print(Printer *p, Ex *e, int prec, int top)
 {
+    if (p->b.over)
+        return;
     const char *nm = named(p, e);
     if (nm) {
         put(&p->b, nm);
         return;
+    }
+    if (p->hooks) {
+        size_t k;
+        if (p->b.count && e != p->root && e->kind != EX_NUM && e->kind != EX_SYM && p->hooks->length &&
+            p->hooks->length(e, prec, top, &k, p->ctx)) {
+            p->b.n += k;                    /* a child whose length is known: not walked again */
+            p->b.over |= p->b.n > p->b.stop;
+            return;
+        }
+        e = aliased(p, e);
     }
     switch (e->kind) {
     case EX_NUM:
@@ -408,14 +438,46 @@ static void print(Printer *p, Ex *e, int prec, int top)
 
 char *ex_to_text(Ex *e)
 {
-    Printer p = {{0}, NULL, NULL, NULL, NULL, NULL};
+    Printer p = {{0}, NULL, NULL, NULL, NULL, NULL, NULL};
     print(&p, e, 0, 1);
     return finish(&p.b);
 }
 
+static Printer text_printer(Ex *e, int own, const ExTextHooks *h)
+{
+    Printer p = {{0}, NULL, NULL, NULL, NULL, NULL, NULL};
+    if (h) {
+        p.hooks = h;
+        p.node_name = h->name;
+        p.ctx = h->ctx;
+        p.root = own ? e : NULL;
+    }
+    return p;
+}
+
+size_t ex_text_length(Ex *e, int prec, int top, int own, const ExTextHooks *h, size_t stop)
+{
+    Printer p = text_printer(e, own, h);
+    p.b.count = 1;
+    p.b.stop = stop;
+    print(&p, e, prec, top);
+    return p.b.n;
+}
+
+char *ex_text_hooked(Ex *e, int prec, int top, int own, const ExTextHooks *h, size_t *len)
+{
+    Printer p = text_printer(e, own, h);
+    print(&p, e, prec, top);
+    if (!p.b.s)
+        p.b.s = xmalloc(1), p.b.s[0] = 0;
+    if (len)
+        *len = p.b.n;
+    return p.b.s;
+}
+
 char *ex_to_code_named(Ex *e, const ExLang *lang, SymCNameFn name, ExCNameFn node_name, void *ctx)
 {
-    Printer p = {{0}, lang, name, node_name, node_name ? e : NULL, ctx};
+    Printer p = {{0}, lang, name, node_name, node_name ? e : NULL, ctx, NULL};
     print(&p, e, 0, 1);
     return finish(&p.b);
 }
