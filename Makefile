@@ -150,6 +150,19 @@ mutants: all
 	    MUTANTS_KEEP=$(CURDIR)/$(B)/mutants-failed sh $(CURDIR)/tests/e2e/mutants.sh
 .PHONY: mutants
 
+#   make gen N=100000   the script generator's long run (issue 26, tests/gen/run.sh): N scripts of
+#                   tests/gen/mggen (GEN_SEED, GEN_MODE=valid|break|mix) through mgc, the C
+#                   compiler and the programs, niced; figures by class at the end, failing scripts
+#                   with their logs in build/gen-failed (tests/gen/reduce.sh makes one smaller)
+$(B)/gen/mggen: tests/gen/mggen.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(WARN) -o $@ $<
+gen-tools: $(B)/gen/mggen
+gen: all gen-tools
+	@mkdir -p $(B)/gen-run && cd $(B)/gen-run && MGC_TOP=$(CURDIR) MGC=$(CURDIR)/mgc \
+	    GEN_KEEP=$(CURDIR)/$(B)/gen-failed nice sh $(CURDIR)/tests/gen/run.sh $(N)
+.PHONY: gen gen-tools
+
 # ---- the symbolic core (issue 3) ----------------------------------------------------------
 #   make bench-sym   builds and runs bench/sym_bench.c: nodes created, peak memory and time
 #                    for differentiating generated expressions of 1e4 and 1e5 nodes
