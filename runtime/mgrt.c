@@ -420,11 +420,14 @@ static int perform(mgrt_run *r)
         rc = mgrt_out_open(r);
         if (rc == 0 && (r->record || (r->model->record && r->model->record->always)))
             rc = mgrt_out_record(r);
-        if (rc == 0)
+        if (rc != 0) {
+            mgrt_out_discard(r);    /* a file could not be created: nothing is written */
+        } else {
             rc = mgrt_integrate(r);
-        int crc = mgrt_out_close(r);
-        if (rc == 0)
-            rc = crc;
+            int crc = mgrt_out_close(r);
+            if (rc == 0)
+                rc = crc;
+        }
         fflush(stdout);
         mgrt_screen_check(r);   /* the last screen rows, while SIGPIPE is still ignored */
         restore_stop_signals(old, &old_pipe);
@@ -457,6 +460,8 @@ int mgrt_main(int argc, char **argv, const mgrt_model *model)
         rc = 2;
     if (rc == 0)
         rc = check_parameters(&r);
+    if (rc == 0)
+        rc = mgrt_out_check(&r);
     if (rc == 0)
         rc = perform(&r);
     run_free(&r);
@@ -530,6 +535,8 @@ int mgrt_main_runs(int argc, char **argv, const char *program, int nrun, const m
                 rc = 2;
             else
                 rc = check_parameters(&r[i]);
+            if (rc == 0)
+                rc = mgrt_out_check(&r[i]);     /* every run's files, before any run writes */
         }
     for (int i = 0; i < nrun && rc == 0; i++)
         if (only < 0 || only == i)

@@ -56,6 +56,12 @@ typedef struct mgrt_run {
     double last_flush;          /* CLOCK_MONOTONIC seconds of the last flush of the files */
     size_t unflushed;           /* bytes written to the files since then (0: nothing waits) */
     size_t row_max;             /* the longest row of any file, bytes */
+    /* what opening the files created, removed again when a later one cannot be created, so
+     * that an I/O error at the start writes nothing (10.5) */
+    char **created;             /* files */
+    int ncreated;
+    char **made;                /* directories, in the order they were made */
+    int nmade;
 
     /* a failure found inside a model callback (mgrt_cvode.c) */
     int failed;                 /* 1 once fail_t / fail_y / reason hold a failure */
@@ -76,7 +82,9 @@ const char *mgrt_set_name(const char *text, char *buf, size_t n);   /* the NAME 
 int  mgrt_opts_parse(mgrt_run *r, int argc, char **argv);
 
 /* mgrt_out.c */
+int  mgrt_out_check(mgrt_run *r);          /* can the files be created? 0, or 2 after the error */
 int  mgrt_out_open(mgrt_run *r);           /* 0, or 2 after printing the error */
+void mgrt_out_discard(mgrt_run *r);        /* close and remove what mgrt_out_open created */
 /* Compute and write the row at t: 0 ok, 1 after reporting a failure, 2 after an I/O error. */
 int  mgrt_out_row(mgrt_run *r, double t, const double *y);
 int  mgrt_out_flush(mgrt_run *r);          /* 0, or 2 after printing a write error */

@@ -81,6 +81,36 @@ static void squeeze(const char *in, char *out, size_t n)
     out[k] = '\0';
 }
 
+/* The length of the number at the start of s, in the syntax of language.md 0.4 with a sign
+ * (-2.5, +.5, 1E-3, 2.): 0 when there is none.  strtod alone would also take nan, inf, 0x1p3
+ * and leading blanks. */
+static size_t number_length(const char *s)
+{
+    size_t i = 0, digits = 0;
+    if (s[i] == '+' || s[i] == '-')
+        i++;
+    while (isdigit((unsigned char)s[i]))
+        i++, digits++;
+    if (s[i] == '.') {
+        i++;
+        while (isdigit((unsigned char)s[i]))
+            i++, digits++;
+    }
+    if (digits == 0)
+        return 0;
+    if (s[i] == 'e' || s[i] == 'E') {
+        size_t j = i + 1;
+        if (s[j] == '+' || s[j] == '-')
+            j++;
+        if (isdigit((unsigned char)s[j])) {
+            while (isdigit((unsigned char)s[j]))
+                j++;
+            i = j;
+        }
+    }
+    return i;
+}
+
 /* `--set TEXT [NEXT]`: TEXT is NAME=VALUE[ unit]. *used_next is set when NEXT was the unit. */
 static int apply_set(mgrt_run *r, const char *text, const char *next, int *used_next, unsigned char *unknown)
 {
@@ -124,14 +154,24 @@ static int apply_set(mgrt_run *r, const char *text, const char *next, int *used_
         *unit++ = '\0';
         unit = trim(unit);
     }
-    char *end;
-    errno = 0;
-    double v = strtod(value, &end);
-    if (*value == '\0' || *end != '\0' || (errno == ERANGE && fabs(v) == HUGE_VAL) || !isfinite(v)) {
-        if (end != value && *end != '\0' && unit_parse(end, &u, err, sizeof err))
+    if (*value == '\0') {
+        mgrt_errorf(r, "--set %s: no value; write --set %s=VALUE [unit]", t.name, t.name);
+        goto done;
+    }
+    size_t len = number_length(value);
+    if (len == 0 || value[len] != '\0') {
+        if (len > 0 && unit_parse(value + len, &u, err, sizeof err))
             mgrt_errorf(r, "--set %s: '%s' is not a number; put a blank before the unit", t.name, value);
         else
             mgrt_errorf(r, "--set %s: '%s' is not a number", t.name, value);
+        goto done;
+    }
+    errno = 0;
+    double v = strtod(value, NULL);
+    if (errno == ERANGE || !isfinite(v)) {
+        /* beyond a double, or below its smallest normal magnitude: a script's literal of the
+         * same text gives 'number out of range' (language.md 0.4) */
+        mgrt_errorf(r, "--set %s: '%s' is out of range", t.name, value);
         goto done;
     }
 
@@ -156,6 +196,10 @@ static int apply_set(mgrt_run *r, const char *text, const char *next, int *used_
             goto done;
         }
         v *= u.factor;
+        if (!isfinite(v)) {
+            mgrt_errorf(r, "--set %s: '%s %s' is out of range", t.name, value, ushown);
+            goto done;
+        }
     }
     if ((t.sign > 0 && v < 0) || (t.sign < 0 && v > 0)) {
         mgrt_errorf(r, "'%s' must not be %s", t.name, t.sign > 0 ? "negative" : "positive");

@@ -71,8 +71,19 @@ static char *out_path(const mgrt_run *r, int k, const char *suffix)
     return str_printf("%s.%d%s", r->name, k + 1, suffix);
 }
 
-/* mkdir -p. 0, or -1 with errno set. */
-static int make_dirs(const char *dir)
+static void remember(char ***v, int *n, const char *path)
+{
+    char **nv = realloc(*v, (size_t)(*n + 1) * sizeof **v);
+    if (nv == NULL) {
+        fprintf(stderr, "mgrt: out of memory\n");
+        abort();
+    }
+    *v = nv;
+    nv[(*n)++] = str_printf("%s", path);
+}
+
+/* mkdir -p, remembering the directories it makes in r. 0, or -1 with errno set. */
+static int make_dirs(mgrt_run *r, const char *dir)
 {
     char *p = str_printf("%s", dir);
     int rc = 0;
@@ -80,7 +91,9 @@ static int make_dirs(const char *dir)
         if (*s == '/' || *s == '\0') {
             char c = *s;
             *s = '\0';
-            if (mkdir(p, 0777) != 0 && errno != EEXIST) {
+            if (mkdir(p, 0777) == 0)
+                remember(&r->made, &r->nmade, p);
+            else if (errno != EEXIST) {
                 rc = -1;
                 break;
             }
@@ -100,6 +113,60 @@ static int make_dirs(const char *dir)
     }
     free(p);
     return rc;
+}
+/* fopen(path, "w"), remembering the file in r */
+static FILE *create(mgrt_run *r, const char *path)
+{
+    FILE *f = fopen(path, "w");
+    if (f != NULL)
+        remember(&r->created, &r->ncreated, path);
+    return f;
+}
+
+static void forget(mgrt_run *r)
+{
+    for (int i = 0; i < r->ncreated; i++)
+        free(r->created[i]);
+    for (int i = 0; i < r->nmade; i++)
+        free(r->made[i]);
+    free(r->created);
+    free(r->made);
+    r->created = r->made = NULL;
+    r->ncreated = r->nmade = 0;
+}
+
+/* Could a file be created at path, in the directory dir (NULL: the current one), made first
+ * if it is missing?  Nothing is written: a path that is a directory, a directory that cannot
+ * be made (a file in its way, a read-only file system, no permission) are errors, with the
+ * messages mgrt_out_open gives.  0 or -1. */
+static int creatable(const mgrt_run *r, const char *dir, const char *path)
+{
+    struct stat st;
+    /* the nearest part of dir that exists must be a directory we may write in */
+    char *p = str_printf("%s", dir ? dir : ".");
+    while (stat(p, &st) != 0) {
+        char *slash = strrchr(p, '/');
+        if (slash == p)
+            p[1] = '\0';
+        else if (slash)
+            *slash = '\0';
+        else
+            strcpy(p, ".");
+    }
+    int err = !S_ISDIR(st.st_mode) ? ENOTDIR : access(p, W_OK | X_OK) != 0 ? errno : 0;
+    free(p);
+    if (err) {
+        if (dir)
+            mgrt_errorf(r, "cannot create directory '%s': %s", dir, strerror(err));
+        else
+            mgrt_errorf(r, "cannot create '%s': %s", path, strerror(err));
+        return -1;
+    }
+    if (stat(path, &st) == 0 && (S_ISDIR(st.st_mode) || access(path, W_OK) != 0)) {
+        mgrt_errorf(r, "cannot create '%s': %s", path, strerror(S_ISDIR(st.st_mode) ? EISDIR : errno));
+        return -1;
+    }
+    return 0;
 }
 /* }==== */
 
@@ -202,7 +269,7 @@ static int write_plot_script(mgrt_run *r, int k)
     char *path = out_path(r, k, ".plt");
     char *data = str_printf("%s.%d", r->name, k + 1);
     const char *ext = r->svg ? "svg" : "png";
-    FILE *f = fopen(path, "w");
+    FILE *f = create(r, path);
     int rc = 0;
 
     if (f == NULL) {
@@ -439,11 +506,58 @@ static void set_buffer(mgrt_run *r, FILE *f, int slot)
     setvbuf(f, r->bufs[slot], _IOFBF, FILE_BUFFER);
 }
 
+/* Every file of the run (tables, CSV files, plot scripts, NAME.in), and the directories they
+ * go in, can be created: checked before a program of several runs performs the first one. */
+int mgrt_out_check(mgrt_run *r)
+{
+    const mgrt_model *m = r->model;
+    const char *slash = strrchr(r->name, '/');
+    char *dir = slash ? (r->outdir ? str_printf("%s/%.*s", r->outdir, (int)(slash - r->name), r->name)
+                                   : str_printf("%.*s", (int)(slash - r->name), r->name))
+                      : r->outdir ? str_printf("%s", r->outdir) : NULL;
+    int rc = 0;
+    for (int k = 0; k < m->nlist && rc == 0; k++) {
+        const char *suffix[] = {"", ".csv", ".plt"};
+        for (int j = 0; j < 3 && rc == 0; j++) {
+            if ((j == 1 && !r->csv) || (j == 2 && !m->lists[k].plot))
+                continue;
+            char *path = out_path(r, k, suffix[j]);
+            rc = creatable(r, dir, path) ? 2 : 0;
+            free(path);
+        }
+    }
+    if (rc == 0 && (r->record || (m->record && m->record->always))) {
+        char *path = r->outdir ? str_printf("%s/%s.in", r->outdir, r->name) : str_printf("%s.in", r->name);
+        rc = creatable(r, dir, path) ? 2 : 0;
+        free(path);
+    }
+    free(dir);
+    return rc;
+}
+
+/* After an error while the files were being opened: every file and directory that opening
+ * created goes again, so that nothing is written. */
+void mgrt_out_discard(mgrt_run *r)
+{
+    for (int k = 0; k < r->model->nlist; k++) {
+        if (r->tab[k])
+            fclose(r->tab[k]);
+        if (r->csvf[k])
+            fclose(r->csvf[k]);
+        r->tab[k] = r->csvf[k] = NULL;
+    }
+    for (int i = r->ncreated - 1; i >= 0; i--)
+        unlink(r->created[i]);
+    for (int i = r->nmade - 1; i >= 0; i--)
+        rmdir(r->made[i]);
+    forget(r);
+}
+
 int mgrt_out_open(mgrt_run *r)
 {
     const mgrt_model *m = r->model;
     r->last_flush = now();
-    if (r->outdir && make_dirs(r->outdir) != 0) {
+    if (r->outdir && make_dirs(r, r->outdir) != 0) {
         mgrt_errorf(r, "cannot create directory '%s': %s", r->outdir, strerror(errno));
         return 2;
     }
@@ -452,7 +566,7 @@ int mgrt_out_open(mgrt_run *r)
         /* ODE() correct/Data: the run's directory, below --out DIR (10.3) */
         char *dir = r->outdir ? str_printf("%s/%.*s", r->outdir, (int)(slash - r->name), r->name)
                               : str_printf("%.*s", (int)(slash - r->name), r->name);
-        int bad = make_dirs(dir) != 0;
+        int bad = make_dirs(r, dir) != 0;
         if (bad)
             mgrt_errorf(r, "cannot create directory '%s': %s", dir, strerror(errno));
         free(dir);
@@ -463,7 +577,7 @@ int mgrt_out_open(mgrt_run *r)
         const mgrt_list *l = &m->lists[k];
         char *line3, *line4;
         r->tabpath[k] = out_path(r, k, "");
-        r->tab[k] = fopen(r->tabpath[k], "w");
+        r->tab[k] = create(r, r->tabpath[k]);
         if (r->tab[k] == NULL) {
             mgrt_errorf(r, "cannot create '%s': %s", r->tabpath[k], strerror(errno));
             return 2;
@@ -481,7 +595,7 @@ int mgrt_out_open(mgrt_run *r)
 
         if (r->csv) {
             char *path = out_path(r, k, ".csv");
-            r->csvf[k] = fopen(path, "w");
+            r->csvf[k] = create(r, path);
             if (r->csvf[k] == NULL) {
                 mgrt_errorf(r, "cannot create '%s': %s", path, strerror(errno));
                 free(path);
@@ -522,7 +636,7 @@ int mgrt_out_record(mgrt_run *r)
     const mgrt_record *rec = m->record;
     static const char dashes[] = "----------------------------------------------------------";
     char *path = r->outdir ? str_printf("%s/%s.in", r->outdir, r->name) : str_printf("%s.in", r->name);
-    FILE *f = fopen(path, "w");
+    FILE *f = create(r, path);
     if (f == NULL) {
         mgrt_errorf(r, "cannot create '%s': %s", path, strerror(errno));
         free(path);
@@ -677,6 +791,7 @@ int mgrt_out_row(mgrt_run *r, double t, const double *y)
 int mgrt_out_close(mgrt_run *r)
 {
     int rc = 0;
+    forget(r);
     for (int k = 0; k < r->model->nlist; k++) {
         if (r->tab[k] && fclose(r->tab[k]) != 0 && !r->io_failed && rc == 0)
             rc = write_failed(r, k, "");

@@ -15,6 +15,14 @@ def mg_round(x):
     return math.copysign(math.floor(abs(x) + 0.5), x)
 
 
+def mg_is_unit(text):
+    try:
+        mg_unit_parse(text)
+        return True
+    except ValueError:
+        return False
+
+
 def mg_unit_parse(text):
     """A unit expression of language.md 9.2 -> (factor to SI, {M, L, T: Fraction})."""
     from fractions import Fraction
@@ -160,12 +168,17 @@ class MgRun:
         parts = value.split(None, 1)
         number = parts[0] if parts else ""
         unit = parts[1].strip() if len(parts) > 1 else ""
-        try:
-            v = float(number)
-            if not math.isfinite(v) or number.lower().lstrip("+-") in ("inf", "infinity", "nan"):
-                raise ValueError
-        except ValueError:
-            return self.error("--set %s: '%s' is not a number" % (tname, number)), False
+        if not number:
+            return self.error("--set %s: no value; write --set %s=VALUE [unit]" % (tname, tname)), False
+        import re
+        # a number as language.md 0.4 writes it, with a sign (float() also takes nan, inf, 1_0)
+        num = re.match(r"[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?", number)
+        if not num or num.end() != len(number):
+            return self.error("--set %s: '%s' is not a number%s" % (tname, number, "; put a blank before the unit"
+                                                                     if num and mg_is_unit(number[num.end():]) else "")), False
+        v = float(number)
+        if not math.isfinite(v) or (abs(v) < sys.float_info.min and re.search("[1-9]", number.split("e")[0].split("E")[0])):
+            return self.error("--set %s: '%s' is out of range" % (tname, number)), False
         used = False
         if not unit and nxt is not None and not nxt.startswith("-"):
             try:
@@ -185,6 +198,8 @@ class MgRun:
                 return self.error("--set %s: unit '%s' does not match the dimension of '%s' (%s)"
                                   % (tname, shown, tname, dim)), False
             v *= f
+            if not math.isfinite(v):
+                return self.error("--set %s: '%s %s' is out of range" % (tname, number, shown)), False
         kind, k = slot
         if kind == "c":
             self.c[k] = v
@@ -315,21 +330,74 @@ class MgRun:
             return self.fail(self.p["tInitial"], self.y, mg_reason(e))
         return 0
 
-    def open(self):
+    def paths(self):
+        """the tables this run writes"""
         d = self.out or "."
+        return [os.path.join(d, "%s.%d" % (self.name, k + 1)) if self.out else "%s.%d" % (self.name, k + 1)
+                for k in range(len(self.m.LISTS))]
+
+    def makedirs(self, d):
+        """os.makedirs, remembering the directories it makes"""
+        if not d or os.path.isdir(d):
+            return
+        self.makedirs(os.path.dirname(d))
+        os.mkdir(d)
+        self.made.append(d)
+
+    def check_out(self):
+        """can every file of the run be created?  Nothing is written (as libmgrt's mgrt_out_check)"""
+        import errno
+        todo = self.paths()
+        if self.record or self.m.RECORD[0]:
+            todo.append(os.path.join(self.out, "%s.in" % self.name) if self.out else "%s.in" % self.name)
+        for path in todo:
+            d = os.path.dirname(path) or "."
+            p = d
+            while not os.path.exists(p):
+                p = os.path.dirname(p) or "."
+            if not os.path.isdir(p) or not os.access(p, os.W_OK | os.X_OK):
+                e = errno.ENOTDIR if not os.path.isdir(p) else errno.EACCES
+                if d != ".":
+                    return self.error("cannot create directory '%s': %s" % (d, os.strerror(e)))
+                return self.error("cannot create '%s': %s" % (path, os.strerror(e)))
+            if os.path.isdir(path) or (os.path.exists(path) and not os.access(path, os.W_OK)):
+                e = errno.EISDIR if os.path.isdir(path) else errno.EACCES
+                return self.error("cannot create '%s': %s" % (path, os.strerror(e)))
+        return 0
+
+    def discard(self):
+        """after an error while opening the files: remove what opening created"""
+        for f in self.files:
+            f.close()
+        for path in reversed(self.created):
+            try:
+                os.unlink(path)
+            except OSError:
+                pass
+        for d in reversed(self.made):
+            try:
+                os.rmdir(d)
+            except OSError:
+                pass
+        self.files, self.created, self.made = [], [], []
+
+    def open(self):
+        self.files, self.created, self.made = [], [], []
         try:
             if self.out:
-                os.makedirs(self.out, exist_ok=True)
+                self.makedirs(self.out)
         except OSError as e:
+            self.discard()
             return self.error("cannot create directory '%s': %s" % (self.out, e.strerror))
-        self.files = []
         for k, (plot, names, units, factors, first) in enumerate(self.m.LISTS):
-            path = os.path.join(d, "%s.%d" % (self.name, k + 1)) if self.out else "%s.%d" % (self.name, k + 1)
+            path = self.paths()[k]
             try:
                 if os.path.dirname(path):   # a NAME with a directory (language.md 10.3)
-                    os.makedirs(os.path.dirname(path), exist_ok=True)
+                    self.makedirs(os.path.dirname(path))
                 f = open(path, "w")
+                self.created.append(path)
             except OSError as e:
+                self.discard()
                 return self.error("cannot create '%s': %s" % (path, e.strerror))
             l3, l4 = mg_header(names, units)
             f.write("%% FILE: %s.%d\n%%\n%s\n%s\n\n" % (self.name, k + 1, l3, l4))
@@ -363,6 +431,7 @@ class MgRun:
         text.append("%s+------------------\n" % dashes)
         try:
             with open(path, "w") as f:
+                self.created.append(path)
                 f.write("".join(text))
         except OSError as e:
             return self.error("cannot write '%s': %s" % (path, e.strerror))
@@ -609,9 +678,11 @@ if PROGRAM is None:
 
 
 def mg_perform(r):
-    rc = r.derive() or r.open()
+    rc = r.derive() or r.check_out() or r.open()
     if rc == 0 and (r.record or r.m.RECORD[0]):
         rc = r.write_record()
+        if rc:
+            r.discard()
     if rc:
         return rc
     rc = r.integrate()
@@ -678,7 +749,7 @@ def mg_main_runs(argv):
                              % (PROGRAM, runs[0].only_run, ", ".join(r.name for r in runs)))
             return 2
     for r in todo:
-        rc = r.missing() or r.check()
+        rc = r.missing() or r.check() or r.check_out()
         if rc:
             return rc
     for r in todo:

@@ -81,7 +81,7 @@ if [ -f "$top/build/libmgrt.a" ] && "$mgc" ok.mg >out.txt 2>err.txt && [ -x ok ]
     }
     prog "--bogus" "^ok: error: unknown option '--bogus'; see --help$" --bogus
     prog "--set k=abc" "^ok: error: --set k: 'abc' is not a number$" --set k=abc
-    prog "--set k=1e999" "^ok: error: --set k: '1e999' is not a number$" --set k=1e999
+    prog "--set k=1e999" "^ok: error: --set k: '1e999' is out of range$" --set k=1e999
     prog "--set k" "^ok: error: --set expects NAME=VALUE" --set k
     prog "--set zz=1" "^ok: error: --set: 'zz' is not a constant, a state or an integration parameter of ok$" --set zz=1
     prog "--set \"x=1 s\"" "^ok: error: --set x: unit 's' does not match the dimension of 'x' \(m\)$" --set "x=1 s"
