@@ -4,16 +4,46 @@
  * different units (m*r'' next to m*r^2*theta'') pivot and test singularity
  * on equal terms. */
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 
 #include "mgrt.h"
 
-enum { MAX_ROWS = 4096 };
+/* Work arrays of n doubles: on the stack up to STACK_ROWS rows, above that from the heap
+ * (any size: the system of ODE(eqs, unknowns) has no limit but memory). */
+enum { STACK_ROWS = 256 };
+typedef struct Work { double *v, buf[STACK_ROWS]; } Work;
+
+static double *work(Work *w, int n)
+{
+    w->v = n <= STACK_ROWS ? w->buf : malloc((size_t)n * sizeof *w->v);
+    if (w->v == NULL) {
+        fprintf(stderr, "mgrt: out of memory\n");
+        abort();
+    }
+    return w->v;
+}
+
+static void work_free(Work *w)
+{
+    if (w->v != w->buf)
+        free(w->v);
+}
+
+static int lu(int n, double *A, double *b, double *scale);
 
 int mgrt_lu_solve(int n, double *A, double *b)
 {
-    double scale[MAX_ROWS];
-    if (n < 1 || n > MAX_ROWS)
+    if (n < 1)
         return -1;
+    Work ws;
+    int rc = lu(n, A, b, work(&ws, n));
+    work_free(&ws);
+    return rc;
+}
+
+static int lu(int n, double *A, double *b, double *scale)
+{
     for (int i = 0; i < n; i++) {
         double s = 0;
         for (int j = 0; j < n; j++)
@@ -64,9 +94,9 @@ int mgrt_lu_solve(int n, double *A, double *b)
 /* Cholesky A = L L^T in place: L overwrites the lower triangle and the diagonal, the
  * upper triangle keeps A.  Then the two triangular solves.  -1 (b untouched) if a pivot
  * is not positive against its row's scale: A is not positive definite. */
-static int cholesky(int n, double *A, double *b, const double *scale)
+static int cholesky(int n, double *A, double *b, const double *scale, double *inv)
 {
-    double inv[MAX_ROWS];               /* 1 / L_jj: n divisions instead of n^2/2 + 2n */
+    /* inv[j] = 1 / L_jj: n divisions instead of n^2/2 + 2n */
     for (int j = 0; j < n; j++) {
         double d = A[j * n + j];
         for (int k = 0; k < j; k++)
@@ -98,11 +128,21 @@ static int cholesky(int n, double *A, double *b, const double *scale)
     return 0;
 }
 
+static int linear_solve(int n, double *A, double *b, double *ref, int symmetric, double *scale, double *diag);
+
 int mgrt_linear_solve(int n, double *A, double *b, double *ref, int symmetric)
 {
-    if (n < 1 || n > MAX_ROWS)
+    if (n < 1)
         return -1;
-    double scale[MAX_ROWS], diag[MAX_ROWS];
+    Work ws, wd;
+    int rc = linear_solve(n, A, b, ref, symmetric, work(&ws, n), work(&wd, n));
+    work_free(&ws);
+    work_free(&wd);
+    return rc;
+}
+
+static int linear_solve(int n, double *A, double *b, double *ref, int symmetric, double *scale, double *diag)
+{
     int first = !(ref[0] > 0);
     if (symmetric == 2)
         for (int i = 0; i < n; i++)
@@ -118,7 +158,11 @@ int mgrt_linear_solve(int n, double *A, double *b, double *ref, int symmetric)
                 ref[i] = diag[i] > 0 ? diag[i] : 1;
             ok = diag[i] > 1e-10 * ref[i] && isfinite(diag[i]);
         }
-        if (ok && cholesky(n, A, b, scale) == 0)
+        Work wi;
+        int rc = ok ? cholesky(n, A, b, scale, work(&wi, n)) : -1;
+        if (ok)
+            work_free(&wi);
+        if (rc == 0)
             return 0;
         if (ok)                         /* not positive definite: the upper triangle holds A */
             for (int i = 0; i < n; i++) {
