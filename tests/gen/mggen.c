@@ -3052,7 +3052,7 @@ static const char *do_break(void)
     int mid = first_mid >= 0 ? rin(first_mid, last_mid + 1) : any;
     if (mid >= G.nln)
         mid = G.nln - 1;
-    static const int w[] = {14, 8, 8, 6, 8, 5, 3, 3, 6, 4, 4, 3, 4, 4, 3, 3, 3, 2, 2, 3, 4};
+    static const int w[] = {14, 8, 8, 6, 8, 5, 3, 3, 6, 4, 4, 3, 4, 4, 3, 3, 3, 2, 2, 3, 2, 4};
     int k = pick_weighted(w, (int)(sizeof w / sizeof w[0]));
     char *t;
     switch (k) {
@@ -3233,6 +3233,32 @@ static const char *do_break(void)
         insert_line(mid, r[rnd(10)]);
         break_line = mid;
         return "output-ode";
+    }
+    case 20: {
+        /* valid, but large: definitions that square the one before, expanded or differentiated,
+         * so that mgc meets its limits of time and memory (language.md 0.12) */
+        int n = rin(4, 14), at = mid;
+        char *x = fresh("ex");
+        char *line = sprintf_new("Variable %s_0'", x);
+        insert_line(at++, line);
+        free(line);
+        for (int i = 1; i <= n; i++) {
+            line = chance(50) ? sprintf_new("%s_%d = %s_%d*%s_%d + %s_0", x, i, x, i - 1, x, i - 1, x)
+                              : sprintf_new("%s_%d = (%s_%d + %s_0)^2 - %s_%d", x, i, x, i - 1, x, x, i - 1);
+            insert_line(at++, line);
+            free(line);
+        }
+        static const char *const use[] = {"Expand(Explicit(%s_%d))", "Dt(Dt(Explicit(%s_%d)))", "D(Explicit(%s_%d), %s_0)",
+                                          "Factor(Expand(Explicit(%s_%d)))"};
+        int u = rnd(4);
+        char *e = sprintf_new(use[u], x, n, x);
+        line = sprintf_new("big = %s", e);
+        insert_line(at++, line);
+        free(line);
+        free(e);
+        free(x);
+        break_line = at - 1;
+        return "explode";
     }
     default: {
         /* an undeclared name in place of one */
