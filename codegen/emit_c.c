@@ -551,6 +551,10 @@ static const CgEmitter c_emitter = {
     .part = c_part, .max_abs = c_max_abs,
 };
 
+/* mg_sign has been defined in the file being written (emit_head, or before a Jacobian) */
+static int sign_defined;
+#define SIGN_DEFINITION "static double mg_sign(double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; }\n\n"
+
 /* the Jacobian d dy_i / d y_j of an explicit system, symbolically (for --method bdf) */
 static int emit_jac(Walk *g)
 {
@@ -561,6 +565,12 @@ static int emit_jac(Walk *g)
     Uses u = {.m = g->m};
     for (int k = 0; k < nz; k++)
         uses_scan(&u, g->jac[k]);
+    if (u.sign && !sign_defined) {
+        /* the derivative of abs, min or max is in the Jacobian alone (issue 26: the program
+         * called an undeclared mg_sign) */
+        fputs(SIGN_DEFINITION, g->f);
+        sign_defined = 1;
+    }
     c_fn_begin(g, CG_JAC);
     Cse *cs = walk_plan(g, &u, nz, g->jac);
     walk_prologue(g, &u, 1, cs);
@@ -739,7 +749,8 @@ static void emit_head(FILE *f, const char *name, const char *source, int nrun, c
     }
     fprintf(f, " */\n#include <math.h>\n#include <stddef.h>\n\n#include \"mgrt.h\"\n\n#define MG_PI 3.14159265358979323846\n\n");
     if (sign)
-        fprintf(f, "static double mg_sign(double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; }\n\n");
+        fputs(SIGN_DEFINITION, f);
+    sign_defined = sign;
 }
 
 /* Does the program need mg_sign?  Hoisting (hoist.h) only moves subexpressions between the
