@@ -990,6 +990,14 @@ const char *fn_cname(FnId fn) { return fn_lnames[fn][LANG_C]; }
 const char *fn_lang_name(FnId fn, LangId lang) { return fn_lnames[fn][lang]; }
 int fn_arity(FnId fn) { return fn_arities[fn]; }
 
+int fn_lookup(const char *name)
+{
+    for (int i = 0; i < FN_COUNT; i++)
+        if (name_eq(name, fn_names[i]))
+            return i;
+    return -1;
+}
+
 double fn_apply(FnId fn, int n, const double *x)
 {
     switch (fn) {
