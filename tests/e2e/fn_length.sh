@@ -29,10 +29,10 @@
 # Such a function may be of any length: each case is one kind's rule, and splitting the
 # switch would only scatter them.
 #
-# ALLOW: functions of eval/ that are longer still, as "eval:NAME" (NAME in any file of eval/),
-# for now only: eval/ is being refactored into layers (issue 22, item 2), which brings them
-# under the limit.  The list must shrink to empty.  Only eval/ functions may stand in it, and an
-# entry that is no longer too long is an error, so that the list cannot go stale.
+# ALLOW: functions of eval/ that may be longer, as "eval:NAME" (NAME in any file of eval/): empty
+# since eval/ was refactored into layers (issue 22, item 2), and to stay so.  Only eval/ functions
+# may stand in it, and an entry that is no longer too long is an error, so that the list cannot
+# go stale.
 #
 # First the checker is run on a planted tree (one function too long, one kind switch, one
 # switch with a case too long, a long initializer, braces in strings and comments), where it
@@ -40,11 +40,7 @@
 set -u
 top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
 MAX=150                 # FNLEN_MAX=N: list the functions over N lines instead (a look, not the test)
-ALLOW="
-eval:assign
-eval:input_item
-eval:ev_build_model
-"
+ALLOW=""
 
 # fnlen LIMIT FILE...: the report on FILEs (paths relative to the current directory); exit 1
 # when some function is longer than LIMIT, an ALLOW entry is not used, or a file does not balance
