@@ -35,7 +35,8 @@ enum {
     L_TOP = EX_PREC_COUNT,      /* the memo slot of a whole value (prec 0, top) */
     L_SLOTS,
     MARGIN = 100,               /* "-> (n) z12 = " and a coefficient around a node */
-    MIN_NAMED = 24,             /* shorter operands are not named to shorten their parent */
+    MIN_NAMED = 24,             /* shorter operands are not named to shorten their parent, nor */
+    NAMED_PART = 16,            /* ones shorter than a line / NAMED_PART: the parent is split */
 };
 
 typedef struct Ent {
@@ -64,12 +65,16 @@ struct Zp {
     int namecap;
     Ex **named;                 /* the nodes named, in order */
     int nnamed, namedcap, live;
+    Ex **split;                 /* the nodes split (with an alias), in order */
+    int nsplit, splitcap;
     Ex **virt;                  /* split parts and forms (malloc'd, freed with the context) */
     int nvirt, virtcap, vid;
     unsigned epoch, stamp, mark;
     int (*taken)(const char *name, void *ctx);
     void *tctx;
     ExTextHooks hooks;
+    Ex *last;                   /* the node find() found last (the printer asks thrice) */
+    Ent *last_ent;
     ZpEmit emit;
     void *ectx;
     int lines;                  /* lines printed by this response so far */
@@ -86,12 +91,19 @@ static size_t slot_of(const Ex *e, size_t cap)
 
 static Ent *find(Zp *z, Ex *e)
 {
+    if (e == z->last)
+        return z->last_ent;
     if (!z->tabcap)
         return NULL;
     for (size_t i = slot_of(e, z->tabcap);; i = (i + 1) & (z->tabcap - 1)) {
         Ent *t = z->tab[i];
-        if (!t || t->e == e)
+        if (!t || t->e == e) {
+            if (t) {
+                z->last = e;
+                z->last_ent = t;
+            }
             return t;
+        }
     }
 }
 
@@ -163,6 +175,8 @@ static int hook_length(Ex *e, int prec, int top, size_t *len, void *ctx)
     int k = slot_index(prec, top);
     if (!t || t->epoch != z->epoch || k < 0)
         return 0;               /* not walked in this epoch: the printer walks it */
+    if (k == L_TOP && e->kind != EX_ADD)
+        k = 0;                  /* ' + ' only between the terms of a sum */
     if (!(t->known & 1u << k)) {
         size_t n = ex_text_length(e, prec, top, 1, &z->hooks, SIZE_MAX);
         t->len[k] = n > UINT32_MAX ? UINT32_MAX : (uint32_t)n;
@@ -220,6 +234,7 @@ void zp_free(Zp *z)
         free(z->names[i]);
     free(z->names);
     free(z->named);
+    free(z->split);
     for (int i = 0; i < z->nvirt; i++) {
         Ex *v = z->virt[i];
         if (v->kind == EX_ADD)
@@ -421,6 +436,13 @@ static int split(Zp *z, Ex *e, Ent *t)
             name_node(z, parts[j]);
     }
     free(start);
+    if (!t->alias) {
+        if (z->nsplit == z->splitcap) {
+            z->splitcap = z->splitcap ? 2 * z->splitcap : 16;
+            z->split = xrealloc(z->split, (size_t)z->splitcap * sizeof *z->split);
+        }
+        z->split[z->nsplit++] = e;
+    }
     t->alias = whole(z, b, np, parts);
     return 1;
 }
@@ -449,11 +471,12 @@ static void shorten(Zp *z, Ex *e, Ent *t)
         Ex *const *ops;
         int n = ex_operands(b, pair, &ops), nc = 0;
         Cand *c = xmalloc((size_t)(n ? n : 1) * sizeof *c);
+        size_t min = (size_t)z->node_max / NAMED_PART > MIN_NAMED ? (size_t)z->node_max / NAMED_PART : MIN_NAMED;
         for (int i = 0; i < n; i++) {
             if (atom(ops[i]) || get(z, ops[i])->z)
                 continue;
             size_t k = len_at(z, ops[i], EX_PREC_TOP, 0);
-            if (k >= MIN_NAMED)
+            if (k >= min)
                 c[nc++] = (Cand){ops[i], k, i};
         }
         qsort(c, (size_t)nc, sizeof *c, cand_cmp);
@@ -745,6 +768,19 @@ void zp_redefined(Zp *z, Sym *s)
             dropped++;
         }
     }
-    if (dropped)
-        z->epoch++;             /* the lengths counted those names */
+    if (!dropped)
+        return;
+    z->epoch++;                 /* the lengths counted those names */
+    /* a split node whose parts lost their names is printed, and split again, as itself */
+    for (int i = 0; i < z->nsplit; i++) {
+        Ent *t = get(z, z->split[i]);
+        if (!t->alias)
+            continue;
+        Ex *pair[2];
+        Ex *const *ops;
+        int n = ex_operands(t->alias, pair, &ops);
+        for (int k = 0; k < n; k++)
+            if (ops[k]->id < 0 && !get(z, ops[k])->z)
+                t->alias = NULL;
+    }
 }

@@ -316,7 +316,7 @@ static Sym *new_sym(const char *name)
 static double now(void)
 {
     struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);   /* CPU time: the machine is shared */
     return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
