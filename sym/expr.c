@@ -973,19 +973,16 @@ Ex *ex_div(Ex *x, Ex *y)
 /* {==== functions ==== */
 
 static const char *const fn_names[] = {
-#define FN(id, name, cname, mname, pyname, arity) name,
-#include "fn_list.h"
-#undef FN
+#define MATH(id, name, arity, args, cname, mname, pyname) name,
+#include "command_list.h"
 };
 static const char *const fn_lnames[][LANG_COUNT] = {
-#define FN(id, name, cname, mname, pyname, arity) {cname, mname, pyname},
-#include "fn_list.h"
-#undef FN
+#define MATH(id, name, arity, args, cname, mname, pyname) {cname, mname, pyname},
+#include "command_list.h"
 };
 static const int fn_arities[] = {
-#define FN(id, name, cname, mname, pyname, arity) arity,
-#include "fn_list.h"
-#undef FN
+#define MATH(id, name, arity, args, cname, mname, pyname) arity,
+#include "command_list.h"
 };
 
 const char *fn_name(FnId fn) { return fn_names[fn]; }
