@@ -11,7 +11,7 @@
 #     arguments of name_eq, strcmp, strcasecmp, strncmp, strncasecmp, strstr or cmd_has_word;
 #   * a list: two or more different such literals in one brace initializer (`= { ... }`), in one #define
 #     (with its continuation lines), or in the argument lists of upper-case macro calls that
-#     start lines (X-macro rows, as in sym/fn_list.h);
+#     start lines (X-macro rows, as sym/fn_list.h was);
 #   * in a flex file, an alternation of two or more command names in a pattern (Help|Plot).
 # Messages may name commands ("Animate expects ..."); so may a call of a command that eval
 # builds (`call->text = "SolveDt"`): neither is a comparison or a list.
