@@ -94,8 +94,9 @@ KEYWORD(SAVE, "Save", "file", none, 0)
 KEYWORD(QUIT, "Quit", "-", none, 0)
 KEYWORD(SETINPUT, "SetInput", "name=scalar+unit...", inputs, 0)
 
-/* ---- predefined names (0.10): reserved (CMD_BOTH: among objects too) ---- */
-PREDEFINED(SYSTEM, "System", CMD_BOTH)
+/* ---- predefined names (0.10): reserved among quantities (CMD_BOTH: among objects too;
+ * CMD_OBJECTS: among objects only, 0.3) ---- */
+PREDEFINED(SYSTEM, "System", CMD_OBJECTS)
 PREDEFINED(NEWTONIAN, "Newtonian", CMD_BOTH)
 PREDEFINED(T, "t", 0)
 PREDEFINED(PI, "pi", 0)

@@ -66,7 +66,9 @@ enum {
     CMD_KW_CALL = 1 << 9,       /* KEYWORD: followed by '(' it is the STATEMENT of the same name */
     CMD_WORDS = 1 << 10,        /* the words after the name up to the end of the line are skipped,
                                  * `SetWorkingDirectory C:\Homework3` (11.2) */
-    CMD_BOTH = 1 << 11          /* PREDEFINED: reserved among objects too (0.2, 0.3) */
+    CMD_BOTH = 1 << 11,         /* PREDEFINED: reserved among objects too (0.2, 0.3) */
+    CMD_OBJECTS = 1 << 12       /* PREDEFINED: reserved among objects only: a quantity may be
+                                 * called `system` (0.3) */
 };
 
 /* ---- the ids that rows give ---- */

@@ -86,7 +86,8 @@ void stmt_animate(Eval *ev, Stmt *s, Ast *a, const Cmd *c)
     int n = a->nargs;
     for (int i = 0; i < n; i++) {
         Ast *x = a->args[i];
-        Ent *e = x->kind == AST_NAME && !x->suffix ? ev_lookup(ev, x->text) : NULL;
+        /* Animate's arguments are objects (language.md 0.2): `Animate(N, No, B)` with a constant b */
+        Ent *e = x->kind == AST_NAME && !x->suffix ? ev_lookup_obj(ev, x->text) : NULL;
         if (e && e->kind == E_FAILED)
             return;
         int want_frame = i == 0, want_point = i == 1;

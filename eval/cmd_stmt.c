@@ -201,9 +201,9 @@ static void input_list(Eval *ev, Stmt *s)
             ev->tfinal_loc = it->loc;
         }
         /* the time parameters are times (language.md 9.6): `tFinal expects a time (s), not m` */
-        static const char *const tpar[] = {"tInitial", "tFinal", "tStep", "integStp"};
+        static const char *const tpar[] = {"tInitial", "tFinal", "tStep", "integStp", "integStep"};
         UnitValue u;
-        for (int k = 0; k < 4; k++)
+        for (int k = 0; k < 5; k++)
             if (name_eq(n->text, tpar[k]) && it->unit && unit_parse(ast_source_raw(it->unit->loc), &u, NULL, 0))
                 dims_expect(it->unit->loc, NULL, &u.dim, udim_base(UD_T), tpar[k], "a time", NULL);
         InputItem *in = arena_alloc(sizeof *in);

@@ -36,7 +36,10 @@ static int lowest_defined(Ent *e)
 
 static void collect(Build *b, Ex *e);
 
-static const char *param_names[] = {"tInitial", "tFinal", "tStep", "integStp", "absError", "relError", NULL};
+/* the integration parameters of 10.1: 0 tInitial, 1 tFinal, 2 tStep (3, 4: its older spellings
+ * integStp and integStep), 5 absError, 6 relError */
+enum { PAR_TINITIAL, PAR_TFINAL, PAR_TSTEP, PAR_INTEGSTP, PAR_INTEGSTEP, PAR_ABSERROR, PAR_RELERROR };
+static const char *param_names[] = {"tInitial", "tFinal", "tStep", "integStp", "integStep", "absError", "relError", NULL};
 
 /* ---- Input ---- */
 
@@ -44,7 +47,7 @@ static const char *param_names[] = {"tInitial", "tFinal", "tStep", "integStp", "
  * of `Input x = EvaluateToNumber(expr)` (computed when the program starts) or NULL */
 typedef struct InValue { double x, f; Ex *init; int has_unit; UnitValue u; } InValue;
 
-/* tInitial, tFinal, tStep (integStp), absError, relError */
+/* tInitial, tFinal, tStep (integStp, integStep), absError, relError */
 static void input_param(Build *b, AstItem *it, int param, int marks, int has_value, InValue *iv)
 {
     Ast *t = it->target;
@@ -54,23 +57,23 @@ static void input_param(Build *b, AstItem *it, int param, int marks, int has_val
     }
     if (!has_value)
         return;
-    if (param >= 4 && iv->has_unit) {
+    if (param >= PAR_ABSERROR && iv->has_unit) {
         diag_error(it->unit->loc, "'%s' takes no unit", param_names[param]);
         return;
     }
     double x = iv->x * iv->f;
     Model *m = b->m;
-    if (param <= 3) {
-        int slot = param == 3 ? 2 : param;
+    if (param < PAR_ABSERROR) {
+        int slot = param >= PAR_TSTEP ? PAR_TSTEP : param;
         m->param_unit[slot] = iv->has_unit ? ast_source_text(it->unit->loc) : NULL;
         m->param_factor[slot] = iv->f;
     }
     switch (param) {
-    case 0: m->tInitial = x; break;
-    case 1: m->tFinal = x; m->has_tFinal = 1; break;
-    case 2: case 3: m->tStep = x; m->has_tStep = 1; break;
-    case 4: m->absError = x; break;
-    case 5: m->relError = x; break;
+    case PAR_TINITIAL: m->tInitial = x; break;
+    case PAR_TFINAL: m->tFinal = x; m->has_tFinal = 1; break;
+    case PAR_TSTEP: case PAR_INTEGSTP: case PAR_INTEGSTEP: m->tStep = x; m->has_tStep = 1; break;
+    case PAR_ABSERROR: m->absError = x; break;
+    case PAR_RELERROR: m->relError = x; break;
     }
 }
 
@@ -391,12 +394,9 @@ static void output_lists(Build *b)
 {
     Eval *ev = b->ev;
     Model *m = b->m;
-    /* Output and OutputPlot lists first, then the lists of Animate (11.2) */
-    for (int pass = 0; pass < 2; pass++)
+    /* the Output, OutputPlot and Animate lists in statement order (10.2, 11.2) */
     for (int i = 0; i < ev->outlists.n; i++) {
         OutList *o = ev->outlists.v[i];
-        if (o->animate != pass)
-            continue;
         diag_mute(o->seen);
         o->seen = 1;
         MList l = {o->plot, 0, NULL};
@@ -696,8 +696,8 @@ static void model_states(Build *b, Stmt *ode)
     }
 }
 
-/* the output lists: the Output and OutputPlot lists (with none: t and every state, in SI
- * units), then Animate's */
+/* the output lists: the Output, OutputPlot and Animate lists in statement order (with no
+ * Output or OutputPlot at all: first t and every state, in SI units) */
 static void model_outputs(Build *b)
 {
     Eval *ev = b->ev;

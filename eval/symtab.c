@@ -83,13 +83,14 @@ int ev_predefined(const char *name)
     return c ? c->variant : PRE_NONE;
 }
 
-/* reserved: a keyword, a predefined name among quantities, and System and Newtonian among
- * objects too (0.3: RigidFrame T is valid) */
+/* reserved: a keyword; t and pi among quantities (0.3: RigidFrame T is valid), System among
+ * objects (a quantity may be called `system`), Newtonian in both */
 int ev_reserved_in(Eval *ev, const char *name, Loc loc, int objects)
 {
     (void)ev;
     const Cmd *pre = cmd_find(name, CK_NAME);
-    int bad = kw_lookup(name) != KW_NONE || (pre && (!objects || (pre->flags & CMD_BOTH)));
+    int bad = kw_lookup(name) != KW_NONE ||
+              (pre && (objects ? (pre->flags & (CMD_BOTH | CMD_OBJECTS)) != 0 : !(pre->flags & CMD_OBJECTS)));
     if (bad) {
         const char *spelt = pre ? pre->name : name;
         if (kw_lookup(name) != KW_NONE)

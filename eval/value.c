@@ -302,17 +302,23 @@ static Val *vector_name(Eval *ev, Ast *a, LowerCtx *lc)
 
 static Val *named_value(Eval *ev, Ast *a, Ent *e, LowerCtx *lc);
 
+/* System, the set of every body and particle (0.10) */
+static Val *system_value(Ast *a, LowerCtx *lc)
+{
+    if (!need_newtonian(a, lc))
+        return NULL;
+    Val *v = arena_alloc(sizeof *v);
+    v->kind = V_SET;
+    v->set = system_all();
+    return v;
+}
+
 static Val *scalar_or_object(Eval *ev, Ast *a, LowerCtx *lc)
 {
     const char *s = a->text;
-    if (ev_predefined(s) == PRE_SYSTEM) {
-        if (!need_newtonian(a, lc))
-            return NULL;
-        Val *v = arena_alloc(sizeof *v);
-        v->kind = V_SET;
-        v->set = system_all();
-        return v;
-    }
+    /* a quantity may be called `system` (0.3): in an expression the name is that quantity */
+    if (ev_predefined(s) == PRE_SYSTEM && !ev_lookup_in(ev, s, 0))
+        return system_value(a, lc);
     if (ev_predefined(s) == PRE_NEWTONIAN && mech && mech->N) {
         Val *v = arena_alloc(sizeof *v);
         v->kind = V_FRAME;
@@ -334,7 +340,9 @@ static Val *scalar_or_object(Eval *ev, Ast *a, LowerCtx *lc)
  * among the objects */
 Val *ev_object_value(Eval *ev, Ast *a, LowerCtx *lc)
 {
-    if (a->kind == AST_NAME && !a->suffix && ev_predefined(a->text) != PRE_SYSTEM && ev_predefined(a->text) != PRE_NEWTONIAN) {
+    if (a->kind == AST_NAME && !a->suffix && ev_predefined(a->text) == PRE_SYSTEM)
+        return system_value(a, lc);         /* System.GetKineticEnergy(), even with a quantity `system` */
+    if (a->kind == AST_NAME && !a->suffix && ev_predefined(a->text) != PRE_NEWTONIAN) {
         Ent *e = object(ev, a->text);
         if (e)
             return named_value(ev, a, e, lc);

@@ -28,8 +28,8 @@ typedef struct Target {
 static int find_target(mgrt_run *r, const char *name, Target *t)
 {
     const mgrt_model *m = r->model;
-    static const char *const params[] = {"tInitial", "tFinal", "tStep", "integStp", "absError", "relError"};
-    double *slots[] = {&r->tInitial, &r->tFinal, &r->tStep, &r->tStep, &r->absError, &r->relError};
+    static const char *const params[] = {"tInitial", "tFinal", "tStep", "integStp", "integStep", "absError", "relError"};
+    double *slots[] = {&r->tInitial, &r->tFinal, &r->tStep, &r->tStep, &r->tStep, &r->absError, &r->relError};
 
     for (int i = 0; i < m->nconst; i++)
         if (strcasecmp(name, m->consts[i].name) == 0) {
@@ -41,9 +41,9 @@ static int find_target(mgrt_run *r, const char *name, Target *t)
             *t = (Target){m->states[i].name, m->states[i].dim, 0, &r->y0[i], 0};
             return 1;
         }
-    for (int i = 0; i < 6; i++)
+    for (int i = 0; i < 7; i++)
         if (strcasecmp(name, params[i]) == 0) {
-            *t = (Target){params[i], i < 4 ? "s" : "noUnits", i >= 4, slots[i], 0};
+            *t = (Target){params[i], i < 5 ? "s" : "noUnits", i >= 5, slots[i], 0};
             return 1;
         }
     return 0;

@@ -625,9 +625,12 @@ static int rec_cmp(const void *a, const void *b)
     return strcasecmp(((const RecItem *)a)->name, ((const RecItem *)b)->name);
 }
 
+/* a line of NAME.in (10.4): Description, Quantity and Units at columns 1, 22 and 43, each cut
+ * to its field (zetaConstraintStabilize is written zetaConstraintStabili), so that '|' stays
+ * at column 59 */
 static void rec_line(FILE *f, const char *desc, const char *name, const char *unit, double value)
 {
-    fprintf(f, "%-21s%-21s%-16s|  %.15g\n", desc, name, unit, value);
+    fprintf(f, "%-21.21s%-21.21s%-16.16s|  %.15g\n", desc, name, unit, value);
 }
 
 int mgrt_out_record(mgrt_run *r)

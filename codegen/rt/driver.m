@@ -103,7 +103,7 @@ for k = 1:2:numel(args)
     end
     ic = find(strcmpi(name, mg.consts(:, 1)), 1);
     is = find(strcmpi(name, mg.states(:, 1)), 1);
-    ip = find(strcmpi(strrep(lower(name), 'integstp', 'tstep'), mg.params(:, 1)), 1);
+    ip = find(strcmpi(regexprep(lower(name), '^integ(stp|step)$', 'tstep'), mg.params(:, 1)), 1);
     if ~isempty(ic)
         st.u(ic) = value;
     elseif ~isempty(is)
@@ -597,7 +597,8 @@ fclose(fid);
 end
 
 function mg_record_line(fid, desc, name, unit, value)
-fprintf(fid, '%-21s%-21s%-16s|  %s\n', desc, name, unit, mg_c_number('%.15g', value));
+% each text cut to its field, so that '|' stays at column 59 (language.md 10.4)
+fprintf(fid, '%-21.21s%-21.21s%-16.16s|  %s\n', desc, name, unit, mg_c_number('%.15g', value));
 end
 
 function s = mg_c_number(format, v)

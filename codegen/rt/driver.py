@@ -142,7 +142,7 @@ class MgRun:
         for i, (n, d, _) in enumerate(self.m.STATES):
             yield n, d, False, ("y", i)
         for n, k in (("tInitial", "tInitial"), ("tFinal", "tFinal"), ("tStep", "tStep"),
-                     ("integStp", "tStep"), ("absError", "absError"), ("relError", "relError")):
+                     ("integStp", "tStep"), ("integStep", "tStep"), ("absError", "absError"), ("relError", "relError")):
             yield n, "s" if k.startswith("t") else "noUnits", k.endswith("Error"), ("p", k)
 
     def set(self, text, nxt):
@@ -414,7 +414,8 @@ class MgRun:
         if self.out:
             path = os.path.join(self.out, path)
         dashes = "-" * 58
-        line = lambda d, n, u, v: "%-21s%-21s%-16s|  %.15g\n" % (d, n, u, v)
+        # each text cut to its field, so that '|' stays at column 59
+        line = lambda d, n, u, v: "%-21.21s%-21.21s%-16.16s|  %.15g\n" % (d, n, u, v)
         text = ["File: %s.in\n%s+------------------\n" % (self.name, dashes),
                 "%-21s%-21s%-16s| Value\n%s|------------------\n" % ("Description", "Quantity", "Units", dashes)]
         for desc, rows, vals, units in (("Constant", self.m.CONSTS, self.c, cu), ("Initial Value", self.m.STATES, self.y, su)):
