@@ -87,12 +87,16 @@ KEYWORD(POINTS, "Points", "name|name(frame)...", objects, 0)
 KEYWORD(INPUT, "Input", "name=scalar+unit...", inputs, 0)
 KEYWORD(OUTPUT, "Output", "scalar+unit...", outputs, 0)
 KEYWORD(OUTPUTPLOT, "OutputPlot", "scalar+unit...", output_plots, 0)
+KEYWORD(PLOTOUTPUT, "PlotOutput", "scalar+unit...", output_plots, 0)
 KEYWORD(SETUNITSYSTEM, "SetUnitSystem", "word, word, word", unit_system, CMD_KW_CALL)
 KEYWORD(UNITSYSTEM, "UnitSystem", "word, word, word", unit_system, CMD_KW_CALL)
 KEYWORD(ODE, "ODE", "[equations, variable...] [file]", none, 0)
 KEYWORD(SAVE, "Save", "file", none, 0)
 KEYWORD(QUIT, "Quit", "-", none, 0)
 KEYWORD(SETINPUT, "SetInput", "name=scalar+unit...", inputs, 0)
+/* `Code ODE() NAME`, the older spelling of the ODE statement (11.2): a keyword when a word
+ * follows it (the parser); `Code Algebraic(...)` and `Code Nonlinear(...)`: LATER rows below */
+KEYWORD(CODE, "Code", "ODE([equations, variable...]) [file]", code, CMD_KW_WORD)
 
 /* ---- predefined names (0.10): reserved among quantities (CMD_BOTH: among objects too;
  * CMD_OBJECTS: among objects only, 0.3) ---- */
@@ -142,10 +146,14 @@ STATEMENT("SolveSetInput", 2, CMD_MANY, "equations, name=scalar+unit...", CORE, 
           "equations and 'name = guess' items")
 STATEMENT("SetUnitSystem", -1, 0, "word, word, word", CORE, unit_system_call, 0, 0, NULL)
 STATEMENT("UnitSystem", -1, 0, "word, word, word", CORE, unit_system_call, 0, 0, NULL)
+STATEMENT("SetDigits", 1, 1, "scalar", CORE, set_digits, 0, 0, "a number of significant digits from 1 to 17")
 STATEMENT("Help", 0, CMD_MANY, "any...", IGNORED, ignored, 0, CMD_WORDS, NULL)
 STATEMENT("Plot", 0, CMD_MANY, "any...", IGNORED, ignored, 0, CMD_WORDS, NULL)
 STATEMENT("SetWorkingDirectory", 0, CMD_MANY, "any...", IGNORED, ignored, 0, CMD_WORDS, NULL)
 STATEMENT("Run", 0, CMD_MANY, "any...", IGNORED, ignored, 0, CMD_WORDS, NULL)
+/* the forms of `Code` other than `Code ODE()` (11.2) */
+STATEMENT("Code Algebraic", -1, 0, "any...", LATER, none, 0, 0, NULL)
+STATEMENT("Code Nonlinear", -1, 0, "any...", LATER, none, 0, 0, NULL)
 
 /* ---- the session settings of MotionGenesis (11.2): any arguments, the words ON and OFF
  * included, and the words after the name without parentheses; one warning per name ---- */

@@ -67,8 +67,9 @@ enum {
     CMD_WORDS = 1 << 10,        /* the words after the name up to the end of the line are skipped,
                                  * `SetWorkingDirectory C:\Homework3` (11.2) */
     CMD_BOTH = 1 << 11,         /* PREDEFINED: reserved among objects too (0.2, 0.3) */
-    CMD_OBJECTS = 1 << 12       /* PREDEFINED: reserved among objects only: a quantity may be
+    CMD_OBJECTS = 1 << 12,      /* PREDEFINED: reserved among objects only: a quantity may be
                                  * called `system` (0.3) */
+    CMD_KW_WORD = 1 << 13       /* KEYWORD: a keyword only when a word follows it (`Code ODE()`) */
 };
 
 /* ---- the ids that rows give ---- */

@@ -351,6 +351,39 @@ void stmt_setting(Eval *ev, Stmt *s, Ast *a, const Cmd *c)
     diag_warning(a->kind == AST_CALL ? a->name_loc : a->loc, "'%s' is ignored by mgc (a MotionGenesis session setting)", c->name);
 }
 
+/* SetDigits( n ): the numbers of later responses with n significant digits (11.2) */
+void stmt_set_digits(Eval *ev, Stmt *s, Ast *a, const Cmd *c)
+{
+    (void)s;
+    LowerCtx lc = {0};
+    Ex *v = ev_lower(ev, a->args[0], &lc);
+    double n;
+    if (!v)
+        return;
+    if (!ev_numeric(ev, v, &n, NULL) || n != floor(n) || n < 1 || n > 17) {
+        diag_error(a->args[0]->loc, "%s expects %s", c->name, c->usage);
+        return;
+    }
+    ex_set_digits((int)n);
+}
+
+/* `Code NAME( ... )` other than `Code ODE()`, which the parser makes an ODE statement (11.2):
+ * `Code Algebraic( ... )` and `Code Nonlinear( ... )` are LATER rows, anything else unknown */
+void stmt_code(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
+{
+    (void)ev;
+    (void)call;
+    (void)c;
+    const char *name = arena_printf("Code %s", s->rhs->text);
+    const Cmd *later = cmd_tagged(name, TAG_LATER);
+    if (later) {
+        diag_error(s->kw_loc, "'%s' is not supported by this version of mgc", later->name);
+        return;
+    }
+    static const char *const forms[] = {"Code ODE", "Code Algebraic", "Code Nonlinear"};
+    diag_error(s->kw_loc, "unknown statement '%s'%s", name, diag_hint(name, forms, 3));
+}
+
 /* Expand( name ), Factor( name, ... ) as a statement (CMD_REDEFINES): the result replaces the
  * name's definition (language.md 7.9); 1 if it did */
 int stmt_redefine(Eval *ev, Ast *a)

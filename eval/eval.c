@@ -191,6 +191,7 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     }
     ex_init();
     ex_set_deriv_hook(ev_deriv_hook);
+    ex_set_digits(7);           /* language.md 11.1, until a SetDigits */
     dims_reset(opt->units);
     mech = NULL;
     ev.want_tr = opt->echo;

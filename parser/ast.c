@@ -30,6 +30,7 @@ Keyword kw_lookup(const char *text)
 }
 
 int kw_call_form(Keyword k) { return (kw_flags[k] & CMD_KW_CALL) != 0; }
+int kw_word_form(Keyword k) { return (kw_flags[k] & CMD_KW_WORD) != 0; }
 
 /* the rows whose words after the name are skipped (CMD_WORDS) */
 typedef struct WordsRow { const char *name; unsigned flags; } WordsRow;

@@ -70,6 +70,7 @@ typedef enum StmtKind {
 const char *kw_name(Keyword k);
 Keyword kw_lookup(const char *text);           /* case-insensitive; KW_NONE if not a keyword */
 int kw_call_form(Keyword k);                   /* followed by '(' it is a call (SetUnitSystem) */
+int kw_word_form(Keyword k);                   /* a keyword only before a word (Code, 11.2) */
 int kw_skips_words(const char *name);          /* the words after it are skipped (Help, 11.2) */
 
 /* One item of a keyword statement: `expr [= expr] [unit]`. */

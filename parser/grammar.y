@@ -113,7 +113,7 @@ static Ast *name_node(Loc loc, const char *text, int suffix)
 }
 
 %token <tok> NUM "number" NAME "name" VNAME "vector name" DNAME "dyadic name"
-%token <tok> KEYWORD "keyword" KODE "ODE" KSAVE "Save" KQUIT "Quit" QUOTES "'"
+%token <tok> KEYWORD "keyword" KODE "ODE" KSAVE "Save" KQUIT "Quit" KCODE "Code" QUOTES "'"
 %token <tok> CASSIGN "compound assignment"
 %token ZEROVEC "0>" ZERODYAD "0>>" UNITDYAD "1>>"
 %token EOL "end of line" SEMI ";" ROWSEP "; (row separator)" ASSIGN2 ":=" DOT "." LEXERR "invalid token"
@@ -157,6 +157,22 @@ stmt
                             { $$ = stmt_new(ST_ODE, @$); $$->kw = KW_ODE; $$->kw_loc = @1;
                               if ($3) { $$->args = $3->args; $$->nargs = $3->nargs; }
                               $$->stem_loc = @5; $$->stem = arena_strndup(diag_source() + @5.off, (size_t)(@5.end - @5.off)); }
+    | KCODE KODE '(' args_opt ')'
+                            { $$ = stmt_new(ST_ODE, @$); $$->kw = KW_ODE; $$->kw_loc = @2;     /* Code ODE() (11.2) */
+                              if ($4) { $$->args = $4->args; $$->nargs = $4->nargs; } }
+    | KCODE KODE '(' args_opt ')' stem
+                            { $$ = stmt_new(ST_ODE, @$); $$->kw = KW_ODE; $$->kw_loc = @2;
+                              if ($4) { $$->args = $4->args; $$->nargs = $4->nargs; }
+                              $$->stem_loc = @6; $$->stem = arena_strndup(diag_source() + @6.off, (size_t)(@6.end - @6.off)); }
+    | KCODE NAME '(' args_opt ')'
+                            { $$ = stmt_new(ST_KEYWORD, @$); $$->kw = KW_CODE; $$->kw_loc = @1;   /* Code Algebraic() */
+                              $$->rhs = $4 ? $4 : ast_new(AST_CALL, loc_span(@2, @5)); $$->rhs->loc = loc_span(@2, @5);
+                              $$->rhs->text = $2.text; $$->rhs->name_loc = @2; }
+    | KCODE NAME '(' args_opt ')' stem
+                            { $$ = stmt_new(ST_KEYWORD, @$); $$->kw = KW_CODE; $$->kw_loc = @1;
+                              $$->rhs = $4 ? $4 : ast_new(AST_CALL, loc_span(@2, @5)); $$->rhs->loc = loc_span(@2, @5);
+                              $$->rhs->text = $2.text; $$->rhs->name_loc = @2;
+                              $$->stem_loc = @6; $$->stem = arena_strndup(diag_source() + @6.off, (size_t)(@6.end - @6.off)); }
     | KSAVE stem            { $$ = stmt_new(ST_SAVE, @$); $$->kw = KW_SAVE; $$->kw_loc = @1;
                               $$->stem_loc = @2; $$->stem = arena_strndup(diag_source() + @2.off, (size_t)(@2.end - @2.off)); }
     | KSAVE                 { $$ = stmt_new(ST_SAVE, @$); $$->kw = KW_SAVE; $$->kw_loc = @1; }

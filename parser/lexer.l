@@ -35,7 +35,7 @@
 
 static int tok(struct LexState *st, int t)
 {
-    st->at_start = (t == EOL || t == SEMI);
+    st->at_start = (t == EOL || t == SEMI || t == KCODE);     /* `Code ODE()`: ODE is a keyword */
     if (t == '[')
         st->brackets++;
     else if (t == ']' && st->brackets > 0)
@@ -48,8 +48,9 @@ static int tok(struct LexState *st, int t)
 }
 
 /* A name, or a statement keyword at the start of a statement.  `SetUnitSystem( kg, m, s )`
- * with parentheses (before_paren) is a call, handled by eval like the keyword form. */
-static int id_token(struct LexState *st, YYSTYPE *lval, const char *text, int len, int before_paren)
+ * with parentheses (before_paren) is a call, handled by eval like the keyword form; `Code` is
+ * a keyword only before a word (before_word: `Code ODE() NAME`, 11.2), else a name. */
+static int id_token(struct LexState *st, YYSTYPE *lval, const char *text, int len, int before_paren, int before_word)
 {
     lval->tok.text = arena_strndup(text, (size_t)len);
     if (st->at_start) {
@@ -57,6 +58,8 @@ static int id_token(struct LexState *st, YYSTYPE *lval, const char *text, int le
         lval->tok.kw = k;
         if (before_paren && kw_call_form(k))
             return tok(st, NAME);
+        if (kw_word_form(k))
+            return tok(st, before_word ? KCODE : NAME);
         if (k == KW_ODE) return tok(st, KODE);
         if (k == KW_SAVE) return tok(st, KSAVE);
         if (k == KW_QUIT) return tok(st, KQUIT);
@@ -168,7 +171,7 @@ NUMBER  ({D}+(\.{D}*)?{EXP}?|\.{D}+{EXP}?)
                                     yyextra->col -= drop;
                                     yyless(n);
                                 }
-                                return id_token(yyextra, yylval, yytext, n, 0);
+                                return id_token(yyextra, yylval, yytext, n, 0, 1);
                             }
 {ID}[ \t]*"("               {
                                 /* a name before '(' (a call): the blanks and the '(' are read
@@ -185,9 +188,9 @@ NUMBER  ({D}+(\.{D}*)?{EXP}?|\.{D}+{EXP}?)
                                 yyextra->col -= drop;
                                 yylloc->end = yylloc->off + n;
                                 yyless(n);
-                                return id_token(yyextra, yylval, yytext, n, 1);
+                                return id_token(yyextra, yylval, yytext, n, 1, 0);
                             }
-{ID}                        { return id_token(yyextra, yylval, yytext, (int)yyleng, 0); }
+{ID}                        { return id_token(yyextra, yylval, yytext, (int)yyleng, 0, 0); }
 "'"+                        { yylval->tok.num = (double)yyleng; return tok(yyextra, QUOTES); }
 ">"+                        { diag_error(*yylloc, "'>' must follow a name directly (vector suffix)"); return tok(yyextra, LEXERR); }
 "."/({L}|[./])              { return tok(yyextra, DOT); }

@@ -209,6 +209,9 @@ int  ex_linear(Ex *e, Sym *x, Ex **a, Ex **b);
 
 /* printing */
 char *ex_to_text(Ex *e);                     /* MotionGenesis notation (arena string) */
+/* the significant digits of the numbers ex_to_text prints (SetDigits, language.md 11.2):
+ * 1 to 17, 7 by default */
+void ex_set_digits(int n);
 /* MotionGenesis notation with subexpressions named (sym/zprint.c, language.md 11.1 "Large
  * responses").  name: the name printed for a node, or NULL; alias: the node printed in its
  * place (a wide sum split into named parts), or NULL; length: when counting, the length of

@@ -61,11 +61,27 @@ static const char *named(Printer *p, Ex *e)
 
 enum { P_ADD = 1, P_MUL = 2, P_POW = 3, P_ATOM = 4 };
 
-/* up to 7 significant digits; E exponent when |v| >= 1E7 or < 1E-4 */
+static int text_digits = 7;
+
+void ex_set_digits(int n) { text_digits = n < 1 ? 1 : n > 17 ? 17 : n; }
+
+/* up to 7 significant digits (or SetDigits's); an E exponent when |v| >= 1E7 or < 1E-4, and
+ * when fewer digits cannot write the number without one (%G) */
 static void put_double_text(Buf *b, double v)
 {
     char t[64];
-    snprintf(t, sizeof t, "%.7G", v);
+    double a = fabs(v);
+    snprintf(t, sizeof t, "%.*G", text_digits, v);
+    if (text_digits > 7 && a >= 1E7 && isfinite(a) && !strchr(t, 'E')) {
+        /* %G writes 1.5E8 as 150000000 with 15 digits: the E form, trailing zeros removed */
+        snprintf(t, sizeof t, "%.*E", text_digits - 1, v);
+        char *e = strchr(t, 'E'), *z = e;
+        while (z > t && z[-1] == '0')
+            z--;
+        if (z > t && z[-1] == '.')
+            z--;
+        memmove(z, e, strlen(e) + 1);
+    }
     put(b, t);
 }
 
