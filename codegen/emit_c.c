@@ -377,6 +377,19 @@ static const char *c_part(void *ctx, const char *text, int n, const char *const 
     for (int i = 0; i < n; i++) {
         if (!strcmp(ids[i], w->em->pi))
             continue;
+        /* an element c[3] or y[0] (the Input values computed at start read them so): its array */
+        const char *br = strchr(ids[i], '[');
+        if (br) {
+            const char *arr = arena_printf("%.*s", (int)(br - ids[i]), ids[i]);
+            int seen = 0;
+            for (int j = 0; j < i && !seen; j++)
+                seen = !strncmp(ids[j], arr, strlen(arr)) && ids[j][strlen(arr)] == '[';
+            if (!seen) {
+                fprintf(b->pf, "%sconst double *%s", k ? ", " : "", arr);
+                call = arena_printf("%s%s%s", call, k++ ? ", " : "", arr);
+            }
+            continue;
+        }
         fprintf(b->pf, "%sdouble %s", k ? ", " : "", ids[i]);
         call = arena_printf("%s%s%s", call, k++ ? ", " : "", ids[i]);
     }
@@ -418,7 +431,7 @@ static void c_fn_begin(Walk *w, CgFn fn)
         [CG_DERIVE] = "derive", [CG_INITIAL] = "initial", [CG_SETINPUT] = "setinput",
     };
     CFns *b = w->ctx;
-    if (b && !b->file && fn != CG_SETINPUT) {  /* model_setinput: written as it goes, without parts */
+    if (b && !b->file) {
         b->file = w->f;
         b->body = NULL;
         b->blen = 0;

@@ -349,17 +349,47 @@ const char *walk_local(void *ctx, FILE *f, const char *indent, int k, const char
 
 /* ---- the parts of a function ---- */
 
-Cse *walk_plan(Walk *w, Uses *u, int n, Ex **roots)
+Cse *walk_plan_syms(Walk *w, SymCNameFn name, void *ctx, int n, Ex **roots)
 {
-    Cse *cs = cse_new(w->em->lang, walk_id, &w->nm, walk_local, w);
+    Cse *cs = cse_new(w->em->lang, name, ctx, walk_local, w);
     if (w->em->part)
         cse_set_part(cs, w->em->part, w);
+    for (int i = 0; i < n; i++)
+        cse_use(cs, roots[i]);
+    return cs;
+}
+
+Cse *walk_plan(Walk *w, Uses *u, int n, Ex **roots)
+{
+    Cse *cs = walk_plan_syms(w, walk_id, &w->nm, 0, NULL);
     for (int i = 0; i < w->m->nname; i++)
         if (uses_has(u, w->m->names[i].sym))
             cse_use(cs, w->m->names[i].def);
     for (int i = 0; i < n; i++)
         cse_use(cs, roots[i]);
     return cs;
+}
+
+/* e written out has at most *budget nodes (each shared node counted at every use) */
+static int tree_within(Ex *e, long *budget)
+{
+    if (--*budget < 0)
+        return 0;
+    Ex *pair[2];
+    Ex *const *ops;
+    int k = ex_operands(e, pair, &ops);
+    for (int i = 0; i < k; i++)
+        if (!tree_within(ops[i], budget))
+            return 0;
+    return 1;
+}
+
+/* e's text for a comment (which quotes COMMENT_MAX bytes of it), or NULL when written out it
+ * would be far longer: the text of a DAG can be exponentially longer than the DAG */
+static const char *note_text(Ex *e)
+{
+    long budget = COMMENT_MAX;
+    return tree_within(e, &budget) ? ex_to_text(e) : NULL;
 }
 
 void walk_declare(Walk *w, Uses *u, int with_states)
@@ -376,7 +406,7 @@ void walk_declare(Walk *w, Uses *u, int with_states)
         Sym *p = hoist_sym(w->hs, i);
         if (!uses_has(u, p))
             continue;
-        walk_decl(w, walk_id(p, &w->nm), elem(w, CG_C, walk_const_index(w, p)), ex_to_text(hoist_value(w->hs, i)));
+        walk_decl(w, walk_id(p, &w->nm), elem(w, CG_C, walk_const_index(w, p)), note_text(hoist_value(w->hs, i)));
     }
     if (with_states)
         for (int i = 0; i < m->nstate; i++)
@@ -424,7 +454,6 @@ static const char *param_id(Sym *s, void *ctx)
 int walk_derive(Walk *w)
 {
     const Model *m = w->m;
-    const ExLang *lang = w->em->lang;
     int np = hoist_count(w->hs);
     if (!walk_count_derived(m) && !np)
         return 0;
@@ -442,19 +471,34 @@ int walk_derive(Walk *w)
             continue;
         walk_decl(w, walk_id(c->sym, &w->nm), elem(w, CG_C, walk_const_index(w, c->sym)), NULL);
     }
+    /* the common subexpressions of the definitions and the parameters, in the order written */
+    Ex **roots = xmalloc((size_t)(m->nconst + np + 1) * sizeof *roots);
+    int nr = 0;
+    for (int i = 0; i < m->nconst; i++)
+        if (m->consts[i].def)
+            roots[nr++] = m->consts[i].def;
+    for (int i = 0; i < np; i++)
+        roots[nr++] = hoist_value(w->hs, i);
+    Cse *cs = walk_plan_syms(w, param_id, w, nr, roots);
     for (int i = 0; i < m->nconst; i++) {
         const MConst *c = &m->consts[i];
         if (!c->def)
             continue;
+        const char *id = walk_id(c->sym, &w->nm);
+        const char *text = cse_def(cs, w->f, w->em->indent, c->def, id);
         walk_comment(w, w->em->indent, c->line, NULL);
-        w->em->store(w, walk_id(c->sym, &w->nm), elem(w, CG_C, walk_const_index(w, c->sym)),
-                     ex_to_code(c->def, lang, walk_id, &w->nm), NULL, uses_has(&u, c->sym) || uses_has(&pu, c->sym));
+        w->em->store(w, id, elem(w, CG_C, walk_const_index(w, c->sym)), text, NULL,
+                     uses_has(&u, c->sym) || uses_has(&pu, c->sym));
     }
+    /* a value used again is read back from its element of c */
     for (int i = 0; i < np; i++) {
         Sym *p = hoist_sym(w->hs, i);
-        w->em->store(w, NULL, elem(w, CG_C, walk_const_index(w, p)), ex_to_code(hoist_value(w->hs, i), lang, param_id, w),
-                     walk_id(p, &w->nm), 1);
+        const char *at = elem(w, CG_C, walk_const_index(w, p));
+        const char *text = cse_def(cs, w->f, w->em->indent, hoist_value(w->hs, i), at);
+        w->em->store(w, NULL, at, text, walk_id(p, &w->nm), 1);
     }
+    cse_free(cs);
+    free(roots);
     w->em->fn_end(w, CG_DERIVE);
     uses_free(&u);
     uses_free(&pu);
@@ -478,6 +522,10 @@ static const char *direct_id(Sym *s, void *ctx)
     return walk_id(s, &w->nm);
 }
 
+/* The Input values in dependency order: one is computed once those it reads are.  Their
+ * common subexpressions are shared (one plan for all): a local is written where it is first
+ * used, and whatever it reads was computed before that, since the value that first uses it
+ * reads it too. */
 int walk_initial(Walk *w)
 {
     const Model *m = w->m;
@@ -489,9 +537,9 @@ int walk_initial(Walk *w)
     if (!any)
         return 0;
     w->em->fn_begin(w, CG_INITIAL);
-    /* in dependency order: an Input value is computed once those it uses are */
-    int nc = m->nconst, ns = m->nstate;
+    int nc = m->nconst, ns = m->nstate, no = 0;
     char *done = xcalloc((size_t)(nc + ns + 1), 1);
+    int *order = xmalloc((size_t)(nc + ns + 1) * sizeof *order);
     for (int pass = 0; pass <= nc + ns; pass++) {
         int progress = 0;
         for (int k = 0; k < nc + ns; k++) {
@@ -507,17 +555,26 @@ int walk_initial(Walk *w)
             }
             if (!ready)
                 continue;
-            const char *text = ex_to_code(e, w->em->lang, direct_id, w);
-            if (k < nc)
-                w->em->store(w, NULL, elem(w, CG_C, walk_const_index(w, m->consts[k].sym)), text, m->consts[k].sym->name, 1);
-            else
-                w->em->store(w, NULL, elem(w, CG_Y, k - nc), text, m->states[k - nc].sym->name, 1);
+            order[no++] = k;
             done[k] = 1;
             progress = 1;
         }
         if (!progress)
             break;
     }
+    Ex **roots = xmalloc((size_t)(no + 1) * sizeof *roots);
+    for (int p = 0; p < no; p++)
+        roots[p] = order[p] < nc ? m->consts[order[p]].init : m->states[order[p] - nc].init;
+    Cse *cs = walk_plan_syms(w, direct_id, w, no, roots);
+    for (int p = 0; p < no; p++) {
+        int k = order[p];
+        const char *at = k < nc ? elem(w, CG_C, walk_const_index(w, m->consts[k].sym)) : elem(w, CG_Y, k - nc);
+        const char *text = cse_def(cs, w->f, w->em->indent, roots[p], at);     /* used again: read back */
+        w->em->store(w, NULL, at, text, k < nc ? m->consts[k].sym->name : m->states[k - nc].sym->name, 1);
+    }
+    cse_free(cs);
+    free(roots);
+    free(order);
     free(done);
     w->em->fn_end(w, CG_INITIAL);
     return 1;
@@ -675,6 +732,44 @@ int walk_output(Walk *w)
     return 1;
 }
 
+/* v[0] + v[1] + ... + v[n-1] */
+static const char *join_sum(Walk *w, int n, const char *const *v)
+{
+    (void)w;
+    size_t len = 1;
+    for (int k = 0; k < n; k++)
+        len += strlen(v[k]) + 3;
+    char *t = arena_alloc(len), *q = t;
+    for (int k = 0; k < n; k++)
+        q += sprintf(q, k ? " + %s" : "%s", v[k]);
+    return t;
+}
+
+/* join(v[0 .. n-1]) of a sum or maximum; of more than CSE_CHUNK in groups of CSE_CHUNK, each
+ * group a local (pfx1, pfx2, ..., numbered by *nlocal), the groups of groups again, as cse.c
+ * splits long sums: no line of SolveSetInput's function grows with the number of terms */
+static const char *grouped(Walk *w, int n, const char *const *v, const char *(*join)(Walk *, int, const char *const *),
+                           const char *pfx, int *nlocal)
+{
+    if (n <= CSE_CHUNK)
+        return join(w, n, v);
+    const char **cur = xmalloc((size_t)n * sizeof *cur);
+    memcpy(cur, v, (size_t)n * sizeof *cur);
+    while (n > CSE_CHUNK) {
+        int ng = (n + CSE_CHUNK - 1) / CSE_CHUNK;
+        for (int g = 0; g < ng; g++) {
+            int off = g * CSE_CHUNK, len = n - off < CSE_CHUNK ? n - off : CSE_CHUNK;
+            const char *id = arena_printf("%s%d", pfx, ++*nlocal);
+            walk_decl(w, id, join(w, len, cur + off), NULL);
+            cur[g] = id;
+        }
+        n = ng;
+    }
+    const char *r = join(w, n, cur);
+    free(cur);
+    return r;
+}
+
 /* The residuals are the equations as sums of terms mg_t1, mg_t2, ... (a term each, and the
  * number), so that their magnitudes are those of the terms as the residual adds them. */
 int walk_setinput(Walk *w)
@@ -716,12 +811,10 @@ int walk_setinput(Walk *w)
         ids[k] = arena_printf("mg_t%d", k + 1);
         walk_decl(w, ids[k], cse_expr(cs, w->f, em->indent, roots[k]), NULL);
     }
+    int nlocal = 0;
     for (int i = 0, k = 0; i < n; i++) {
-        const char *sum = ids[k];
-        for (int q = k + 1; q < nterm[i]; q++)
-            sum = arena_printf("%s + %s", sum, ids[q]);
-        walk_assign(w, elem(w, CG_SF, i), sum, 0, NULL);
-        walk_assign(w, elem(w, CG_SMAG, i), em->max_abs(w, nterm[i] - k, ids + k), 0, NULL);
+        walk_assign(w, elem(w, CG_SF, i), grouped(w, nterm[i] - k, ids + k, join_sum, "mg_s", &nlocal), 0, NULL);
+        walk_assign(w, elem(w, CG_SMAG, i), grouped(w, nterm[i] - k, ids + k, em->max_abs, "mg_s", &nlocal), 0, NULL);
         k = nterm[i];
     }
     for (int k = nt; k < nr; k++) {

@@ -140,6 +140,9 @@ const char *walk_local(void *ctx, FILE *f, const char *indent, int k, const char
 /* the common subexpressions of a function that prints the assigned names it uses
  * (in order) and then the n roots */
 Cse *walk_plan(Walk *w, Uses *u, int n, Ex **roots);
+/* the common subexpressions of a function that prints the n roots with the symbols named
+ * by name(sym, ctx) (the functions run once: derive, initial) */
+Cse *walk_plan_syms(Walk *w, SymCNameFn name, void *ctx, int n, Ex **roots);
 /* the locals a function reads (constants, parameters, with_states: states) */
 void walk_declare(Walk *w, Uses *u, int with_states);
 /* walk_declare, the unknowns of A x = b, then the assigned names, in order */
