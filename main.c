@@ -264,8 +264,8 @@ static const Opt opts[] = {
      "name of the program (instead of the ODE statement's or the file's);\n"
      "-o NAME.m writes the MATLAB/Octave program, -o NAME.py the Python one", 0, set_out},
     {"--commands", 0, 0, NULL, "--commands",
-     "list the commands mgc knows: name, method or function, receivers,\n"
-     "number of arguments", 0, show_commands},
+     "list the statements, commands and functions mgc knows: name, kind,\n"
+     "tag, receivers, count and kinds of the arguments, usage (tab-separated)", 0, show_commands},
     {"--help", 0, 0, NULL, "--help, --version", NULL, 0, show_help},
     {"-h", 0, 0, NULL, NULL, NULL, 0, show_help},
     {"--version", 0, 0, NULL, NULL, NULL, 0, show_version},

@@ -20,6 +20,7 @@
 #include <stdio.h>
 
 #include "base.h"
+#include "commands.h"
 
 typedef enum ExKind {
 #define EX_KIND(k) EX_##k,
@@ -27,10 +28,12 @@ typedef enum ExKind {
 #undef EX_KIND
 } ExKind;
 
+/* the math functions kept as nodes: the MATH rows of the command table (base/command_list.h),
+ * with their names in each target.  sqrt, Squared and the *Degrees functions are rewritten
+ * into these and powers when they are built. */
 typedef enum FnId {
-#define FN(id, name, cname, mname, pyname, arity) FN_##id,
-#include "fn_list.h"
-#undef FN
+#define MATH(id, name, arity, args, cname, mname, pyname) FN_##id,
+#include "command_list.h"
     FN_COUNT
 } FnId;
 
@@ -158,7 +161,7 @@ size_t ex_dag_size(int n, Ex **roots);       /* distinct nodes reachable from th
 const char *fn_name(FnId fn);
 const char *fn_cname(FnId fn);
 int  fn_arity(FnId fn);
-int  fn_lookup(const char *name);            /* -1 if not a node function */
+int  fn_lookup(const char *name);            /* the MATH row of this name, or -1 */
 double fn_apply(FnId fn, int n, const double *x);
 /* A division by zero happened in exact arithmetic since the last call (which clears it). */
 int  ex_divided_by_zero(void);
@@ -212,6 +215,24 @@ int  ex_linear(Ex *e, Sym *x, Ex **a, Ex **b);
 
 /* printing */
 char *ex_to_text(Ex *e);                     /* MotionGenesis notation (arena string) */
+/* MotionGenesis notation with subexpressions named (sym/zprint.c, language.md 11.1 "Large
+ * responses").  name: the name printed for a node, or NULL; alias: the node printed in its
+ * place (a wide sum split into named parts), or NULL; length: when counting, the length of
+ * a node's text at (prec, top) if known (returns 1), so that it is not walked again.  Any
+ * hook may be NULL.  prec is the precedence the text sits at: EX_PREC_TOP for a whole value,
+ * EX_PREC_FACTOR for a factor of a product; top: a whole value, with ' + ' between its
+ * terms.  own: e is the node being defined, printed as its text rather than its name. */
+typedef struct ExTextHooks {
+    const char *(*name)(Ex *e, void *ctx);
+    Ex *(*alias)(Ex *e, void *ctx);
+    int (*length)(Ex *e, int prec, int top, size_t *len, void *ctx);
+    void *ctx;
+} ExTextHooks;
+enum { EX_PREC_TOP = 0, EX_PREC_FACTOR = 2, EX_PREC_COUNT = 5 };   /* precedences run 0 .. 4 */
+/* the length of the text, without writing it; stops early once it passes stop */
+size_t ex_text_length(Ex *e, int prec, int top, int own, const ExTextHooks *h, size_t stop);
+/* the text (malloc'd; *len its length, if len) */
+char *ex_text_hooked(Ex *e, int prec, int top, int own, const ExTextHooks *h, size_t *len);
 
 /* The target languages of code (codegen/): what their printers differ in.  Every
  * target prints + - * / the same way, small integer powers as products (x*x), and
@@ -225,7 +246,7 @@ typedef struct ExLang {
 } ExLang;
 extern const ExLang ex_langs[LANG_COUNT];
 const ExLang *ex_lang(LangId id);
-const char *fn_lang_name(FnId fn, LangId lang);  /* the target's column of fn_list.h */
+const char *fn_lang_name(FnId fn, LangId lang);  /* the target's column of the MATH rows */
 
 /* code; name gives the target's identifier of each symbol */
 typedef const char *(*SymCNameFn)(Sym *s, void *ctx);
