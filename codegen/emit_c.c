@@ -746,6 +746,16 @@ static void scan_model(Uses *all, const Model *m, Hoist *hs)
         uses_scan(all, hoist_value(hs, i));
     for (int i = 0; m->setinput && i < m->setinput->n; i++)
         uses_scan(all, m->setinput->eqs[i]);
+    /* the Input values computed at start, and SolveSetInput's Jacobian (abs: its sign) */
+    for (int i = 0; i < m->nconst; i++)
+        if (m->consts[i].init)
+            uses_scan(all, m->consts[i].init);
+    for (int i = 0; i < m->nstate; i++)
+        if (m->states[i].init)
+            uses_scan(all, m->states[i].init);
+    for (int i = 0; m->setinput && i < m->setinput->n; i++)
+        for (int j = 0; j < m->setinput->n; j++)
+            uses_scan(all, ex_diff(m->setinput->eqs[i], m->setinput->x[j]));
 }
 
 static void emit_head(FILE *f, const char *name, const char *source, int nrun, const Model *const *runs, int sign)

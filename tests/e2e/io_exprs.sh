@@ -21,7 +21,8 @@
 # (E0 is the energy at the start) and the energy conserved to 1e-9 of |E0| over 1 s.
 # A SolveSetInput residual of more than 200 terms (sum_{k=1..250} h^k x = 1 with h = 1/2: the
 # geometric series, root x = 1/(1 - 2^-250) = 1) is summed in groups of 200 (codegen/walk.c),
-# so no line of its function grows with the terms, and the program finds x = 1.
+# so no line of its function grows with the terms, and the program finds x = 1.  The sign
+# function in an Input value and in SolveSetInput's Jacobian (of abs) is defined in the C.
 set -u
 . "$(dirname "$0")/lib/common.sh"
 cc=${CC:-cc}
@@ -137,4 +138,31 @@ check "250-term residual: no line over 10,000 characters ($l)" test "$l" -le 100
 ./geo250 -q >run.txt 2>&1
 check "250-term residual: the program runs" test $? -eq 0 -a -s geo250.1
 check "250-term residual: x = 1 and Geo = 1 (the geometric series)" awk 'FNR == 6 { exit !($2 > 0.9999995 && $2 < 1.0000005 && $3 > 0.9999995 && $3 < 1.0000005) }' geo250.1
+
+# the sign function in an Input value, and in SolveSetInput's Jacobian (the derivative of abs):
+# the C defines mg_sign for them too (it called an undeclared function)
+cat > sign_input.mg <<'EOF2'
+Variable x'
+Constant a, k = 2
+x' = -k*x
+Input x = 0.5, a = EvaluateToNumber( sign(x - 0.2) )
+Input tFinal = 0.1, tStep = 0.1
+Output t, x, a
+ODE() sign_input
+EOF2
+cat > abs_setinput.mg <<'EOF2'
+Variable x'
+Constant k = 2
+x' = -k*x
+SolveSetInput( abs(x) - 0.3, x = 0.5 )
+Input tFinal = 0.1, tStep = 0.1
+Output t, x
+ODE() abs_setinput
+EOF2
+"$mgc" sign_input.mg >out.txt 2>err.txt && ./sign_input -q >run.txt 2>&1
+check "sign(...) in an Input value: built without a diagnostic, a = sign(0.3) = 1" \
+    sh -c "test ! -s err.txt && awk 'FNR == 6 { exit !(\$3 == 1) }' sign_input.1"
+"$mgc" abs_setinput.mg >out.txt 2>err.txt && ./abs_setinput -q >run.txt 2>&1
+check "abs(x) - 0.3 = 0 by SolveSetInput (its Jacobian has sign(x)): built, x = 0.3" \
+    sh -c "test ! -s err.txt && awk 'FNR == 6 { exit !(\$2 > 0.2999995 && \$2 < 0.3000005) }' abs_setinput.1"
 exit $fail
