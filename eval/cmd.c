@@ -159,14 +159,20 @@ int cmd_nargs(Ast *call, int lo, int hi, const char *usage, LowerCtx *lc)
 
 void cmd_respond_vec(Eval *ev, const char *name, Vec *v)
 {
-    if (ev->want_tr)
-        tr_response(ev, name, vec_to_text(v));
+    if (tr_responding(ev)) {
+        ZpLine *l = zp_line();
+        vec_to_zline(l, v);
+        tr_respond(ev, name, l);
+    }
 }
 
 void cmd_respond_ex(Eval *ev, const char *name, Ex *e)
 {
-    if (ev->want_tr)
-        tr_response(ev, name, ex_to_text(e));
+    if (tr_responding(ev)) {
+        ZpLine *l = zp_line();
+        zp_value(l, e);
+        tr_respond(ev, name, l);
+    }
 }
 
 Val *cmd_array_of(int n, Ex **x)

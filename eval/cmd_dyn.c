@@ -214,7 +214,7 @@ static Val *kane_cmd(Eval *ev, Ast *call, LowerCtx *lc)
         return NULL;
     }
     RecProg *rp = recursive_form(ev, call, u.n, (Sym **)u.v, NULL);
-    int lazy = rp && !ev->opt->check && !ev->want_tr && only_ode_reads(ev, call, u.n, (Sym **)u.v);
+    int lazy = rp && !ev->opt->check && !tr_responding(ev) && only_ode_reads(ev, call, u.n, (Sym **)u.v);
     Ex **K;
     if (lazy) {
         /* nothing reads the equations but ODE, which takes the recursive form */
@@ -303,7 +303,7 @@ static Val *lagrange_cmd(Eval *ev, Ast *call, LowerCtx *lc)
     /* the recursive form, as for Kane's (7.3: Lag[j] is Kane[j] with uj = qj' and the forces
      * of U added, here as the generalized forces -D(U, qj)) */
     RecProg *rp = recursive_form(ev, call, q.n, qd, U ? lagrange_tau(q.n, qs, U) : NULL);
-    int lazy = rp && !ev->opt->check && !ev->want_tr && only_ode_reads(ev, call, q.n, qd) &&
+    int lazy = rp && !ev->opt->check && !tr_responding(ev) && only_ode_reads(ev, call, q.n, qd) &&
                lagrange_kinetic_vars_ok(q.n, qs, qd);
     if (lazy) {
         L = arena_alloc((size_t)q.n * sizeof *L);

@@ -39,12 +39,17 @@ static void respond_rotation(Eval *ev, Frame *b, Frame *a, int seq)
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
                 cmd_respond_ex(ev, arena_printf("%s_%s[%d,%d]", b->name, a->name, i + 1, j + 1), R[i][j]);
-    } else {
-        char *m = "[";
+    } else if (tr_responding(ev)) {
+        ZpLine *m = zp_line();
+        zp_text(m, "[");
         for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 3; j++)
-                m = arena_printf("%s%s%s", m, j ? ", " : i ? ";  " : "", ex_to_text(R[i][j]));
-        tr_response(ev, arena_printf("%s_%s", b->name, a->name), arena_printf("%s]", m));
+            for (int j = 0; j < 3; j++) {
+                if (i || j)
+                    zp_text(m, j ? ", " : ";  ");
+                zp_value(m, R[i][j]);
+            }
+        zp_text(m, "]");
+        tr_respond(ev, arena_printf("%s_%s", b->name, a->name), m);
     }
     if (!b->w)
         return;

@@ -35,6 +35,8 @@ static Ex *expression_constant(Eval *ev, Ast *n, Ex *v, AstUnit *unit, LowerCtx 
         lc->failed = 1;
         return NULL;
     }
+    if (e->has_value || (e->cdef && e->cdef != v))
+        tr_redefined(ev, e->d[0]);
     e->has_value = 0;
     e->cdef = v;
     return ex_sym(e->d[0]);
@@ -91,6 +93,8 @@ static Ex *mass_arg(Eval *ev, Ast *a, LowerCtx *lc)
             lc->failed = 1;
             return NULL;
         }
+        if ((e->has_value && e->value != x * f) || e->cdef)
+            tr_redefined(ev, e->d[0]);
         e->has_value = 1;
         e->value = x * f;
         if (unit) {

@@ -55,7 +55,7 @@ static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
     for (int i = 0; i < n; i++) {
         Ent *e = u[i].e;
         for (int k = u[i].k + 1; k <= e->order; k++) {
-            ent_undefine(e, k);
+            ent_undefine(ev, e, k);
             Ex *d = ev_apply_defs(ev, ex_dt(ev_apply_defs(ev, e->def[k - 1])));
             ent_define(ev, e, k, d, s, ':', u[i].loc);
         }

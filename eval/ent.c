@@ -3,7 +3,8 @@
  * (or ent_undefine): the self-reference check, the redefinition warning, both copies of an
  * assigned name's definition (its entity's and its symbol's, which sym/ reads), the line and
  * text of the definition for the comments of the C, the memo of the definitions applied
- * (ex_defs_changed: docs/design.md, "Large systems") and the response of the transcript. */
+ * (ex_defs_changed: docs/design.md, "Large systems"), the response of the transcript, and the
+ * end of the transcript's z's that were built from the old definition (11.1). */
 #include "ent.h"
 
 #include "symtab.h"
@@ -39,6 +40,7 @@ int ent_define(Eval *ev, Ent *e, int k, Ex *value, Stmt *s, int op, Loc loc)
             diag_error(at, "'%s' is defined in terms of itself", name);
             return 0;
         }
+        tr_redefined(ev, e->d[0]);      /* its z's spoke of the constant */
         if ((e->has_value || e->cdef) && op == '=')
             diag_warning(loc, "'%s' is a constant with a value; the assignment replaces it", name);
         e->kind = E_NAME;               /* an assigned name from now on (0.7) */
@@ -57,6 +59,8 @@ int ent_define(Eval *ev, Ent *e, int k, Ex *value, Stmt *s, int op, Loc loc)
     case E_FAILED: case E_FRAME: case E_POINT: case E_ARRAY: case E_VEC: case E_DYAD:
         unreachable();
     }
+    if (e->def[k])
+        tr_redefined(ev, ev_deriv_sym(e, k));
     e->def[k] = value;
     if (e->kind == E_NAME)
         e->d[0]->def = value;
@@ -66,13 +70,18 @@ int ent_define(Eval *ev, Ent *e, int k, Ex *value, Stmt *s, int op, Loc loc)
     }
     if (!fresh)
         ex_defs_changed();
-    if (ev->want_tr)            /* no text for a transcript nobody reads */
-        tr_response(ev, name, ex_to_text(value));
+    if (tr_responding(ev)) {    /* no text for a transcript nobody reads */
+        ZpLine *l = zp_line();
+        zp_value(l, value);
+        tr_respond(ev, name, l);
+    }
     return 1;
 }
 
-void ent_undefine(Ent *e, int k)
+void ent_undefine(Eval *ev, Ent *e, int k)
 {
+    if (e->def[k])
+        tr_redefined(ev, ev_deriv_sym(e, k));
     e->def[k] = NULL;
     ex_defs_changed();
 }

@@ -12,6 +12,6 @@
  * assignment, else at loc), and nothing is written: 0. */
 int ent_define(Eval *ev, Ent *e, int k, Ex *value, Stmt *s, int op, Loc loc);
 /* e^(k) has no definition any more (SolveDt's derivatives, found again) */
-void ent_undefine(Ent *e, int k);
+void ent_undefine(Eval *ev, Ent *e, int k);
 
 #endif

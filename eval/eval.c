@@ -157,6 +157,23 @@ static void node_budget(Eval *ev)
     ex_clear_overflow();
 }
 
+/* The transcript's z's (11.1, large responses) are not called as a name of the script is; the
+ * environment variable MGC_LINE_LIMIT=N (internal, for tests) gives lines of N characters
+ * instead of 20,000. */
+static int name_taken(const char *name, void *ctx) { return ev_lookup(ctx, name) != NULL; }
+
+static Zp *transcript_names(Eval *ev)
+{
+    Zp *z = zp_new();
+    zp_set_taken(z, name_taken, ev);
+    const char *lim = getenv("MGC_LINE_LIMIT");
+    char *end;
+    long n = lim && *lim ? strtol(lim, &end, 10) : 0;
+    if (n >= 100 && n <= 1000000000 && !*end)
+        zp_set_limits(z, (int)n, n / 4 < 200 ? (int)(n / 4) : 200);
+    return z;
+}
+
 /* 1 if the statement at loc went over the limit (reported once), or made a rational that
  * overflows 64 bits where ev_value did not see it (language.md 0.4: reported, never rounded
  * silently) */
@@ -192,6 +209,7 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     ex_init();
     ex_set_deriv_hook(ev_deriv_hook);
     dims_reset(opt->units);
+    ev.zp = transcript_names(&ev);
     mech = NULL;
     ev.want_tr = opt->echo;
     for (int i = 0; i < prog->nstmts; i++)
@@ -286,6 +304,7 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     if (opt->echo)
         fwrite(ev.tr, 1, ev.trn, stdout);
     free(ev.tr);
+    tr_free(&ev);
     res.errors = diag_error_count();
     return res;
 }

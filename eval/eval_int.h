@@ -128,6 +128,7 @@ typedef struct Eval {
     int pending_blank;          /* the last echoed line has responses */
     int silent;                 /* the current statement ends with ';' */
     int want_tr;                /* the transcript is printed (--echo) or saved (Save) */
+    Zp *zp;                     /* its named subexpressions (11.1, large responses) */
     Stmt *cur;
     /* generalized speeds and coordinates */
     PtrVec speeds;              /* Sym* */

@@ -139,6 +139,28 @@ void tr_response(Eval *ev, const char *name, const char *value)
     ev->pending_blank = 1;
 }
 
+static void emit_line(void *ctx, const char *name, const char *text) { tr_response(ctx, name, text); }
+
+int tr_responding(Eval *ev) { return ev->want_tr && !ev->silent; }
+
+void tr_respond(Eval *ev, const char *name, ZpLine *value)
+{
+    if (tr_responding(ev))
+        zp_respond(ev->zp, ev->counter + 1, name, value, emit_line, ev);
+}
+
+void tr_redefined(Eval *ev, Sym *s)
+{
+    if (ev->zp)
+        zp_redefined(ev->zp, s);
+}
+
+void tr_free(Eval *ev)
+{
+    zp_free(ev->zp);
+    ev->zp = NULL;
+}
+
 void tr_finish(Eval *ev)
 {
     if (ev->pending_blank) {

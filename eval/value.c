@@ -70,38 +70,59 @@ const char *val_kind_name(VKind k)
     return "a value";
 }
 
-char *val_text(Val *v)
+void val_to_zline(ZpLine *l, Val *v)
 {
     switch (v->kind) {
-    case V_SCALAR: return ex_to_text(v->s);
-    case V_VECTOR: return vec_to_text(v->v);
-    case V_DYADIC: return dyad_to_text(v->d);
-    case V_MATRIX: {
-        char *out = "[";
+    case V_SCALAR: zp_value(l, v->s); return;
+    case V_VECTOR: vec_to_zline(l, v->v); return;
+    case V_DYADIC: dyad_to_zline(l, v->d); return;
+    case V_MATRIX:
+        zp_text(l, "[");
         for (int i = 0; i < v->rows; i++)
             for (int j = 0; j < v->cols; j++) {
                 Val *e = v->el[i * v->cols + j];
-                out = arena_printf("%s%s%s", out, j ? ", " : i ? ";  " : "", e ? val_text(e) : "?");
+                if (i || j)
+                    zp_text(l, j ? ", " : ";  ");
+                if (e)
+                    val_to_zline(l, e);
+                else
+                    zp_text(l, "?");
             }
-        return arena_printf("%s]", out);
+        zp_text(l, "]");
+        return;
+    case V_ARRAY:
+        zp_text(l, "[");
+        for (int i = 0; i < v->rows; i++) {
+            if (i)
+                zp_text(l, ";  ");
+            if (v->el[i])
+                val_to_zline(l, v->el[i]);
+            else
+                zp_text(l, "?");
+        }
+        zp_text(l, "]");
+        return;
+    case V_FRAME: zp_text(l, v->f->name); return;
+    case V_POINT: zp_text(l, v->p->name); return;
+    case V_SET: zp_text(l, "System"); return;
     }
-    case V_ARRAY: {
-        char *out = "[";
-        for (int i = 0; i < v->rows; i++)
-            out = arena_printf("%s%s%s", out, i ? ";  " : "", v->el[i] ? val_text(v->el[i]) : "?");
-        return arena_printf("%s]", out);
-    }
-    case V_FRAME: return (char *)v->f->name;
-    case V_POINT: return (char *)v->p->name;
-    case V_SET: return "System";
-    }
-    return "?";
+    zp_text(l, "?");
+}
+
+char *val_text(Val *v)
+{
+    ZpLine *l = zp_line();
+    val_to_zline(l, v);
+    return zp_plain(l);
 }
 
 void ev_respond(Eval *ev, const char *name, Val *v)
 {
-    if (ev->want_tr)
-        tr_response(ev, name, val_text(v));
+    if (tr_responding(ev)) {    /* the text of a response nobody reads is not built */
+        ZpLine *l = zp_line();
+        val_to_zline(l, v);
+        tr_respond(ev, name, l);
+    }
 }
 
 /* language.md 0.7, 11.2: Echo(KE) and a lone KE print the definitions of the assigned names
@@ -139,7 +160,7 @@ static Val *val_open_names(Val *v)
 
 void ev_respond_expr(Eval *ev, const char *text, Val *v)
 {
-    if (ev->want_tr)
+    if (tr_responding(ev))
         ev_respond(ev, text, val_open_names(v));
 }
 

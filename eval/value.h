@@ -12,6 +12,7 @@ Val *val_scalar(Ex *s);
 Val *val_vector(Vec *v);
 const char *val_kind_name(VKind k);
 char *val_text(Val *v);
+void val_to_zline(ZpLine *l, Val *v);       /* val_text as the pieces of a response (11.1) */
 void ev_respond(Eval *ev, const char *name, Val *v);
 void ev_respond_expr(Eval *ev, const char *text, Val *v);   /* Echo, a lone expression */
 

@@ -98,8 +98,8 @@ Roll[3] = Dot( CF.GetVelocity(N), Ay> )       % front wheel: lateral
 Roll[4] = Dot( CF.GetVelocity(N), Az> )       %              vertical (FrontHeight')
 Roll[5] = Dot( CF.GetVelocity(N), Ax> )       %              longitudinal
 % The statements that end with ';' print no response under mgc --echo: written out, the
-% responses of this SolveDt, of Kane's equations and of KE are megabytes each (mgc does not
-% name subexpressions in the transcript yet, issue 25).
+% responses of this SolveDt, of Kane's equations and of KE are megabytes each (without the ';'
+% they are printed with named subexpressions z1, z2, ... as 11.1 says: 327 KB in all).
 SolveDt( Roll, x', y', psi', thetaB', thetaF' );
 %
 % ---- Kane's equations for phi', delta', thetaR' ----
