@@ -547,6 +547,49 @@ static int has_square(Ex *t, FnId fn)
     return t->kind == EX_MUL && (t->u.mul.trig2 & (fn == FN_SIN ? 1u : 2u));
 }
 
+/* The signature of term t of coefficient c with respect to the argument x: a hash of c and of
+ * t's factors other than sin(x) and cos(x), with the exponents ks and kc of those two added
+ * in.  A term's partner (t * cos(x)^2 / sin(x)^2, same coefficient) has the signature of t with
+ * ks - 2 and kc + 2. */
+static uint64_t pyth_sig(Ex *t, Num c, Ex *x, Num ks, Num kc)
+{
+    uint64_t h = mix(mix(mix(x->id, num_hash(c)), num_hash(ks)), num_hash(kc) ^ 0x5bd1e995u);
+    for (int i = 0; i < nfactors(t); i++) {
+        Ex *f = factor_at(t, i);
+        if (f->kind == EX_FN && (f->u.fn.fn == FN_SIN || f->u.fn.fn == FN_COS) && f->u.fn.args[0] == x)
+            continue;
+        h = mix(mix(h, (uint64_t)f->id), num_hash(exp_at(t, i)));
+    }
+    return h;
+}
+
+/* the exponents of sin(x) and cos(x) in t, and t's factor cos(x) (NULL if none) */
+static void trig_exps(Ex *t, Ex *x, Num *ks, Num *kc, Ex **cos)
+{
+    *ks = *kc = num_int(0);
+    *cos = NULL;
+    for (int i = 0; i < nfactors(t); i++) {
+        Ex *f = factor_at(t, i);
+        if (f->kind != EX_FN || f->u.fn.args[0] != x)
+            continue;
+        if (f->u.fn.fn == FN_SIN)
+            *ks = exp_at(t, i);
+        else if (f->u.fn.fn == FN_COS) {
+            *kc = exp_at(t, i);
+            *cos = f;
+        }
+    }
+}
+
+typedef struct PythSlot { uint64_t sig; int term; } PythSlot;
+
+/* Collapses the first pair, in the order of the terms and of their factors, that a search of
+ * every term j for each factor sin(x)^k (k >= 2) of each term i finds; but finds each term's
+ * partner by its signature in a hash table of every term's signatures, one for each x of a
+ * factor sin(x) or cos(x) it has: a sum of n terms full of squares of sines and cosines
+ * (Kane's equations of frames turned by two coordinates) took n^2 steps a pair, and minutes.
+ * Terms are distinct after acc_merge, so a signature names at most one term (a hash
+ * collision is ruled out by pyth_partner). */
 static int collapse_pythagoras(Acc *a)
 {
     int nsin = 0, ncos = 0;
@@ -556,40 +599,82 @@ static int collapse_pythagoras(Acc *a)
     }
     if (!nsin || !ncos)
         return 0;
-    for (int i = 0; i < a->n; i++) {
+    /* the table: open addressing, at least twice as many slots as signatures */
+    int nsig = 0;
+    for (int j = 0; j < a->n; j++)
+        for (int g = 0; g < nfactors(a->v[j].e); g++) {
+            Ex *f = factor_at(a->v[j].e, g);
+            nsig += f->kind == EX_FN && (f->u.fn.fn == FN_SIN || f->u.fn.fn == FN_COS);
+        }
+    size_t cap = 16;
+    while (cap < 2 * (size_t)nsig + 2)
+        cap *= 2;
+    PythSlot *tab = xmalloc(cap * sizeof *tab);
+    for (size_t k = 0; k < cap; k++)
+        tab[k].term = -1;
+    for (int j = 0; j < a->n; j++) {
+        Ex *tj = a->v[j].e;
+        for (int g = 0; g < nfactors(tj); g++) {
+            Ex *f = factor_at(tj, g);
+            if (f->kind != EX_FN || (f->u.fn.fn != FN_SIN && f->u.fn.fn != FN_COS))
+                continue;
+            Ex *x = f->u.fn.args[0], *c;
+            Num ks, kc;
+            if (f->u.fn.fn == FN_COS) {
+                trig_exps(tj, x, &ks, &kc, &c);
+                if (!num_is_zero(ks))
+                    continue;           /* entered once, with its sin factor */
+            } else
+                trig_exps(tj, x, &ks, &kc, &c);
+            uint64_t sig = pyth_sig(tj, a->v[j].c, x, ks, kc);
+            size_t k = sig & (cap - 1);
+            while (tab[k].term >= 0)
+                k = (k + 1) & (cap - 1);
+            tab[k] = (PythSlot){sig, j};
+        }
+    }
+    int found = 0;
+    for (int i = 0; i < a->n && !found; i++) {
         Ex *ti = a->v[i].e;
-        for (int f = 0; f < nfactors(ti); f++) {
+        for (int f = 0; f < nfactors(ti) && !found; f++) {
             Ex *s = factor_at(ti, f);
             Num k = exp_at(ti, f);
             if (s->kind != EX_FN || s->u.fn.fn != FN_SIN || !num_is_int(k) || k.p < 2)
                 continue;
-            Ex *c = NULL;
-            for (int j = 0; j < a->n && !c; j++) {
-                if (j == i || !num_eq(a->v[j].c, a->v[i].c))
+            Ex *x = s->u.fn.args[0], *ci;
+            Num ks, kc;
+            trig_exps(ti, x, &ks, &kc, &ci);
+            uint64_t want = pyth_sig(ti, a->v[i].c, x, num_add(ks, num_int(-2)), num_add(kc, num_int(2)));
+            /* the smallest matching term j: the one the search in order would find first */
+            int best = -1;
+            Ex *bestcos = NULL;
+            for (size_t q = want & (cap - 1); tab[q].term >= 0; q = (q + 1) & (cap - 1)) {
+                int j = tab[q].term;
+                if (tab[q].sig != want || j == i || (best >= 0 && j > best) || !num_eq(a->v[j].c, a->v[i].c))
                     continue;
-                Ex *tj = a->v[j].e;
-                /* find cos(a) among tj's factors without building it */
-                for (int g = 0; g < nfactors(tj); g++) {
-                    Ex *cj = factor_at(tj, g);
-                    if (cj->kind == EX_FN && cj->u.fn.fn == FN_COS && cj->u.fn.args[0] == s->u.fn.args[0]) {
-                        if (pyth_partner(ti, tj, s, cj))
-                            c = cj;
-                        break;
-                    }
-                }
-                if (c) {
-                    Num coef = a->v[i].c;
-                    Ex *rest = ex_div(ti, ex_powi(s, 2));
-                    int hi = i > j ? i : j, lo = i > j ? j : i;
-                    a->v[hi] = a->v[--a->n];
-                    a->v[lo] = a->v[--a->n];
-                    add_term(a, rest, coef);
-                    return 1;
+                Ex *tj = a->v[j].e, *cj;
+                Num sj, cjk;
+                trig_exps(tj, x, &sj, &cjk, &cj);
+                if (cj && pyth_partner(ti, tj, s, cj)) {
+                    best = j;
+                    bestcos = cj;
                 }
             }
+            if (best < 0)
+                continue;
+            (void)bestcos;
+            int j = best;
+            Num coef = a->v[i].c;
+            Ex *rest = ex_div(ti, ex_powi(s, 2));
+            int hi2 = i > j ? i : j, lo2 = i > j ? j : i;
+            a->v[hi2] = a->v[--a->n];
+            a->v[lo2] = a->v[--a->n];
+            add_term(a, rest, coef);
+            found = 1;
         }
     }
-    return 0;
+    free(tab);
+    return found;
 }
 
 static Ex *acc_build(Acc *a)
