@@ -1,13 +1,13 @@
 /* eval/cmd_fn.c - the functions of vectors and the symbolic commands
  * (language.md 7.5, 7.9, 11): System(...), Dot, Cross, Express, GetMagnitude,
  * Dt, D, Explicit, Evaluate, Expand, Factor, EvaluateToNumber. */
-#include "cmd.h"
+#include "cmd_fn.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* ---- functions of vectors (CMD_FUNC) ---- */
+/* ---- functions of vectors (FUNCTION rows) ---- */
 
 static int elements(const Val *x)
 {
@@ -365,6 +365,22 @@ Val *cmd_d_vec(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
     return val_vector(vec_diff(x->v, s->u.sym));
 }
 
+/* DtDt( expr ) and DtDt( v>, A ) (language.md 7.5): Dt( Dt( ... ) ), with the frame in both */
+Val *cmd_dtdt(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    (void)r;
+    (void)c;
+    Ast *inner = ast_new(AST_CALL, a->loc), *outer = ast_new(AST_CALL, a->loc);
+    inner->text = outer->text = "Dt";
+    inner->name_loc = outer->name_loc = a->name_loc;
+    for (int i = 0; i < a->nargs; i++)
+        ast_add_arg(inner, a->args[i]);
+    ast_add_arg(outer, inner);
+    for (int i = 1; i < a->nargs; i++)
+        ast_add_arg(outer, a->args[i]);
+    return ev_value(ev, outer, lc);
+}
+
 /* Explicit of a scalar, a vector or each element of an array */
 Val *cmd_explicit_val(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
 {
@@ -388,7 +404,7 @@ Val *cmd_explicit_val(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
     return x;
 }
 
-/* ---- symbolic commands of scalars (CMD_SCALAR, called by ev_lower_call) ---- */
+/* ---- symbolic commands of scalars (SCALAR rows, called by ev_lower_call) ---- */
 
 /* Evaluate(expr, x = value, ...) */
 Ex *cmd_evaluate(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
@@ -420,7 +436,7 @@ Ex *cmd_sqrt(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
 {
     (void)ev;
     (void)n;
-    int sq = name_eq(c->name, "sqrt");
+    int sq = c->variant == 0;          /* sqrt; 1: Squared */
     if (sq && args[0]->kind == EX_NUM && num_sign(args[0]->u.num) < 0) {
         diag_error(a->loc, "sqrt of a negative number");
         lc->failed = 1;
@@ -522,4 +538,35 @@ Ex *cmd_to_number(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc
         return NULL;
     }
     return ex_float(v, NULL);
+}
+
+/* ---- math functions written with others (MATH_AS rows, 8) ---- */
+
+/* sinDegrees, cosDegrees, tanDegrees: the argument in degrees (MATH_AS rows, variant: the FnId) */
+Ex *cmd_degrees_in(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
+{
+    (void)ev;
+    if (n != c->lo) {
+        cmd_arity_error(c->name, c->lo, n, a->name_loc);
+        lc->failed = 1;
+        return NULL;
+    }
+    Ex *k = ex_div(ex_sym(sym_pi()), ex_int(180));
+    dims_kind(a->args[0]->loc, val_scalar(args[0]), udim_none(), arena_printf("the argument of %s", c->name));
+    return ex_fn1((FnId)c->variant, ex_mul(args[0], k));
+}
+
+/* asinDegrees, acosDegrees, atanDegrees, atan2Degrees: the result in degrees */
+Ex *cmd_degrees_out(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
+{
+    (void)ev;
+    if (n != c->lo) {
+        cmd_arity_error(c->name, c->lo, n, a->name_loc);
+        lc->failed = 1;
+        return NULL;
+    }
+    Ex *k = ex_div(ex_sym(sym_pi()), ex_int(180));
+    if (c->variant != FN_ATAN2)
+        dims_kind(a->args[0]->loc, val_scalar(args[0]), udim_none(), arena_printf("the argument of %s", c->name));
+    return ex_div(ex_fn((FnId)c->variant, n, args), k);
 }

@@ -1,29 +1,14 @@
-/* eval/lower.c - syntax tree to symbolic expressions: names resolved,
- * definitions substituted (language.md 1.4), built-in functions (section 8),
- * and the symbolic commands that are expressions (D, Dt, Explicit, ...). */
-#include "cmd.h"
+/* eval/lower.c - syntax tree to symbolic expressions: names resolved, definitions substituted
+ * (language.md 1.4), numeric values of constants, literals. */
+#include "lower.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-/* The next derivative of a variable's or specified's symbol (for Dt). */
-Sym *ev_deriv_sym(Ent *e, int k)
-{
-    if (k > MAX_ORDER)
-        k = MAX_ORDER;
-    if (!e->d[k]) {
-        char *name = arena_alloc(strlen(e->name) + (size_t)k + 1);
-        strcpy(name, e->name);
-        memset(name + strlen(e->name), '\'', (size_t)k);
-        Sym *s = sym_new(name, e->kind == E_SPEC ? SYM_SPEC : SYM_VAR, k, e->d[0]);
-        s->user = e;
-        e->d[k] = s;
-        if (k > 0 && e->d[k - 1])
-            e->d[k - 1]->deriv = s;
-    }
-    return e->d[k];
-}
+#include "dims.h"
+#include "symtab.h"
+#include "value.h"
 
 /* substitute every current definition of a derivative (and of dependent
  * variables and specified quantities), recursively */
@@ -126,37 +111,8 @@ Ex *ev_lower_number(Ast *a)
     return ex_float(a->num, t);
 }
 
-static const char *const ignored_cmds[] = {"Help", "Plot", "SetWorkingDirectory", "Run", NULL};
-
-/* Commands and functions of language.md that this version does not build. */
-static const char *const known_cmds[] = {
-    "Linearize", "Zee", "FactorLinear", "GetTaylorSeries", "Factorial", "Spline", "randomInteger",
-    "AddTorqueDamper", "AddForceInverseSquare", "AddForceLinearActuator", "SetDt",
-    "GetForceSpringPotentialEnergy", "GetGeneralizedMomentum", "GetInertiaMatrix", NULL};
-
-int ev_is_later_cmd(const char *name)
-{
-    for (int i = 0; known_cmds[i]; i++)
-        if (name_eq(name, known_cmds[i]))
-            return 1;
-    return 0;
-}
-
-int ev_is_ignored_cmd(const char *name)
-{
-    for (int i = 0; ignored_cmds[i]; i++)
-        if (name_eq(name, ignored_cmds[i]))
-            return 1;
-    return 0;
-}
-
-static int arity_error(const char *name, int want, int got, Loc loc)
-{
-    diag_error(loc, "%s expects %d argument%s, got %d", name, want, want == 1 ? "" : "s", got);
-    return 0;
-}
-
 typedef struct OneSub { Sym *s; Ex *v; } OneSub;
+
 static Ex *one_map(Sym *s, void *ctx)
 {
     OneSub *o = ctx;
@@ -177,163 +133,12 @@ int ev_const_sign(Ex *e)
     return c->kind != E_CONST ? 0 : c->sign == '+' ? 1 : c->sign == '-' ? -1 : 0;
 }
 
-/* DtDt( expr ) and DtDt( v>, A ) (language.md 7.5): Dt( Dt( ... ) ), with the frame in both */
-Ast *ev_dtdt(Ast *a)
-{
-    if (a->kind != AST_CALL || !name_eq(a->text, "DtDt") || a->nargs < 1)
-        return a;
-    Ast *inner = ast_new(AST_CALL, a->loc), *outer = ast_new(AST_CALL, a->loc);
-    inner->text = outer->text = "Dt";
-    inner->name_loc = outer->name_loc = a->name_loc;
-    for (int i = 0; i < a->nargs; i++)
-        ast_add_arg(inner, a->args[i]);
-    ast_add_arg(outer, inner);
-    for (int i = 1; i < a->nargs; i++)
-        ast_add_arg(outer, a->args[i]);
-    return outer;
-}
-
-Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
-{
-    return ev_lower_call_with(ev, a, NULL, lc);
-}
-
-/* first: the value of the first argument, already lowered (an element of an array that a
- * command applies to element by element, 0.8), or NULL */
-Ex *ev_lower_call_with(Eval *ev, Ast *a, Ex *first, LowerCtx *lc)
-{
-    a = ev_dtdt(a);
-    const char *f = a->text;
-    int n = a->nargs;
-    Ex *args[64];
-    int nlow = n < 64 ? n : 64;
-    const Cmd *c = cmd_find(f, CMD_SCALAR);
-    if (c && c->lo >= 0 && (n < c->lo || n > c->hi)) {
-        arity_error(c->name, n < c->lo ? c->lo : c->hi, n, a->name_loc);
-        lc->failed = 1;
-        return NULL;
-    }
-    if (c && (c->flags & CMD_RAW_ARGS))
-        return c->sfn(ev, a, first ? &first : NULL, n, c, lc);
-    for (int i = 0; i < nlow; i++) {
-        if (i == 0 && first) {
-            args[0] = first;
-            continue;
-        }
-        if (a->args[i]->kind == AST_EQ || a->args[i]->kind == AST_UNIT) {
-            diag_error(a->args[i]->loc, "unexpected '%s' in the arguments of %s",
-                       a->args[i]->kind == AST_EQ ? "=" : "unit", f);
-            lc->failed = 1;
-            return NULL;
-        }
-        Val *v = ev_value(ev, a->args[i], lc);
-        args[i] = NULL;
-        if (v && v->kind != V_SCALAR) {
-            diag_error(a->args[i]->loc, "%s expects a scalar, got %s", f, val_kind_name(v->kind));
-            lc->failed = 1;
-        } else if (v)
-            args[i] = v->s;
-    }
-    if (lc->failed)
-        return NULL;
-    for (int i = 0; i < nlow; i++)
-        if (!args[i])
-            return NULL;
-    int fn = fn_lookup(f);
-    if (fn >= 0) {
-        int want = fn_arity((FnId)fn);
-        if (want == -1 && n < 2) {
-            diag_error(a->name_loc, "%s expects 2 or more arguments, got %d", fn_name((FnId)fn), n);
-            lc->failed = 1;
-            return NULL;
-        }
-        if (want >= 0 && n != want) {
-            arity_error(fn_name((FnId)fn), want, n, a->name_loc);
-            lc->failed = 1;
-            return NULL;
-        }
-        switch ((FnId)fn) {
-        case FN_SIN: case FN_COS: case FN_TAN: case FN_ASIN: case FN_ACOS: case FN_ATAN: case FN_SINH: case FN_COSH:
-        case FN_TANH: case FN_EXP: case FN_LOG: case FN_LOG10:
-            dims_kind(a->args[0]->loc, val_scalar(args[0]), udim_none(), arena_printf("the argument of %s", fn_name((FnId)fn)));
-            break;
-        case FN_ATAN2: case FN_MIN: case FN_MAX:
-            for (int i = 1; i < n; i++)
-                dims_same(a->args[i]->loc, fn_name((FnId)fn), val_scalar(args[0]), ast_source_text(a->args[0]->loc),
-                          val_scalar(args[i]), ast_source_text(a->args[i]->loc));
-            break;
-        case FN_ABS: case FN_SIGN: case FN_FLOOR: case FN_CEIL: case FN_ROUND: case FN_INT: case FN_COUNT:
-            break;
-        }
-        int sg;
-        if (fn == FN_ABS && (sg = ev_const_sign(args[0])) != 0)
-            return sg > 0 ? args[0] : ex_neg(args[0]);      /* Constant b+: abs(b) is b (1.3) */
-        if ((fn == FN_LOG || fn == FN_LOG10) && args[0]->kind == EX_NUM && num_sign(args[0]->u.num) < 0) {
-            diag_error(a->loc, "log of a negative number");
-            lc->failed = 1;
-            return NULL;
-        }
-        return ex_fn((FnId)fn, n, args);
-    }
-    static const struct { const char *name; FnId fn; int deg; } degs[] = {
-        {"sinDegrees", FN_SIN, 1}, {"cosDegrees", FN_COS, 1}, {"tanDegrees", FN_TAN, 1},
-        {"asinDegrees", FN_ASIN, 2}, {"acosDegrees", FN_ACOS, 2}, {"atanDegrees", FN_ATAN, 2},
-        {"atan2Degrees", FN_ATAN2, 2},
-    };
-    for (size_t i = 0; i < sizeof degs / sizeof degs[0]; i++) {
-        if (!name_eq(f, degs[i].name))
-            continue;
-        int want = degs[i].fn == FN_ATAN2 ? 2 : 1;
-        if (n != want) {
-            arity_error(degs[i].name, want, n, a->name_loc);
-            lc->failed = 1;
-            return NULL;
-        }
-        Ex *k = ex_div(ex_sym(sym_pi()), ex_int(180));
-        if (degs[i].deg == 1 || degs[i].fn != FN_ATAN2)
-            dims_kind(a->args[0]->loc, val_scalar(args[0]), udim_none(), arena_printf("the argument of %s", degs[i].name));
-        if (degs[i].deg == 1)
-            return ex_fn1(degs[i].fn, ex_mul(args[0], k));
-        return ex_div(ex_fn(degs[i].fn, n, args), k);
-    }
-    if (c)
-        return c->sfn(ev, a, args, n, c, lc);
-    for (int i = 0; known_cmds[i]; i++)
-        if (name_eq(f, known_cmds[i])) {
-            diag_error(a->name_loc, "'%s' is not supported by this version of mgc", known_cmds[i]);
-            lc->failed = 1;
-            return NULL;
-        }
-    /* language.md, "Diagnostics": an unknown function, with the did-you-mean hint among the
-     * functions of section 8 and the commands written without a receiver */
-    static const char *const other_fns[] = {
-        "sinDegrees", "cosDegrees", "tanDegrees", "asinDegrees", "acosDegrees", "atanDegrees", "atan2Degrees",
-        "Solve", "SolveDt", "Echo", "Constrain",
-    };
-    enum { NOTHER = sizeof other_fns / sizeof other_fns[0] };
-    int ntab = 0;
-    for (const Cmd *t = cmd_table; t->name; t++)
-        ntab++;
-    const char **cands = arena_alloc((size_t)(FN_COUNT + NOTHER + ntab) * sizeof *cands);
-    int nc = 0;
-    for (int i = 0; i < FN_COUNT; i++)
-        cands[nc++] = fn_name((FnId)i);
-    for (int i = 0; i < NOTHER; i++)
-        cands[nc++] = other_fns[i];
-    for (const Cmd *t = cmd_table; t->name; t++)
-        if (t->kind != CMD_METHOD)
-            cands[nc++] = t->name;
-    diag_error(a->name_loc, "'%s' is not a function%s", f, diag_hint(f, (const char *const *)cands, nc));
-    lc->failed = 1;
-    return NULL;
-}
-
 Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc)
 {
     const char *name = a->text;
-    if (name_eq(name, "t"))
+    if (ev_predefined(name) == PRE_T)
         return marks == 0 ? ex_sym(sym_t()) : marks == 1 ? ex_one : ex_zero;
-    if (name_eq(name, "pi")) {
+    if (ev_predefined(name) == PRE_PI) {
         if (marks)
             return ex_zero;
         return ex_sym(sym_pi());
@@ -411,3 +216,14 @@ Ex *ev_lower(Eval *ev, Ast *a, LowerCtx *lc)
 }
 
 int ev_literal(Ex *e) { return is_literal(e); }
+
+/* the scalar forms of Name( args ): the dispatch above binds them (cmd_table.c) */
+Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc)
+{
+    return ev->calls->scalar(ev, a, NULL, lc);
+}
+
+Ex *ev_lower_call_with(Eval *ev, Ast *a, Ex *first, LowerCtx *lc)
+{
+    return ev->calls->scalar(ev, a, first, lc);
+}

@@ -20,6 +20,7 @@
 #include <stdio.h>
 
 #include "base.h"
+#include "commands.h"
 
 typedef enum ExKind {
 #define EX_KIND(k) EX_##k,
@@ -27,12 +28,8 @@ typedef enum ExKind {
 #undef EX_KIND
 } ExKind;
 
-typedef enum FnId {
-#define FN(id, name, cname, mname, pyname, arity) FN_##id,
-#include "fn_list.h"
-#undef FN
-    FN_COUNT
-} FnId;
+/* FnId, the math functions kept as nodes: the MATH rows of the command table (base/commands.h),
+ * with their names in each target (fn_lang_name) */
 
 typedef struct Num {
     int flt;                    /* 0: rational p/q (q > 0, reduced); 1: float f */
@@ -158,7 +155,7 @@ size_t ex_dag_size(int n, Ex **roots);       /* distinct nodes reachable from th
 const char *fn_name(FnId fn);
 const char *fn_cname(FnId fn);
 int  fn_arity(FnId fn);
-int  fn_lookup(const char *name);            /* -1 if not a node function */
+int  fn_lookup(const char *name);            /* the MATH row of this name, or -1 */
 double fn_apply(FnId fn, int n, const double *x);
 /* A division by zero happened in exact arithmetic since the last call (which clears it). */
 int  ex_divided_by_zero(void);
@@ -243,7 +240,7 @@ typedef struct ExLang {
 } ExLang;
 extern const ExLang ex_langs[LANG_COUNT];
 const ExLang *ex_lang(LangId id);
-const char *fn_lang_name(FnId fn, LangId lang);  /* the target's column of fn_list.h */
+const char *fn_lang_name(FnId fn, LangId lang);  /* the target's column of the MATH rows */
 
 /* code; name gives the target's identifier of each symbol */
 typedef const char *(*SymCNameFn)(Sym *s, void *ctx);
