@@ -109,10 +109,11 @@ toolarge "200,000 unary minus signs" minus.mg
 toolarge "20,000 nested -( )" negparen.mg
 { echo "Variable x''"; echo "x'' = $(rep 10001 'cos(' '')x$(rep 10001 ')' '')"; } > calls.mg
 toolarge "10,001 nested calls" calls.mg
-# 5,000 levels are within the limit: the transcript prints them all (no ODE)
+# 5,000 levels are within the limit: the transcript prints them all (no ODE), 25,000
+# characters, so in lines of at most 20,000 with z's (11.1, large responses)
 { echo 'Constant a = 0'; echo "b = $(rep 5000 'sin(' '')a$(rep 5000 ')' '')"; } > deep.mg
 "$mgc" --echo deep.mg >out.txt 2>err.txt
 check "5,000 nested calls: exit 0" test $? -eq 0
-nsin=$(grep '^-> ([0-9]*) b = ' out.txt | grep -o 'sin(' | wc -l)
-check "5,000 nested calls: the response has 5,000 sin( ($nsin)" test "$nsin" -eq 5000
+nsin=$(grep '^-> ([0-9]*) \(b\|z[0-9]*\) = ' out.txt | grep -o 'sin(' | wc -l)
+check "5,000 nested calls: the response and its z's have 5,000 sin( ($nsin)" test "$nsin" -eq 5000
 exit $fail
