@@ -1,6 +1,6 @@
 /* eval/cmd_kin.c - kinematics (language.md 3, 4): rotations, SetRotationMatrixODE,
  * Translate, SetPosition, Set*Velocity/Acceleration of points and frames. */
-#include "cmd.h"
+#include "cmd_kin.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -39,12 +39,17 @@ static void respond_rotation(Eval *ev, Frame *b, Frame *a, int seq)
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
                 cmd_respond_ex(ev, arena_printf("%s_%s[%d,%d]", b->name, a->name, i + 1, j + 1), R[i][j]);
-    } else {
-        char *m = "[";
+    } else if (tr_responding(ev)) {
+        ZpLine *m = zp_line();
+        zp_text(m, "[");
         for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 3; j++)
-                m = arena_printf("%s%s%s", m, j ? ", " : i ? ";  " : "", ex_to_text(R[i][j]));
-        tr_response(ev, arena_printf("%s_%s", b->name, a->name), arena_printf("%s]", m));
+            for (int j = 0; j < 3; j++) {
+                if (i || j)
+                    zp_text(m, j ? ", " : ";  ");
+                zp_value(m, R[i][j]);
+            }
+        zp_text(m, "]");
+        tr_respond(ev, arena_printf("%s_%s", b->name, a->name), m);
     }
     if (!b->w)
         return;
@@ -400,7 +405,7 @@ static int set_velocity_cmd(Eval *ev, Point *p, Ast *call, int variant, LowerCtx
     return 1;
 }
 
-/* ---- forces ---- */
+/* ---- angular velocities ---- */
 
 /* w_B_A> (vel), alf_B_A> (acc only) or both (vel and acc: alf = Dt(w>, B)) set to w, for A
  * B's parent or a frame above it (language.md 3.2's re-set rule): B.SetAngular*(A, w>) and the
@@ -477,7 +482,7 @@ static int angular_cmd(Eval *ev, Frame *b, Ast *call, int variant, LowerCtx *lc)
     return cmd_set_angular(ev, b, a, w, vel, acc, call->args[0]->loc, call->name_loc, NULL, lc);
 }
 
-/* ---- the handlers of the table (cmd.c) ---- */
+/* ---- the handlers of the rows (bound in cmd_table.c) ---- */
 
 /* Before a definition of a point's position or velocity, or a frame's orientation or angular
  * velocity, changes: the velocities and accelerations that Translate left to be formed on

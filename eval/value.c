@@ -1,7 +1,12 @@
 /* eval/value.c - values of expressions beyond scalars: vectors, dyadics,
  * matrices, arrays, frames, points and sets of objects; kinematic names
  * (p_O_P>, v_P_N>, w_B_A>, B_A, Force_P>); vector functions. */
-#include "eval_int.h"
+#include "value.h"
+
+#include "dims.h"
+#include "lower.h"
+#include "symtab.h"
+#include "transcript.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -65,38 +70,59 @@ const char *val_kind_name(VKind k)
     return "a value";
 }
 
-char *val_text(Val *v)
+void val_to_zline(ZpLine *l, Val *v)
 {
     switch (v->kind) {
-    case V_SCALAR: return ex_to_text(v->s);
-    case V_VECTOR: return vec_to_text(v->v);
-    case V_DYADIC: return dyad_to_text(v->d);
-    case V_MATRIX: {
-        char *out = "[";
+    case V_SCALAR: zp_value(l, v->s); return;
+    case V_VECTOR: vec_to_zline(l, v->v); return;
+    case V_DYADIC: dyad_to_zline(l, v->d); return;
+    case V_MATRIX:
+        zp_text(l, "[");
         for (int i = 0; i < v->rows; i++)
             for (int j = 0; j < v->cols; j++) {
                 Val *e = v->el[i * v->cols + j];
-                out = arena_printf("%s%s%s", out, j ? ", " : i ? ";  " : "", e ? val_text(e) : "?");
+                if (i || j)
+                    zp_text(l, j ? ", " : ";  ");
+                if (e)
+                    val_to_zline(l, e);
+                else
+                    zp_text(l, "?");
             }
-        return arena_printf("%s]", out);
+        zp_text(l, "]");
+        return;
+    case V_ARRAY:
+        zp_text(l, "[");
+        for (int i = 0; i < v->rows; i++) {
+            if (i)
+                zp_text(l, ";  ");
+            if (v->el[i])
+                val_to_zline(l, v->el[i]);
+            else
+                zp_text(l, "?");
+        }
+        zp_text(l, "]");
+        return;
+    case V_FRAME: zp_text(l, v->f->name); return;
+    case V_POINT: zp_text(l, v->p->name); return;
+    case V_SET: zp_text(l, "System"); return;
     }
-    case V_ARRAY: {
-        char *out = "[";
-        for (int i = 0; i < v->rows; i++)
-            out = arena_printf("%s%s%s", out, i ? ";  " : "", v->el[i] ? val_text(v->el[i]) : "?");
-        return arena_printf("%s]", out);
-    }
-    case V_FRAME: return (char *)v->f->name;
-    case V_POINT: return (char *)v->p->name;
-    case V_SET: return "System";
-    }
-    return "?";
+    zp_text(l, "?");
+}
+
+char *val_text(Val *v)
+{
+    ZpLine *l = zp_line();
+    val_to_zline(l, v);
+    return zp_plain(l);
 }
 
 void ev_respond(Eval *ev, const char *name, Val *v)
 {
-    if (ev->want_tr)
-        tr_response(ev, name, val_text(v));
+    if (tr_responding(ev)) {    /* the text of a response nobody reads is not built */
+        ZpLine *l = zp_line();
+        val_to_zline(l, v);
+        tr_respond(ev, name, l);
+    }
 }
 
 /* language.md 0.7, 11.2: Echo(KE) and a lone KE print the definitions of the assigned names
@@ -134,7 +160,7 @@ static Val *val_open_names(Val *v)
 
 void ev_respond_expr(Eval *ev, const char *text, Val *v)
 {
-    if (ev->want_tr)
+    if (tr_responding(ev))
         ev_respond(ev, text, val_open_names(v));
 }
 
@@ -725,7 +751,7 @@ Val *ev_value(Eval *ev, Ast *a, LowerCtx *lc)
         return NULL;
     }
     if (ex_budget_spent()) {
-        /* the node limit: reported where the expansion went over it (eval.c, ev_node_limit) */
+        /* the node limit: reported where the expansion went over it (eval.c, over_limit) */
         if (!ev->too_large)
             diag_error(a->loc, "expression too large");
         ev->too_large = 1;
@@ -811,16 +837,10 @@ static Val *value_node(Eval *ev, Ast *a, LowerCtx *lc)
             return NULL;
         return binary(ev, a, x, y, lc);
     }
-    case AST_CALL: {
-        int handled = 0;
-        Val *v = ev_mech_call(ev, a, lc, 0, &handled);
-        if (handled)
-            return v;
-        Ex *e = ev_lower_call(ev, a, lc);
-        return e ? val_scalar(e) : NULL;
-    }
+    case AST_CALL:
+        return ev->calls->call(ev, a, lc);          /* the command table (cmd_table.c) */
     case AST_METHOD:
-        return ev_method(ev, a, lc, 0);
+        return ev->calls->method(ev, a, lc);
     case AST_INDEX:
         return index_expr(ev, a, lc);
     case AST_MATRIX:
