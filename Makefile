@@ -12,7 +12,7 @@ CC       ?= cc
 CFLAGS   ?= -O2 -g
 WARN      = -std=c11 -D_DEFAULT_SOURCE -Wall -Wextra -Werror -Wswitch-enum
 GENWARN   = -std=c11 -D_DEFAULT_SOURCE -Wno-unused-function -Wno-sign-compare
-INC       = -Ibase -Iparser -Isym -Iunits -Inumeric -Imech -Ieval -Icodegen -Iruntime -Ibuild
+INC       = -Ibase -Iparser -Isym -Iunits -Inumeric -Imech -Ieval -Icodegen -Iruntime -I$(B)
 SUNLIBS   = -lsundials_cvode -lsundials_nvecserial -lm
 # LAPACK through LAPACKE, for numeric/linalg.c (GetEigen, the numeric GetInverse): mgc only
 LAPACK    = -llapacke -llapack -lblas

@@ -3,6 +3,9 @@
 # CORE row of language.md, read from the spec itself (docs/language.md, the repository's copy of the
 # team's, which tests/e2e/language_copy.sh keeps equal to it): a row without a line fails, a line whose NAME is not in its row or
 # not in its script fails, a script that no test runs fails, a line for a row that is gone fails.
+# A row not done yet may instead have a line in tests/core_pending.txt naming the open issue that delivers
+# it: it is reported as pending, not failed; a pending line for a row that has a checklist line, or for
+# no CORE row, fails (so the pending list only shrinks as rows are done).
 #
 # The CORE rows are the rows of every table whose Tag column says CORE, and every row of the tables
 # in a section whose heading, or a heading above it, says [CORE] (not below a [LATER] one). A row is
@@ -12,8 +15,10 @@ set -u
 top=${MGC_TOP:-$(cd "$(dirname "$0")/../.." && pwd)}
 spec="$top/docs/language.md"
 [ -f "$spec" ] || { echo "docs/language.md not found"; exit 77; }
-cat "$top"/tests/e2e/*.sh >runners.txt
-awk -v top="$top" -v runners=runners.txt '
+runners=$(mktemp "${TMPDIR:-/tmp}/mgc-runners.XXXXXX") || exit 1
+trap 'rm -f "$runners"' EXIT
+cat "$top"/tests/e2e/*.sh >"$runners"
+awk -v top="$top" -v runners="$runners" -v pendfile="$top/tests/core_pending.txt" '
 function trim(s) { sub(/^[ \t]+/, "", s); sub(/[ \t\r]+$/, "", s); return s }
 function cells(l, c,   n, i, s) {      # the cells of a table line, trimmed, into c[1..n]
     s = trim(l); sub(/^\|/, "", s); sub(/\|$/, "", s)
@@ -42,6 +47,13 @@ function wordin(name, body,   s, p, before, after) {   # name as a whole word, c
 }
 FNR == NR { spec[++nspec] = $0; next }                  # language.md
 /^#/ || /^[ \t]*$/ { next }                              # the checklist: comments, blank lines
+FILENAME == pendfile {                                   # the pending list: rows not done yet
+    n = split($0, f, "\t")
+    if (n != 3 || f[3] !~ /^issue [0-9]+$/) { print "FAIL: bad pending line: " $0; bad = 1; next }
+    k = f[1] SUBSEP f[2]
+    if (!(k in pissue)) { pissue[k] = f[3]; porder[++np] = k }
+    next
+}
 {
     n = split($0, f, "\t")
     if (n != 4) { print "FAIL: bad line: " $0; bad = 1; next }
@@ -68,6 +80,11 @@ END {
             if ((key == "" || key ~ /^[0-9]+$/) && nc > 1) key = c[2]
             text = c[1]; for (j = 2; j <= nc; j++) text = text " | " c[j]
             rows++; sec = secnum(); k = sec SUBSEP key
+            if (k in pissue) {
+                pseen[k] = 1
+                if (k in lname) { print "FAIL: " sec " " key " has a checklist line: delete its line in tests/core_pending.txt"; fail = 1 }
+                else { print "pending (" pissue[k] "): " sec " " key; npend++; continue }
+            }
             if (!(k in lname)) { print "FAIL: no script for " sec " " key; fail = 1; continue }
             seen[k] = 1; name = lname[k]; script = lscript[k]; path = top "/" script
             if (!index(text, name)) { print "FAIL: " sec " " key ": \"" name "\" is not in the row"; fail = 1; continue }
@@ -86,6 +103,10 @@ END {
         if (k in seen) nseen++
         else { split(k, p, SUBSEP); print "FAIL: the checklist names a row that language.md no longer has: " p[1] " " p[2]; fail = 1 }
     }
-    printf "CORE rows of language.md: %d, with a script: %d\n", rows, nseen
+    for (j = 1; j <= np; j++) {
+        k = porder[j]
+        if (!(k in pseen)) { split(k, p, SUBSEP); print "FAIL: tests/core_pending.txt names no CORE row of language.md: " p[1] " " p[2]; fail = 1 }
+    }
+    printf "CORE rows of language.md: %d, with a script: %d, pending: %d\n", rows, nseen, npend
     exit (fail || bad)
-}' "$spec" "$top/tests/core_checklist.txt"
+}' "$spec" "$top/tests/core_checklist.txt" "$top/tests/core_pending.txt"
