@@ -377,6 +377,19 @@ static const char *c_part(void *ctx, const char *text, int n, const char *const 
     for (int i = 0; i < n; i++) {
         if (!strcmp(ids[i], w->em->pi))
             continue;
+        /* an element c[3] or y[0] (the Input values computed at start read them so): its array */
+        const char *br = strchr(ids[i], '[');
+        if (br) {
+            const char *arr = arena_printf("%.*s", (int)(br - ids[i]), ids[i]);
+            int seen = 0;
+            for (int j = 0; j < i && !seen; j++)
+                seen = !strncmp(ids[j], arr, strlen(arr)) && ids[j][strlen(arr)] == '[';
+            if (!seen) {
+                fprintf(b->pf, "%sconst double *%s", k ? ", " : "", arr);
+                call = arena_printf("%s%s%s", call, k++ ? ", " : "", arr);
+            }
+            continue;
+        }
         fprintf(b->pf, "%sdouble %s", k ? ", " : "", ids[i]);
         call = arena_printf("%s%s%s", call, k++ ? ", " : "", ids[i]);
     }
@@ -418,7 +431,7 @@ static void c_fn_begin(Walk *w, CgFn fn)
         [CG_DERIVE] = "derive", [CG_INITIAL] = "initial", [CG_SETINPUT] = "setinput",
     };
     CFns *b = w->ctx;
-    if (b && !b->file && fn != CG_SETINPUT) {  /* model_setinput: written as it goes, without parts */
+    if (b && !b->file) {
         b->file = w->f;
         b->body = NULL;
         b->blen = 0;
@@ -733,6 +746,16 @@ static void scan_model(Uses *all, const Model *m, Hoist *hs)
         uses_scan(all, hoist_value(hs, i));
     for (int i = 0; m->setinput && i < m->setinput->n; i++)
         uses_scan(all, m->setinput->eqs[i]);
+    /* the Input values computed at start, and SolveSetInput's Jacobian (abs: its sign) */
+    for (int i = 0; i < m->nconst; i++)
+        if (m->consts[i].init)
+            uses_scan(all, m->consts[i].init);
+    for (int i = 0; i < m->nstate; i++)
+        if (m->states[i].init)
+            uses_scan(all, m->states[i].init);
+    for (int i = 0; m->setinput && i < m->setinput->n; i++)
+        for (int j = 0; j < m->setinput->n; j++)
+            uses_scan(all, ex_diff(m->setinput->eqs[i], m->setinput->x[j]));
 }
 
 static void emit_head(FILE *f, const char *name, const char *source, int nrun, const Model *const *runs, int sign)
