@@ -5,6 +5,7 @@
 
 #include <math.h>
 #include <string.h>
+#include <strings.h>
 
 #include "cmd_decl.h"
 #include "ent.h"
@@ -380,8 +381,15 @@ void stmt_code(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
         diag_error(s->kw_loc, "'%s' is not supported by this version of mgc", later->name);
         return;
     }
-    static const char *const forms[] = {"Code ODE", "Code Algebraic", "Code Nonlinear"};
-    diag_error(s->kw_loc, "unknown statement '%s'%s", name, diag_hint(name, forms, 3));
+    /* the hint among Code ODE and the table's other `Code X` rows */
+    const char *forms[8];
+    int nf = 0;
+    forms[nf++] = arena_printf("%s %s", kw_name(KW_CODE), kw_name(KW_ODE));
+    size_t len = strlen(kw_name(KW_CODE));
+    for (const Cmd *t = cmd_rows; t->name && nf < 8; t++)
+        if (t->kind == CK_STATEMENT && strncasecmp(t->name, kw_name(KW_CODE), len) == 0 && t->name[len] == ' ')
+            forms[nf++] = t->name;
+    diag_error(s->kw_loc, "unknown statement '%s'%s", name, diag_hint(name, forms, nf));
 }
 
 /* Expand( name ), Factor( name, ... ) as a statement (CMD_REDEFINES): the result replaces the
