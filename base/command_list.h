@@ -322,11 +322,16 @@ SCALAR("EvaluateToNumber", 1, 1, "scalar", CORE, to_number, 0, CMD_AT_INPUT)
 SCALAR("EvaluateAtInput", 1, 1, "scalar", CORE, to_number, 0, CMD_AT_INPUT)
 FUNCTION("DtDt", 1, CMD_MANY, "scalar|vector|array|matrix, [frame]", CORE, dtdt, 0, CMD_NO_N | CMD_COUNT_SELECTS, NULL)
 
+/* ---- linearization (7.9), cmd_lin.c ---- */
+FUNCTION("Linearize", -1, 0, "scalar|vector|array|matrix, name[=scalar+unit]...", CORE, linearize, LIN_01, CMD_NO_N, NULL)
+FUNCTION("Linearize0", -1, 0, "scalar|vector|array|matrix, name[=scalar+unit]...", CORE, linearize, LIN_0, CMD_NO_N, NULL)
+FUNCTION("Linearize1", -1, 0, "scalar|vector|array|matrix, name[=scalar+unit]...", CORE, linearize, LIN_1, CMD_NO_N, NULL)
+FUNCTION("GetTaylorSeries", -1, 0, "scalar|vector|array|matrix, range, name[=scalar+unit]...", CORE, linearize, LIN_TAYLOR, CMD_NO_N,
+         NULL)
+
 /* ---- LATER (language.md, "How to read this document") ---- */
-FUNCTION("Linearize", -1, 0, "scalar|vector|array|matrix, name=scalar...", LATER, none, 0, 0, NULL)
 FUNCTION("Zee", -1, 0, "any", LATER, none, 0, 0, NULL)
 FUNCTION("FactorLinear", -1, 0, "scalar|vector|array|matrix, scalar...", LATER, none, 0, 0, NULL)
-FUNCTION("GetTaylorSeries", -1, 0, "scalar|vector|array|matrix, range, name=scalar...", LATER, none, 0, 0, NULL)
 FUNCTION("Factorial", -1, 0, "scalar", LATER, none, 0, 0, NULL)
 FUNCTION("Spline", -1, 0, "any...", LATER, none, 0, 0, NULL)
 FUNCTION("randomInteger", -1, 0, "any...", LATER, none, 0, 0, NULL)

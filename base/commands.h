@@ -98,6 +98,7 @@ enum {
 enum { ROT_X = 0, ROT_Y = 1, ROT_Z = 2, ROT_SEQ = 3, ROT_AXIS = 3, ROT_NEG = 4, ROT_MATRIX = 8 };  /* cmd_rotate */
 enum { KIN_VEL = 1, KIN_ACC = 2 };                      /* cmd_angular, cmd_set_velocity */
 enum { TR_TRANSLATE, TR_SETPOS, TR_POSVEL };           /* cmd_translate */
+enum { LIN_01, LIN_0, LIN_1, LIN_TAYLOR };              /* cmd_linearize: Linearize, 0, 1, GetTaylorSeries */
 enum {                                                  /* cmd_set_getter */
     GET_MASS, GET_KINETIC_ENERGY, GET_LINEAR_MOMENTUM, GET_ANGULAR_MOMENTUM, GET_CM_POSITION,
     GET_GRAVITY_POTENTIAL, GET_POWER, GET_DYNAMICS, GET_RESULTANT_FORCE, GET_RESULTANT_MOMENT

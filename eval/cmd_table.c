@@ -12,6 +12,7 @@
 #include "cmd_force.h"
 #include "cmd_get.h"
 #include "cmd_kin.h"
+#include "cmd_lin.h"
 #include "cmd_mass.h"
 #include "cmd_solve.h"
 #include "cmd_stmt.h"

@@ -3,7 +3,7 @@
 NewtonianFrame N
 RigidBody B
 x = Spline(a = 1)
-Linearize(F, x = 0)
-GetTaylorSeries(F, 0:1, x = 0)
+Zee(F, x = 0)
+randomInteger(F, 0:1, x = 0)
 B.AddTorqueDamper(N, c, ON)
 y = sin(Factorial(undeclared))
