@@ -209,6 +209,7 @@ static int set_units(Cli *c, const char *v)
     if (k < 0)
         return OPT_UNKNOWN;
     c->opt.units = (UnitsMode)k;
+    c->opt.units_given = 1;
     return OPT_OK;
 }
 

@@ -39,12 +39,17 @@ typedef struct Site {
 static PtrVec sites;
 static UnitsMode mode;
 static int reported;
+static int unchecked;           /* a script without units (9.6): the first place only, for the note */
+static Loc first_unchecked;
+static int any_unchecked;
 
-void dims_reset(UnitsMode m)
+void dims_reset(UnitsMode m, int no_units)
 {
     sites = (PtrVec){0};
     mode = m;
     reported = 0;
+    unchecked = no_units;
+    any_unchecked = 0;
 }
 
 static Site *site(SiteKind k, Loc loc)
@@ -305,11 +310,29 @@ static void report(Loc loc, const char *fmt, ...)
 {
     char msg[1024];
     va_list ap;
+    if (unchecked) {
+        if (!any_unchecked || loc.off < first_unchecked.off)
+            first_unchecked = loc;
+        any_unchecked = 1;
+        return;
+    }
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
     diag_defer(loc, mode == UNITS_WARN, "%s", msg);
     reported++;
+}
+
+void dims_report(Loc loc, const char *fmt, ...)
+{
+    char msg[1024];
+    if (mode == UNITS_OFF)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    report(loc, "%s", msg);
 }
 
 static void check_sum(Site *s)
@@ -400,6 +423,8 @@ void dims_check(Eval *ev)
         }
         }
     }
+    if (any_unchecked)
+        diag_note(first_unchecked, "this script gives no units, so its dimensions are not checked");
 }
 
 /* the SI string of a value's dimension, "UNITS" when unknown (Output headers) */

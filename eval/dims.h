@@ -5,7 +5,12 @@
 
 #include "eval_int.h"
 
-void dims_reset(UnitsMode m);
+/* m: --units; unchecked: the script gives no units (language.md 9.6), so nothing is reported
+ * but one note at the first place a check would have reported */
+void dims_reset(UnitsMode m, int unchecked);
+/* a dimension mismatch found outside dims_check (two sources of one quantity), reported as
+ * dims_check reports its own: an error, a warning with --units=warn, or nothing with off */
+void dims_report(Loc loc, const char *fmt, ...) MG_PRINTF(2, 3);
 void dims_sum(Ast *node, int n, Ast **terms, Val **vals);   /* a chain of + and -, all its terms */
 void dims_def(Loc loc, Ent *e, int k, Val *v);
 void dims_eq(Loc loc, Val *l, Val *r);

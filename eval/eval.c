@@ -192,6 +192,26 @@ static int over_limit(Eval *ev, Loc loc)
     return 1;
 }
 
+/* Does the script give units (language.md 9.6)?  A unit of mass or length anywhere, or a
+ * SetUnitSystem; the units of angle and of time alone (deg, rad, s, min, ...) do not count. */
+static int script_units(const Program *prog)
+{
+    for (int i = 0; i < prog->nunits; i++) {
+        UnitValue u;
+        if (!unit_lookup(prog->units[i]->name, &u) ||
+            (!udim_is_none(u.dim) && !udim_eq(u.dim, udim_base(UD_T))))
+            return 1;
+    }
+    for (int i = 0; i < prog->nstmts; i++) {
+        const Stmt *s = prog->stmts[i];
+        Keyword k = s->kind == ST_KEYWORD ? s->kw
+                    : s->kind == ST_EXPR && s->rhs && s->rhs->kind == AST_CALL ? kw_lookup(s->rhs->text) : KW_NONE;
+        if (k == KW_SETUNITSYSTEM || k == KW_UNITSYSTEM)
+            return 1;
+    }
+    return 0;
+}
+
 EvalResult eval_program(Program *prog, const EvalOptions *opt)
 {
     Eval ev = {0};
@@ -209,7 +229,7 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     ex_init();
     ex_set_deriv_hook(ev_deriv_hook);
     ex_set_digits(7);           /* language.md 11.1, until a SetDigits */
-    dims_reset(opt->units);
+    dims_reset(opt->units, !opt->units_given && !script_units(prog));
     ev.zp = transcript_names(&ev);
     mech = NULL;
     ev.want_tr = opt->echo;

@@ -16,6 +16,7 @@ typedef struct EvalOptions {
     const char *base;           /* its base name without directory and extension */
     const char *out_name;       /* -o NAME, or NULL */
     UnitsMode units;
+    int units_given;            /* --units=MODE was given: no script is exempt as without units (9.6) */
     int echo;                   /* print the transcript on stdout */
     int check;                  /* compare each Solve with Kane's and Lagrange's methods */
     int eom;                    /* EOM_AUTO, EOM_DENSE, EOM_RECURSIVE (mgc --eom=) */

@@ -80,7 +80,6 @@ static void input_param(Build *b, AstItem *it, int param, int marks, int has_val
 /* the initial value of a state: x or one of its derivatives below the defined one */
 static void input_state(Build *b, AstItem *it, Ent *e, int marks, InValue *iv)
 {
-    Eval *ev = b->ev;
     Ast *t = it->target;
     int low = lowest_defined(e);
     if (e->kind == E_SPEC || marks > e->order || (low >= 0 && marks >= low)) {
@@ -109,11 +108,11 @@ static void input_state(Build *b, AstItem *it, Ent *e, int marks, InValue *iv)
         if (!e->dim_known) {
             e->dim_known = 1;
             e->dim = d;
-        } else if (!udim_eq(d, e->dim) && ev->opt->units != UNITS_OFF) {
+        } else if (!udim_eq(d, e->dim)) {
             char buf[64];
             UDim have = udim_div(e->dim, udim_pow(udim_base(UD_T), marks, 1));
-            diag_defer(it->unit->loc, ev->opt->units == UNITS_WARN, "unit '%s' does not match the dimension of '%s' (%s)",
-                       ast_source_text(it->unit->loc), ev_deriv_sym(e, marks)->name, udim_str(have, buf, sizeof buf));
+            dims_report(it->unit->loc, "unit '%s' does not match the dimension of '%s' (%s)",
+                        ast_source_text(it->unit->loc), ev_deriv_sym(e, marks)->name, udim_str(have, buf, sizeof buf));
         }
     }
 }

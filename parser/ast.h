@@ -112,6 +112,9 @@ typedef struct Program {
     const char **failed_names;
     Loc *failed_locs;
     int nfailed;
+    /* every unit name written (`kg` of `kg*m^2`), for the no-units rule of language.md 9.6 */
+    const AstUnit **units;
+    int nunits, capunits;
 } Program;
 
 /* Constructors used by the grammar actions (arena-allocated). */

@@ -55,6 +55,22 @@ static void add_stmt(ParseCtx *ctx, Stmt *s, int silent)
     p->stmts = v;
 }
 
+static AstUnit *unit_name(ParseCtx *ctx, Loc loc, const char *text)
+{
+    Program *p = ctx->prog;
+    AstUnit *u = ast_unit(UN_NAME, loc, NULL, NULL);
+    u->name = text;
+    if (p->nunits == p->capunits) {
+        p->capunits = p->capunits ? 2 * p->capunits : 16;
+        const AstUnit **v = arena_alloc((size_t)p->capunits * sizeof *v);
+        if (p->nunits)
+            memcpy(v, p->units, (size_t)p->nunits * sizeof *v);
+        p->units = v;
+    }
+    p->units[p->nunits++] = u;
+    return u;
+}
+
 static void add_item(Stmt *s, AstItem *it, int comma)
 {
     AstItem **v = arena_alloc((size_t)(s->nitems + 1) * sizeof *v);
@@ -246,7 +262,7 @@ uterm
     ;
 
 uatom1
-    : NAME                  { $$ = ast_unit(UN_NAME, @1, NULL, NULL); $$->name = $1.text; }
+    : NAME                  { $$ = unit_name(ctx, @1, $1.text); }
     | NUM                   { $$ = ast_unit(UN_ONE, @1, NULL, NULL); $$->name = $1.text; }
     ;
 
