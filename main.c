@@ -17,6 +17,7 @@
 
 #include "ast.h"
 #include "codegen.h"
+#include "dialect.h"
 #include "eval.h"
 
 #define MGC_VERSION "0.1.0"
@@ -151,6 +152,7 @@ static int write_file(const Model *m, const char *ext, int no_main, int split, c
 typedef struct Cli {
     EvalOptions opt;
     int no_build, check_only, no_main, split;
+    int dialect;                /* 0: by content; --dialect=motiongenesis 1, autolev 2 */
     const char *file;
 } Cli;
 
@@ -213,6 +215,16 @@ static int set_units(Cli *c, const char *v)
     return OPT_OK;
 }
 
+static int set_dialect(Cli *c, const char *v)
+{
+    static const char *const dialects[] = {"motiongenesis", "autolev"};
+    int k = word_of(v, dialects, 2);
+    if (k < 0)
+        return OPT_UNKNOWN;
+    c->dialect = k + 1;
+    return OPT_OK;
+}
+
 static int set_eom(Cli *c, const char *v)
 {
     static const char *const forms[] = {[EOM_AUTO] = "auto", [EOM_DENSE] = "dense", [EOM_RECURSIVE] = "recursive"};
@@ -258,6 +270,9 @@ static const Opt opts[] = {
      "recursive (the articulated-body algorithm, O(n) per evaluation),\n"
      "dense (the mass matrix, factored at each evaluation), or auto\n"
      "(default: recursive above %d speeds, where it is the faster)", EOM_AUTO_MIN_SPEEDS, set_eom},
+    {"--dialect=", 0, 9, "[--dialect=motiongenesis|autolev]", "--dialect=D",
+     "the dialect of FILE; by default the first statement that only one of\n"
+     "MotionGenesis and Autolev 4.1 has decides, whatever FILE's extension", 0, set_dialect},
     {"--check", 0, 2, "[--check]", "--check",
      "derive the motion of every Solve and ODE(eqs, unknowns) again (Kane,\n"
      "Gibbs-Appell, Lagrange) and print the largest relative difference; no files", 0, set_check},
@@ -349,16 +364,18 @@ static int compile(Cli *c)
 {
     const char *file = c->file;
     EvalOptions *opt = &c->opt;
-    size_t n = strlen(file);
-    if (n > 3 && strcmp(file + n - 3, ".al") == 0) {
-        fprintf(stderr, "%s: error: the Autolev dialect is not supported by this version of mgc\n", file);
-        return 1;
-    }
     size_t len;
     char *text = read_file(file, &len);
     if (!text) {
         fprintf(stderr, "mgc: error: cannot read '%s': %s\n", file, strerror(errno));
         return 2;
+    }
+    /* the dialect by content, not by the extension (language.md 12) */
+    Loc at = {1, 1, 0, 0};
+    if (c->dialect == 2 || (c->dialect == 0 && dialect_autolev(text, len, &at))) {
+        diag_init(file, text, len);
+        diag_error(at, "the Autolev dialect is not supported by this version of mgc");
+        return 1;
     }
     const char *slash = strrchr(file, '/');
     char *base = arena_strdup(slash ? slash + 1 : file);

@@ -15,6 +15,7 @@
  *   MATH_AS(name, arity, args, fn, variant)
  *   SETTING(name)
  *   PREDEFINED(id, name, flags)
+ *   AUTOLEV(name, form)
  *
  *   name     the name, as the messages spell it (names compare without case)
  *   id       KEYWORD: the parser's KW_<id>; MATH: sym's FN_<id>; PREDEFINED: eval's PRE_<id>
@@ -34,6 +35,8 @@
  *   why      METHOD: the reason after "'P' is a point; " for a receiver it does not accept
  *            (%s: the command)
  *   cname, mname, pyname   MATH: the function's name in C, MATLAB/Octave and Python (sym/print.c)
+ *   form     AUTOLEV: a statement of Autolev 4.1 only (language.md 12), which decides the dialect:
+ *            AL_WORD a statement that starts with the name, AL_CALL the name before '(' anywhere
  *
  * Rows of one name and kind: the first one is used.  A FUNCTION with CMD_COUNT_SELECTS and a
  * SCALAR of the same name are one function: the FUNCTION takes arguments of any kind, the
@@ -66,6 +69,9 @@
 #endif
 #ifndef PREDEFINED
 #define PREDEFINED(id, name, flags)
+#endif
+#ifndef AUTOLEV
+#define AUTOLEV(name, form)
 #endif
 
 /* ---- statement keywords (language.md 1, 10; recognised at the start of a statement) ---- */
@@ -338,6 +344,23 @@ FUNCTION("Linearize1", -1, 0, "scalar|vector|array|matrix, name[=scalar+unit]...
 FUNCTION("GetTaylorSeries", -1, 0, "scalar|vector|array|matrix, range, name[=scalar+unit]...", CORE, linearize, LIN_TAYLOR, CMD_NO_N,
          NULL)
 
+/* ---- the statements of Autolev 4.1 that MotionGenesis does not have (language.md 12): the first
+ * statement that only one dialect has chooses it (parser/dialect.c); in a MotionGenesis file they are
+ * unknown, with the hint `(an Autolev 4.1 statement)`.  `Newtonian`, the plurals (`Constants`,
+ * `Particles`, ...), `Input`, `Output` are valid in both and decide nothing. ---- */
+AUTOLEV("FRAMES", AL_WORD)
+AUTOLEV("BODIES", AL_WORD)
+AUTOLEV("MOTIONVARIABLES", AL_WORD)
+AUTOLEV("AUTOZ", AL_WORD)
+AUTOLEV("MASS", AL_WORD)
+AUTOLEV("INERTIA", AL_WORD)
+AUTOLEV("SIMPROT", AL_CALL)
+AUTOLEV("KANE", AL_CALL)
+AUTOLEV("FR", AL_CALL)
+AUTOLEV("FRSTAR", AL_CALL)
+AUTOLEV("V2PTS", AL_CALL)
+AUTOLEV("A2PTS", AL_CALL)
+
 /* ---- LATER (language.md, "How to read this document") ---- */
 FUNCTION("Zee", -1, 0, "any", LATER, none, 0, 0, NULL)
 FUNCTION("FactorLinear", -1, 0, "scalar|vector|array|matrix, scalar...", LATER, none, 0, 0, NULL)
@@ -366,3 +389,4 @@ METHOD("SetPoissonParameterODE", RV_FRAMES, -1, 0, "frame, variable...", LATER, 
 #undef MATH_AS
 #undef SETTING
 #undef PREDEFINED
+#undef AUTOLEV

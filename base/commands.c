@@ -23,6 +23,19 @@ const Cmd cmd_rows[] = {
 #include "command_list.h"
     {.name = NULL}};
 
+const AutolevRow autolev_rows[] = {
+#define AUTOLEV(n, f) {n, f},
+#include "command_list.h"
+    {NULL, 0}};
+
+int autolev_form(const char *name, int form)
+{
+    for (const AutolevRow *r = autolev_rows; r->name; r++)
+        if ((r->form & form) && name_eq(r->name, name))
+            return r->form;
+    return 0;
+}
+
 const Cmd *cmd_find(const char *name, CmdKind kind)
 {
     for (const Cmd *c = cmd_rows; c->name; c++)

@@ -124,6 +124,13 @@ typedef struct Cmd {
     const char *why;            /* after "'P' is a point; " for a receiver not in recv (%s: the command) */
 } Cmd;
 
+/* the statements of Autolev 4.1 only (AUTOLEV rows, language.md 12) */
+enum { AL_WORD = 1, AL_CALL = 2 };
+typedef struct AutolevRow { const char *name; int form; } AutolevRow;
+extern const AutolevRow autolev_rows[];     /* ended by a NULL name */
+/* form (AL_WORD or AL_CALL) if name is an Autolev-only statement of that form, else 0 */
+int autolev_form(const char *name, int form);
+
 extern const Cmd cmd_rows[];    /* in the order of base/command_list.h, ended by a NULL name */
 enum { CMD_NROWS =
 #define KEYWORD(id, name, args, fn, flags) +1

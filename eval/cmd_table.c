@@ -196,7 +196,9 @@ static Ex *unknown_call(Ast *a, LowerCtx *lc)
         for (const Cmd *t = cmd_rows; t->name; t++)
             if ((t->kind == order[k] || (order[k] == CK_FUNCTION && t->kind == CK_SCALAR)) && t->tag != TAG_LATER)
                 cands[nc++] = t->name;
-    diag_error(a->name_loc, "'%s' is not a function%s", a->text, diag_hint(a->text, (const char *const *)cands, nc));
+    const char *hint = autolev_form(a->text, AL_CALL) ? " (an Autolev 4.1 statement)"     /* language.md 12 */
+                       : diag_hint(a->text, (const char *const *)cands, nc);
+    diag_error(a->name_loc, "'%s' is not a function%s", a->text, hint);
     return NULL;
 }
 

@@ -445,7 +445,9 @@ static int unknown_statement(const char *src, Loc loc)
     for (int k = 1; k < KW_COUNT; k++)
         kws[k - 1] = kw_name((Keyword)k);
     Loc at = {loc.line, loc.col - (loc.off - p), p, e};
-    diag_error(at, "unknown statement '%s'%s", word, diag_hint(word, kws, KW_COUNT - 1));
+    /* `FRAMES A, B` in a file read as MotionGenesis (language.md 12) */
+    const char *hint = autolev_form(word, AL_WORD) ? " (an Autolev 4.1 statement)" : diag_hint(word, kws, KW_COUNT - 1);
+    diag_error(at, "unknown statement '%s'%s", word, hint);
     return 1;
 }
 
