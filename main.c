@@ -359,6 +359,20 @@ static int parse_args(Cli *c, int argc, char **argv)
     return OPT_OK;
 }
 
+/* the program of one run: NAME.c (and NAME.h for --no-main) built into ./NAME, or NAME.m, NAME.py */
+static int write_model(const Cli *c, const Model *m)
+{
+    int status = write_file(m, cg_ext[m->target], c->no_main, c->split, NULL);
+    if (!status && c->no_main)
+        status = write_file(m, "h", 1, c->split, NULL);
+    if (!status && !c->no_build && !m->c_only && m->target == LANG_C) {
+        status = build(m->name);
+        if (status)                     /* no .c file and no program after an error */
+            unlink(arena_printf("%s.c", m->name));
+    }
+    return status;
+}
+
 /* the script c->file: parse, evaluate, write the program and build it; the exit status */
 static int compile(Cli *c)
 {
@@ -407,15 +421,11 @@ static int compile(Cli *c)
                 unlink(arena_printf("%s.c", p->name));
         }
     } else if (r.model && !c->check_only) {
-        status = write_file(r.model, cg_ext[r.model->target], c->no_main, c->split, NULL);
-        if (!status && c->no_main)
-            status = write_file(r.model, "h", 1, c->split, NULL);
-        if (!status && !c->no_build && !r.model->c_only && r.model->target == LANG_C) {
-            status = build(r.model->name);
-            if (status)                     /* no .c file and no program after an error */
-                unlink(arena_printf("%s.c", r.model->name));
-        }
+        status = write_model(c, r.model);
     }
+    /* `ODE() bmi` then `ODE() bmi.m`: the same run written beside the program (10.3) */
+    for (int i = 0; i < r.ntwins && !status && !c->check_only; i++)
+        status = write_model(c, r.twins[i]);
     return status;
 }
 

@@ -126,7 +126,8 @@ static ModelRuns *program_runs(Eval *ev)
     p->source = ((Model *)ev->runs.v[0])->source;
     p->nrun = ev->runs.n;
     p->runs = (Model **)ev->runs.v;
-    int bad = 0;
+    /* the target first: `ODE() bmi`, `Input x := 2`, `ODE() bmi.m` is a second target (10.3) */
+    int bad = ev_program_target(ev, p, (Stmt **)ev->run_stmts.v) < 0;
     for (int i = 0; i < p->nrun; i++) {
         p->c_only |= p->runs[i]->c_only;
         for (int j = 0; j < i; j++)
@@ -138,8 +139,6 @@ static ModelRuns *program_runs(Eval *ev)
                 bad = 1;
             }
     }
-    if (!bad && ev_program_target(ev, p, (Stmt **)ev->run_stmts.v) < 0)
-        bad = 1;
     return bad ? NULL : p;
 }
 
@@ -237,11 +236,15 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
         ev.want_tr |= prog->stmts[i]->kind == ST_SAVE;                /* a new model: mech_init on first use */
     int nfailed = 0;            /* the names of unknown statements, failed from their line on */
     int last_ode = -1, nodes = 0;
-    for (int i = 0; i < prog->nstmts; i++)
-        if (prog->stmts[i]->kind == ST_ODE) {
+    /* twin[i]: `ODE() bmi.m` right after `ODE() bmi`, the same run in another target (10.3) */
+    char *twin = arena_alloc((size_t)prog->nstmts + 1);
+    for (int i = 0; i < prog->nstmts; i++) {
+        twin[i] = i > 0 && ev_ode_twin(&ev, prog->stmts[i - 1], prog->stmts[i]);
+        if (prog->stmts[i]->kind == ST_ODE && !twin[i]) {
             last_ode = i;
             nodes++;
         }
+    }
     ev.multi = nodes > 1 || (last_ode >= 0 && prog->stmts[last_ode]->stem && strchr(prog->stmts[last_ode]->stem, '/'));
     for (int i = 0; i < prog->nstmts; i++) {
         Stmt *s = prog->stmts[i];
@@ -259,6 +262,18 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
         if (mech)
             mech->kin_gen++;            /* velocities formed from positions are kept for one statement */
         node_budget(&ev);
+        if (twin[i]) {
+            /* its own program of one run, named by its NAME */
+            int multi = ev.multi;
+            ev.multi = 0;
+            Model *m = ev_build_model(&ev, s, NULL);
+            ev.multi = multi;
+            if (over_limit(&ev, s->loc))
+                m = NULL;
+            if (m)
+                vec_push(&ev.twins, m);
+            continue;
+        }
         if (s->kind == ST_ODE && i < last_ode) {
             /* an ODE statement before the last one: a run of the model as it stands (10.3) */
             Model *m = ev_build_model(&ev, s, NULL);
@@ -283,7 +298,7 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     tr_finish(&ev);
     ev.silent = 0;
 
-    EvalResult res = {NULL, NULL, 0};
+    EvalResult res = {NULL, NULL, (Model **)ev.twins.v, ev.twins.n, 0};
     Stmt *ode = ev.ode;
     Stmt implicit = {0};
     if (!ode && !diag_too_many() && ev.saw_tfinal) {

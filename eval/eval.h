@@ -30,6 +30,9 @@ enum { EOM_AUTO_MIN_SPEEDS = 5 };
 typedef struct EvalResult {
     Model *model;               /* NULL for a derivation (no ODE), and with runs */
     ModelRuns *runs;            /* several ODE statements (10.3), else NULL */
+    Model **twins;              /* `ODE() bmi.m` after `ODE() bmi`: the same run written as its own
+                                 * program in another target (10.3) */
+    int ntwins;
     int errors;
 } EvalResult;
 

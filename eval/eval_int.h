@@ -113,6 +113,7 @@ typedef struct Eval {
     int animate;                /* an Animate statement was seen: NAME.in is always written */
     PtrVec runs;                /* Model* of the ODE statements before the last one (10.3) */
     PtrVec run_stmts;           /* their ODE statements */
+    PtrVec twins;               /* Model* of `ODE() bmi.m` after `ODE() bmi`: the same run, another target */
     int multi;                  /* several ODE statements, or the last one's NAME holds a directory:
                                  * the NAMEs are the runs' table stems, not the program's name */
     PtrVec novalue;             /* Sym* already warned about: "'k' has no value" (once per name) */

@@ -524,8 +524,31 @@ static const char *program_name(Eval *ev, Stmt *ode, const char *out_name, int *
     return name;
 }
 
-static const char *const target_what[LANG_COUNT] = {
-    [LANG_C] = "the C program", [LANG_M] = "the MATLAB/Octave program (.m)", [LANG_PY] = "the Python program (.py)"};
+/* the stem of an ODE statement's NAME (the file's base name without one) and its target */
+static const char *twin_stem(const Eval *ev, const Stmt *s, LangId *target)
+{
+    *target = LANG_C;
+    if (!s->stem)
+        return ev->opt->base;
+    char *n = arena_strdup(s->stem);
+    char *dot = strrchr(n, '.');
+    if (dot && (name_eq(dot, ".m") || name_eq(dot, ".py") || name_eq(dot, ".c"))) {
+        *target = name_eq(dot, ".m") ? LANG_M : name_eq(dot, ".py") ? LANG_PY : LANG_C;
+        *dot = 0;
+    }
+    return n;
+}
+
+int ev_ode_twin(const Eval *ev, const Stmt *prev, const Stmt *s)
+{
+    if (ev->opt->out_name || prev->kind != ST_ODE || s->kind != ST_ODE)
+        return 0;                   /* -o NAME chooses one target for every run */
+    LangId a, b;
+    const char *sa = twin_stem(ev, prev, &a), *sb = twin_stem(ev, s, &b);
+    return a != b && strcmp(sa, sb) == 0 && !strchr(sa, '/');
+}
+
+static const char *const target_short[LANG_COUNT] = {[LANG_C] = "C", [LANG_M] = ".m", [LANG_PY] = ".py"};
 
 /* The name and target of a program of several runs (10.3): -o NAME (NAME.m, NAME.py) chooses
  * both for every run; else the program is named after the file and its runs' NAMEs choose the
@@ -547,9 +570,8 @@ int ev_program_target(Eval *ev, ModelRuns *p, Stmt **stmts)
             if (p->runs[i]->target != t) {
                 Stmt *s = stmts[i];
                 diag_error(s->stem ? s->stem_loc : s->kw_loc,
-                           "this ODE statement asks for %s, the one at line %d for %s; the runs of a script make "
-                           "one program: give every NAME the same extension, or choose with -o NAME.m or -o NAME.py",
-                           target_what[p->runs[i]->target], stmts[0]->line, target_what[t]);
+                           "'%s' needs the target of the earlier runs (%s); write each target's runs in a script of its own",
+                           s->stem ? s->stem : ev->opt->base, target_short[t]);
                 return -1;
             }
         for (int i = 0; i < p->nrun && t != LANG_C; i++)

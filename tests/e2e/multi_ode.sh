@@ -103,6 +103,28 @@ EOF2
 check "an absolute ODE name: exit 1" test $? -eq 1
 check "  ... with the message of 10.3" has err.txt "bad.mg:4:7: error: ODE name '/tmp/abs' must be a relative path without '..'"
 cd ..
+# ODE() bmi then ODE() bmi.m, as a course sample hands its students both (10.3): one run, the
+# C program performs it and the MATLAB function is written beside it; a statement between them
+# makes them two runs of two targets: an error
+mkdir -p twin && cd twin || exit 1
+printf "Variable x'\nx' = -2*x\nInput x = 1, tFinal = 1, tStep = 0.5\nOutput t, x\nODE() bmi\nODE() bmi.m\n" > bmi.mg
+"$mgc" bmi.mg 2>err.txt; rc=$?
+check "ODE() bmi, ODE() bmi.m: exit 0 (got $rc), no diagnostic" test $rc -eq 0 -a ! -s err.txt
+check "  ... ./bmi and bmi.m (function bmi), no bmi.mg program of runs" \
+    sh -c 'test -x bmi -a -s bmi.m && grep -q "^function .*= *bmi(" bmi.m && test "$(ls | sort | tr "\n" " ")" = "bmi bmi.c bmi.m bmi.mg err.txt "'
+./bmi -q --no-plot
+check "  ... ./bmi performs the one run: bmi.1, x(1) = exp(-2)" \
+    awk 'NR > 5 && $1 == "1.000000E+00" { d = $2 - exp(-2); ok = d * d < 1e-12 } END { exit !ok }' bmi.1
+check "  ... bmi.m holds the same model" grep -q "2\*x\|2 \* x" bmi.m
+printf "Variable x'\nx' = -2*x\nInput x = 1, tFinal = 1\nODE() bmi\nInput x := 2\nODE() bmi.m\n" > two.mg
+"$mgc" two.mg 2>err.txt; rc=$?
+check "ODE() bmi, Input x := 2, ODE() bmi.m: exit 1 (got $rc)" test $rc -eq 1
+check "  ... two.mg:6:7: error: 'bmi.m' needs the target of the earlier runs (C); ..." \
+    has err.txt "two.mg:6:7: error: 'bmi.m' needs the target of the earlier runs (C); write each target's runs in a script of its own"
+printf "Variable x'\nx' = -2*x\nInput x = 1, tFinal = 1\nODE() bmi\nODE() bmi.m\n" > other.mg
+"$mgc" -o one.m other.mg 2>err.txt; rc=$?
+check "-o one.m: both are runs of one.m (exit $rc)" sh -c "test $rc -eq 1 && grep -q 'already writes' err.txt"
+cd ..
 # a statement before two ODE statements is checked once: one message, not one per run
 mkdir -p once && cd once || exit 1
 cat > once.mg <<'EOF2'

@@ -199,14 +199,25 @@ printf "Variable x'\nx' = -x\nInput x = 1, tFinal = 1\nODE() a.m\nx' := -2*x\nOD
 "$mgc" mix.mg 2>err.txt; rc=$?
 check "a.m then b.py: exit 1" test $rc -eq 1
 check "  ... the diagnostic at the later one" has err.txt \
-    "mix.mg:6:7: error: this ODE statement asks for the Python program (.py), the one at line 4 for the MATLAB/Octave program (.m); the runs of a script make one program: give every NAME the same extension, or choose with -o NAME.m or -o NAME.py"
+    "mix.mg:6:7: error: 'b.py' needs the target of the earlier runs (.m); write each target's runs in a script of its own"
 check "  ... with the source line and caret" sh -c "sed -n 2p err.txt | grep -qx 'ODE() b.py' && sed -n 3p err.txt | grep -qx '      ^^^^'"
 check "  ... and no file written" test "$(ls)" = "err.txt
 mix.mg"
 printf "Variable x'\nx' = -x\nInput x = 1, tFinal = 1\nODE() a\nODE() b.m\n" > mix2.mg
 "$mgc" mix2.mg 2>err.txt; rc=$?
 check "a (the C program) then b.m: exit 1, the diagnostic" test $rc -eq 1 -a ! -e mix2.m -a ! -e mix2
-check "  ... names the C program" has err.txt "mix2.mg:5:7: error: this ODE statement asks for the MATLAB/Octave program (.m), the one at line 4 for the C program;"
+check "  ... names the C program" has err.txt "mix2.mg:5:7: error: 'b.m' needs the target of the earlier runs (C); write each target's runs in a script of its own"
+# ODE() bmi then ODE() bmi.m and ODE() bmi.py (10.3): one run, three programs, the same table
+printf "Variable x'\nx' = -2*x\nInput x = 1, tFinal = 1, tStep = 0.25\nOutput t, x\nODE() bmi\nODE() bmi.m\nODE() bmi.py\n" > bmi.mg
+"$mgc" bmi.mg 2>err.txt; rc=$?
+check "ODE() bmi, bmi.m, bmi.py: exit 0 (got $rc), no diagnostic, ./bmi, bmi.m and bmi.py" \
+    test $rc -eq 0 -a ! -s err.txt -a -x bmi -a -s bmi.m -a -s bmi.py
+./bmi -q --no-plot && mkdir -p c && mv bmi.1 c/
+oct . "bmi('quiet', true, 'plot', false)" && mkdir -p m && mv bmi.1 m/
+$py bmi.py -q --no-plot && mkdir -p p && mv bmi.1 p/
+agree "bmi.m's table is ./bmi's" c/bmi.1 m/bmi.1
+agree "bmi.py's table is ./bmi's" c/bmi.1 p/bmi.1
+check "  ... x(1) = exp(-2)" awk 'NR > 5 && $1 == "1.000000E+00" { d = $2 - exp(-2); ok = d * d < 1e-12 } END { exit !ok }' c/bmi.1
 "$mgc" -o mix.py mix.mg 2>/dev/null; rc=$?
 check "-o mix.py chooses for every run: exit 0" test $rc -eq 0 -a -s mix.py
 cd ..
