@@ -668,6 +668,20 @@ static int emit_setinput(Walk *g, int nset)
         int k = walk_setinput_slot(g, j, &arr);
         fprintf(f, "%s%d", j ? ", " : "", arr == CG_C ? k : nset + k);
     }
+    const MSetInput *si = g->orig->setinput;
+    if (!si->replay) {
+        fprintf(f, "};\nstatic const mgrt_setinput %s_setinput_system = {%d, %s_setinput_slots, %s_setinput};\n\n", P, n, P, P);
+        return 1;
+    }
+    /* a solve ended by a later Input (10.7): where the replayed unknowns start, which keep their value */
+    fprintf(f, "};\n/* a later Input ended this solve (10.7): the values the last run that solved it started\n"
+               " * from (NAN: solved as usual), and the names re-set since (1), which keep the value given */\n");
+    fprintf(f, "static const double %s_setinput_guess[] = {", P);
+    for (int j = 0; j < n; j++)
+        fprintf(f, "%s%s", j ? ", " : "", si->replay[j] ? walk_double(g, si->guess[j]) : "NAN");
+    fprintf(f, "};\nstatic const unsigned char %s_setinput_keep[] = {", P);
+    for (int j = 0; j < n; j++)
+        fprintf(f, "%s%d", j ? ", " : "", si->keep[j]);
     fprintf(f, "};\nstatic const mgrt_setinput %s_setinput_system = {%d, %s_setinput_slots, %s_setinput};\n\n", P, n, P, P);
     return 1;
 }
@@ -918,6 +932,8 @@ static void emit_run(FILE *f, const Model *orig, int split_nodes, int *nset_out)
     fprintf(f, ",\n    .initial = %s", has_initial ? fname("initial") : "NULL");
     if (has_setinput)
         fprintf(f, ",\n    .setinput = &%s_setinput_system", P);
+    if (has_setinput && orig->setinput->replay)
+        fprintf(f, ",\n    .setinput_guess = %s_setinput_guess, .setinput_keep = %s_setinput_keep", P, P);
     fprintf(f, ",\n    .record = &%s_record", P);
     fprintf(f, ",\n};\n\n");
     *nset_out = nset;

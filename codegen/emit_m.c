@@ -120,6 +120,15 @@ static void m_setinput_table(Walk *w)
         fprintf(f, ", '%s', %d;\n", arr == CG_C ? "u" : "VAR", k + 1);
     }
     fprintf(f, "};\n");
+    if (!si->replay)
+        return;
+    /* a solve ended by a later Input (10.7) */
+    fprintf(f, "%% a later Input ended this solve (10.7): [where each unknown starts, the value of the last run\n"
+               "%% that solved it (NaN: solved as usual), 1 for a name re-set since, which keeps the value given]\n"
+               "mg.setinput_replay = [\n");
+    for (int j = 0; j < si->n; j++)
+        fprintf(f, "    %s, %d;\n", si->replay[j] ? walk_double(w, si->guess[j]) : "NaN", si->keep[j]);
+    fprintf(f, "];\n");
 }
 
 static void m_fn_end(Walk *w, CgFn fn)

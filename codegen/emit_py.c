@@ -113,6 +113,15 @@ static void py_setinput_table(Walk *w)
         fprintf(f, ", \"%s\", %d),\n", arr == CG_C ? "c" : "y", k);
     }
     fprintf(f, "]\n\n\n");
+    if (!si->replay)
+        return;
+    /* a solve ended by a later Input (10.7) */
+    fprintf(f, "# a later Input ended this solve (10.7): (where each unknown starts, the value of the last run\n"
+               "# that solved it (None: solved as usual); True for a name re-set since, which keeps the value given)\n"
+               "%sSETINPUT_REPLAY = [\n", py_pfx);
+    for (int j = 0; j < si->n; j++)
+        fprintf(f, "    (%s, %s),\n", si->replay[j] ? walk_double(w, si->guess[j]) : "None", si->keep[j] ? "True" : "False");
+    fprintf(f, "]\n\n\n");
 }
 
 static void py_fn_end(Walk *w, CgFn fn)
@@ -341,6 +350,8 @@ static void py_model(Walk *w, const Model *orig, const char *obj)
                "    RECORD=%sRECORD, derive=%sderive, initial=%sinitial, setinput=%ssetinput, SETINPUT=%sSETINPUT, rhs=%srhs,\n"
                "    output=%soutput)\n\n",
             obj, q, q, q, q, q, q, q, q, q, q, q, q, q);
+    if (w->orig->setinput && w->orig->setinput->replay && walk_setinput(w))
+        fprintf(f, "%s.SETINPUT_REPLAY = %sSETINPUT_REPLAY\n\n", obj, q);
 }
 
 static void py_imports(FILE *f)

@@ -90,7 +90,7 @@ typedef struct EvCalls {
 
 typedef struct InputItem { AstItem *item; Stmt *stmt; int seen; } InputItem;   /* seen: read by an earlier ODE */
 /* one SolveSetInput statement: its equations as they stood there, and the unknowns' names */
-typedef struct SetInputStmt { Stmt *stmt; int n; Ex **eqs; Ast **x; } SetInputStmt;
+typedef struct SetInputStmt { Stmt *stmt; int n; Ex **eqs; Ast **x; int seen; } SetInputStmt;   /* seen: as InputItem's */
 /* an Output or OutputPlot list; or one list of an Animate statement (11.2), whose columns
  * have the names and units given here instead of their text */
 typedef struct OutList { Stmt *stmt; int plot; int animate; const char **names, **units; int seen; } OutList;

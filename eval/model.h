@@ -61,6 +61,12 @@ typedef struct MSetInput {
     Sym **x;
     int line;                   /* the (last) SolveSetInput statement */
     const char *text;
+    /* A solve that a later `Input x := ...` of a listed name ended (10.7): replay[j] marks the
+     * unknowns of such a statement, which start from guess[j] (SI: the values the last run that
+     * solved it started from) and, when keep[j] (the re-set names), end at the value this run
+     * gives them; NULL when no unknown is replayed */
+    char *replay, *keep;
+    double *guess;
 } MSetInput;
 
 /* ODE(Kane, unknowns) for a tree of bodies, in its recursive form (mgc --eom, mech/aba.h):

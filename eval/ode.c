@@ -9,6 +9,7 @@
 #include "symtab.h"
 #include "value.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -293,6 +294,53 @@ static Sym *foreign_sym(Model *m, Ex *e, IdSet *seen)
     return NULL;
 }
 
+/* the value that the run `m` gives x (a constant or a state), SI */
+static double run_value(const Model *m, Sym *x)
+{
+    for (int i = 0; i < m->nconst; i++)
+        if (m->consts[i].sym == x)
+            return m->consts[i].value;
+    for (int i = 0; i < m->nstate; i++)
+        if (m->states[i].sym == x)
+            return m->states[i].value;
+    return NAN;
+}
+
+/* A later `Input x := ...` of a name that the statement st lists (10.7): after the first ODE
+ * statement after st, it ends the solve for the runs after it.  keep[i] marks the re-set
+ * names; returns the run (an index of ev->runs) whose values the other names keep, the last
+ * one that solved st, or -1 when st is solved as usual for the run of `ode`. */
+static int ended_solve(Eval *ev, const SetInputStmt *st, const Stmt *ode, char *keep)
+{
+    int first = -1;
+    for (int r = 0; r < ev->run_stmts.n && first < 0; r++)
+        if (((Stmt *)ev->run_stmts.v[r])->loc.off > st->stmt->loc.off)
+            first = r;
+    if (first < 0)
+        return -1;
+    int first_off = ((Stmt *)ev->run_stmts.v[first])->loc.off, end = INT_MAX, any = 0;
+    for (int k = 0; k < ev->inputs.n; k++) {
+        InputItem *in = ev->inputs.v[k];
+        int off = in->stmt->loc.off;
+        if (off <= first_off || off >= ode->loc.off || in->stmt == st->stmt)
+            continue;
+        for (int i = 0; i < st->n; i++)
+            if (name_eq(ast_source_text(in->item->target->loc), ast_source_text(st->x[i]->loc))) {
+                keep[i] = 1;
+                any = 1;
+                if (off < end)
+                    end = off;
+            }
+    }
+    if (!any)
+        return -1;
+    int from = first;
+    for (int r = first; r < ev->run_stmts.n; r++)
+        if (((Stmt *)ev->run_stmts.v[r])->loc.off < end)
+            from = r;
+    return from;
+}
+
 /* The SolveSetInput statements before this ODE, as one system: a statement whose unknowns
  * a later one lists again is replaced by that one. */
 static void set_input_system(Build *b, Stmt *ode)
@@ -308,8 +356,13 @@ static void set_input_system(Build *b, Stmt *ode)
         cap += ((SetInputStmt *)ev->setinputs.v[k])->n;
     si->eqs = arena_alloc((size_t)cap * sizeof *si->eqs);
     si->x = arena_alloc((size_t)cap * sizeof *si->x);
+    char *replay = arena_alloc((size_t)cap), *keep = arena_alloc((size_t)cap);
+    double *guess = arena_alloc((size_t)cap * sizeof *guess);
+    int any_replay = 0;
     for (int k = 0; k < nsi; k++) {
         SetInputStmt *st = ev->setinputs.v[k];
+        diag_mute(st->seen);            /* an earlier ODE statement reported its errors */
+        st->seen = 1;
         Sym **xs = arena_alloc((size_t)st->n * sizeof *xs);
         int ok = 1;
         for (int i = 0; i < st->n; i++) {
@@ -337,6 +390,8 @@ static void set_input_system(Build *b, Stmt *ode)
         }
         if (later)
             continue;
+        char *kept = arena_alloc((size_t)st->n);
+        int from = ended_solve(ev, st, ode, kept);
         for (int i = 0; i < st->n; i++) {
             Ex *eq = ev_apply_defs(ev, ex_explicit(st->eqs[i]));
             IdSet seen = {0};
@@ -344,16 +399,26 @@ static void set_input_system(Build *b, Stmt *ode)
             idset_free(&seen);
             if (f) {
                 diag_error(st->stmt->loc, "SolveSetInput's equations may use only constants, states and t, not '%s'", f->name);
+                diag_mute(0);
                 return;
             }
             si->eqs[si->n] = eq;
+            replay[si->n] = from >= 0;
+            keep[si->n] = from >= 0 && kept[i];
+            guess[si->n] = from >= 0 ? run_value(ev->runs.v[from], xs[i]) : NAN;
+            any_replay |= from >= 0;
             si->x[si->n++] = xs[i];
             collect(b, eq);
         }
         si->line = st->stmt->line;
         si->text = ast_source_raw(st->stmt->loc);
     }
-    (void)ode;
+    diag_mute(0);
+    if (any_replay) {
+        si->replay = replay;
+        si->keep = keep;
+        si->guess = guess;
+    }
     if (si->n)
         m->setinput = si;
 }

@@ -317,15 +317,30 @@ static int solve_set_input(mgrt_run *r)
     const mgrt_setinput *si = r->model->setinput;
     if (si == NULL || si->n == 0)
         return 0;
-    int n = si->n, rc = 1;
-    double *x = xcalloc((size_t)n, sizeof *x);
-    for (int j = 0; j < n; j++)
-        x[j] = *set_slot(r, si->slots[j]);
+    int n = si->n, rc = 1, solve = 0;
+    double *x = xcalloc((size_t)(2 * n), sizeof *x), *given = x + n;
+    /* an ended solve (10.7): its unknowns start where the last run that solved it started,
+     * and the re-set ones (and --set's) keep the value given */
+    unsigned char *keep = xcalloc((size_t)n, 1);
+    for (int j = 0; j < n; j++) {
+        given[j] = x[j] = *set_slot(r, si->slots[j]);
+        const mgrt_model *m = r->model;
+        int replay = m->setinput_guess && !isnan(m->setinput_guess[j]);
+        if (replay && !r->was_set[si->slots[j]])
+            x[j] = m->setinput_guess[j];
+        keep[j] = (m->setinput_keep && m->setinput_keep[j]) || (replay && r->was_set[si->slots[j]]);
+        solve |= !keep[j];
+    }
+    if (!solve) {
+        free(keep);
+        free(x);
+        return 0;
+    }
     SetInputEval e = {r, si};
     MgnumLmResult res;
     int status = mgnum_lm_solve(n, n, x, set_input_eval, &e, &res);
     for (int j = 0; j < n; j++)
-        *set_slot(r, si->slots[j]) = x[j];
+        *set_slot(r, si->slots[j]) = keep[j] && status == MGNUM_LM_CONVERGED ? given[j] : x[j];
     switch (status) {
     case MGNUM_LM_CONVERGED:
         rc = derive_only(r);
@@ -345,6 +360,7 @@ static int solve_set_input(mgrt_run *r)
         fprintf(stderr, ")%s\n", status == MGNUM_LM_ZERO_JACOBIAN ? "; the Jacobian is zero there" : "");
         break;
     }
+    free(keep);
     free(x);
     return rc;
 }
@@ -383,6 +399,7 @@ static void run_init(mgrt_run *r, const mgrt_model *m)
     r->max_rows = MGRT_MAX_ROWS;
     r->c = xcalloc((size_t)(m->nconst + m->nderived), sizeof *r->c);
     r->y0 = xcalloc((size_t)m->nstate, sizeof *r->y0);
+    r->was_set = xcalloc((size_t)(m->nconst + m->nstate), 1);
     r->fail_y = xcalloc((size_t)m->nstate, sizeof *r->fail_y);
     r->cols = xcalloc((size_t)m->ncols, sizeof *r->cols);
     r->tab = xcalloc((size_t)m->nlist, sizeof *r->tab);
@@ -415,6 +432,7 @@ static void run_free(mgrt_run *r)
     free(r->cols);
     free(r->fail_y);
     free(r->y0);
+    free(r->was_set);
     free(r->c);
 }
 

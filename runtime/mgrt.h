@@ -82,6 +82,13 @@ typedef struct mgrt_model {
     const signed char *const_signs;
     /* SolveSetInput (language.md 10.7), NULL when the script has none */
     const struct mgrt_setinput *setinput;
+    /* A SolveSetInput that a later `Input x := ...` of a listed name ended (10.7), NULL when
+     * none (n entries, in setinput's order): unknown j with a setinput_guess[j] that is not NAN
+     * starts from it (unless --set gives it a value), and keeps the value the run gives it (its
+     * Input value, or --set's) when setinput_keep[j] or when --set gives it one; the others end
+     * at the solution */
+    const double *setinput_guess;
+    const unsigned char *setinput_keep;
     /* what NAME.in (10.4) needs: the units the script gave the values in; NULL for none */
     const struct mgrt_record *record;
 } mgrt_model;

@@ -44,6 +44,7 @@ typedef struct mgrt_run {
     /* values, SI, after --set */
     double *c;                  /* nconst + nderived constants */
     double *y0;                 /* nstate initial values */
+    unsigned char *was_set;     /* nconst + nstate: 1 where --set gave the constant or initial value */
     double tInitial, tFinal, tStep, absError, relError;
 
     /* output files (mgrt_out.c) */

@@ -206,6 +206,10 @@ static int apply_set(mgrt_run *r, const char *text, const char *next, int *used_
         goto done;
     }
     *t.slot = v;
+    if (t.slot >= r->c && t.slot < r->c + r->model->nconst)
+        r->was_set[t.slot - r->c] = 1;
+    else if (t.slot >= r->y0 && t.slot < r->y0 + r->model->nstate)
+        r->was_set[r->model->nconst + (t.slot - r->y0)] = 1;
     rc = 0;
 done:
     free(buf);

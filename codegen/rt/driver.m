@@ -68,6 +68,8 @@ function [st, status] = mg_args(mg, args, lenient)
 % have is no error (st.known says which pairs it has)
 st.u = [mg_column(mg.consts, 3); NaN(mg.nderived, 1)];
 st.VAR = mg_column(mg.states, 3);
+st.setU = false(size(st.u));           % the constants and initial values an argument gave
+st.setVAR = false(size(st.VAR));
 st.p = cell2struct(mg.params(:, 2), mg.params(:, 1), 1);
 st.maxRows = 1e7;
 st.record = false;
@@ -106,8 +108,10 @@ for k = 1:2:numel(args)
     ip = find(strcmpi(regexprep(lower(name), '^integ(stp|step)$', 'tstep'), mg.params(:, 1)), 1);
     if ~isempty(ic)
         st.u(ic) = value;
+        st.setU(ic) = true;
     elseif ~isempty(is)
         st.VAR(is) = value;
+        st.setVAR(is) = true;
     elseif ~isempty(ip)
         st.p.(mg.params{ip, 1}) = double(value);
     elseif strcmpi(name, 'maxRows')
@@ -205,7 +209,7 @@ try
     if mg.derive
         u = mg.fn.derive(u);
     end
-    [u, VAR, ok] = mg_setinput(mg, u, VAR);
+    [u, VAR, ok] = mg_setinput(mg, u, VAR, st);
     if ~ok
         return;
     end
@@ -330,23 +334,39 @@ if status == 0 && doplot
 end
 end
 
-function [u, VAR, ok] = mg_setinput(mg, u, VAR)
+function [u, VAR, ok] = mg_setinput(mg, u, VAR, args)
 % SolveSetInput (language.md 10.7): the damped least-squares solve (mg_lm_solve) with mdlSetInput's
 % residuals, Jacobian and largest terms, from the values after the arguments, the derived constants
 % computed again at every point, as the C program does; ok is false after the message (nothing is
-% written then)
+% written then).  A solve that a later Input ended (mg.setinput_replay): its unknowns start from the
+% values of the last run that solved it, and the re-set ones, and those an argument gives a value
+% (args.setU, args.setVAR), keep the value given.
 ok = true;
 n = size(mg.setinput, 1);
 if n == 0
     return;
 end
 x = zeros(n, 1);
+given = zeros(n, 1);
+keep = false(n, 1);
 for j = 1:n
     if strcmp(mg.setinput{j, 2}, 'u')
         x(j) = u(mg.setinput{j, 3});
+        byarg = args.setU(mg.setinput{j, 3});
     else
         x(j) = VAR(mg.setinput{j, 3});
+        byarg = args.setVAR(mg.setinput{j, 3});
     end
+    given(j) = x(j);
+    if isfield(mg, 'setinput_replay') && ~isnan(mg.setinput_replay(j, 1))
+        if ~byarg
+            x(j) = mg.setinput_replay(j, 1);
+        end
+        keep(j) = mg.setinput_replay(j, 2) ~= 0 || byarg;
+    end
+end
+if all(keep)
+    return;
 end
 st.mg = mg;
 st.u = u;
@@ -358,10 +378,12 @@ catch err
     ok = false;
     return;
 end
-[u, VAR] = mg_setinput_put(mg, st.u, st.VAR, x);
 if strcmp(status, 'converged')
+    x(keep) = given(keep);
+    [u, VAR] = mg_setinput_put(mg, st.u, st.VAR, x);
     return;
 end
+[u, VAR] = mg_setinput_put(mg, st.u, st.VAR, x);
 text = '';
 for j = 1:n
     text = [text, sprintf('%s%s = %s', repmat(', ', 1, j > 1), mg.setinput{j, 1}, mg_c_number('%g', x(j)))];

@@ -123,6 +123,7 @@ class MgRun:
         self.c = [v for (_, _, v) in m.CONSTS] + [nan] * m.NDERIVED
         self.y = [v for (_, _, v) in m.STATES]
         self.p = dict(m.PARAMS)
+        self.was_set = set()                # the ("c" or "y", index) that --set gave a value
         self.quiet = False
         self.no_plot = False
         self.out = None
@@ -207,6 +208,8 @@ class MgRun:
             self.y[k] = v
         else:
             self.p[k] = v
+        if kind in ("c", "y"):
+            self.was_set.add((kind, k))
         return 0, used
 
     def options(self, argv):
@@ -319,7 +322,7 @@ class MgRun:
         try:
             if derive:
                 derive(self.c)
-            msg = mg_setinput(self.m, self.c, self.y)
+            msg = mg_setinput(self.m, self.c, self.y, self.was_set)
             if msg:
                 return self.error(msg, 1)
             if initial:
@@ -655,16 +658,23 @@ def mg_lm_solve(m, n, x, ev):
         lam *= 10
 
 
-def mg_setinput(m, c, y):
+def mg_setinput(m, c, y, was_set=frozenset()):
     """SolveSetInput (language.md 10.7) of the model m on c and y (the values after --set): the
     damped least-squares solve (mg_lm_solve) with m.setinput's residuals, Jacobian and largest
     terms, the derived constants computed again at every point, as the C program does.  None, or
     the error message (nothing is written then); c and y hold the solution, or the last point a
-    step was taken to."""
+    step was taken to.  A solve that a later Input ended (m.SETINPUT_REPLAY): its unknowns start
+    from the values of the last run that solved it, and the re-set ones, and those that --set
+    gives a value (was_set), keep the value given."""
     n = len(m.SETINPUT)
     if not n:
         return None
     arrays = {"c": c, "y": y}
+    replay = getattr(m, "SETINPUT_REPLAY", None) or [(None, False)] * n
+    given = [float(arrays[a][k]) for name, a, k in m.SETINPUT]
+    keep = [kp or (g is not None and (a, k) in was_set) for (g, kp), (name, a, k) in zip(replay, m.SETINPUT)]
+    if all(keep):
+        return None
 
     def put(x):
         for j, (name, a, k) in enumerate(m.SETINPUT):
@@ -678,14 +688,16 @@ def mg_setinput(m, c, y):
         return ([float(v) for v in f], [[float(J[i][j]) for j in range(n)] for i in range(n)],
                 [float(v) for v in mag])
 
-    x = [float(arrays[a][k]) for name, a, k in m.SETINPUT]
+    x = [g if g is not None and (a, k) not in was_set else float(arrays[a][k])
+         for (g, kp), (name, a, k) in zip(replay, m.SETINPUT)]
     try:
         status, it, w = mg_lm_solve(n, n, x, ev)
     except (MgFail, ArithmeticError, ValueError) as e:
         return "SolveSetInput: " + mg_reason(e)
-    put(x)
     if status == "converged":
+        put([given[j] if keep[j] else x[j] for j in range(n)])
         return None
+    put(x)
     return "SolveSetInput did not converge: residual %.1E after %d iteration%s (%s)%s" % (
         w, it, "" if it == 1 else "s", ", ".join("%s = %g" % (name, x[j]) for j, (name, a, k) in enumerate(m.SETINPUT)),
         "; the Jacobian is zero there" if status == "zero" else "")

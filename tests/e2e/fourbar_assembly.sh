@@ -88,4 +88,22 @@ check "Octave, 'Ln', 6: exit 1 (got $rc), the C program's message, no table" \
 (cd py && $py fb107.py -q --no-plot --set "Ln=6 m" >/dev/null 2>err6); rc=$?
 check "Python, --set Ln=6 m: exit 1 (got $rc), the C program's message, no table" \
     sh -c "test $rc -eq 1 && test \"\$(grep SolveSetInput py/err6)\" = \"\$1\" && test ! -e py/fb107.1" sh "$msg"
+# a later `Input qB := 90 deg` ends the solve for the later run (10.7): it starts at 90 deg as
+# given, qC at the value the solve gave it, the same in the three programs; 'run' alone too
+sed -e 's/^ODE()          fb107$/ODE()          correct\/Data\
+Input          qB := 90 deg\
+ODE()          wrong\/Data/' fb107.mg > later.mg
+for t in c m py; do mkdir -p $t/later && cp later.mg $t/later/; done
+(cd c/later && "$mgc" later.mg >/dev/null 2>&1 && ./later -q >/dev/null 2>&1)
+(cd m/later && "$mgc" -o later.m later.mg >/dev/null 2>&1)
+oct m/later "later('quiet', true, 'plot', false)"
+oct m/later "later('quiet', true, 'plot', false, 'run', 'wrong/Data', 'out', 'alone')"
+(cd py/later && "$mgc" -o later.py later.mg >/dev/null 2>&1 && $py later.py -q --no-plot >/dev/null 2>&1 &&
+    $py later.py -q --no-plot --run wrong/Data --out alone >/dev/null 2>&1)
+start=$(sed -n 6p c/later/wrong/Data.1 | awk '{ printf "%.5f %.5f", $2, $3 }')
+check "C: the later run starts at qB = 90 deg, qC = 45.52249 deg (got $start)" test "$start" = "90.00000 45.52249"
+for t in m py; do
+    check "$t: wrong/Data.1's first row is the C program's" test "$(sed -n 6p $t/later/wrong/Data.1)" = "$(sed -n 6p c/later/wrong/Data.1)"
+    check "$t: run alone, the same first row" test "$(sed -n 6p $t/later/alone/wrong/Data.1)" = "$(sed -n 6p c/later/wrong/Data.1)"
+done
 exit $fail
