@@ -74,6 +74,17 @@ static void assign_element(Eval *ev, Stmt *s, Ast *lhs)
     if (!v) {
         if (!e)
             ev_mark_failed(ev, n->text, n->loc);
+        else if (e->kind == E_ARRAY) {
+            /* the element failed: its uses are not reported again (language.md, "Diagnostics") */
+            if (i > e->nfailed_el) {
+                unsigned char *f = arena_alloc((size_t)i);
+                if (e->nfailed_el)
+                    memcpy(f, e->failed_el, (size_t)e->nfailed_el);
+                e->failed_el = f;
+                e->nfailed_el = (int)i;
+            }
+            e->failed_el[i - 1] = 1;
+        }
         return;
     }
     if (e && e->kind == E_FAILED)

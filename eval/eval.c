@@ -70,6 +70,34 @@ static void save_stmt(Eval *ev, Stmt *s)
     fclose(f);
 }
 
+/* The variables named in a failed statement (a command, or an assignment to a derivative):
+ * it may have been the one that defined their derivatives (`B.SetRotationMatrixODE( A, ...,
+ * e0, e1, e2, e3 )`), so the ODE statement does not report them undefined (language.md,
+ * "Diagnostics": one mistake, one message) */
+static void failed_names(Eval *ev, const Ast *a)
+{
+    if (!a)
+        return;
+    if (a->kind == AST_NAME && !a->suffix) {
+        Ent *e = ev_lookup_in(ev, a->text, 0);
+        if (e && e->kind == E_VAR)
+            e->undef_quiet = 1;
+        return;
+    }
+    failed_names(ev, a->a);
+    failed_names(ev, a->b);
+    for (int i = 0; i < a->nargs; i++)
+        failed_names(ev, a->args[i]);
+}
+
+static void statement_failed(Eval *ev, Stmt *s)
+{
+    if (s->kind == ST_EXPR)
+        failed_names(ev, s->rhs);
+    else if (s->kind == ST_ASSIGN && s->lhs && s->lhs->kind == AST_MARK)
+        failed_names(ev, s->lhs);
+}
+
 static void exec(Eval *ev, Stmt *s)
 {
     switch (s->kind) {
@@ -290,8 +318,11 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
                          ev.ode->stem ? ev.ode->stem : opt->base);
             continue;
         }
+        int errors = diag_error_count();
         exec(&ev, s);
         over_limit(&ev, s->loc);
+        if (diag_error_count() > errors)
+            statement_failed(&ev, s);
     }
     diag_release(INT_MAX);      /* the parser's diagnostics after the last statement */
     tr_echo_through(&ev, prog->quit_line ? prog->quit_line : 1 << 30);

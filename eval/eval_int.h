@@ -60,9 +60,14 @@ typedef struct Ent {
     Point *point;
     int particle, body;
     Val *val;                   /* E_ARRAY (el may hold NULL for unassigned), E_VEC, E_DYAD */
+    unsigned char *failed_el;   /* E_ARRAY: failed_el[i] when the assignment of element i + 1 failed
+                                 * (reported there: its uses are not reported again) */
+    int nfailed_el;
     int created;                /* a name a declaration created (No, Bcm): reserved */
     int imp_order;              /* the derivative that ODE(eqs, ...) solves for, or -1 */
     int unsolved;               /* an unknown of a Solve that failed (reported there) */
+    int undef_quiet;            /* VAR: named in a failed statement, or reported undefined by an ODE
+                                 * statement: `no equation defines` is not said (again) */
     int method;                 /* ARRAY: 'K' from GetDynamicsKane, 'L' from GetDynamicsLagrange (--check) */
     RecProg *rec;               /* ARRAY from GetDynamicsKane: its recursive form (mech/aba.h), or NULL */
     Ex **rec_eqs;               /* the equations as formed (the form stands while the elements do) */

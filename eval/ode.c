@@ -738,10 +738,12 @@ static void model_states(Build *b, Stmt *ode)
     }
     for (int i = 0; i < ev->ents.n; i++) {
         Ent *e = ev->ents.v[i];
-        if (e->kind == E_VAR && e->order >= 1 && lowest_defined(e) < 0 && !e->unsolved)
+        if (e->kind == E_VAR && e->order >= 1 && lowest_defined(e) < 0 && !e->unsolved && !e->undef_quiet) {
             diag_error(ode->kw_loc.line ? ode->kw_loc : ode->loc,
                        "no equation defines '%s'; solve for it, or list it in ODE(eqs, ...)",
                        ev_deriv_sym(e, e->order)->name);
+            e->undef_quiet = 1;     /* once, not again at a later ODE statement */
+        }
     }
     for (int k = 0; k < maxorder; k++) {
         for (int i = 0; i < ev->ents.n; i++) {

@@ -407,7 +407,8 @@ static Val *named_value(Eval *ev, Ast *a, Ent *e, LowerCtx *lc)
     if (e && e->kind == E_ARRAY) {
         for (int i = 0; i < e->val->rows; i++)
             if (!e->val->el[i]) {
-                diag_error(a->loc, "'%s[%d]' was never assigned", e->name, i + 1);
+                if (!(i < e->nfailed_el && e->failed_el[i]))       /* reported where it failed */
+                    diag_error(a->loc, "'%s[%d]' was never assigned", e->name, i + 1);
                 lc->failed = 1;
                 return NULL;
             }
@@ -576,7 +577,8 @@ static Val *index_expr(Eval *ev, Ast *a, LowerCtx *lc)
                 return NULL;
             }
             if (i > e->val->rows || !e->val->el[i - 1]) {
-                diag_error(a->loc, "'%s[%d]' was never assigned", e->name, i);
+                if (!(i <= e->nfailed_el && e->failed_el[i - 1]))     /* reported where it failed */
+                    diag_error(a->loc, "'%s[%d]' was never assigned", e->name, i);
                 lc->failed = 1;
                 return NULL;
             }
