@@ -240,12 +240,15 @@ METHOD("AddForce", RV_POINTS | RV_BODY, 1, 2, "[point], vector", CORE, add_force
        "a force vector, or a point and a force vector", NULL, NULL)
 METHOD("AddForceSpring", RV_POINTS | RV_BODY, 2, 3, "point, scalar+unit, [scalar+unit]", CORE, spring_damper, 0, CMD_OWN_RECV,
        "a point, a stiffness and an optional natural length", NULL, NULL)
-METHOD("AddForceDamper", RV_POINTS | RV_BODY, 2, 2, "point, scalar+unit", CORE, spring_damper, 1, CMD_OWN_RECV,
-       "a point and a damping constant", NULL, NULL)
+METHOD("AddForceDamper", RV_POINTS | RV_BODY, 2, 3, "point, scalar+unit, [scalar]", CORE, spring_damper, 1, CMD_OWN_RECV,
+       "a point, a damping constant and an optional rate exponent", NULL, NULL)
 METHOD("AddForceGravity", RV_MASSES, 1, 1, "vector", CORE, gravity, 0, 0, "a gravitational acceleration vector", NULL,
        "it has no mass, so no gravity force")
 METHOD("AddTorque", RV_FRAMES, 1, 2, "[frame], vector", CORE, add_torque, 0, 0, "a torque vector, or a frame and a torque vector",
        NULL, "apply a force to it, or a torque to a frame or body")
+METHOD("AddTorqueDamper", RV_FRAMES, 2, 3, "frame, scalar+unit, [scalar]", CORE, torque_damper, 0, 0,
+       "a frame, a damping constant and an optional rate exponent", NULL,
+       "apply a force damper to it, or a torque damper to a frame or body")
 
 /* ---- getters of frames and points (3.2, 4.1), cmd_get.c ---- */
 METHOD("GetAngularVelocity", RV_FRAMES, 1, 1, "frame", CORE, frame_getter, 0, 0, "a frame", NULL, NULL)
@@ -268,6 +271,8 @@ METHOD("GetKineticEnergy", RV_MASSES, 0, 0, "-", CORE, set_getter, GET_KINETIC_E
        "it has no mass, so no kinetic energy")
 METHOD("GetLinearMomentum", RV_MASSES, 0, 0, "-", CORE, set_getter, GET_LINEAR_MOMENTUM, 0, "no arguments", "linear momentum",
        "it has no mass, so no linear momentum")
+METHOD("GetTranslationalMomentum", RV_MASSES, 0, 0, "-", CORE, set_getter, GET_LINEAR_MOMENTUM, 0, "no arguments",
+       "translational momentum", "it has no mass, so no translational momentum")
 METHOD("GetAngularMomentum", RV_MASSES, 1, 1, "point", CORE, set_getter, GET_ANGULAR_MOMENTUM, 0, "a point", "angular momentum",
        "it has no mass, so no angular momentum")
 METHOD("GetCmPosition", RV_MASSES, 1, 1, "point", CORE, set_getter, GET_CM_POSITION, 0, "a point", "mass centre",
@@ -275,12 +280,24 @@ METHOD("GetCmPosition", RV_MASSES, 1, 1, "point", CORE, set_getter, GET_CM_POSIT
 METHOD("GetForceGravityPotentialEnergy", RV_MASSES, 2, 2, "vector, point", CORE, set_getter, GET_GRAVITY_POTENTIAL, 0,
        "a gravity vector and a point", "gravity potential energy", "it has no mass, so no gravity potential energy")
 METHOD("GetPower", RV_MASSES | RV_POINT, 0, 0, "-", CORE, set_getter, GET_POWER, 0, "no arguments", NULL, "it has no mass")
-METHOD("GetDynamics", RV_MASSES | RV_POINT, 0, 1, "[point]", CORE, set_getter, GET_DYNAMICS, 0, "no arguments, or a point", NULL,
-       "it has no mass")
-METHOD("GetResultantForce", RV_MASSES | RV_POINT, 0, 0, "-", CORE, set_getter, GET_RESULTANT_FORCE, 0, "no arguments", NULL,
-       "it has no mass")
-METHOD("GetResultantMoment", RV_MASSES | RV_POINT, 1, 1, "point", CORE, set_getter, GET_RESULTANT_MOMENT, 0, "a point", NULL,
-       "it has no mass")
+METHOD("GetDynamics", RV_MASSES | RV_POINT | RV_FRAME, 0, 1, "[point]", CORE, set_getter, GET_DYNAMICS, 0,
+       "no arguments, or a point", NULL, "it has no mass")
+METHOD("GetStatics", RV_MASSES | RV_POINT | RV_FRAME, 0, 1, "[point]", CORE, set_getter, GET_STATICS, 0,
+       "no arguments, or a point", NULL, "it has no mass")
+METHOD("GetResultantForce", RV_MASSES | RV_POINT | RV_FRAME, 0, 1, "[point|particle|frame|body]", CORE, set_getter,
+       GET_RESULTANT_FORCE, 0, "no arguments, or the object the forces come from", NULL, "it has no mass")
+METHOD("GetNetForce", RV_MASSES | RV_POINT | RV_FRAME, 0, 1, "[point|particle|frame|body]", CORE, set_getter,
+       GET_RESULTANT_FORCE, 0, "no arguments, or the object the forces come from", NULL, "it has no mass")
+METHOD("GetResultantMoment", RV_MASSES | RV_POINT | RV_FRAME, 1, 1, "point", CORE, set_getter, GET_RESULTANT_MOMENT, 0,
+       "a point", NULL, "it has no mass")
+METHOD("GetMomentOfForces", RV_MASSES | RV_POINT | RV_FRAME, 1, 1, "point", CORE, set_getter, GET_RESULTANT_MOMENT, 0,
+       "a point", NULL, "it has no mass")
+METHOD("GetResultantTorque", RV_MASSES | RV_FRAME, 0, 1, "[frame]", CORE, set_getter, GET_RESULTANT_TORQUE, 0,
+       "no arguments, or the frame the torques come from", NULL, "it takes forces, not torques")
+METHOD("GetNetTorque", RV_MASSES | RV_FRAME, 0, 1, "[frame]", CORE, set_getter, GET_RESULTANT_TORQUE, 0,
+       "no arguments, or the frame the torques come from", NULL, "it takes forces, not torques")
+METHOD("GetForceSpringPotentialEnergy", RV_POINTS | RV_BODY, 2, 3, "point, scalar+unit, [scalar+unit]", CORE, spring_potential,
+       0, 0, "a point, a stiffness and an optional natural length", NULL, NULL)
 
 /* ---- equations of motion (1.6, 7.2, 7.3), cmd_dyn.c ---- */
 METHOD("GetDynamicsKane", RV_SYSTEM, 0, 0, "-", CORE, kane, 0, CMD_OWN_RECV | CMD_EOM_KANE, "no arguments", NULL, NULL)
@@ -288,6 +305,14 @@ METHOD("GetKaneDynamics", RV_SYSTEM, 0, 0, "-", CORE, kane, 0, CMD_OWN_RECV | CM
 METHOD("GetDynamicsLagrange", RV_SYSTEM, 0, 1, "[scalar|name=scalar]", CORE, lagrange, 0, CMD_OWN_RECV | CMD_EOM_LAGRANGE,
        "no arguments, or the potential energy (SystemPotential = U)", NULL, NULL)
 FUNCTION("GetDynamicsLagrange", 0, 1, "[scalar|name=scalar]", CORE, lagrange, 0, CMD_EOM_LAGRANGE,
+         "no arguments, or the potential energy (SystemPotential = U)")
+METHOD("GetGeneralizedForce", RV_SYSTEM, 0, 0, "-", CORE, generalized, GEN_FORCE, CMD_OWN_RECV, "no arguments", NULL, NULL)
+METHOD("GetGeneralizedEffectiveForce", RV_SYSTEM, 0, 0, "-", CORE, generalized, GEN_EFFECTIVE, CMD_OWN_RECV, "no arguments",
+       NULL, NULL)
+METHOD("GetStaticsKane", RV_SYSTEM, 0, 0, "-", CORE, generalized, GEN_STATICS, CMD_OWN_RECV, "no arguments", NULL, NULL)
+METHOD("GetStaticsLagrange", RV_SYSTEM, 0, 1, "[scalar|name=scalar]", CORE, statics_lagrange, 0, CMD_OWN_RECV,
+       "no arguments, or the potential energy (SystemPotential = U)", NULL, NULL)
+FUNCTION("GetStaticsLagrange", 0, 1, "[scalar|name=scalar]", CORE, statics_lagrange, 0, 0,
          "no arguments, or the potential energy (SystemPotential = U)")
 FUNCTION("SetGeneralizedSpeed", -1, 0, "variable...", CORE, gen_speeds, 0, CMD_NO_N, NULL)
 FUNCTION("SetGeneralizedSpeeds", -1, 0, "variable...", CORE, gen_speeds, 0, CMD_NO_N, NULL)
@@ -344,12 +369,9 @@ FUNCTION("FactorLinear", -1, 0, "scalar|vector|array|matrix, scalar...", LATER, 
 FUNCTION("Factorial", -1, 0, "scalar", LATER, none, 0, 0, NULL)
 FUNCTION("Spline", -1, 0, "any...", LATER, none, 0, 0, NULL)
 FUNCTION("randomInteger", -1, 0, "any...", LATER, none, 0, 0, NULL)
-METHOD("AddTorqueDamper", RV_FRAMES, -1, 0, "frame, scalar+unit, [scalar]", LATER, none, 0, 0, NULL, NULL, NULL)
 METHOD("AddForceInverseSquare", RV_POINTS | RV_BODY, -1, 0, "any...", LATER, none, 0, 0, NULL, NULL, NULL)
 METHOD("AddForceLinearActuator", RV_POINTS | RV_BODY, -1, 0, "any...", LATER, none, 0, 0, NULL, NULL, NULL)
 STATEMENT("SetDt", -1, 0, "name=scalar", LATER, none, 0, 0, NULL)
-METHOD("GetForceSpringPotentialEnergy", RV_POINTS | RV_BODY, -1, 0, "point, scalar+unit, [scalar+unit]", LATER, none, 0, 0, NULL,
-       NULL, NULL)
 METHOD("GetGeneralizedMomentum", RV_MASSES, -1, 0, "-", LATER, none, 0, 0, NULL, NULL, NULL)
 METHOD("GetInertiaMatrix", RV_MASSES, -1, 0, "any...", LATER, none, 0, 0, NULL, NULL, NULL)
 METHOD("GetEnergyCheckKane", RV_SYSTEM, -1, 0, "any...", LATER, none, 0, 0, NULL, NULL, NULL)

@@ -104,8 +104,10 @@ enum { TR_TRANSLATE, TR_SETPOS, TR_POSVEL };           /* cmd_translate */
 enum { LIN_01, LIN_0, LIN_1, LIN_TAYLOR };              /* cmd_linearize: Linearize, 0, 1, GetTaylorSeries */
 enum {                                                  /* cmd_set_getter */
     GET_MASS, GET_KINETIC_ENERGY, GET_LINEAR_MOMENTUM, GET_ANGULAR_MOMENTUM, GET_CM_POSITION,
-    GET_GRAVITY_POTENTIAL, GET_POWER, GET_DYNAMICS, GET_RESULTANT_FORCE, GET_RESULTANT_MOMENT
+    GET_GRAVITY_POTENTIAL, GET_POWER, GET_DYNAMICS, GET_RESULTANT_FORCE, GET_RESULTANT_MOMENT,
+    GET_RESULTANT_TORQUE, GET_STATICS
 };
+enum { GEN_FORCE, GEN_EFFECTIVE, GEN_STATICS };          /* cmd_generalized */
 
 /* ---- the rows (base/commands.c), without their handlers (eval/cmd_table.c binds them) ---- */
 

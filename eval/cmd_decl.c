@@ -196,6 +196,7 @@ int ev_assign_mech(Eval *ev, Stmt *s, Ast *lhs, int *handled)
                 if (!vec_is_zero(cur) && redef)
                     diag_warning(lhs->loc, "'%s' is redefined; use ':=' to redefine on purpose", full);
                 add_torque(on, from, vec_sub(v->v, cur));
+                torque_replaced(on, from);      /* statics cannot tell its dampers apart any more */
                 cmd_respond_vec(ev, full, frame_torque(on, from));
             } else {
                 Point *on = one ? one->point : x->point, *from = one ? NULL : y->point;
@@ -207,6 +208,7 @@ int ev_assign_mech(Eval *ev, Stmt *s, Ast *lhs, int *handled)
                 if (!vec_is_zero(cur) && redef)
                     diag_warning(lhs->loc, "'%s' is redefined; use ':=' to redefine on purpose", full);
                 add_force(on, from, vec_sub(v->v, cur));
+                force_replaced(on, from);
                 cmd_respond_vec(ev, full, point_force(on, from));
             }
             return 1;

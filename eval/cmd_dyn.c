@@ -1,5 +1,6 @@
 /* eval/cmd_dyn.c - dynamics (language.md 7): generalized speeds and coordinates,
- * GetDynamicsKane, GetDynamicsLagrange. */
+ * GetDynamicsKane, GetDynamicsLagrange, the generalized active and effective forces, and
+ * statics by Kane's and Lagrange's methods. */
 #include "cmd_dyn.h"
 
 #include <ctype.h>
@@ -229,38 +230,43 @@ static Val *kane_cmd(Eval *ev, Ast *call, LowerCtx *lc)
     return cmd_array_of(u.n, K);
 }
 
-static Val *lagrange_cmd(Eval *ev, Ast *call, LowerCtx *lc)
+/* Lagrange's coordinates and potential energy for GetDynamicsLagrange and GetStaticsLagrange
+ * (cmd: its name in the messages): the argument U (or NULL), the coordinates q and their
+ * rates qd (*nq of them), after the checks of 7.3; 0 after an error */
+typedef struct LagSetup { Ex *U; int nq; Sym **qs, **qd; } LagSetup;
+
+static int lagrange_setup(Eval *ev, Ast *call, const char *cmd, LagSetup *ls, LowerCtx *lc)
 {
     Ex *U = NULL;
     if (call->nargs == 1) {
         Ast *a = call->args[0];
         if (a->kind == AST_EQ) {
             if (a->a->kind != AST_NAME || !name_eq(a->a->text, "SystemPotential")) {
-                diag_error(a->a->loc, "GetDynamicsLagrange takes SystemPotential = U");
+                diag_error(a->a->loc, "%s takes SystemPotential = U", cmd);
                 lc->failed = 1;
-                return NULL;
+                return 0;
             }
             a = a->b;
         }
         if (!(U = ev_lower(ev, a, lc)))
-            return NULL;
+            return 0;
         ev->potential = U;
-        dims_expect(a->loc, val_scalar(U), NULL, dims_of(1, 2, -2), "GetDynamicsLagrange", "a potential energy", NULL);
+        dims_expect(a->loc, val_scalar(U), NULL, dims_of(1, 2, -2), cmd, "a potential energy", NULL);
     }
     PtrVec q = {0};
     default_coords(ev, &q);
     if (!q.n) {
         diag_error(call->name_loc, "no generalized coordinates; use SetGeneralizedCoordinate");
         lc->failed = 1;
-        return NULL;
+        return 0;
     }
     Sym **qs = arena_alloc((size_t)q.n * sizeof *qs), **qd = arena_alloc((size_t)q.n * sizeof *qd);
     for (int i = 0; i < q.n; i++) {
         Ent *e = q.v[i];
         if (e->def[1]) {
-            diag_error(call->name_loc, "'%s'' is defined at line %d; GetDynamicsLagrange needs %s' free", e->name, e->def_line[1], e->name);
+            diag_error(call->name_loc, "'%s'' is defined at line %d; %s needs %s' free", e->name, e->def_line[1], cmd, e->name);
             lc->failed = 1;
-            return NULL;
+            return 0;
         }
         qs[i] = ev_deriv_sym(e, 0);
         qd[i] = ev_deriv_sym(e, 1);
@@ -272,7 +278,7 @@ static Val *lagrange_cmd(Eval *ev, Ast *call, LowerCtx *lc)
         Ent *e = ev->ents.v[i];
         if (e->kind == E_VAR && e->unsolved) {
             lc->failed = 1;             /* its Solve failed and said why */
-            return NULL;
+            return 0;
         }
         if (e->kind != E_VAR || e->order < 1 || !e->def[1] || e->def[0] || !e->solved)
             continue;
@@ -283,9 +289,9 @@ static Val *lagrange_cmd(Eval *ev, Ast *call, LowerCtx *lc)
         for (int j = 0; d && j < q.n && !dep; j++)
             dep = ex_depends_on(d, qd[j]);
         if (dep) {
-            diag_error(call->name_loc, "GetDynamicsLagrange does not handle motion constraints ('%s'' is dependent)", e->name);
+            diag_error(call->name_loc, "%s does not handle motion constraints ('%s'' is dependent)", cmd, e->name);
             lc->failed = 1;
-            return NULL;
+            return 0;
         }
     }
     if (U) {
@@ -294,27 +300,69 @@ static Val *lagrange_cmd(Eval *ev, Ast *call, LowerCtx *lc)
             if (ex_depends_on(Ux, qd[i])) {
                 diag_error(call->args[0]->loc, "the potential energy depends on '%s'; it must depend on coordinates only", qd[i]->name);
                 lc->failed = 1;
-                return NULL;
+                return 0;
             }
     }
-    Ex **L;
     if (U)      /* the coordinates that Solve defined (q2 = 3*q1) in U too */
         U = ev_apply_defs(ev, ex_explicit(U));
+    *ls = (LagSetup){U, q.n, qs, qd};
+    return 1;
+}
+
+static Val *lagrange_cmd(Eval *ev, Ast *call, LowerCtx *lc)
+{
+    LagSetup ls;
+    if (!lagrange_setup(ev, call, "GetDynamicsLagrange", &ls, lc))
+        return NULL;
+    Ex *U = ls.U;
+    Sym **qs = ls.qs, **qd = ls.qd;
+    Ex **L;
     /* the recursive form, as for Kane's (7.3: Lag[j] is Kane[j] with uj = qj' and the forces
      * of U added, here as the generalized forces -D(U, qj)) */
-    RecProg *rp = recursive_form(ev, call, q.n, qd, U ? lagrange_tau(q.n, qs, U) : NULL);
-    int lazy = rp && !ev->opt->check && !tr_responding(ev) && only_ode_reads(ev, call, q.n, qd) &&
-               lagrange_kinetic_vars_ok(q.n, qs, qd);
+    RecProg *rp = recursive_form(ev, call, ls.nq, qd, U ? lagrange_tau(ls.nq, qs, U) : NULL);
+    int lazy = rp && !ev->opt->check && !tr_responding(ev) && only_ode_reads(ev, call, ls.nq, qd) &&
+               lagrange_kinetic_vars_ok(ls.nq, qs, qd);
     if (lazy) {
-        L = arena_alloc((size_t)q.n * sizeof *L);
-        for (int r = 0; r < q.n; r++)
+        L = arena_alloc((size_t)ls.nq * sizeof *L);
+        for (int r = 0; r < ls.nq; r++)
             L[r] = ex_zero;
-    } else if (!lagrange_dynamics(q.n, qs, qd, U, &L))
+    } else if (!lagrange_dynamics(ls.nq, qs, qd, U, &L))
         return cmd_fail(call->name_loc, lc);
     ev->pending_rec = rp;
     ev->pending_eqs = L;
     ev->pending_lazy = lazy;
-    return cmd_array_of(q.n, L);
+    return cmd_array_of(ls.nq, L);
+}
+
+/* System.GetGeneralizedForce() (Fr), GetGeneralizedEffectiveForce() (the inertia terms of
+ * Kane's equations) and GetStaticsKane() (-Fr at rest), one element per independent speed
+ * (language.md 7.2) */
+static Val *generalized_cmd(Eval *ev, Ast *call, int what, LowerCtx *lc)
+{
+    PtrVec u = cmd_independent_speeds(ev);
+    if (!u.n) {
+        diag_error(call->name_loc, "no generalized speeds; use SetGeneralizedSpeed");
+        lc->failed = 1;
+        return NULL;
+    }
+    Ex **F;
+    int ok = what == GEN_FORCE ? kane_generalized_force(u.n, (Sym **)u.v, &F)
+           : what == GEN_EFFECTIVE ? kane_effective(u.n, (Sym **)u.v, &F) : kane_statics(u.n, (Sym **)u.v, &F);
+    if (!ok)
+        return cmd_fail(call->name_loc, lc);
+    return cmd_array_of(u.n, F);
+}
+
+/* System.GetStaticsLagrange( [U] ): D(U, qj) - Qj at rest, one element per coordinate (7.2) */
+static Val *statics_lagrange_cmd(Eval *ev, Ast *call, LowerCtx *lc)
+{
+    LagSetup ls;
+    Ex **L;
+    if (!lagrange_setup(ev, call, "GetStaticsLagrange", &ls, lc))
+        return NULL;
+    if (!lagrange_statics(ls.nq, ls.qs, ls.qd, ls.U, &L))
+        return cmd_fail(call->name_loc, lc);
+    return cmd_array_of(ls.nq, L);
 }
 
 /* ---- the handlers of the rows (bound in cmd_table.c) ---- */
@@ -336,6 +384,29 @@ Val *cmd_lagrange(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
     (void)r;
     (void)c;
     return lagrange_cmd(ev, call, lc);
+}
+
+/* the commands of System alone: GetDynamicsKane's message for any other receiver */
+static int of_system(Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
+{
+    if (r && r->kind == V_SET && r->set->all)
+        return 1;
+    diag_error(call->name_loc, "'%s on a receiver other than System' is not supported by this version of mgc", c->name);
+    lc->failed = 1;
+    return 0;
+}
+
+Val *cmd_generalized(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
+{
+    return of_system(r, call, c, lc) ? generalized_cmd(ev, call, c->variant, lc) : NULL;
+}
+
+/* System.GetStaticsLagrange(...) or GetStaticsLagrange(...) */
+Val *cmd_statics_lagrange(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
+{
+    if (r && !of_system(r, call, c, lc))
+        return NULL;
+    return statics_lagrange_cmd(ev, call, lc);
 }
 
 Val *cmd_gen_speeds(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)

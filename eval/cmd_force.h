@@ -4,6 +4,6 @@
 
 #include "cmd.h"
 
-CmdFn cmd_add_force, cmd_spring_damper, cmd_gravity, cmd_add_torque;
+CmdFn cmd_add_force, cmd_spring_damper, cmd_gravity, cmd_add_torque, cmd_torque_damper;
 
 #endif

@@ -1,5 +1,6 @@
-/* eval/cmd_get.c - the getters (language.md 4, 7.8): of frames and points, and of
- * sets of particles and bodies. */
+/* eval/cmd_get.c - the getters (language.md 4, 5.1, 7.1, 7.8): of frames and points, of sets
+ * of particles and bodies, the resultants of the forces and torques, GetStatics, and the
+ * potential energy of a spring. */
 #include "cmd_get.h"
 
 #include <stdio.h>
@@ -9,18 +10,45 @@
 
 #include "cmd_dyn.h"
 
+/* a set of one object, which may have no mass (a point, a frame) */
+static ObjSet *set_of_one(MObj o)
+{
+    ObjSet *one = arena_alloc(sizeof *one);
+    one->v = arena_alloc(sizeof *one->v);
+    one->n = 1;
+    one->v[0] = o;
+    return one;
+}
+
+/* the object an argument names, as a set: the forces (torques) from it (Q.GetResultantForce(P),
+ * B.GetResultantTorque(A)); torques: a frame or body, else a point, particle or body */
+static ObjSet *arg_object(Eval *ev, Ast *a, int torques, LowerCtx *lc)
+{
+    if (torques) {
+        Frame *f = cmd_arg_frame(ev, a, lc);
+        return f ? set_of_one((MObj){NULL, f}) : NULL;
+    }
+    Val *v = ev_object_value(ev, a, lc);
+    if (!v)
+        return NULL;
+    if (v->kind == V_POINT)
+        return set_of_one((MObj){v->p, NULL});
+    if (v->kind == V_FRAME)
+        return set_of_one((MObj){NULL, v->f});
+    diag_error(a->loc, "'%s' is %s; a point, a particle, a frame or a body is expected here", cmd_val_name(v, a), cmd_object_desc(v));
+    lc->failed = 1;
+    return NULL;
+}
+
 /* System.GetKineticEnergy(), B.GetMass(), ...: of a set, a particle or a body; GetPower,
- * GetDynamics and the resultants also of a point (forces act on points too) */
+ * GetDynamics, GetStatics and the resultants also of a point (forces act on points too), and
+ * the last three of a frame without mass (what acts on it, 7.1) */
 Val *cmd_set_getter(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
 {
     const char *m = c->name;
     ObjSet *s;
     if ((c->recv & RV_POINT) && r->kind == V_POINT && !r->p->particle) {
-        ObjSet *one = arena_alloc(sizeof *one);
-        one->v = arena_alloc(sizeof *one->v);
-        one->n = 1;
-        one->v[0] = (MObj){r->p, NULL};
-        s = one;
+        s = set_of_one((MObj){r->p, NULL});
         if (c->variant == GET_DYNAMICS && !r->p->mass) {
             if (!r->p->mass_failed)
                 diag_error(call->a->loc, "'%s' has no mass; use %s.SetMass(...) first", r->p->name, r->p->name);
@@ -28,7 +56,9 @@ Val *cmd_set_getter(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
             lc->failed = 1;
             return NULL;
         }
-    } else if (!(s = cmd_as_set(r, call->a, c->what, lc)))
+    } else if ((c->recv & RV_FRAME) && r->kind == V_FRAME && !r->f->body)
+        s = set_of_one((MObj){NULL, r->f});
+    else if (!(s = cmd_as_set(r, call->a, c->what, lc)))
         return NULL;
     int ok = 0;
     Val *out = NULL;
@@ -70,8 +100,24 @@ Val *cmd_set_getter(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
         if ((ok = set_power(s, &e)))
             out = val_scalar(e);
         break;
-    case GET_RESULTANT_FORCE:
-        if ((ok = set_resultant_force(s, &v)))
+    case GET_RESULTANT_FORCE: case GET_RESULTANT_TORQUE: {
+        int torques = c->variant == GET_RESULTANT_TORQUE;
+        if (call->nargs == 1) {         /* Q.GetResultantForce(P): the forces on Q from P (5.1) */
+            ObjSet *from = arg_object(ev, call->args[0], torques, lc);
+            if (!from)
+                return NULL;
+            ok = torques ? set_pair_torque(s, from, &v) : set_pair_force(s, from, &v);
+        } else
+            ok = torques ? set_resultant_torque(s, &v) : set_resultant_force(s, &v);
+        if (ok)
+            out = val_vector(v);
+        break;
+    }
+    case GET_STATICS:
+        o = NULL;
+        if (call->nargs == 1 && !(o = cmd_arg_point(ev, call->args[0], lc)))
+            return NULL;
+        if ((ok = set_statics(s, o, &v)))
             out = val_vector(v);
         break;
     case GET_DYNAMICS:
@@ -216,4 +262,37 @@ Val *cmd_partial_velocity(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
     if (!point_velocity(r->p, f, &v))
         return cmd_fail(a->loc, lc);
     return partials(ev, v, a, lc);
+}
+
+/* Q.GetForceSpringPotentialEnergy(O, k [, Ln]): k/2*(|p_O_Q>| - Ln)^2, k/2*Dot(p_O_Q>, p_O_Q>)
+ * when Ln is left out or 0 (5.1); it adds no force.  For a body, of its mass centre, as
+ * AddForceSpring. */
+Val *cmd_spring_potential(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
+{
+    Point *q = r->kind == V_POINT ? r->p : r->f->cm;
+    Point *o = cmd_arg_point(ev, call->args[0], lc);
+    const char *cmd = c->name;
+    Ast *ka = call->args[1], *la = call->nargs == 3 ? call->args[2] : NULL;
+    Ex *k = ka->kind == AST_UNIT ? cmd_unit_arg(ev, ka, dims_of(1, 0, -2), cmd, "a stiffness", lc)
+                                 : cmd_arg_scalar(ev, ka, call->text, lc);
+    if (k && ka->kind != AST_UNIT)
+        dims_expect(ka->loc, val_scalar(k), NULL, dims_of(1, 0, -2), cmd, "a stiffness", ast_source_text(ka->loc));
+    Ex *Ln = ex_zero;
+    if (la) {
+        Ln = la->kind == AST_UNIT ? cmd_unit_arg(ev, la, dims_of(0, 1, 0), cmd, "a length", lc)
+                                  : cmd_arg_scalar(ev, la, call->text, lc);
+        if (Ln && la->kind != AST_UNIT)
+            dims_expect(la->loc, val_scalar(Ln), NULL, dims_of(0, 1, 0), cmd, "a length", ast_source_text(la->loc));
+    }
+    if (!o || !k || !Ln)
+        return NULL;
+    Vec *p;
+    Ex *pp, *L;
+    if (!point_position(q, o, &p) || !vec_dot(p, p, &pp))
+        return cmd_fail(call->name_loc, lc);
+    if (ex_is_zero(Ln))
+        return val_scalar(ex_mul(ex_rat(1, 2), ex_mul(k, pp)));
+    if (!vec_magnitude(p, &L))
+        return cmd_fail(call->name_loc, lc);
+    return val_scalar(ex_mul(ex_rat(1, 2), ex_mul(k, ex_powi(ex_sub(L, Ln), 2))));
 }

@@ -1,6 +1,7 @@
 /* mech/kane.c - Kane's method (language.md 7.1, 7.2): the equations F_r + F_r* = 0 of the
  * generalized speeds, with the inertia terms of objects that share a pair of terms grouped
- * (composite masses); and Gibbs-Appell's equations, an independent derivation for --check. */
+ * (composite masses); their two halves, Fr and -Fr*; statics (-Fr at rest); and
+ * Gibbs-Appell's equations, an independent derivation for --check. */
 #include "kane.h"
 
 #include "objset.h"
@@ -101,29 +102,34 @@ static int kane_torque(Frame *on, Vec *T, void *ctx)
 
 /* The terms of the generalized active forces F_r of the nu speeds u, pushed onto F[r]: every
  * applied force and torque, each action and reaction on both of its objects (no cancelling:
- * a pair contributes through the difference of the partial velocities). */
-int kane_active(int nu, Sym **u, PtrVec *F)
+ * a pair contributes through the difference of the partial velocities); at_rest: without
+ * what the dampers added (statics, language.md 7.2). */
+static int active_terms(int nu, Sym **u, PtrVec *F, int at_rest)
 {
     KaneCtx kc = {nu, u, F};
     for (int i = 0; i < mech->forces.all.n; i++) {
         Force *f = mech->forces.all.v[i];
-        if (vec_is_zero(f->F))
+        Vec *FF = at_rest ? vec_sub(f->F, f->Fd) : f->F;
+        if (vec_is_zero(FF))
             continue;
-        Vec *FF = vec_apply(f->F);
+        FF = vec_apply(FF);
         /* a reaction on a point whose velocity is unknown and that has no mass cannot move with u */
         if (!kane_force(f->on, FF, &kc) || (f->from && !kane_force(f->from, vec_scale(FF, ex_int(-1)), &kc)))
             return 0;
     }
     for (int i = 0; i < mech->torques.all.n; i++) {
         Torque *t = mech->torques.all.v[i];
-        if (vec_is_zero(t->T))
+        Vec *T = at_rest ? vec_sub(t->T, t->Td) : t->T;
+        if (vec_is_zero(T))
             continue;
-        Vec *T = vec_apply(t->T);
+        T = vec_apply(T);
         if (!kane_torque(t->on, T, &kc) || (t->from && !kane_torque(t->from, vec_scale(T, ex_int(-1)), &kc)))
             return 0;
     }
     return 1;
 }
+
+int kane_active(int nu, Sym **u, PtrVec *F) { return active_terms(nu, u, F, 0); }
 
 /* Kane's m*a.v_r of the objects, grouped.  Each pair of a term of a_cm (c_a times a unit
  * vector) and a term of the partial velocity v_r (c_v times a unit vector) contributes
@@ -227,11 +233,11 @@ static void ktab_free(KTab *t)
     free(t->slot);
 }
 
-int kane_dynamics(int nu, Sym **u, Ex ***out)
+/* The terms of Kane's inertia terms sum m*a.v_r (grouped) + sum (I.alf + w x I.w).w_r of every
+ * particle and body, pushed onto Kt[r]: the generalized effective forces -Fr* */
+static int kane_inertia(int nu, Sym **u, PtrVec *Kt)
 {
     ObjSet *s = system_all();
-    PtrVec *Kt = arena_alloc((size_t)nu * sizeof *Kt);      /* the terms of K[r], summed once */
-    PtrVec *Ft = arena_alloc((size_t)nu * sizeof *Ft);      /* and of F[r] */
     KTab kt = {0};
     int ok = 0;
     for (int i = 0; i < s->n; i++) {
@@ -263,20 +269,117 @@ int kane_dynamics(int nu, Sym **u, Ex ***out)
             }
         }
     }
-    if (!ktab_terms(&kt, Kt))
-        goto done;
-    if (!kane_active(nu, u, Ft))
-        goto done;
+    ok = ktab_terms(&kt, Kt);
+done:
+    ktab_free(&kt);
+    return ok;
+}
+
+int kane_dynamics(int nu, Sym **u, Ex ***out)
+{
+    PtrVec *Kt = arena_alloc((size_t)nu * sizeof *Kt);      /* the terms of K[r], summed once */
+    PtrVec *Ft = arena_alloc((size_t)nu * sizeof *Ft);      /* and of F[r] */
+    if (!kane_inertia(nu, u, Kt) || !kane_active(nu, u, Ft))
+        return 0;
     Ex **res = arena_alloc((size_t)nu * sizeof *res);
     for (int r = 0; r < nu; r++) {
         Ex *K = ex_addv(Kt[r].n, (Ex **)Kt[r].v), *F = ex_addv(Ft[r].n, (Ex **)Ft[r].v);
         res[r] = apply(ex_sub(K, F));
     }
     *out = res;
-    ok = 1;
-done:
-    ktab_free(&kt);
-    return ok;
+    return 1;
+}
+
+/* ---- the two halves of Kane's equations, and statics (language.md 7.2) ---- */
+
+static Ex **sums(int nu, PtrVec *t)
+{
+    Ex **res = arena_alloc((size_t)nu * sizeof *res);
+    for (int r = 0; r < nu; r++)
+        res[r] = apply(ex_addv(t[r].n, (Ex **)t[r].v));
+    return res;
+}
+
+int kane_effective(int nu, Sym **u, Ex ***out)
+{
+    PtrVec *Kt = arena_alloc((size_t)nu * sizeof *Kt);
+    if (!kane_inertia(nu, u, Kt))
+        return 0;
+    *out = sums(nu, Kt);
+    return 1;
+}
+
+/* every point a force acts on and every frame a torque acts on must move with the speeds, as
+ * every mass centre must for Kane's equations: a derivative of a variable in their velocity
+ * that is neither a speed nor defined would be left out of the partial velocities */
+static int applied_in_speeds(int nu, Sym **u)
+{
+    for (int i = 0; i < mech->forces.all.n; i++) {
+        Force *f = mech->forces.all.v[i];
+        for (int side = 0; side < 2 && !vec_is_zero(f->F); side++) {
+            Point *at = side ? f->from : f->on;
+            Vec *v;
+            if (at && (!point_velocity(at, mech->N, &v) || !velocity_in_speeds(at, v, nu, u)))
+                return 0;
+        }
+    }
+    return 1;
+}
+
+int kane_generalized_force(int nu, Sym **u, Ex ***out)
+{
+    PtrVec *Ft = arena_alloc((size_t)nu * sizeof *Ft);
+    if (!applied_in_speeds(nu, u) || !kane_active(nu, u, Ft))
+        return 0;
+    *out = sums(nu, Ft);
+    return 1;
+}
+
+/* at rest: every speed, every derivative of a variable, and (through assigned names) what is
+ * written with them, zero */
+typedef struct Rest { int nu; Sym **u; PtrVec names, vals; } Rest;
+
+static Ex *rest_map(Sym *s, void *ctx)
+{
+    Rest *r = ctx;
+    if (s->kind == SYM_VAR && s->order >= 1)
+        return ex_zero;
+    for (int i = 0; i < r->nu; i++)
+        if (r->u[i] == s)
+            return ex_zero;
+    if (s->kind != SYM_NAME || !s->def)
+        return NULL;
+    for (int i = 0; i < r->names.n; i++)
+        if (r->names.v[i] == s)
+            return r->vals.v[i];
+    Ex *d = ex_subst(s->def, rest_map, r);
+    vec_push(&r->names, s);
+    vec_push(&r->vals, d == s->def ? NULL : d);
+    return d == s->def ? NULL : d;
+}
+
+Ex *kane_at_rest(Ex *e, int nu, Sym **u)
+{
+    Rest r = {nu, u, {0}, {0}};
+    Ex *z = ex_subst(e, rest_map, &r);
+    free(r.names.v);
+    free(r.vals.v);
+    return z;
+}
+
+int kane_statics(int nu, Sym **u, Ex ***out)
+{
+    PtrVec *Ft = arena_alloc((size_t)nu * sizeof *Ft);
+    if (!applied_in_speeds(nu, u) || !active_terms(nu, u, Ft, 1))
+        return 0;
+    Ex **res = sums(nu, Ft);
+    ex_divided_by_zero();
+    for (int r = 0; r < nu; r++)
+        res[r] = kane_at_rest(ex_neg(res[r]), nu, u);
+    if (ex_divided_by_zero())
+        return mech_fail("the generalized active forces divide by zero at rest (a speed or a rate in a denominator)");
+    *out = res;
+    return 1;
 }
 
 /* Gibbs-Appell's equations, for mgc --check: the partial derivatives of the Gibbs

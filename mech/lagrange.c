@@ -1,7 +1,7 @@
 /* mech/lagrange.c - Lagrange's method (language.md 7.3): the equations of the generalized
  * coordinates, formed as Kane's with the coordinates' rates as the speeds (d'Alembert) and the
  * potential's forces -D(U, qj) added; the check of K's variables; and the equations from the
- * kinetic energy as 7.3 writes them, an independent derivation for --check. */
+ * kinetic energy as 7.3 writes them, an independent derivation for --check; and statics. */
 #include "kane.h"
 
 #include "objset.h"
@@ -100,6 +100,18 @@ int lagrange_dynamics_energy(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out)
             e = ex_add(e, ex_diff(U, q[j]));
         res[j] = apply(ex_sub(e, ex_addv(Q[j].n, (Ex **)Q[j].v)));
     }
+    *out = res;
+    return 1;
+}
+
+int lagrange_statics(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out)
+{
+    Ex **res;
+    if (!kane_statics(nq, qd, &res))                        /* -Qj at rest */
+        return 0;
+    if (U)
+        for (int j = 0; j < nq; j++)
+            res[j] = apply(ex_add(res[j], kane_at_rest(ex_diff(U, q[j]), nq, qd)));
     *out = res;
     return 1;
 }

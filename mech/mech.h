@@ -63,9 +63,11 @@ struct Point {
 };
 
 /* the applied forces and torques (mech/force.c): F on `on` and -F on `from` (from == NULL:
- * external), one record per (on, from) */
-typedef struct Force { Point *on, *from; Vec *F; } Force;
-typedef struct Torque { Frame *on, *from; Vec *T; } Torque;
+ * external), one record per (on, from); Fd (Td) is the part of F (T) that dampers added,
+ * which statics leaves out (language.md 7.2: at rest, dampers drop out); Fs is the part that
+ * springs added, along the line between the two points, whose moments cancel (GetResultantMoment) */
+typedef struct Force { Point *on, *from; Vec *F, *Fd, *Fs; } Force;
+typedef struct Torque { Frame *on, *from; Vec *T, *Td; } Torque;
 
 /* records keyed by a pair of ids: the forces and the torques by (on, from), mech/force.c */
 typedef struct Registry {
@@ -146,11 +148,23 @@ int  point_acceleration(Point *p, Frame *f, Vec **out);    /* a_p_f> */
 Vec *point_force(Point *p, Point *from);                   /* resultant on p (from: NULL external, else the pair) */
 void add_force(Point *on, Point *from, Vec *F);
 void add_torque(Frame *on, Frame *from, Vec *T);
+/* the same for a damper's force or torque, which is also recorded as the record's damper part */
+void add_force_damper(Point *on, Point *from, Vec *F);
+void add_force_spring(Point *on, Point *from, Vec *F);
+void add_torque_damper(Frame *on, Frame *from, Vec *T);
+/* an assignment Force_P_O> := ... replaced the record: its damper part is not known any more */
+void force_replaced(Point *on, Point *from);
+void torque_replaced(Frame *on, Frame *from);
+/* a damper's force or torque on the relative velocity rel: -c*rel, or with the rate exponent
+ * n (NULL: 1) -c*|rel|^(n-1)*rel, regular at rel = 0 (language.md 5.1) */
+int  damper_law(Vec *rel, Ex *c, Ex *n, Vec **out);
 Vec *frame_torque(Frame *b, Frame *from);
 
 /* objects with mass: particles (Point) and bodies (Frame) */
 typedef struct MObj { Point *p; Frame *b; } MObj;
-typedef struct ObjSet { int n; MObj *v; int all; } ObjSet;     /* all: System */
+/* a set of objects: all: System; for the resultants, GetDynamics and GetStatics it may also
+ * hold points without mass ({p, NULL}) and frames without mass ({NULL, f}) */
+typedef struct ObjSet { int n; MObj *v; int all; } ObjSet;
 
 int  set_mass(ObjSet *s, Ex **out);
 int  set_kinetic_energy(ObjSet *s, Ex **out);
@@ -163,10 +177,22 @@ int  set_dynamics(ObjSet *s, Vec **out);                   /* inertia minus appl
 int  set_dynamics_moment(ObjSet *s, Point *o, Vec **out);
 int  set_resultant_force(ObjSet *s, Vec **out);
 int  set_resultant_moment(ObjSet *s, Point *o, Vec **out);
+int  set_resultant_torque(ObjSet *s, Vec **out);           /* the torques alone */
+int  set_pair_force(ObjSet *q, ObjSet *p, Vec **out);      /* on the objects of q from those of p */
+int  set_pair_torque(ObjSet *q, ObjSet *p, Vec **out);
+int  set_statics(ObjSet *s, Point *o, Vec **out);          /* -resultant force, or moment about o */
 ObjSet *system_all(void);
 
 /* Kane's and Lagrange's methods: nu speeds, nq coordinates (with their derivative syms) */
 int  kane_dynamics(int nu, Sym **u, Ex ***out);
+/* the two halves of Kane's equations (language.md 7.2): the generalized effective forces
+ * (the inertia terms, -Fr*) and the generalized active forces Fr, Kane = effective - Fr */
+int  kane_effective(int nu, Sym **u, Ex ***out);
+int  kane_generalized_force(int nu, Sym **u, Ex ***out);
+/* statics: -Fr without the dampers' terms, every speed and every derivative of a variable
+ * zero (kane_at_rest) */
+int  kane_statics(int nu, Sym **u, Ex ***out);
+Ex  *kane_at_rest(Ex *e, int nu, Sym **u);
 /* Gibbs-Appell's equations in the accelerations ud[r] (the speeds' derivatives), formed
  * with partial accelerations: an independent derivation for mgc --check */
 int  appell_dynamics(int nu, Sym **ud, Ex ***out);
@@ -183,5 +209,7 @@ int  lagrange_kinetic_vars_ok(int nq, Sym **q, Sym **qd);
 /* the same equations by differentiating the kinetic energy as 7.3 writes them: slower,
  * an independent derivation for mgc --check */
 int  lagrange_dynamics_energy(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out);
+/* statics by Lagrange's method: D(U, qj) - Qj at rest (language.md 7.2); U may be NULL */
+int  lagrange_statics(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out);
 
 #endif

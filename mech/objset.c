@@ -1,7 +1,9 @@
 /* mech/objset.c - sets of particles and bodies (ObjSet: System, or the objects a command
  * names) and their quantities (language.md 7.8): mass, kinetic energy, momenta, mass centre,
- * gravity's potential energy, power, the resultants of the applied forces and torques, and
- * GetDynamics. */
+ * gravity's potential energy, power, the resultants of the applied forces and torques (of all,
+ * of those from one object, of the torques alone), GetDynamics and GetStatics.  A set may also
+ * hold frames without mass (RigidFrame) and points without mass, for the resultants,
+ * GetDynamics and GetStatics: what acts on them counts, they add no inertia. */
 #include "objset.h"
 
 static Ex *apply(Ex *e) { return mech->apply ? mech->apply(e, mech->apply_ctx) : e; }
@@ -222,6 +224,13 @@ static int sum_force(Point *at, Vec *F, void *ctx)
     a->v = vec_add(a->v, F);
     return 1;
 }
+static int skip_force(Point *at, Vec *F, void *ctx)
+{
+    (void)at;
+    (void)F;
+    (void)ctx;
+    return 1;
+}
 static int skip_torque(Frame *on, Vec *T, void *ctx)
 {
     (void)on;
@@ -263,7 +272,76 @@ int set_resultant_moment(ObjSet *s, Point *o, Vec **out)
     Acc a = {vec_zero(), NULL, o, NULL};
     if (!each_force(s, 1, moment_force, moment_torque, &a))
         return 0;
+    /* an action and reaction pair between two objects of the set: its forces cancel, its moments
+     * only when the force is along the line between its points (a spring): otherwise (a damper,
+     * -b*(v_P_N> - v_O_N>), or a pair force of any direction) it adds Cross(p_O_P>, F>) */
+    for (int i = 0; i < mech->forces.all.n; i++) {
+        Force *f = mech->forces.all.v[i];
+        if (vec_is_zero(f->F) || !f->from || !holds_point(s, f->on) || !holds_point(s, f->from))
+            continue;
+        Vec *F = vec_sub(f->F, f->Fs), *r, *c;     /* a spring's moments cancel: left out */
+        if (vec_is_zero(F))
+            continue;
+        if (!point_position(f->on, f->from, &r) || !vec_cross(r, vec_apply(F), &c))
+            return 0;
+        if (!vec_is_zero(c))
+            a.v = vec_add(a.v, c);
+    }
     *out = a.v;
+    return 1;
+}
+
+int set_resultant_torque(ObjSet *s, Vec **out)
+{
+    Acc a = {vec_zero(), NULL, NULL, NULL};
+    if (!each_force(s, 1, skip_force, moment_torque, &a))
+        return 0;
+    *out = a.v;
+    return 1;
+}
+
+/* the forces (torques) on the objects of q from those of p: each record from p on q, less
+ * each record from q on p (its reaction) */
+int set_pair_force(ObjSet *q, ObjSet *p, Vec **out)
+{
+    Vec *F = vec_zero();
+    for (int i = 0; i < mech->forces.all.n; i++) {
+        Force *f = mech->forces.all.v[i];
+        if (vec_is_zero(f->F) || !f->from)
+            continue;
+        if (holds_point(q, f->on) && holds_point(p, f->from))
+            F = vec_add(F, vec_apply(f->F));
+        else if (holds_point(p, f->on) && holds_point(q, f->from))
+            F = vec_sub(F, vec_apply(f->F));
+    }
+    *out = F;
+    return 1;
+}
+
+int set_pair_torque(ObjSet *q, ObjSet *p, Vec **out)
+{
+    Vec *T = vec_zero();
+    for (int i = 0; i < mech->torques.all.n; i++) {
+        Torque *t = mech->torques.all.v[i];
+        if (vec_is_zero(t->T) || !t->from)
+            continue;
+        if (holds_frame(q, t->on) && holds_frame(p, t->from))
+            T = vec_add(T, vec_apply(t->T));
+        else if (holds_frame(p, t->on) && holds_frame(q, t->from))
+            T = vec_sub(T, vec_apply(t->T));
+    }
+    *out = T;
+    return 1;
+}
+
+/* GetStatics: GetDynamics without the inertia terms, minus the resultant force (o NULL) or
+ * minus the resultant moment about o (7.1) */
+int set_statics(ObjSet *s, Point *o, Vec **out)
+{
+    Vec *R;
+    if (!(o ? set_resultant_moment(s, o, &R) : set_resultant_force(s, &R)))
+        return 0;
+    *out = vec_scale(R, ex_int(-1));
     return 1;
 }
 
@@ -299,10 +377,15 @@ int set_power(ObjSet *s, Ex **out)
     return 1;
 }
 
+/* a frame with no mass (a RigidFrame) in a set: only what acts on it counts (language.md 7.1) */
+static int massless_frame(MObj *o) { return o->b && !o->b->body; }
+
 int set_dynamics(ObjSet *s, Vec **out)
 {
     Vec *D = vec_zero();
     for (int i = 0; i < s->n; i++) {
+        if (massless_frame(&s->v[i]))
+            continue;
         Ex *m;
         Vec *acc;
         if (!obj_mass(&s->v[i], &m) || !point_acceleration(obj_point(&s->v[i]), mech->N, &acc))
@@ -332,6 +415,8 @@ int set_dynamics_moment(ObjSet *s, Point *o, Vec **out)
     Vec *D = vec_zero();
     for (int i = 0; i < s->n; i++) {
         MObj *ob = &s->v[i];
+        if (massless_frame(ob))
+            continue;
         Point *cm = obj_point(ob);
         if (cm != o) {
             Ex *m;

@@ -5,5 +5,5 @@ RigidBody B
 x = Spline(a = 1)
 Zee(F, x = 0)
 randomInteger(F, 0:1, x = 0)
-B.AddTorqueDamper(N, c, ON)
+B.AddForceLinearActuator(No, c, ON)
 y = sin(Factorial(undeclared))
