@@ -287,8 +287,8 @@ FUNCTION("SetGeneralizedCoordinates", -1, 0, "variable...", CORE, gen_coords, 0,
 
 /* ---- functions of vectors and the symbolic commands (7.5-7.9), cmd_fn.c ---- */
 FUNCTION("System", 1, CMD_MANY, "body|particle...", CORE, system, 0, CMD_COUNT_SELECTS, NULL)
-FUNCTION("Dot", 2, 2, "vector|dyadic, vector|dyadic", CORE, dot_cross, 0, CMD_NO_N, "2 arguments")
-FUNCTION("Cross", 2, 2, "vector, vector", CORE, dot_cross, 1, CMD_NO_N, "2 arguments")
+FUNCTION("Dot", 2, 2, "vector|dyadic|array|matrix, vector|dyadic|array|matrix", CORE, dot_cross, 0, CMD_NO_N, "2 arguments")
+FUNCTION("Cross", 2, 2, "vector|array|matrix, vector|array|matrix", CORE, dot_cross, 1, CMD_NO_N, "2 arguments")
 FUNCTION("Express", 2, 2, "vector|dyadic|array|matrix, frame", CORE, express, 0, CMD_NO_N, "a vector or dyadic and a frame")
 FUNCTION("GetMagnitude", 1, 1, "vector", CORE, magnitude, 0, CMD_NO_N, "one vector")
 FUNCTION("GetMagnitudeSquared", 1, 1, "vector", CORE, magnitude, 1, CMD_NO_N, "one vector")
@@ -321,6 +321,22 @@ SCALAR("FactorQuadratic", 1, CMD_MANY, "scalar, [scalar...]", CORE, factor, 0, 0
 SCALAR("EvaluateToNumber", 1, 1, "scalar", CORE, to_number, 0, CMD_AT_INPUT)
 SCALAR("EvaluateAtInput", 1, 1, "scalar", CORE, to_number, 0, CMD_AT_INPUT)
 FUNCTION("DtDt", 1, CMD_MANY, "scalar|vector|array|matrix, [frame]", CORE, dtdt, 0, CMD_NO_N | CMD_COUNT_SELECTS, NULL)
+
+/* ---- matrices (0.9), cmd_matrix.c ---- */
+FUNCTION("GetTranspose", 1, 1, "matrix|array|scalar", CORE, transpose, 0, CMD_NO_N, "one matrix")
+FUNCTION("GetDeterminant", 1, 1, "matrix|scalar", CORE, det_trace, 0, CMD_NO_N, "one square matrix")
+FUNCTION("GetTrace", 1, 1, "matrix|scalar", CORE, det_trace, 1, CMD_NO_N, "one square matrix")
+FUNCTION("GetInverse", 1, 1, "matrix|scalar", CORE, inverse, 0, CMD_NO_N, "one square matrix")
+FUNCTION("GetElement", 2, 3, "matrix|array, scalar|range, [scalar|range]", CORE, element, 0, CMD_NO_N,
+         "a matrix and one or two indices or ranges")
+FUNCTION("GetRows", 1, CMD_MANY, "matrix|array, [scalar|range...]", CORE, rows_cols, 0, CMD_NO_N, NULL)
+FUNCTION("GetColumns", 1, CMD_MANY, "matrix|array, [scalar|range...]", CORE, rows_cols, 1, CMD_NO_N, NULL)
+FUNCTION("GetIdentityMatrix", 1, 2, "scalar, [scalar]", CORE, identity_zero, 0, CMD_NO_N, "one or two sizes")
+FUNCTION("GetZeroMatrix", 1, 2, "scalar, [scalar]", CORE, identity_zero, 1, CMD_NO_N, "one or two sizes")
+FUNCTION("GetDiagonalMatrix", 1, 3, "array|matrix|scalar, [scalar], [scalar]", CORE, diagonal, 0, CMD_NO_N,
+         "an array or a square matrix, or one or two sizes and the diagonal element")
+FUNCTION("GetEigen", 1, 2, "matrix|dyadic, [name]", CORE, eigen, 0, CMD_NO_N,
+         "a square matrix or a dyadic, and optionally a name for the eigenvectors")
 
 /* ---- LATER (language.md, "How to read this document") ---- */
 FUNCTION("Linearize", -1, 0, "scalar|vector|array|matrix, name=scalar...", LATER, none, 0, 0, NULL)

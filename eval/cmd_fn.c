@@ -130,6 +130,36 @@ Val *cmd_dot_cross(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
         Vec *v;
         return vec_dot_dyad(x->v, y->d, &v) ? val_vector(v) : cmd_fail(a->loc, lc);
     }
+    if ((x->kind == V_ARRAY || x->kind == V_MATRIX) != (y->kind == V_ARRAY || y->kind == V_MATRIX)) {
+        /* a vector with an array or matrix of vectors: element by element (0.9) */
+        int left = x->kind == V_ARRAY || x->kind == V_MATRIX;
+        Val *m = left ? x : y, *o = left ? y : x;
+        if (o->kind == V_VECTOR) {
+            Val *out = each_like(m);
+            for (int i = 0; i < elements(m); i++) {
+                Val *el = m->el[i];
+                if (!el || el->kind != V_VECTOR) {
+                    diag_error(a->args[left ? 0 : 1]->loc, "%s expects vectors, got %s with %s", c->name,
+                               m->kind == V_ARRAY ? "an array" : "a matrix", el ? arena_printf("%s among its elements", val_kind_name(el->kind)) : "an unassigned element");
+                    lc->failed = 1;
+                    return NULL;
+                }
+                Vec *u = left ? el->v : o->v, *w = left ? o->v : el->v;
+                if (dot) {
+                    Ex *e;
+                    if (!vec_dot(u, w, &e))
+                        return cmd_fail(a->loc, lc);
+                    out->el[i] = val_scalar(e);
+                } else {
+                    Vec *v;
+                    if (!vec_cross(u, w, &v))
+                        return cmd_fail(a->loc, lc);
+                    out->el[i] = val_vector(v);
+                }
+            }
+            return out;
+        }
+    }
     if (x->kind != V_VECTOR || y->kind != V_VECTOR) {
         Ast *bad = x->kind != V_VECTOR ? a->args[0] : a->args[1];
         diag_error(bad->loc, "%s expects vectors, got %s", c->name, val_kind_name((x->kind != V_VECTOR ? x : y)->kind));

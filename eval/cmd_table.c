@@ -13,6 +13,7 @@
 #include "cmd_get.h"
 #include "cmd_kin.h"
 #include "cmd_mass.h"
+#include "cmd_matrix.h"
 #include "cmd_solve.h"
 #include "cmd_stmt.h"
 

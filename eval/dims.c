@@ -223,10 +223,17 @@ static Dim ex_dim(Ex *e, int depth)
     }
     case EX_MUL: {
         Dim r = known(udim_none());
+        int zero = 0;
         for (int i = 0; i < e->u.mul.n; i++) {
             Dim d = ex_dim(e->u.mul.bases[i], depth + 1);
             if (!d.known)
                 return unknown();
+            if (d.any) {
+                /* a factor that is 0 (a name defined as 0, a matrix entry that simplified to
+                 * 0): the product is 0, which fits every dimension (9.6) */
+                zero = 1;
+                continue;
+            }
             Num k = e->u.mul.exps[i];
             if (k.flt) {
                 if (!udim_is_none(d.d))
@@ -237,10 +244,12 @@ static Dim ex_dim(Ex *e, int depth)
                 return unknown();
             r.d = udim_mul(r.d, udim_pow(d.d, (int)k.p, (int)k.q));
         }
-        return r;
+        return zero ? (Dim){1, 1, udim_none()} : r;
     }
     case EX_POW: {
         Dim b = ex_dim(e->u.pow.base, depth + 1);
+        if (b.known && b.any)
+            return b;               /* a power of 0 */
         if (b.known && udim_is_none(b.d))
             return known(udim_none());
         return unknown();

@@ -5,6 +5,7 @@
 
 #include "dims.h"
 #include "lower.h"
+#include "matrix.h"
 #include "symtab.h"
 #include "transcript.h"
 
@@ -419,6 +420,38 @@ static Val *named_value(Eval *ev, Ast *a, Ent *e, LowerCtx *lc)
 
 /* ---- arithmetic ---- */
 
+/* M^n, n a positive integer, of a square M: M*M*...*M (0.9) */
+static Val *matrix_power(Val *x, Val *y, Ast *a, LowerCtx *lc)
+{
+    int r, c;
+    int64_t n;
+    mat_shape(x, &r, &c);
+    if (y->kind != V_SCALAR || !ex_is_int(y->s, &n) || n < 1) {
+        diag_error(a->b->loc, "the power of a matrix takes a positive integer exponent; use GetInverse for its inverse");
+        lc->failed = 1;
+        return NULL;
+    }
+    if (r != c) {
+        diag_error(a->loc, "the power of a matrix needs a square matrix, not a %dx%d matrix", r, c);
+        lc->failed = 1;
+        return NULL;
+    }
+    if (n > 10000) {
+        diag_error(a->loc, "expression too large");
+        lc->failed = 1;
+        return NULL;
+    }
+    if (r == 1) {
+        Val *e = mat_at(x, 0, 0);
+        if (e && e->kind == V_SCALAR)
+            return val_scalar(ex_pow(e->s, y->s));
+    }
+    Val *p = x, *base = x;
+    for (int64_t e = n - 1; e > 0 && p && mat_is(p); e--)
+        p = mat_mul(p, base, a->loc, lc);
+    return p;
+}
+
 static Val *binary(Eval *ev, Ast *a, Val *x, Val *y, LowerCtx *lc)
 {
     (void)ev;
@@ -462,22 +495,8 @@ static Val *binary(Eval *ev, Ast *a, Val *x, Val *y, LowerCtx *lc)
             return val_vector(op == '+' ? vec_add(x->v, y->v) : vec_sub(x->v, y->v));
         if (k == V_DYADIC && l == V_DYADIC)
             return val_dyad(dyad_add(x->d, op == '+' ? y->d : dyad_scale(y->d, ex_int(-1))));
-        if ((k == V_ARRAY || k == V_MATRIX) && k == l) {
-            if (x->rows != y->rows || x->cols != y->cols) {
-                diag_error(a->loc, "arrays of length %d and %d cannot be %s", x->rows, y->rows, op == '+' ? "added" : "subtracted");
-                lc->failed = 1;
-                return NULL;
-            }
-            Val *r = k == V_ARRAY ? val_array(x->rows) : val_matrix(x->rows, x->cols);
-            int n = k == V_ARRAY ? x->rows : x->rows * x->cols;
-            for (int i = 0; i < n; i++) {
-                Ast sub = *a;
-                r->el[i] = binary(ev, &sub, x->el[i], y->el[i], lc);
-                if (!r->el[i])
-                    return NULL;
-            }
-            return r;
-        }
+        if (mat_is(x) && mat_is(y))
+            return mat_addsub(op, x, y, a->loc, lc);      /* an array is a column (0.9) */
         diag_error(a->loc, "cannot %s %s and %s", op == '+' ? "add" : "subtract", val_kind_name(k), val_kind_name(l));
         lc->failed = 1;
         return NULL;
@@ -505,6 +524,8 @@ static Val *binary(Eval *ev, Ast *a, Val *x, Val *y, LowerCtx *lc)
             return r;
         }
     }
+    if (op == '*' && mat_is(x) && mat_is(y))
+        return mat_mul(x, y, a->loc, lc);                  /* the matrix product (0.9) */
     if (op == '/' && l == V_SCALAR) {
         if (ex_is_zero(y->s)) {
             diag_error(a->b->loc, "division by zero in a constant expression");
@@ -515,7 +536,24 @@ static Val *binary(Eval *ev, Ast *a, Val *x, Val *y, LowerCtx *lc)
             return val_vector(vec_scale(x->v, ex_powi(y->s, -1)));
         if (k == V_DYADIC)
             return val_dyad(dyad_scale(x->d, ex_powi(y->s, -1)));
+        if (mat_is(x)) {                                    /* M/k, element by element (0.9) */
+            Val *r = arena_alloc(sizeof *r);
+            *r = *x;
+            int n = k == V_ARRAY ? x->rows : x->rows * x->cols;
+            r->el = arena_alloc((size_t)(n + 1) * sizeof *r->el);
+            for (int i = 0; i < n; i++)
+                if (!(r->el[i] = binary(ev, a, x->el[i], y, lc)))
+                    return NULL;
+            return r;
+        }
     }
+    if (op == '/' && mat_is(y)) {
+        diag_error(a->loc, "cannot divide by %s; multiply by its GetInverse", k == V_ARRAY ? "an array" : "a matrix");
+        lc->failed = 1;
+        return NULL;
+    }
+    if (op == '^' && mat_is(x))
+        return matrix_power(x, y, a, lc);
     if (op == '^') {
         diag_error(a->loc, "'^' takes scalars only; use Dot(v>, v>) for the square of a vector");
         lc->failed = 1;
@@ -543,22 +581,101 @@ static int index_value(Eval *ev, Ast *a, int *out, LowerCtx *lc)
     return 1;
 }
 
+int ev_index_range(Eval *ev, Ast *a, int n, int *lo, int *hi, LowerCtx *lc)
+{
+    if (a->kind != AST_SPAN) {
+        if (!index_value(ev, a, lo, lc))
+            return 0;
+        *hi = *lo;
+        return 1;
+    }
+    if (!a->a) {                /* ':' alone: the whole range */
+        *lo = 1;
+        *hi = n;
+        return 2;
+    }
+    if (!index_value(ev, a->a, lo, lc) || !index_value(ev, a->b, hi, lc))
+        return 0;
+    if (*hi < *lo) {
+        diag_error(a->loc, "the range %d:%d is empty", *lo, *hi);
+        lc->failed = 1;
+        return 0;
+    }
+    return 2;
+}
+
+static int *span_list(int lo, int hi)
+{
+    int *v = arena_alloc((size_t)(hi - lo + 2) * sizeof *v);
+    for (int i = lo; i <= hi; i++)
+        v[i - lo] = i - 1;
+    return v;
+}
+
+Val *ev_select(Eval *ev, Val *m, Ast *at, Ast **idx, int nidx, LowerCtx *lc)
+{
+    if (!mat_is(m) || nidx < 1 || nidx > 2) {
+        if (mat_is(m))
+            diag_error(at->loc, "%s takes one or two indices", m->kind == V_ARRAY ? "an array" : "a matrix");
+        else
+            diag_error(at->loc, "%s cannot be indexed", val_kind_name(m->kind));
+        lc->failed = 1;
+        return NULL;
+    }
+    int rows, cols;
+    mat_shape(m, &rows, &cols);
+    int ilo, ihi, jlo = 1, jhi = 1, ki, kj = 1;
+    if (nidx == 1 && m->kind == V_MATRIX && rows == 1 && cols > 1) {
+        /* a row takes one index, its column */
+        ilo = ihi = 1;
+        if (!(kj = ev_index_range(ev, idx[0], cols, &jlo, &jhi, lc)))
+            return NULL;
+        ki = 1;
+    } else {
+        if (!(ki = ev_index_range(ev, idx[0], rows, &ilo, &ihi, lc)))
+            return NULL;
+        if (nidx == 2 && !(kj = ev_index_range(ev, idx[1], cols, &jlo, &jhi, lc)))
+            return NULL;
+    }
+    if (ihi > rows || jhi > cols) {
+        int spans = ki == 2 || kj == 2;
+        if (m->kind == V_ARRAY && nidx == 1 && !spans)
+            diag_error(at->loc, "index %d is past the end of an array of length %d", ilo, rows);
+        else if (!spans)
+            diag_error(at->loc, "index [%d,%d] is past the end of a %dx%d matrix", ilo, jlo, rows, cols);
+        else if (m->kind == V_ARRAY && nidx == 1)
+            diag_error(at->loc, "index %d:%d is past the end of an array of length %d", ilo, ihi, rows);
+        else
+            diag_error(at->loc, "index [%s] is past the end of a %dx%d matrix",
+                       ki == 2 ? arena_printf("%d:%d,%d%s", ilo, ihi, jlo, kj == 2 ? arena_printf(":%d", jhi) : "")
+                               : arena_printf("%d,%d:%d", ilo, jlo, jhi), rows, cols);
+        lc->failed = 1;
+        return NULL;
+    }
+    if (ki == 1 && kj == 1)
+        return mat_at(m, ilo - 1, jlo - 1);
+    if (m->kind == V_ARRAY && nidx == 1) {      /* a[2:4] is an array */
+        Val *r = val_array(ihi - ilo + 1);
+        for (int i = ilo; i <= ihi; i++)
+            r->el[i - ilo] = m->el[i - 1];
+        return r;
+    }
+    return mat_select(m, ihi - ilo + 1, span_list(ilo, ihi), jhi - jlo + 1, span_list(jlo, jhi));
+}
+
 static Val *index_expr(Eval *ev, Ast *a, LowerCtx *lc)
 {
     Ast *b = a->a;
+    int spans = 0;
     for (int i = 0; i < a->nargs; i++)
-        if (a->args[i]->kind == AST_SPAN) {     /* M[1:2, 3], M[2, :] (0.9) */
-            diag_error(a->args[i]->loc, "'range in an index' is not supported by this version of mgc");
-            lc->failed = 1;
-            return NULL;
-        }
+        spans |= a->args[i]->kind == AST_SPAN;
     if (b->kind == AST_NAME && !b->suffix) {
         Ent *e = ev_lookup(ev, b->text);
         if (e && e->kind == E_FAILED) {
             lc->failed = 1;
             return NULL;
         }
-        if (e && e->kind == E_ARRAY && e->val->kind != V_MATRIX) {
+        if (e && e->kind == E_ARRAY && e->val->kind != V_MATRIX && !spans) {
             int i;
             if (a->nargs != 1 || !index_value(ev, a->args[0], &i, lc)) {
                 if (a->nargs != 1) {
@@ -578,46 +695,30 @@ static Val *index_expr(Eval *ev, Ast *a, LowerCtx *lc)
     Val *m = ev_value(ev, b, lc);
     if (!m)
         return NULL;
-    if (m->kind == V_ARRAY && a->nargs == 1) {
-        int i;
-        if (!index_value(ev, a->args[0], &i, lc))
-            return NULL;
-        if (i > m->rows) {
-            diag_error(a->loc, "index %d is past the end of an array of length %d", i, m->rows);
-            lc->failed = 1;
-            return NULL;
-        }
-        return m->el[i - 1];
+    if (m->kind == V_MATRIX && a->nargs == 1 && !spans && m->rows > 1 && m->cols > 1) {
+        /* M[i] of a matrix that is neither a row nor a column: M[i,1] */
+        Ast *two[2] = {a->args[0], NULL};
+        Ast one = {0};
+        one.kind = AST_NUM;
+        one.text = "1";
+        one.num = 1;
+        one.loc = a->args[0]->loc;
+        two[1] = &one;
+        return ev_select(ev, m, a, two, 2, lc);
     }
-    if (m->kind == V_MATRIX && (a->nargs == 2 || a->nargs == 1)) {
-        int i, j = 1;
-        if (!index_value(ev, a->args[0], &i, lc) || (a->nargs == 2 && !index_value(ev, a->args[1], &j, lc)))
-            return NULL;
-        if (a->nargs == 1 && m->cols == 1) {
-            j = 1;
-        } else if (a->nargs == 1 && m->rows == 1) {
-            j = i;
-            i = 1;
-        }
-        if (i > m->rows || j > m->cols) {
-            diag_error(a->loc, "index [%d,%d] is past the end of a %dx%d matrix", i, j, m->rows, m->cols);
-            lc->failed = 1;
-            return NULL;
-        }
-        return m->el[(i - 1) * m->cols + (j - 1)];
-    }
-    diag_error(a->loc, "%s cannot be indexed", val_kind_name(m->kind));
-    lc->failed = 1;
-    return NULL;
+    return ev_select(ev, m, a, a->args, a->nargs, lc);
 }
 
+/* [a, b; c, d] (language.md 0.9): elements that are scalars or vectors make a matrix of them;
+ * a column of arrays and columns is stacked into an array ([Dyn; Extra]); elements that are
+ * matrices (arrays as columns) are joined as blocks, the blocks of a row of equal heights and
+ * the rows of equal widths */
 static Val *matrix_literal(Eval *ev, Ast *a, LowerCtx *lc)
 {
     int rows = a->nargs;
     int cols = a->args[0]->nargs;
-    /* a column of arrays/columns is stacked: [Dyn; Extra] */
-    int stacked = 0;
-    PtrVec flat = {0};
+    Val **v = arena_alloc((size_t)(rows * cols + 1) * sizeof *v);
+    int blocks = 0, arrays = 0;
     for (int i = 0; i < rows; i++) {
         Ast *row = a->args[i];
         if (row->nargs != cols) {
@@ -626,30 +727,68 @@ static Val *matrix_literal(Eval *ev, Ast *a, LowerCtx *lc)
             return NULL;
         }
         for (int j = 0; j < cols; j++) {
-            Val *v = ev_value(ev, row->args[j], lc);
-            if (!v)
+            Val *x = ev_value(ev, row->args[j], lc);
+            if (!x)
                 return NULL;
-            if (v->kind == V_ARRAY && cols == 1) {
-                stacked = 1;
-                for (int k = 0; k < v->rows; k++)
-                    vec_push(&flat, v->el[k]);
-            } else if (v->kind == V_MATRIX && v->cols == 1 && cols == 1) {
-                stacked = 1;
-                for (int k = 0; k < v->rows; k++)
-                    vec_push(&flat, v->el[k]);
-            } else
-                vec_push(&flat, v);
+            v[i * cols + j] = x;
+            blocks |= mat_is(x);
+            arrays |= x->kind == V_ARRAY;
         }
     }
-    if (stacked) {
-        Val *r = val_array(flat.n);
-        for (int i = 0; i < flat.n; i++)
-            r->el[i] = flat.v[i];
-        return r;
+    if (!blocks) {
+        Val *m = val_matrix(rows, cols);
+        for (int i = 0; i < rows * cols; i++)
+            m->el[i] = v[i];
+        return m;
     }
-    Val *m = val_matrix(rows, cols);
-    for (int i = 0; i < flat.n; i++)
-        m->el[i] = flat.v[i];
+    /* the heights of the block rows and the widths of the block columns */
+    int *h = arena_alloc((size_t)rows * sizeof *h);
+    int total_w = 0, total_h = 0;
+    for (int i = 0; i < rows; i++) {
+        int w = 0;
+        h[i] = -1;
+        for (int j = 0; j < cols; j++) {
+            int r = 1, c = 1;
+            Val *x = v[i * cols + j];
+            mat_shape(x, &r, &c);
+            if (h[i] < 0)
+                h[i] = r;
+            else if (r != h[i]) {
+                diag_error(a->args[i]->args[j]->loc, "the blocks of row %d of the matrix have different heights: %d and %d", i + 1, h[i], r);
+                lc->failed = 1;
+                return NULL;
+            }
+            w += c;
+        }
+        if (i == 0)
+            total_w = w;
+        else if (w != total_w) {
+            diag_error(a->args[i]->loc, "the rows of the matrix have different widths: row %d is %d wide, row 1 is %d", i + 1, w, total_w);
+            lc->failed = 1;
+            return NULL;
+        }
+        total_h += h[i];
+    }
+    if ((long)total_h * total_w > MAT_MAX_ELEMENTS) {
+        diag_error(a->loc, "expression too large");
+        lc->failed = 1;
+        return NULL;
+    }
+    Val *m = total_w == 1 && arrays ? val_array(total_h) : val_matrix(total_h, total_w);
+    int top = 0;
+    for (int i = 0; i < rows; i++) {
+        int left = 0;
+        for (int j = 0; j < cols; j++) {
+            Val *x = v[i * cols + j];
+            int r = 1, c = 1;
+            int blk = mat_shape(x, &r, &c);
+            for (int p = 0; p < r; p++)
+                for (int q = 0; q < c; q++)
+                    m->el[(top + p) * total_w + left + q] = blk ? mat_at(x, p, q) : x;
+            left += c;
+        }
+        top += h[i];
+    }
     return m;
 }
 

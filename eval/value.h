@@ -8,6 +8,12 @@
 
 Val *ev_value(Eval *ev, Ast *a, LowerCtx *lc);
 Val *ev_object_value(Eval *ev, Ast *a, LowerCtx *lc);   /* an expression where an object is meant (0.2) */
+/* one index of a selection from n rows or columns: i, lo:hi or ':' (0.9), 1-based in *lo..*hi
+ * (not checked against n); 1 for a single index, 2 for a range, 0 after an error */
+int  ev_index_range(Eval *ev, Ast *a, int n, int *lo, int *hi, LowerCtx *lc);
+/* m[idx...] of a matrix or an array, at's location for the messages: an element for single
+ * indices, a block for ranges (an array's a[2:4] is an array) */
+Val *ev_select(Eval *ev, Val *m, Ast *at, Ast **idx, int nidx, LowerCtx *lc);
 Val *val_scalar(Ex *s);
 Val *val_vector(Vec *v);
 const char *val_kind_name(VKind k);
