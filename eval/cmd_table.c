@@ -14,6 +14,7 @@
 #include "cmd_kin.h"
 #include "cmd_lin.h"
 #include "cmd_mass.h"
+#include "cmd_matrix.h"
 #include "cmd_solve.h"
 #include "cmd_stmt.h"
 
