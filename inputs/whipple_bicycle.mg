@@ -112,6 +112,21 @@ PE = System.GetForceGravityPotentialEnergy( g*Nz>, No )
 Energy = KE + PE;                             % conserved: no slip, no friction, no input
 Speed = Dot( P.GetVelocity(N), Ax> )          % forward speed of the rear contact, -rR*(thetaR' + thetaB')
 %
+% ---- linear analysis (issue 24): the paper's M q'' + v*C1 q' + (g*K0 + v^2*K2) q = 0, q = [phi; delta] ----
+% Kane's equations linearized about the upright straight run at forward speed v: lean, steer
+% and their rates 0, the rear wheel turning at thetaR' = -v/rR; the pitch thetaB is 0 to first
+% order (the front contact height depends on phi and delta only at second order), the yaw,
+% the position and the wheel angles do not enter.  The first two equations are the lean and
+% steer ones; the third (thetaR') is decoupled to first order.
+Lin = Linearize( Kane, phi = 0, delta = 0, thetaB = 0, psi = 0, thetaR = 0, thetaF = 0, phi' = 0, delta' = 0, thetaR' = -v/rR, phi'' = 0, delta'' = 0, thetaR'' = 0 );
+LeanSteer = [Lin[1]; Lin[2]];
+M = D( LeanSteer, [phi'', delta''] );          % the mass matrix
+C1 = D( D( LeanSteer, [phi', delta'] ), v );   % the damping-like matrix is v*C1
+K = D( LeanSteer, [phi, delta] );              % the stiffness matrix, g*K0 + v^2*K2
+K0 = D( K, g );
+K2 = 0.5*D( D( K, v ), v );
+Echo( EvaluateToNumber( M ), EvaluateToNumber( C1 ), EvaluateToNumber( K0 ), EvaluateToNumber( K2 ) )
+%
 % ---- initial values: upright straight run at speed v, with the lean rate of the paper's
 % figure 5 (0.5 rad/s); at 4.6 m/s the bicycle is self-stable and rights itself ----
 Input          x = 0 m, y = 0 m, psi = 0 deg, phi = 0 deg, delta = 0 deg, thetaR = 0 deg, thetaF = 0 deg
