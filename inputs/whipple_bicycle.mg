@@ -119,13 +119,28 @@ Speed = Dot( P.GetVelocity(N), Ax> )          % forward speed of the rear contac
 % the position and the wheel angles do not enter.  The first two equations are the lean and
 % steer ones; the third (thetaR') is decoupled to first order.
 Lin = Linearize( Kane, phi = 0, delta = 0, thetaB = 0, psi = 0, thetaR = 0, thetaF = 0, phi' = 0, delta' = 0, thetaR' = -v/rR, phi'' = 0, delta'' = 0, thetaR'' = 0 );
-LeanSteer = [Lin[1]; Lin[2]];
+LeanSteer = Lin[1:2];
 M = D( LeanSteer, [phi'', delta''] );          % the mass matrix
 C1 = D( D( LeanSteer, [phi', delta'] ), v );   % the damping-like matrix is v*C1
 K = D( LeanSteer, [phi, delta] );              % the stiffness matrix, g*K0 + v^2*K2
 K0 = D( K, g );
-K2 = 0.5*D( D( K, v ), v );
+K2 = D( D( K, v ), v )/2;
+SetDigits( 15 )                               % to read them to the digits of the paper's table
 Echo( EvaluateToNumber( M ), EvaluateToNumber( C1 ), EvaluateToNumber( K0 ), EvaluateToNumber( K2 ) )
+% The state matrix of [phi; delta; phi'; delta'] and its eigenvalues at a few speeds (a column
+% when they are all real, else rows of real and imaginary parts): the upright run is stable where
+% every real part is negative, between the paper's weave and capsize speeds, 4.292382536341 and
+% 6.024262015388 m/s.
+A = [GetZeroMatrix(2), GetIdentityMatrix(2); -GetInverse(M)*K, -v*GetInverse(M)*C1];
+Eig0 = GetEigen( Evaluate( A, v = 0 ) )
+Eig2 = GetEigen( Evaluate( A, v = 2 ) )
+Eig5 = GetEigen( Evaluate( A, v = 5 ) )
+Eig8 = GetEigen( Evaluate( A, v = 8 ) )
+Weave1 = GetEigen( Evaluate( A, v = 4.2923 ) )
+Weave2 = GetEigen( Evaluate( A, v = 4.2924 ) )
+Capsize1 = GetEigen( Evaluate( A, v = 6.0242 ) )
+Capsize2 = GetEigen( Evaluate( A, v = 6.0243 ) )
+SetDigits( 7 )
 %
 % ---- initial values: upright straight run at speed v, with the lean rate of the paper's
 % figure 5 (0.5 rad/s); at 4.6 m/s the bicycle is self-stable and rights itself ----
