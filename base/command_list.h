@@ -207,10 +207,11 @@ METHOD("SetAngularVelocityAcceleration", RV_FRAMES, 2, 2, "frame, vector", CORE,
        "a frame and a vector", NULL, NULL)
 
 /* ---- translational kinematics (4.1), cmd_kin.c ---- */
-METHOD("Translate", RV_POINTS, 2, 2, "point, vector", CORE, translate, TR_TRANSLATE, 0, "a point and a position vector", NULL, NULL)
+METHOD("Translate", RV_POINTS, 2, 3, "point, vector, [frame]", CORE, translate, TR_TRANSLATE, 0,
+       "a point, a position vector and an optional frame", NULL, NULL)
 METHOD("SetPosition", RV_POINTS, 2, 2, "point, vector", CORE, translate, TR_SETPOS, 0, "a point and a position vector", NULL, NULL)
-METHOD("SetPositionVelocity", RV_POINTS, 2, 2, "point, vector", CORE, translate, TR_POSVEL, 0, "a point and a position vector",
-       NULL, NULL)
+METHOD("SetPositionVelocity", RV_POINTS, 2, 3, "point, vector, [frame]", CORE, translate, TR_POSVEL, 0,
+       "a point, a position vector and an optional frame", NULL, NULL)
 METHOD("SetVelocity", RV_POINTS, 2, 3, "frame, vector|point, [frame]", CORE, set_velocity, KIN_VEL, 0,
        "a frame and a vector (or a point)", NULL, NULL)
 METHOD("SetAcceleration", RV_POINTS, 2, 3, "frame, vector|point, [frame]", CORE, set_velocity, KIN_ACC, 0,

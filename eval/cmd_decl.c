@@ -223,6 +223,8 @@ int ev_assign_mech(Eval *ev, Stmt *s, Ast *lhs, int *handled)
                     }
                 y->point->from = x->point;
                 y->point->pos = v->v;
+                y->point->weld = NULL;          /* a position alone (4.4) */
+                y->point->vel_only = 0;
                 cmd_respond_vec(ev, full, v->v);
                 return 1;
             }

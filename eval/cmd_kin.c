@@ -64,7 +64,6 @@ static void respond_rotation(Eval *ev, Frame *b, Frame *a, int seq)
         cmd_respond_vec(ev, arena_printf("alf_%s_%s>", b->name, mech->N->name), alf);
 }
 
-static void respond_rotation(Eval *ev, Frame *b, Frame *a, int seq);
 static void respond_rotation_matrix_only(Eval *ev, Frame *b, Frame *a, int seq)
 {
     Vec *w = b->w;
@@ -262,12 +261,35 @@ static int known_velocity(Point *o)
     return 0;
 }
 
+/* the coefficients of r> hold a variable (or t): p_O_P> changes in every frame's basis it is
+ * written in (language.md 4.2's warning; a constant vector of another frame's basis, such as a
+ * contact point written in a carrier frame's basis, is the material point there at that instant) */
+static int position_changes(Eval *ev, Vec *r)
+{
+    for (int k = 0; k < r->n; k++)
+        if (!ex_is_zero(ev_apply_defs(ev, ex_dt(r->t[k].c))))
+            return 1;
+    return 0;
+}
+
+/* r> is written in the basis of B (or of frames welded to B) with constant coefficients: then
+ * Dt(r>, N) = Cross(w_B_N>, r>) and its derivative is the two-point acceleration exactly */
+static int constant_in(Eval *ev, Vec *r, Frame *b)
+{
+    Frame *root = frame_weld_root(b);
+    for (int k = 0; k < r->n; k++)
+        if (frame_weld_root(r->t[k].f) != root)
+            return 0;
+    return !position_changes(ev, r);
+}
+
 static int translate_cmd(Eval *ev, Point *p, Ast *call, const Cmd *c, LowerCtx *lc)
 {
-    int translate = c->variant == TR_TRANSLATE, setpos = c->variant == TR_SETPOS, posvel = c->variant == TR_POSVEL;
+    int translate = c->variant == TR_TRANSLATE, setpos = c->variant == TR_SETPOS;
     Point *o = cmd_arg_point(ev, call->args[0], lc);
     Vec *r = cmd_arg_vec(ev, call->args[1], call->text, lc);
-    if (!o || !r)
+    Frame *given = call->nargs == 3 ? cmd_arg_frame(ev, call->args[2], lc) : NULL;
+    if (!o || !r || (call->nargs == 3 && !given))
         return 0;
     dims_expect(call->args[1]->loc, val_vector(r), NULL, dims_of(0, 1, 0), c->name, "a position", NULL);
     if (o == p) {
@@ -285,18 +307,33 @@ static int translate_cmd(Eval *ev, Point *p, Ast *call, const Cmd *c, LowerCtx *
         }
     p->from = o;
     p->pos = r;
+    p->weld = NULL;
+    p->vel_only = 0;
     if (setpos) {
         respond_point(ev, p, o, 1, 0, 0);
         return 1;
     }
+    /* the two-point formulas when P and O are welded to one frame B by their declarations, or
+     * B is named; otherwise the derivative of r> (language.md 4.2) */
+    p->weld = given ? given : point_welded(p, o);
+    p->vel_only = !translate;
+    if (p->weld && !given && position_changes(ev, r))
+        diag_warning(call->args[1]->loc, "'%s' is welded to '%s' but p_%s_%s> changes in '%s'; declare %s without a frame if it moves on %s",
+                     p->name, p->weld->name, o->name, p->name, p->weld->name, p->name, p->weld->name);
+    /* Translate by a vector fixed in B: both rules give the same velocity and acceleration, and
+     * the derivative keeps the forms that scripts printed before the welded rule */
+    if (p->weld && translate && constant_in(ev, r, p->weld))
+        p->weld = NULL;
     p->translated = 0;
     if (translate && !ev->want_tr && known_velocity(o)) {
         /* Nothing prints the velocity and acceleration now: they are formed when something
-         * reads them, from the position (mech/dyn.c), which costs a chain of n points n^2
-         * instead of n^3 (docs/design.md, "Large systems").  The frames of the position must
-         * have known angular velocities, as for vec_dt below. */
-        for (int k = 0; k < r->n; k++) {
-            Vec *w;
+         * reads them, from the position (mech/point.c), which costs a chain of n points n^2
+         * instead of n^3 (docs/design.md, "Large systems").  The frames of the position (or the
+         * frame of the two-point formulas) must have known angular velocities, as below. */
+        Vec *w;
+        if (p->weld && !frame_w(p->weld, mech->N, &w))
+            return cmd_fail(call->name_loc, lc) != NULL;
+        for (int k = 0; k < r->n && !p->weld; k++) {
             Frame *x = r->t[k].f;
             while (x && !x->newtonian && x->w)
                 x = x->parent;
@@ -309,26 +346,15 @@ static int translate_cmd(Eval *ev, Point *p, Ast *call, const Cmd *c, LowerCtx *
         p->translated = 1;
         return 1;
     }
-    Vec *vo, *d;
+    Vec *vo;
     if (!point_velocity(o, mech->N, &vo))
         return cmd_fail(call->args[0]->loc, lc) != NULL;
-    Frame *b = posvel ? shared_frame(p, o) : NULL;
-    if (b) {
-        Vec *w, *c;
-        if (!frame_w(b, mech->N, &w) || !vec_cross(w, r, &c))
-            return cmd_fail(call->name_loc, lc) != NULL;
-        d = c;
-    } else if (!vec_dt(r, mech->N, &d))
+    Vec *v, *a = NULL;
+    if (!point_link_velocity(p, &v) || (translate && !point_link_acceleration(p, &a)))
         return cmd_fail(call->name_loc, lc) != NULL;
-    p->v = vec_apply(vec_add(vo, d));
-    p->a = NULL;
+    p->v = v;
+    p->a = a;
     p->v_given = 0;
-    if (translate) {
-        Vec *ao, *dv;
-        if (!point_acceleration(o, mech->N, &ao) || !vec_dt(d, mech->N, &dv))
-            return cmd_fail(call->name_loc, lc) != NULL;
-        p->a = vec_apply(vec_add(ao, dv));
-    }
     respond_point(ev, p, o, 1, 1, translate);
     return 1;
 }

@@ -69,9 +69,11 @@ Hcm.Translate( SG, (xH - w - c)*Hx0> + zH*Hz0> )
 Fcm.Translate( SG, -c*Hx0> - rF*Hz0> )        % the front wheel's centre
 % Contact points: from each wheel's centre, the radius in the wheel's plane that points most
 % downward.  For the rear wheel that is Lz>.  For the front wheel it is the part of Nz>
-% perpendicular to its axle Hy>, normalized.
+% perpendicular to its axle Hy>, normalized.  Each is the wheel's material point there: v = v_cm +
+% w x r (the two-point formula of the wheel, language.md 4.2).  CF's radius moves on F as F turns,
+% so F is named: with P and O welded to F by their declarations alone, mgc would warn.
 CR.SetPositionVelocity( Rcm, rR*Lz> )
-CF.SetPositionVelocity( Fcm, rF*( Nz> - Dot(Nz>, Hy>)*Hy> )/sqrt( 1 - Dot(Nz>, Hy>)^2 ) )
+CF.SetPositionVelocity( Fcm, rF*( Nz> - Dot(Nz>, Hy>)*Hy> )/sqrt( 1 - Dot(Nz>, Hy>)^2 ), F )
 FrontHeight = Dot( CF.GetPosition(No), Nz> )  % the configuration constraint: 0 when F touches the ground
 %
 % ---- rolling without slip: 5 equations for the 5 dependent speeds ----

@@ -423,6 +423,48 @@ static FRec *frame_beta(Aba *a, Frame *F)
 
 /* ---- points ---- */
 
+/* the terms of the velocity and acceleration of P, welded to P->weld (language.md 4.2), from its
+ * position pos from P->from: R += pos, V += w x pos, B += beta x pos + w x (w x pos); a point of
+ * SetPositionVelocity (vel_only) has a derived acceleration, the derivative of its velocity, with
+ * w x Dt(pos, N) for the last term.  r: P's record (its deps) */
+static int weld_point(Aba *a, Point *P, Vec *pos, PRec *r, V3 *R, V3 *V, V3 *B)
+{
+    FRec *g = frame_beta(a, P->weld);
+    V3 p0 = v3_zero(), dp = v3_zero();
+    if (!g)
+        return 0;
+    bits_or(a, r->deps, g->deps);
+    for (int k = 0; k < pos->n;) {
+        int j = k;
+        while (j < pos->n && pos->t[j].f == pos->t[k].f)
+            j++;
+        for (int i = k; i < j; i++) {
+            uint64_t *own = bits_new(a);
+            if (!speeds_of(a, pos->t[i].c, own) || popcount(a, own))
+                return mech_fail("the position of '%s' depends on speeds", P->name);
+            if (P->vel_only && !speeds_of(a, dt(pos->t[i].c), r->deps))
+                return mech_fail("the velocity of '%s' depends on accelerations", P->name);
+        }
+        Parts s;
+        if (!parts(a, pos, k, j, 0, &s))
+            return 0;
+        p0 = v3_add(p0, s.a0);
+        if (P->vel_only) {
+            FRec *h = frame_beta(a, s.G);
+            if (!h)
+                return 0;
+            bits_or(a, r->deps, h->deps);
+            dp = v3_add(dp, v3_add(s.a1, v3_cross(h->w, s.a0)));
+        }
+        k = j;
+    }
+    *R = v3_add(*R, p0);
+    V3 wp = v3_cross(g->w, p0);
+    *V = v3_add(*V, wp);
+    *B = v3_add(*B, v3_add(v3_cross(g->beta, p0), v3_cross(g->w, P->vel_only ? dp : wp)));
+    return 1;
+}
+
 static PRec *point_get(Aba *a, Point *P)
 {
     PRec *r = &a->pr[P->id];
@@ -449,7 +491,9 @@ static PRec *point_get(Aba *a, Point *P)
     r->deps = bits_new(a);
     bits_or(a, r->deps, q->deps);
     V3 R = q->r, V = q->v, B = q->b;
-    for (int k = 0; k < pos->n;) {
+    if (P->weld && !weld_point(a, P, pos, r, &R, &V, &B))
+        return NULL;
+    for (int k = 0; k < pos->n && !P->weld;) {
         int j = k;
         while (j < pos->n && pos->t[j].f == pos->t[k].f)
             j++;
@@ -519,6 +563,14 @@ static int point_partial(Aba *a, Point *P, int s, V3 *out)
             return 0;
         if (!bit(q->deps, s))
             break;
+        if (Q->weld) {
+            /* d (w_B_N> x pos) / d u_s = (d w_B_N> / d u_s) x pos */
+            V3 dw;
+            if (!frame_partial(a, Q->weld, s, &dw))
+                return 0;
+            sum = v3_add(sum, v3_cross(dw, v3_sub(q->r, a->pr[Q->from->id].r)));
+            continue;
+        }
         Vec *pos = vec_apply(Q->pos);
         for (int k = 0; k < pos->n; k++) {
             FRec *g = frame_M(a, pos->t[k].f);

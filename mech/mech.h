@@ -56,6 +56,10 @@ struct Point {
     Vec *a;                     /* a_this_N> when set */
     int v_given;                /* v or a set by SetVelocity, SetAcceleration or v_P_N> = (not from pos) */
     int translated;             /* its velocity comes from its position (Translate), v and a formed on demand */
+    Frame *weld;                /* Translate or SetPositionVelocity from `from` used the two-point formulas of this
+                                 * frame (P and from both welded to it, or it was named: language.md 4.2), or NULL:
+                                 * the velocity is from the derivative of the position */
+    int vel_only;               /* SetPositionVelocity: a_this_N> is derived (Dt of v), not set */
     Vec *vc, *ac;               /* v_this_N>, a_this_N> formed from the position during statement vc_gen, ac_gen */
     int vc_gen, ac_gen;
     Frame *body;                /* the body whose Bcm/Bo this is */
@@ -140,6 +144,15 @@ int  simple_rotation(Frame *b, Frame *a, int axis, Ex *q, int line);  /* axis 0.
 int  sequence_rotation(Frame *b, Frame *a, int body, const int axes[3], int n, Ex **q, int with_w, int line);
 
 /* points */
+/* the frame f is welded to: f, or the frame it is declared fixed in (RigidFrame A(B)), and so on */
+Frame *frame_weld_root(Frame *f);
+/* the frame p and o are both welded to by their declarations (Point P(B), Bo, Bcm, No, Point Q(N);
+ * through RigidFrame A(B), a point of A is welded to B too): p's, or NULL (language.md 4.2) */
+Frame *point_welded(Point *p, Point *o);
+/* v_p_N> and a_p_N> from p's position from p->from, by p->weld's two-point formulas or by
+ * differentiating the position (what Translate sets, and what is formed on demand) */
+int  point_link_velocity(Point *p, Vec **out);
+int  point_link_acceleration(Point *p, Vec **out);
 int  point_position(Point *p, Point *o, Vec **out);        /* p_o_p> */
 int  point_velocity(Point *p, Frame *f, Vec **out);        /* v_p_f> */
 int  point_acceleration(Point *p, Frame *f, Vec **out);    /* a_p_f> */

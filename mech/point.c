@@ -8,6 +8,61 @@ static int fixed_in_newtonian(Point *p)
     return p->fixed_in && p->fixed_in->newtonian;
 }
 
+Frame *frame_weld_root(Frame *f)
+{
+    int guard = 0;
+    while (f && f->fixed_in && guard++ < 100000)
+        f = f->fixed_in;
+    return f;
+}
+
+Frame *point_welded(Point *p, Point *o)
+{
+    if (!p->fixed_in || !o->fixed_in || frame_weld_root(p->fixed_in) != frame_weld_root(o->fixed_in))
+        return NULL;
+    return p->fixed_in;
+}
+
+/* v_P_N> = v_O_N> + Cross(w_B_N>, r>) for P welded to B, else v_O_N> + Dt(r>, N) (language.md 4.2) */
+int point_link_velocity(Point *p, Vec **out)
+{
+    Frame *N = mech->N;
+    Vec *vo, *d, *r = vec_apply(p->pos);
+    if (!point_velocity(p->from, N, &vo))
+        return 0;
+    if (p->weld) {
+        Vec *w;
+        if (!frame_w(p->weld, N, &w) || !vec_cross(w, r, &d))
+            return 0;
+    } else if (!vec_dt(r, N, &d))
+        return 0;
+    *out = vec_apply(vec_add(vo, d));
+    return 1;
+}
+
+/* a_P_N> = a_O_N> + Cross(alf_B_N>, r>) + Cross(w_B_N>, Cross(w_B_N>, r>)) for P welded to B, else
+ * a_O_N> + the second derivative of r> in N, the velocity's parts kept (4.1) */
+int point_link_acceleration(Point *p, Vec **out)
+{
+    Frame *N = mech->N;
+    Vec *ao, *d, *r = vec_apply(p->pos);
+    if (!point_acceleration(p->from, N, &ao))
+        return 0;
+    if (p->weld) {
+        Vec *w, *alf, *c1, *wr, *c2;
+        if (!frame_w(p->weld, N, &w) || !frame_alf(p->weld, N, &alf) || !vec_cross(alf, r, &c1) || !vec_cross(w, r, &wr) ||
+            !vec_cross(w, wr, &c2))
+            return 0;
+        d = vec_add(c1, c2);
+    } else {
+        Vec *d1;
+        if (!vec_dt(r, N, &d1) || !vec_dt(d1, N, &d))
+            return 0;
+    }
+    *out = vec_apply(vec_add(ao, d));
+    return 1;
+}
+
 /* p's position from the root of its chain of `from` links */
 static Point *chain_root(Point *p, Vec **pos)
 {
@@ -77,10 +132,9 @@ static int velocity_in_n(Point *p, Frame *f, Vec **out)
             *out = p->vc;
             return 1;
         }
-        Vec *vo, *d;
-        if (!point_velocity(p->from, f, &vo) || !vec_dt(vec_apply(p->pos), f, &d))
+        if (!point_link_velocity(p, out))
             return 0;
-        *out = p->vc = vec_apply(vec_add(vo, d));
+        p->vc = *out;
         p->vc_gen = mech->kin_gen;
         return 1;
     }
@@ -121,11 +175,8 @@ int point_acceleration(Point *p, Frame *f, Vec **out)
     }
     Vec *v;
     if (p->translated && p->from) {
-        /* a_P = a_from + the second derivative of the position, the velocity's parts kept */
-        Vec *ao, *d, *dd;
-        if (!point_acceleration(p->from, f, &ao) || !vec_dt(vec_apply(p->pos), f, &d) || !vec_dt(d, f, &dd))
+        if (!point_link_acceleration(p, out))
             return 0;
-        *out = vec_apply(vec_add(ao, dd));
     } else {
         if (!point_velocity(p, f, &v) || !vec_dt(v, f, out))
             return 0;
