@@ -87,15 +87,20 @@ KEYWORD(POINTS, "Points", "name|name(frame)...", objects, 0)
 KEYWORD(INPUT, "Input", "name=scalar+unit...", inputs, 0)
 KEYWORD(OUTPUT, "Output", "scalar+unit...", outputs, 0)
 KEYWORD(OUTPUTPLOT, "OutputPlot", "scalar+unit...", output_plots, 0)
+KEYWORD(PLOTOUTPUT, "PlotOutput", "scalar+unit...", output_plots, 0)
 KEYWORD(SETUNITSYSTEM, "SetUnitSystem", "word, word, word", unit_system, CMD_KW_CALL)
 KEYWORD(UNITSYSTEM, "UnitSystem", "word, word, word", unit_system, CMD_KW_CALL)
 KEYWORD(ODE, "ODE", "[equations, variable...] [file]", none, 0)
 KEYWORD(SAVE, "Save", "file", none, 0)
 KEYWORD(QUIT, "Quit", "-", none, 0)
 KEYWORD(SETINPUT, "SetInput", "name=scalar+unit...", inputs, 0)
+/* `Code ODE() NAME`, the older spelling of the ODE statement (11.2): a keyword when a word
+ * follows it (the parser); `Code Algebraic(...)` and `Code Nonlinear(...)`: LATER rows below */
+KEYWORD(CODE, "Code", "ODE([equations, variable...]) [file]", code, CMD_KW_WORD)
 
-/* ---- predefined names (0.10): reserved (CMD_BOTH: among objects too) ---- */
-PREDEFINED(SYSTEM, "System", CMD_BOTH)
+/* ---- predefined names (0.10): reserved among quantities (CMD_BOTH: among objects too;
+ * CMD_OBJECTS: among objects only, 0.3) ---- */
+PREDEFINED(SYSTEM, "System", CMD_OBJECTS)
 PREDEFINED(NEWTONIAN, "Newtonian", CMD_BOTH)
 PREDEFINED(T, "t", 0)
 PREDEFINED(PI, "pi", 0)
@@ -141,10 +146,14 @@ STATEMENT("SolveSetInput", 2, CMD_MANY, "equations, name=scalar+unit...", CORE, 
           "equations and 'name = guess' items")
 STATEMENT("SetUnitSystem", -1, 0, "word, word, word", CORE, unit_system_call, 0, 0, NULL)
 STATEMENT("UnitSystem", -1, 0, "word, word, word", CORE, unit_system_call, 0, 0, NULL)
+STATEMENT("SetDigits", 1, 1, "scalar", CORE, set_digits, 0, 0, "a number of significant digits from 1 to 17")
 STATEMENT("Help", 0, CMD_MANY, "any...", IGNORED, ignored, 0, CMD_WORDS, NULL)
 STATEMENT("Plot", 0, CMD_MANY, "any...", IGNORED, ignored, 0, CMD_WORDS, NULL)
 STATEMENT("SetWorkingDirectory", 0, CMD_MANY, "any...", IGNORED, ignored, 0, CMD_WORDS, NULL)
 STATEMENT("Run", 0, CMD_MANY, "any...", IGNORED, ignored, 0, CMD_WORDS, NULL)
+/* the forms of `Code` other than `Code ODE()` (11.2) */
+STATEMENT("Code Algebraic", -1, 0, "any...", LATER, none, 0, 0, NULL)
+STATEMENT("Code Nonlinear", -1, 0, "any...", LATER, none, 0, 0, NULL)
 
 /* ---- the session settings of MotionGenesis (11.2): any arguments, the words ON and OFF
  * included, and the words after the name without parentheses; one warning per name ---- */
@@ -323,11 +332,16 @@ SCALAR("EvaluateToNumber", 1, 1, "scalar", CORE, to_number, 0, CMD_AT_INPUT)
 SCALAR("EvaluateAtInput", 1, 1, "scalar", CORE, to_number, 0, CMD_AT_INPUT)
 FUNCTION("DtDt", 1, CMD_MANY, "scalar|vector|array|matrix, [frame]", CORE, dtdt, 0, CMD_NO_N | CMD_COUNT_SELECTS, NULL)
 
+/* ---- linearization (7.9), cmd_lin.c ---- */
+FUNCTION("Linearize", -1, 0, "scalar|vector|array|matrix, name[=scalar+unit]...", CORE, linearize, LIN_01, CMD_NO_N, NULL)
+FUNCTION("Linearize0", -1, 0, "scalar|vector|array|matrix, name[=scalar+unit]...", CORE, linearize, LIN_0, CMD_NO_N, NULL)
+FUNCTION("Linearize1", -1, 0, "scalar|vector|array|matrix, name[=scalar+unit]...", CORE, linearize, LIN_1, CMD_NO_N, NULL)
+FUNCTION("GetTaylorSeries", -1, 0, "scalar|vector|array|matrix, range, name[=scalar+unit]...", CORE, linearize, LIN_TAYLOR, CMD_NO_N,
+         NULL)
+
 /* ---- LATER (language.md, "How to read this document") ---- */
-FUNCTION("Linearize", -1, 0, "scalar|vector|array|matrix, name=scalar...", LATER, none, 0, 0, NULL)
 FUNCTION("Zee", -1, 0, "any", LATER, none, 0, 0, NULL)
 FUNCTION("FactorLinear", -1, 0, "scalar|vector|array|matrix, scalar...", LATER, none, 0, 0, NULL)
-FUNCTION("GetTaylorSeries", -1, 0, "scalar|vector|array|matrix, range, name=scalar...", LATER, none, 0, 0, NULL)
 FUNCTION("Factorial", -1, 0, "scalar", LATER, none, 0, 0, NULL)
 FUNCTION("Spline", -1, 0, "any...", LATER, none, 0, 0, NULL)
 FUNCTION("randomInteger", -1, 0, "any...", LATER, none, 0, 0, NULL)

@@ -5,6 +5,7 @@
 
 #include <math.h>
 #include <string.h>
+#include <strings.h>
 
 #include "cmd_decl.h"
 #include "ent.h"
@@ -201,9 +202,9 @@ static void input_list(Eval *ev, Stmt *s)
             ev->tfinal_loc = it->loc;
         }
         /* the time parameters are times (language.md 9.6): `tFinal expects a time (s), not m` */
-        static const char *const tpar[] = {"tInitial", "tFinal", "tStep", "integStp"};
+        static const char *const tpar[] = {"tInitial", "tFinal", "tStep", "integStp", "integStep"};
         UnitValue u;
-        for (int k = 0; k < 4; k++)
+        for (int k = 0; k < 5; k++)
             if (name_eq(n->text, tpar[k]) && it->unit && unit_parse(ast_source_raw(it->unit->loc), &u, NULL, 0))
                 dims_expect(it->unit->loc, NULL, &u.dim, udim_base(UD_T), tpar[k], "a time", NULL);
         InputItem *in = arena_alloc(sizeof *in);
@@ -349,6 +350,46 @@ void stmt_setting(Eval *ev, Stmt *s, Ast *a, const Cmd *c)
             return;
     vec_push(&ev->settings, (void *)c);
     diag_warning(a->kind == AST_CALL ? a->name_loc : a->loc, "'%s' is ignored by mgc (a MotionGenesis session setting)", c->name);
+}
+
+/* SetDigits( n ): the numbers of later responses with n significant digits (11.2) */
+void stmt_set_digits(Eval *ev, Stmt *s, Ast *a, const Cmd *c)
+{
+    (void)s;
+    LowerCtx lc = {0};
+    Ex *v = ev_lower(ev, a->args[0], &lc);
+    double n;
+    if (!v)
+        return;
+    if (!ev_numeric(ev, v, &n, NULL) || n != floor(n) || n < 1 || n > 17) {
+        diag_error(a->args[0]->loc, "%s expects %s", c->name, c->usage);
+        return;
+    }
+    ex_set_digits((int)n);
+}
+
+/* `Code NAME( ... )` other than `Code ODE()`, which the parser makes an ODE statement (11.2):
+ * `Code Algebraic( ... )` and `Code Nonlinear( ... )` are LATER rows, anything else unknown */
+void stmt_code(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
+{
+    (void)ev;
+    (void)call;
+    (void)c;
+    const char *name = arena_printf("Code %s", s->rhs->text);
+    const Cmd *later = cmd_tagged(name, TAG_LATER);
+    if (later) {
+        diag_error(s->kw_loc, "'%s' is not supported by this version of mgc", later->name);
+        return;
+    }
+    /* the hint among Code ODE and the table's other `Code X` rows */
+    const char *forms[8];
+    int nf = 0;
+    forms[nf++] = arena_printf("%s %s", kw_name(KW_CODE), kw_name(KW_ODE));
+    size_t len = strlen(kw_name(KW_CODE));
+    for (const Cmd *t = cmd_rows; t->name && nf < 8; t++)
+        if (t->kind == CK_STATEMENT && strncasecmp(t->name, kw_name(KW_CODE), len) == 0 && t->name[len] == ' ')
+            forms[nf++] = t->name;
+    diag_error(s->kw_loc, "unknown statement '%s'%s", name, diag_hint(name, forms, nf));
 }
 
 /* Expand( name ), Factor( name, ... ) as a statement (CMD_REDEFINES): the result replaces the
