@@ -80,13 +80,16 @@ Val *cmd_each(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
 }
 
 /* System(A, B, Q): a set of particles and bodies; a member that is not one is kept for
- * the getter, which refuses it with its reason */
+ * the getter, which refuses it with its reason.  A frame without mass (a RigidFrame) is a
+ * member for the getters of frames (GetDynamics, GetStatics, the resultants: language.md 7.1),
+ * and refused by the others: the set keeps it, and el[0], rows say which it is. */
 Val *cmd_system(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
 {
     (void)r;
     (void)c;
     ObjSet *s = arena_alloc(sizeof *s);
     s->v = arena_alloc((size_t)a->nargs * sizeof *s->v);
+    Val *bad = NULL;
     for (int i = 0; i < a->nargs; i++) {
         Val *v = ev_object_value(ev, a->args[i], lc);
         if (!v)
@@ -95,15 +98,21 @@ Val *cmd_system(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
             s->v[s->n++] = (MObj){v->p, NULL};
         else if (v->kind == V_FRAME && v->f->body)
             s->v[s->n++] = (MObj){NULL, v->f};
-        else {
-            Val *bad = arena_alloc(sizeof *bad);
-            *bad = *v;
+        else if (v->kind == V_FRAME && !v->f->newtonian) {
+            s->v[s->n++] = (MObj){NULL, v->f};
+            if (!s->massless) {
+                s->massless = i + 1;
+                bad = v;
+            }
+        } else {
+            Val *no = arena_alloc(sizeof *no);
+            *no = *v;
             s->n = -1 - i;
             Val *out = arena_alloc(sizeof *out);
             out->kind = V_SET;
             out->set = s;
             out->el = arena_alloc(sizeof *out->el);
-            out->el[0] = bad;
+            out->el[0] = no;
             out->rows = i;
             return out;
         }
@@ -111,6 +120,11 @@ Val *cmd_system(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
     Val *out = arena_alloc(sizeof *out);
     out->kind = V_SET;
     out->set = s;
+    if (bad) {
+        out->el = arena_alloc(sizeof *out->el);
+        out->el[0] = bad;
+        out->rows = s->massless - 1;
+    }
     return out;
 }
 

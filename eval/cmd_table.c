@@ -148,8 +148,9 @@ Val *ev_method(Eval *ev, Ast *a, LowerCtx *lc, int stmt)
     Val *r = ev_object_value(ev, a->a, lc);
     if (!r)
         return NULL;
-    if (r->kind == V_SET && r->set->n < 0) {
-        /* System(Q1, Tip): a member that is not a particle or a body */
+    if (r->kind == V_SET && (r->set->n < 0 || (r->set->massless && !(c && (c->recv & RV_FRAME))))) {
+        /* System(Q1, Tip): a member that is not a particle or a body (a frame without mass is
+         * one for the getters of frames, 7.1) */
         cmd_as_set(r->el[0], a->a->args[r->rows], c ? c->what : NULL, lc);
         return NULL;
     }

@@ -163,8 +163,10 @@ Vec *frame_torque(Frame *b, Frame *from);
 /* objects with mass: particles (Point) and bodies (Frame) */
 typedef struct MObj { Point *p; Frame *b; } MObj;
 /* a set of objects: all: System; for the resultants, GetDynamics and GetStatics it may also
- * hold points without mass ({p, NULL}) and frames without mass ({NULL, f}) */
-typedef struct ObjSet { int n; MObj *v; int all; } ObjSet;
+ * hold points without mass ({p, NULL}) and frames without mass ({NULL, f}); massless: 1 + the
+ * index of the first member that is a frame without mass (System( A, B ) with A a RigidFrame),
+ * which the getters that need mass refuse, 0 if none */
+typedef struct ObjSet { int n; MObj *v; int all, massless; } ObjSet;
 
 int  set_mass(ObjSet *s, Ex **out);
 int  set_kinetic_energy(ObjSet *s, Ex **out);

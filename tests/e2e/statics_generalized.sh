@@ -10,6 +10,10 @@
 #   statics: inputs/linkage_statics.mg's holding torques (GetStaticsKane, then Solve) equal the
 #            closed form to 1e-12 of their largest value over a sweep of poses, and so do those of
 #            GetStaticsLagrange and of the moment form System(B, P).GetStatics(Bo)
+#   massless: a link A without mass (a RigidFrame) driven by a torque, carrying a rod B: at Kane's
+#            accelerations, Dot(System( A, B ).GetDynamics( No ), Nz>) and Dot(B.GetDynamics(Bo), Nz>)
+#            are within 1e-12 of the size of the inertia terms (A adds no inertia, only what acts
+#            on it), and A.GetDynamics( No ) + B.GetDynamics( No ) is the set's to the last bit
 set -u
 . "$(dirname "$0")/lib/common.sh"
 # colmax FILE COLUMN...: the largest |value| of each column, one line
@@ -149,4 +153,37 @@ echo "         largest |difference| Kane TA, TB; Lagrange TA, TB; moment form TB
 check "holding torques of GetStaticsKane, GetStaticsLagrange, GetStatics(Bo) = closed form to 1e-12" \
     awk -v m="$m" 'BEGIN { n = split(m, v, " "); s = v[1] > v[2] ? v[1] : v[2]; ok = s > 1
         for (i = 3; i <= n; i++) ok = ok && v[i] <= 1e-12 * s; exit !ok }'
+
+cat > ml.mg <<'MG'
+% a massless link A (a RigidFrame) driven by a torque at No, carrying a rod B pinned at its end:
+% GetDynamics of sets holding A against Kane's equations
+NewtonianFrame N
+RigidFrame A
+RigidBody  B
+Variable   qA'', qB''
+Constant   L = 0.6 m, b = 0.4 m, g = 9.81 m/s^2, TA = 2 N*m, kB = 3 N*m/rad
+B.SetMassInertia( mB = 1.5 kg, 0, 0, IB = 0.08 kg*m^2 )
+A.RotateZ( N, qA )
+B.RotateZ( A, qB )
+Bo.Translate( No, L*Ax> )
+Bcm.Translate( Bo, b*Bx> )
+A.AddTorque( N, TA*Nz> )
+B.AddTorque( A, -kB*qB*Nz> )
+System.AddForceGravity( -g*Ny> )
+Kane = System.GetDynamicsKane()
+Solve( Kane, qA'', qB'' )
+% formed after Solve: at Kane's accelerations
+DA = Dot( System( A, B ).GetDynamics( No ), Nz> )
+DB = Dot( B.GetDynamics( Bo ), Nz> )
+DS = Dot( A.GetDynamics( No ) + B.GetDynamics( No ), Nz> )
+Input  qA = 20 deg, qB = -50 deg, qA' = 1 rad/s, qB' = 0 rad/s
+Input  tFinal = 2 s, tStep = 0.01 s
+Output t s, mB*L*b*qA'' N*m, IB*qB'' N*m, DA N*m, DB N*m, DS - DA N*m
+ODE()  ml
+MG
+"$mgc" ml.mg && ./ml -q --no-plot || { echo "FAIL: ml.mg"; exit 1; }
+m=$(colmax ml.1 2 3 4 5 6)
+echo "massless link: largest inertia terms (N*m): $(echo "$m" | cut -d' ' -f1,2); largest |System(A, B).GetDynamics(No)|, |B.GetDynamics(Bo)|, |sum - set| along Nz>: $(echo "$m" | cut -d' ' -f3-)"
+check "GetDynamics with a massless frame = Kane's equations to 1e-12 of the inertia terms" \
+    awk -v m="$m" 'BEGIN { split(m, v, " "); s = v[1] > v[2] ? v[1] : v[2]; exit !(s > 1 && v[3] <= 1e-12 * s && v[4] <= 1e-12 * s && v[5] == 0) }'
 exit $fail
