@@ -8,7 +8,8 @@
 # angles) about the lower equilibrium give the textbook M = [(m1+m2)*L1^2, m2*L1*L2; m2*L1*L2,
 # m2*L2^2] and K = [(m1+m2)*g*L1, 0; 0, m2*g*L2] with no damping term, Lagrange's equations the
 # same, the quadratic terms 0 and the cubic ones their closed form. Each ShouldBeZero is an exact
-# symbolic difference that must print 0.
+# symbolic difference that must print 0. Last, the example of docs/manual.md: the natural
+# frequencies of a numeric double pendulum by GetEigen against the closed form, to 1e-12.
 set -u
 . "$(dirname "$0")/lib/common.sh"
 cat > series.mg <<'MG'
@@ -136,3 +137,42 @@ while IFS= read -r want; do
 done < want.txt
 [ $fail -eq 0 ] || { grep -- '->' all.txt; exit 1; }
 echo "ok   $n responses of Linearize and GetTaylorSeries equal their closed forms"
+
+# the example of docs/manual.md, "Linear analysis": the natural frequencies squared of the double
+# pendulum (m1 = 2 kg, m2 = 1 kg, L1 = 1 m, L2 = 0.5 m) from GetEigen( GetInverse(M)*K ), against
+# the roots of det(K - w*M) = 0 with the textbook M and K, to 1e-12 relative
+cat > modes.mg <<'MG'
+NewtonianFrame N
+RigidFrame     A, B
+Particle       Q1, Q2
+Constant       L1 = 1 m, L2 = 0.5 m, g = 9.81 m/s^2
+Q1.SetMass( m1 = 2 kg )
+Q2.SetMass( m2 = 1 kg )
+Variable       q1'', q2''
+A.RotateZ( N, q1 )
+B.RotateZ( N, q2 )
+Q1.Translate( No, L1*Ax> )
+Q2.Translate( Q1, L2*Bx> )
+System.AddForceGravity( g*Nx> )
+Kane = System.GetDynamicsKane()
+Lin = Linearize( Kane, q1 = 0, q2 = 0, q1' = 0, q2' = 0, q1'' = 0, q2'' = 0 )
+M = D( Lin, [q1'', q2''] )
+K = D( Lin, [q1, q2] )
+SetDigits( 15 )
+OmegaSquared = GetEigen( GetInverse(M)*K )
+Quit
+MG
+"$mgc" --echo modes.mg > modes.txt 2> modes.err || { echo "FAIL: mgc modes.mg"; cat modes.err; exit 1; }
+awk '/^-> \([0-9]+\) OmegaSquared = \[/ {
+    s = $0; sub(/^[^[]*\[/, "", s); sub(/\].*/, "", s); n = split(s, w, ";")
+    m1 = 2; m2 = 1; L1 = 1; L2 = 0.5; g = 9.81
+    M11 = (m1 + m2)*L1^2; M12 = m2*L1*L2; M22 = m2*L2^2; K11 = (m1 + m2)*g*L1; K22 = m2*g*L2
+    a = M11*M22 - M12^2; b = -(K11*M22 + K22*M11); c = K11*K22
+    r1 = (-b - sqrt(b*b - 4*a*c))/(2*a); r2 = (-b + sqrt(b*b - 4*a*c))/(2*a)
+    e1 = (w[1] - r1)/r1; e2 = (w[2] - r2)/r2; if (e1 < 0) e1 = -e1; if (e2 < 0) e2 = -e2
+    found = 1
+    printf "%s omega^2 = %.15g, %.15g 1/s^2; closed form %.15g, %.15g (relative %.1e, %.1e; limit 1e-12)\n",
+        (n == 2 && e1 <= 1e-12 && e2 <= 1e-12) ? "ok  " : "FAIL", w[1] + 0, w[2] + 0, r1, r2, e1, e2
+    exit !(n == 2 && e1 <= 1e-12 && e2 <= 1e-12) }
+END { if (!found) { print "FAIL: no OmegaSquared response"; exit 1 } }' modes.txt || fail=1
+exit $fail
