@@ -135,7 +135,7 @@ STATEMENT("Solve", 2, CMD_MANY, "equations, variable...", CORE, solve, 0, 0, "eq
 STATEMENT("SolveDt", 2, CMD_MANY, "equations, variable...", CORE, solve, 1, 0, "equations and the unknowns to solve for")
 STATEMENT("Echo", 0, CMD_MANY, "scalar|vector|dyadic|matrix|array...", CORE, echo, 0, 0, NULL)
 STATEMENT("Constrain", 1, 1, "name[variable...]", CORE, constrain, 0, 0, "Name[unknowns]")
-STATEMENT("Animate", 2, 256, "frame, point, object...", CORE, animate, 0, 0,
+STATEMENT("Animate", 2, CMD_MANY, "frame, point, object...", CORE, animate, 0, 0,
           "a frame, a point and the objects to animate: Animate(N, No, A, B)")
 STATEMENT("SolveSetInput", 2, CMD_MANY, "equations, name=scalar+unit...", CORE, setinput, 0, 0,
           "equations and 'name = guess' items")

@@ -82,8 +82,8 @@ static int animate_list(Eval *ev, Stmt *s, Ent *A, Ent *O, Ent *X, Loc loc)
 void stmt_animate(Eval *ev, Stmt *s, Ast *a, const Cmd *c)
 {
     (void)c;
-    Ent *ent[256];
     int n = a->nargs;
+    Ent **ent = arena_alloc((size_t)(n ? n : 1) * sizeof *ent);
     for (int i = 0; i < n; i++) {
         Ast *x = a->args[i];
         Ent *e = x->kind == AST_NAME && !x->suffix ? ev_lookup(ev, x->text) : NULL;

@@ -209,8 +209,9 @@ static Ex *scalar_call(Eval *ev, Ast *a, Ex *first, LowerCtx *lc)
 {
     const char *f = a->text;
     int n = a->nargs;
-    Ex *args[64];
-    int nlow = n < 64 ? n : 64;
+    /* as many as the call has (a fixed array of 64 made any call of 65 or more a SIGSEGV) */
+    Ex **args = arena_alloc((size_t)(n ? n : 1) * sizeof *args);
+    int nlow = n;
     const Cmd *c = cmd_find(f, CK_SCALAR), *m = cmd_find(f, CK_MATH);
     if (!c && !m)
         return unknown_call(a, lc);

@@ -68,6 +68,7 @@ typedef struct Ent {
     Ex **rec_eqs;               /* the equations as formed (the form stands while the elements do) */
     int rec_lazy;               /* the equations were not formed: only ODE(name, ...) reads them */
     int failed_order;           /* VAR: derivatives above the declared order up to this one were reported */
+    int undefined_reported;     /* VAR of order 0: "no equation defines" was reported (once for all runs) */
     int solved;                 /* defined by Solve or SolveDt (a dependent quantity) */
     int sign;                   /* Constant b+ ('+': not negative), k- ('-': not positive), or 0 */
     const char *in_unit;        /* the unit the constant's value was last given in, or NULL */

@@ -21,6 +21,8 @@ typedef struct Build {
     Model *m;
     PtrVec inits;           /* Init* */
     PtrVec names;           /* Ent* of assigned quantities used, dependency order */
+    PtrVec name_defs;       /* Ex*: their definitions with the current ones applied */
+    PtrVec undefined;       /* Ent* of variables of order 0 the program uses that nothing defines */
     PtrVec consts;          /* Ent* of constants used */
     IdSet seen;             /* nodes collect() has visited */
     IdSet used, cused;      /* symbols (ids) of the names in names, of the constants in consts */
@@ -80,6 +82,12 @@ static void input_state(Build *b, AstItem *it, Ent *e, int marks, InValue *iv)
     Eval *ev = b->ev;
     Ast *t = it->target;
     int low = lowest_defined(e);
+    if (e->kind == E_VAR && e->order == 0 && low < 0) {
+        /* language.md 10.1: only states and constants take Input values */
+        diag_error(t->loc, "'%s' is not a state; a variable without derivative marks gets its value from Solve or "
+                           "ODE(eqs, ...), not from Input", e->name);
+        return;
+    }
     if (e->kind == E_SPEC || marks > e->order || (low >= 0 && marks >= low)) {
         diag_error(t->loc, "'%s' is not a state; it is computed from its equation", ev_deriv_sym(e, marks)->name);
         return;
@@ -227,8 +235,19 @@ static void use_sym(Build *b, Sym *s)
     if (s->kind == SYM_NAME) {
         if (!idset_add(&b->used, s->id))
             return;
-        collect(b, e->def[0]);          /* what it needs comes first */
+        /* with the definitions as they stand at the ODE statement: `s = y'` before `y' = -y`
+         * is -y, as everything the program computes (language.md 1.4); the program has no
+         * y' of its own to read (its C used an undeclared y_d) */
+        Ex *def = ev_apply_defs(b->ev, e->def[0]);
+        collect(b, def);                /* what it needs comes first */
         vec_push(&b->names, e);
+        vec_push(&b->name_defs, def);
+    } else if (s->kind == SYM_VAR) {
+        /* a variable without marks is an algebraic unknown: it needs a definition (Solve,
+         * SolveDt, an assignment) or a place in ODE(eqs, ...); without one the C used a name
+         * it never declared (issue 26) */
+        if (e->kind == E_VAR && e->order == 0 && lowest_defined(e) < 0 && !e->unsolved && idset_add(&b->used, s->id))
+            vec_push(&b->undefined, e);
     } else if (s->kind == SYM_CONST) {
         if (!idset_add(&b->cused, s->id))
             return;
@@ -781,7 +800,7 @@ static void model_names(Build *b)
     m->names = arena_alloc((size_t)(b->names.n + 1) * sizeof *m->names);
     for (int i = 0; i < b->names.n; i++) {
         Ent *e = b->names.v[i];
-        m->names[i] = (MName){e->d[0], e->def[0], e->def_line[0], e->def_text[0]};
+        m->names[i] = (MName){e->d[0], b->name_defs.v[i], e->def_line[0], e->def_text[0]};
     }
     /* constants in declaration order */
     m->consts = arena_alloc((size_t)(b->consts.n + 1) * sizeof *m->consts);
@@ -806,7 +825,7 @@ static void model_names(Build *b)
 
 Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
 {
-    Build b = {ev, NULL, {0}, {0}, {0}, {0}, {0}, {0}};
+    Build b = {ev, NULL, {0}, {0}, {0}, {0}, {0}, {0}, {0}, {0}};
     Model *m = arena_alloc(sizeof *m);
     b.m = m;
     m->absError = 1.0E-8;
@@ -833,6 +852,12 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
     model_times(m, ode);
     model_specified(ev, m, ode);
     model_names(&b);
+    for (int i = 0; i < b.undefined.n; i++) {
+        Ent *e = b.undefined.v[i];
+        if (!e->undefined_reported)
+            diag_error(e->loc, "no equation defines '%s'; solve for it, or list it in ODE(eqs, ...)", e->name);
+        e->undefined_reported = 1;
+    }
     ev_model_dims(ev, m);
     idset_free(&b.seen);
     idset_free(&b.used);
