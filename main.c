@@ -7,6 +7,7 @@
  * libmgrt and CVODE. */
 #include <errno.h>
 #include <limits.h>
+#include <math.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -122,10 +123,56 @@ static int build(const char *name)
     return 0;
 }
 
+/* ---- the memory budget (language.md 0.12; base.h) ---- */
+
+static const char *partial;         /* the file being written, removed when the budget stops mgc */
+
+/* bytes as MB, or as GB from 1 GB on, rounded up */
+static const char *size_text(size_t bytes)
+{
+    double mb = (double)bytes / 1048576.0;
+    if (mb >= 1024) {
+        double gb = ceil(mb / 1024 * 10) / 10;
+        return gb == floor(gb) ? arena_printf("%.0f GB", gb) : arena_printf("%.1f GB", gb);
+    }
+    return arena_printf("%.0f MB", ceil(mb));
+}
+
+/* The budget is passed (or malloc refused): the statement being evaluated, or the model or the
+ * file being written, fails at its line; what was written of a file goes, and mgc stops (the
+ * arena is never given back, so what follows would fail too). */
+static void over_budget(size_t need, int system)
+{
+    const char *what;
+    Loc loc = diag_current(&what);
+    if (!what)
+        what = "the statement";
+    size_t b = mem_budget();
+    if (need <= b)
+        need = b + 1;               /* more than the budget, less the margin of base.c */
+    diag_mute(0);
+    diag_hold(0);
+    diag_release(INT_MAX);
+    if (system)
+        diag_error(loc, "out of memory: %s would need more than %s, more than the system gives (the budget is %s)",
+                   what, size_text(need), size_text(b));
+    else
+        diag_error(loc, "expression too large: %s would need more than %s (the budget is %s)", what, size_text(need),
+                   size_text(b));
+    diag_flush_deferred();
+    eval_flush_transcript();
+    if (partial)
+        unlink(partial);
+    fflush(stdout);
+    exit(1);
+}
+
 static int write_file(const Model *m, const char *ext, int no_main, int split, const ModelRuns *runs)
 {
     char *path = arena_printf("%s.%s", runs ? runs->name : m->name, ext);
     char *tmp = arena_printf("%s.tmp%ld", path, (long)getpid());
+    diag_set_what(arena_printf("'%s'", path));
+    partial = tmp;
     FILE *f = fopen(tmp, "w");
     if (!f) {
         fprintf(stderr, "mgc: error: cannot write '%s': %s\n", path, strerror(errno));
@@ -137,7 +184,9 @@ static int write_file(const Model *m, const char *ext, int no_main, int split, c
         cg_emit_header(f, m);
     else
         cg_emitters[m->target](f, m, no_main, split);
-    if (fclose(f) != 0 || rename(tmp, path) != 0) {
+    int bad = fclose(f) != 0 || rename(tmp, path) != 0;
+    partial = NULL;
+    if (bad) {
         fprintf(stderr, "mgc: error: cannot write '%s': %s\n", path, strerror(errno));
         unlink(tmp);
         return 2;
@@ -368,6 +417,7 @@ static int compile(Cli *c)
     opt->base = base;
 
     diag_init(file, text, len);
+    diag_set_current(loc_none, "reading the script");
     Program *prog = parse_file(file, text, len);
     EvalResult r = eval_program(prog, opt);
     int status = 0;
@@ -409,6 +459,11 @@ static int mgc_main(int argc, char **argv)
         return rc == OPT_EXIT ? 0 : 2;
     if (!c.file) {
         usage(stderr);
+        return 2;
+    }
+    const char *lim = getenv("MGC_MEMORY_LIMIT");
+    if (!mem_budget_init(lim, over_budget)) {
+        fprintf(stderr, "mgc: error: MGC_MEMORY_LIMIT must be a number of MB, 1 or more, not '%s'\n", lim);
         return 2;
     }
     if (c.opt.out_name && strchr(c.opt.out_name, '/')) {

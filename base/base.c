@@ -6,6 +6,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 void mg_unreachable(const char *file, int line)
 {
@@ -13,34 +17,138 @@ void mg_unreachable(const char *file, int line)
     abort();
 }
 
-void *xmalloc(size_t n)
+/* ---- the memory budget (language.md 0.12, "Memory") ----
+ * Every allocation of mgc's own goes through xmalloc, xcalloc or xrealloc (the arena's blocks
+ * too), which charge what they ask for.  Once STEP bytes have been asked for since the last
+ * look (or at once for a request of STEP or more), the resident size of the process is read
+ * from /proc/self/statm: a request that would take it past the budget less one STEP (what
+ * may be asked for before the next look) goes to the handler instead of malloc.  The
+ * resident size is what the kernel's out-of-memory killer counts, and it covers what is
+ * allocated without xmalloc (stdio, LAPACK's work arrays, the stack). */
+static size_t budget;               /* bytes; 0: none (mem_budget_init not called), or passed */
+static size_t budget_given;         /* what mem_budget_init set */
+static size_t step, since, charged;
+static int statm = -2;              /* the open /proc/self/statm, -1: not readable */
+static MemExceedFn exceed_fn;
+
+static size_t resident(void)
 {
-    void *p = malloc(n ? n : 1);
+    if (statm == -2)
+        statm = open("/proc/self/statm", O_RDONLY | O_CLOEXEC);
+    char buf[128];
+    ssize_t n = statm >= 0 ? pread(statm, buf, sizeof buf - 1, 0) : -1;
+    if (n <= 0)
+        return charged;             /* no /proc: what mgc asked for */
+    buf[n] = 0;
+    unsigned long long size = 0, res = 0;
+    if (sscanf(buf, "%llu %llu", &size, &res) != 2)
+        return charged;
+    return (size_t)res * (size_t)sysconf(_SC_PAGESIZE);
+}
+
+static MG_NORETURN void exceeded(size_t need, int system)
+{
+    MemExceedFn fn = exceed_fn;
+    budget = 0;                     /* the handler's own allocations are not charged */
+    exceed_fn = NULL;
+    if (fn)
+        fn(need, system);
+    fputs("mgc: out of memory\n", stderr);
+    abort();
+}
+
+static void charge(size_t n)
+{
+    if (!budget)
+        return;
+    charged += n;
+    since += n;
+    if (since < step && n < step)
+        return;
+    since = 0;
+    size_t rss = resident();
+    if (rss + n > budget - step || rss + n < rss)
+        exceeded(rss + n, 0);
+}
+
+static void *got(void *p, size_t n)
+{
     if (!p) {
+        if (budget || exceed_fn)
+            exceeded(resident() + n, 1);
         fputs("mgc: out of memory\n", stderr);
         abort();
     }
     return p;
+}
+
+/* the budget: the machine's physical memory (or the control group's limit, when lower), of
+ * which three quarters; under an address-space limit (ulimit -v), half of that limit */
+static size_t default_budget(void)
+{
+    long pages = sysconf(_SC_PHYS_PAGES), psize = sysconf(_SC_PAGESIZE);
+    unsigned long long phys = pages > 0 && psize > 0 ? (unsigned long long)pages * (unsigned long long)psize : 0;
+    FILE *f = fopen("/sys/fs/cgroup/memory.max", "r");
+    if (f) {
+        unsigned long long cg;
+        if (fscanf(f, "%llu", &cg) == 1 && cg > 0 && (phys == 0 || cg < phys))
+            phys = cg;
+        fclose(f);
+    }
+    unsigned long long b = phys ? phys / 4 * 3 : (unsigned long long)SIZE_MAX;
+    struct rlimit rl;
+    if (getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY && rl.rlim_cur / 2 < b)
+        b = rl.rlim_cur / 2;
+    return b > SIZE_MAX ? SIZE_MAX : (size_t)b;
+}
+
+int mem_budget_init(const char *limit_mb, MemExceedFn fn)
+{
+    size_t b;
+    if (limit_mb && *limit_mb) {
+        char *end;
+        errno = 0;
+        double mb = strtod(limit_mb, &end);
+        while (isspace((unsigned char)*end))
+            end++;
+        if (errno || *end || end == limit_mb || !(mb >= 1) || mb > (double)SIZE_MAX / 1048576.0 / 2)
+            return 0;
+        b = (size_t)(mb * 1048576.0);
+    } else {
+        b = default_budget();
+    }
+    step = b / 64;
+    if (step > (16u << 20))
+        step = 16u << 20;
+    if (step < (64u << 10))
+        step = 64u << 10;
+    budget = budget_given = b;
+    exceed_fn = fn;
+    since = step;                   /* look at the first request */
+    return 1;
+}
+
+size_t mem_budget(void) { return budget_given; }
+
+void *xmalloc(size_t n)
+{
+    charge(n);
+    return got(malloc(n ? n : 1), n);
 }
 
 void *xcalloc(size_t n, size_t size)
 {
-    void *p = calloc(n ? n : 1, size ? size : 1);
-    if (!p) {
-        fputs("mgc: out of memory\n", stderr);
-        abort();
-    }
-    return p;
+    size_t total = n * size;
+    if (size && total / size != n)
+        total = SIZE_MAX;
+    charge(total);
+    return got(calloc(n ? n : 1, size ? size : 1), total);
 }
 
 void *xrealloc(void *p, size_t n)
 {
-    p = realloc(p, n ? n : 1);
-    if (!p) {
-        fputs("mgc: out of memory\n", stderr);
-        abort();
-    }
-    return p;
+    charge(n);
+    return got(realloc(p, n ? n : 1), n);
 }
 
 /* The arena is a list of blocks; big requests get a block of their own. */

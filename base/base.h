@@ -5,8 +5,13 @@
  * symbol, frame and string is allocated from the arena with arena_alloc() and
  * never freed one by one; the whole arena goes at exit (arena_free_all).  Hash
  * tables and growable arrays are malloc'ed and owned by the arena too
- * (arena_track), so they go with it.  Running out of memory ends mgc in one
- * place, xmalloc, which prints a message and aborts.
+ * (arena_track), so they go with it.
+ *
+ * The memory budget (language.md 0.12): after mem_budget_init, xmalloc, xcalloc and xrealloc
+ * (hence the arena) never take the process's resident size past the budget; a request that
+ * would, or one that malloc refuses, calls the handler with the size the process would need
+ * (system: 1 when malloc refused), which reports it and exits.  Without mem_budget_init (the
+ * unit tests), running out of memory prints a message and aborts.
  */
 #ifndef MGC_BASE_H
 #define MGC_BASE_H
@@ -24,6 +29,13 @@
 
 #define unreachable() mg_unreachable(__FILE__, __LINE__)
 MG_NORETURN void mg_unreachable(const char *file, int line);
+
+/* limit_mb: MGC_MEMORY_LIMIT, a number of MB (NULL or "": three quarters of the physical
+ * memory, or half of an address-space limit when lower); returns 0 when it is not a number
+ * of 1 or more */
+typedef void (*MemExceedFn)(size_t need, int system);
+int    mem_budget_init(const char *limit_mb, MemExceedFn fn);
+size_t mem_budget(void);                /* bytes; 0: none */
 
 void *xmalloc(size_t n);
 void *xcalloc(size_t n, size_t size);

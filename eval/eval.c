@@ -192,9 +192,25 @@ static int over_limit(Eval *ev, Loc loc)
     return 1;
 }
 
+/* what the memory budget's message names while an ODE statement's model is formed */
+static const char *model_what(Eval *ev, Stmt *s)
+{
+    return arena_printf("the model of '%s'", s->stem ? s->stem : ev->opt->base);
+}
+
+static Eval *running;            /* eval_program's, for eval_flush_transcript */
+
+void eval_flush_transcript(void)
+{
+    if (running && running->opt->echo && running->tr)
+        fwrite(running->tr, 1, running->trn, stdout);
+    running = NULL;
+}
+
 EvalResult eval_program(Program *prog, const EvalOptions *opt)
 {
     Eval ev = {0};
+    running = &ev;
     ev.opt = opt;
     ev.calls = &cmd_table_calls;
     ev.prog = prog;
@@ -232,6 +248,7 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
         tr_echo_through(&ev, s->line);
         ev.silent = s->silent;
         ev.cur = s;
+        diag_set_current(s->loc, NULL);     /* where the memory budget is reported (base.h) */
         ev.pending_rec = NULL;
         ev.pending_eqs = NULL;
         ev.pending_lazy = 0;
@@ -240,6 +257,7 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
         node_budget(&ev);
         if (s->kind == ST_ODE && i < last_ode) {
             /* an ODE statement before the last one: a run of the model as it stands (10.3) */
+            diag_set_what(model_what(&ev, s));
             Model *m = ev_build_model(&ev, s, NULL);
             if (over_limit(&ev, s->loc))
                 m = NULL;
@@ -279,6 +297,7 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     if (ode && !diag_too_many()) {
         int multi = ev.runs.n > 0 || (ode->stem && strchr(ode->stem, '/'));
         node_budget(&ev);
+        diag_set_current(ode->loc, model_what(&ev, ode));
         res.model = ev_build_model(&ev, ode, multi ? NULL : opt->out_name);
         if (over_limit(&ev, ode->loc))
             res.model = NULL;
@@ -291,6 +310,7 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     }
     if (opt->check) {
         node_budget(&ev);
+        diag_set_current(ode ? ode->loc : loc_none, "the check of the equations of motion (--check)");
         ev_check_finish(&ev);
         over_limit(&ev, ode ? ode->loc : loc_none);
     }
@@ -301,6 +321,7 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
         ev_model_dims(&ev, res.runs->runs[i]);
     dims_check(&ev);
     diag_flush_deferred();
+    running = NULL;
     if (opt->echo)
         fwrite(ev.tr, 1, ev.trn, stdout);
     free(ev.tr);

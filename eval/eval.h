@@ -33,6 +33,9 @@ typedef struct EvalResult {
 } EvalResult;
 
 EvalResult eval_program(Program *prog, const EvalOptions *opt);
+/* With --echo, writes the transcript so far to standard output when mgc stops in the middle of
+ * eval_program (the memory budget, base.h); nothing otherwise. */
+void eval_flush_transcript(void);
 
 /* mgc --commands: the command table (base/command_list.h), one line per name and kind:
  * NAME KIND TAG RECEIVERS COUNT ARGS USAGE, separated by tabs (docs/commands.md) */

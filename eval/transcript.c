@@ -145,8 +145,13 @@ int tr_responding(Eval *ev) { return ev->want_tr && !ev->silent; }
 
 void tr_respond(Eval *ev, const char *name, ZpLine *value)
 {
-    if (tr_responding(ev))
+    if (tr_responding(ev)) {
+        const char *was;
+        Loc at = diag_current(&was);
+        diag_set_current(at, arena_printf("the response of '%s'", name));
         zp_respond(ev->zp, ev->counter + 1, name, value, emit_line, ev);
+        diag_set_current(at, was);
+    }
 }
 
 void tr_redefined(Eval *ev, Sym *s)

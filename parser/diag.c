@@ -28,6 +28,16 @@ void diag_init(const char *name, const char *text, size_t len)
 const char *diag_filename(void) { return filename; }
 const char *diag_source(void) { return source; }
 int diag_error_count(void) { return nerrors; }
+
+static Loc cur_loc;
+static const char *cur_what;
+void diag_set_current(Loc loc, const char *what) { cur_loc = loc; cur_what = what; }
+void diag_set_what(const char *what) { cur_what = what; }
+Loc diag_current(const char **what)
+{
+    *what = cur_what;
+    return cur_loc;
+}
 int diag_too_many(void) { return nerrors >= MAX_ERRORS; }
 
 /* The source line that holds loc, and a caret line under [off, end). */

@@ -46,6 +46,13 @@ const char *diag_nearest(const char *word, const char *const *cands, int n);
 /* "; did you mean 'X'?" for diag_nearest's answer, or "" */
 const char *diag_hint(const char *word, const char *const *cands, int n);
 
+/* What mgc is working on, for a diagnostic that arises where no expression's position is
+ * known (the memory budget, base.h): the statement at loc, or what (NULL: "the statement":
+ * "the model of 'pend'", "the C of 'pend'", "the response of 'x'").  diag_set_what keeps loc. */
+void diag_set_current(Loc loc, const char *what);
+void diag_set_what(const char *what);
+Loc  diag_current(const char **what);
+
 int  diag_error_count(void);
 int  diag_too_many(void);           /* mgc stops after 20 errors */
 

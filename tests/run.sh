@@ -20,6 +20,9 @@
 # and last the summary line "N passed, M failed" (", K skipped" when some were skipped).
 top=$(cd "$(dirname "$0")/.." && pwd)
 export MGC_TOP="$top" MGC="$top/mgc"
+# language.md 0.12: tests that run several mgc at once set its memory budget (4 GB each unless
+# the environment says otherwise; tests/e2e/memory_budget.sh sets a small one)
+export MGC_MEMORY_LIMIT="${MGC_MEMORY_LIMIT:-4000}"
 
 # cpu_of_times FILE: the CPU seconds (user + system) of a shell's finished children, from the
 # output of `times` saved in FILE (`times` must run in that shell, not in a $(...) subshell)

@@ -2,9 +2,11 @@
 # tests/gen/run.sh - the generator's driver (issue 26): writes N scripts with tests/gen/mggen and
 # checks, on each, mgc and what it builds:
 #   mgc     no signal, no hang (GEN_LIMIT s of CPU, three times that on the clock), memory below
-#           GEN_MEM_MB (ulimit -v), exit 0 or 1 (2 is an I/O error, which a script cannot cause
-#           with --no-build), every error a FILE:LINE:COL diagnostic whose line and column are in
-#           the file, no internal error or sanitizer report, no C file left after an error;
+#           GEN_MEM_MB (ulimit -v) with a budget (MGC_MEMORY_LIMIT, language.md 0.12) of half of
+#           it: a script that needs more is an `expression too large` error at its line, and mgc
+#           that runs out of memory below its budget (`out of memory`) fails; exit 0 or 1 (2 is
+#           an I/O error, which a script cannot cause with --no-build), every error a
+#           FILE:LINE:COL diagnostic whose line and column are in the file, no internal error or sanitizer report, no C file left after an error;
 #   the C   of every accepted script compiles with $CC -Wall -Wextra and the flags mgc builds
 #           with (-O2 -std=c11 -D_DEFAULT_SOURCE; GEN_CFLAGS replaces -O2), with no warning;
 #   the run ./PROG -q --no-plot --set tFinal=0.1: exit 0, or 1 or 2 with a message on standard
@@ -32,6 +34,7 @@ cflags=${GEN_CFLAGS:--O2}
 cc=${CC:-cc}
 [ -n "${ASAN_OPTIONS:-}" ] && limit=$((limit * 5)) && runlimit=$((runlimit * 5))
 case "$mgc" in *asan*) mem=0 ;; esac
+budget=$((mem / 2)); [ "$mem" -eq 0 ] && budget=4000
 
 if [ "${1:-}" = "--batch" ]; then
     # --batch K: scripts K*B .. K*B+B-1, each in its own work directory; one result line each
@@ -52,7 +55,7 @@ if [ "${1:-}" = "--batch" ]; then
         brk=$(echo "$head" | sed -n 's/.* break=\([a-z-]*\).*/\1/p')
         cls=""; outcome=""; detail=""
         (cd "$w" && ulimit -t "$limit" && { [ "$mem" -eq 0 ] || ulimit -v $((mem * 1024)); } &&
-            exec timeout -s KILL $((limit * 3)) "$mgc" --no-build "$b.mg") >"$w/mgc.out" 2>"$w/mgc.err"
+            MGC_MEMORY_LIMIT=$budget exec timeout -s KILL $((limit * 3)) "$mgc" --no-build "$b.mg") >"$w/mgc.out" 2>"$w/mgc.err"
         rc=$?
         cfile=$(cd "$w" && ls *.c 2>/dev/null | head -1)
         if grep -Eq 'AddressSanitizer|LeakSanitizer|runtime error:|UndefinedBehaviorSanitizer' "$w/mgc.err"; then
@@ -165,11 +168,11 @@ awk -v n="$n" -v took="$took" -v seed="$GEN_SEED" -v mode="$GEN_MODE" -v keep="$
         acc = out["accepted"] + out["derivation"] + out["built"] + out["ran"] + out["stopped"]
         built = out["built"] + out["ran"] + out["stopped"]
         printf "gen: %d scripts (seed %s, mode %s; %d valid, %d broken) in %d s: %d accepted (%d valid, %d broken), %d rejected with diagnostics,",
-            total, seed, mode, nv, total - nv, took, acc + fail["cc-error"] + fail["cc-warning"],
+            total, seed, mode, nv, total - nv, took, acc + ("cc-error" in fail ? fail["cc-error"] : 0) + ("cc-warning" in fail ? fail["cc-warning"] : 0),
             vout["derivation"] + vout["built"] + vout["ran"] + vout["stopped"], bout["derivation"] + bout["built"] + bout["ran"] + bout["stopped"], out["rejected"]
         printf " %d derivations without C, %d C files built, %d runs to tFinal, %d runs stopped with a message; %d failed\n",
             out["derivation"], built, out["ran"], out["stopped"], nf
-        for (k in fail) printf "gen: failure class %s: %d\n", k, fail[k]
+        for (k in fail) if (fail[k]) printf "gen: failure class %s: %d\n", k, fail[k]
         for (w in why) printf "gen: stopped: %d x %s\n", why[w], w
         if (total != n) printf "gen: %d results for %d scripts\n", total, n
         if (nf) printf "gen: failing scripts and their logs in %s\n", keep
