@@ -80,13 +80,16 @@ Val *cmd_each(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
 }
 
 /* System(A, B, Q): a set of particles and bodies; a member that is not one is kept for
- * the getter, which refuses it with its reason */
+ * the getter, which refuses it with its reason.  A frame without mass (a RigidFrame) is a
+ * member for the getters of frames (GetDynamics, GetStatics, the resultants: language.md 7.1),
+ * and refused by the others: the set keeps it, and el[0], rows say which it is. */
 Val *cmd_system(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
 {
     (void)r;
     (void)c;
     ObjSet *s = arena_alloc(sizeof *s);
     s->v = arena_alloc((size_t)a->nargs * sizeof *s->v);
+    Val *bad = NULL;
     for (int i = 0; i < a->nargs; i++) {
         Val *v = ev_object_value(ev, a->args[i], lc);
         if (!v)
@@ -95,15 +98,21 @@ Val *cmd_system(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
             s->v[s->n++] = (MObj){v->p, NULL};
         else if (v->kind == V_FRAME && v->f->body)
             s->v[s->n++] = (MObj){NULL, v->f};
-        else {
-            Val *bad = arena_alloc(sizeof *bad);
-            *bad = *v;
+        else if (v->kind == V_FRAME && !v->f->newtonian) {
+            s->v[s->n++] = (MObj){NULL, v->f};
+            if (!s->massless) {
+                s->massless = i + 1;
+                bad = v;
+            }
+        } else {
+            Val *no = arena_alloc(sizeof *no);
+            *no = *v;
             s->n = -1 - i;
             Val *out = arena_alloc(sizeof *out);
             out->kind = V_SET;
             out->set = s;
             out->el = arena_alloc(sizeof *out->el);
-            out->el[0] = bad;
+            out->el[0] = no;
             out->rows = i;
             return out;
         }
@@ -111,6 +120,11 @@ Val *cmd_system(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
     Val *out = arena_alloc(sizeof *out);
     out->kind = V_SET;
     out->set = s;
+    if (bad) {
+        out->el = arena_alloc(sizeof *out->el);
+        out->el[0] = bad;
+        out->rows = s->massless - 1;
+    }
     return out;
 }
 
@@ -129,6 +143,36 @@ Val *cmd_dot_cross(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
     if (dot && x->kind == V_VECTOR && y->kind == V_DYADIC) {
         Vec *v;
         return vec_dot_dyad(x->v, y->d, &v) ? val_vector(v) : cmd_fail(a->loc, lc);
+    }
+    if ((x->kind == V_ARRAY || x->kind == V_MATRIX) != (y->kind == V_ARRAY || y->kind == V_MATRIX)) {
+        /* a vector with an array or matrix of vectors: element by element (0.9) */
+        int left = x->kind == V_ARRAY || x->kind == V_MATRIX;
+        Val *m = left ? x : y, *o = left ? y : x;
+        if (o->kind == V_VECTOR) {
+            Val *out = each_like(m);
+            for (int i = 0; i < elements(m); i++) {
+                Val *el = m->el[i];
+                if (!el || el->kind != V_VECTOR) {
+                    diag_error(a->args[left ? 0 : 1]->loc, "%s expects vectors, got %s with %s", c->name,
+                               m->kind == V_ARRAY ? "an array" : "a matrix", el ? arena_printf("%s among its elements", val_kind_name(el->kind)) : "an unassigned element");
+                    lc->failed = 1;
+                    return NULL;
+                }
+                Vec *u = left ? el->v : o->v, *w = left ? o->v : el->v;
+                if (dot) {
+                    Ex *e;
+                    if (!vec_dot(u, w, &e))
+                        return cmd_fail(a->loc, lc);
+                    out->el[i] = val_scalar(e);
+                } else {
+                    Vec *v;
+                    if (!vec_cross(u, w, &v))
+                        return cmd_fail(a->loc, lc);
+                    out->el[i] = val_vector(v);
+                }
+            }
+            return out;
+        }
     }
     if (x->kind != V_VECTOR || y->kind != V_VECTOR) {
         Ast *bad = x->kind != V_VECTOR ? a->args[0] : a->args[1];

@@ -14,6 +14,7 @@
 #include "cmd_kin.h"
 #include "cmd_lin.h"
 #include "cmd_mass.h"
+#include "cmd_matrix.h"
 #include "cmd_solve.h"
 #include "cmd_stmt.h"
 
@@ -147,8 +148,9 @@ Val *ev_method(Eval *ev, Ast *a, LowerCtx *lc, int stmt)
     Val *r = ev_object_value(ev, a->a, lc);
     if (!r)
         return NULL;
-    if (r->kind == V_SET && r->set->n < 0) {
-        /* System(Q1, Tip): a member that is not a particle or a body */
+    if (r->kind == V_SET && (r->set->n < 0 || (r->set->massless && !(c && (c->recv & RV_FRAME))))) {
+        /* System(Q1, Tip): a member that is not a particle or a body (a frame without mass is
+         * one for the getters of frames, 7.1) */
         cmd_as_set(r->el[0], a->a->args[r->rows], c ? c->what : NULL, lc);
         return NULL;
     }
@@ -212,8 +214,9 @@ static Ex *scalar_call(Eval *ev, Ast *a, Ex *first, LowerCtx *lc)
 {
     const char *f = a->text;
     int n = a->nargs;
-    Ex *args[64];
-    int nlow = n < 64 ? n : 64;
+    /* as many as the call has (a fixed array of 64 made any call of 65 or more a SIGSEGV) */
+    Ex **args = arena_alloc((size_t)(n ? n : 1) * sizeof *args);
+    int nlow = n;
     const Cmd *c = cmd_find(f, CK_SCALAR), *m = cmd_find(f, CK_MATH);
     if (!c && !m)
         return unknown_call(a, lc);
