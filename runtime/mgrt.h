@@ -82,6 +82,8 @@ typedef struct mgrt_model {
     const signed char *const_signs;
     /* SolveSetInput (language.md 10.7), NULL when the script has none */
     const struct mgrt_setinput *setinput;
+    /* what NAME.in (10.4) needs: the units the script gave the values in; NULL for none */
+    const struct mgrt_record *record;
     /* A SolveSetInput that a later `Input x := ...` of a listed name ended (10.7), NULL when
      * none (n entries, in setinput's order): unknown j with a setinput_guess[j] that is not NAN
      * starts from it (unless --set gives it a value), and keeps the value the run gives it (its
@@ -89,8 +91,6 @@ typedef struct mgrt_model {
      * at the solution */
     const double *setinput_guess;
     const unsigned char *setinput_keep;
-    /* what NAME.in (10.4) needs: the units the script gave the values in; NULL for none */
-    const struct mgrt_record *record;
 } mgrt_model;
 
 /* SolveSetInput( eqs, x1 = guess1, ... ): the damped least-squares solve of language.md 10.7

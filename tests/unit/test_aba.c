@@ -27,7 +27,7 @@ static Model *load(const char *name, const char *text)
     memcpy(buf, text, n + 1);
     diag_init(name, buf, n);
     Program *p = parse_file(name, buf, n);
-    EvalOptions opt = {name, "t", NULL, UNITS_ERROR, 0, 0, EOM_AUTO};
+    EvalOptions opt = {.path = name, .base = "t", .units = UNITS_ERROR, .eom = EOM_AUTO};
     EvalResult r = eval_program(p, &opt);
     if (r.errors || !r.model) {
         printf("FAIL %s: %d errors, model %p\n", name, r.errors, (void *)r.model);

@@ -196,7 +196,7 @@ static const mgrt_list osc_lists[] = {
 
 static const mgrt_model osc = {
     "osc", "osc.mg", 2, osc_consts, 0, NULL, 2, osc_states, osc_rhs, osc_jac,
-    6, osc_output, 2, osc_lists, 0.0, 10.0, 0.1, 1.0E-10, 1.0E-10, NULL, NULL, NULL, NULL,
+    6, osc_output, 2, osc_lists, 0.0, 10.0, 0.1, 1.0E-10, 1.0E-10, NULL, NULL, NULL, NULL, NULL, NULL,
 };
 /* }==== */
 
@@ -240,7 +240,7 @@ static const mgrt_list orb_lists[] = {
 
 static const mgrt_model orbit = {
     "orbit", "orbit.mg", 3, orb_consts, 0, NULL, 4, orb_states, orb_rhs, NULL,
-    9, orb_output, 2, orb_lists, 0.0, 48 * 3600.0, 0.2 * 3600.0, 1.0E-7, 1.0E-8, NULL, NULL, NULL, NULL,
+    9, orb_output, 2, orb_lists, 0.0, 48 * 3600.0, 0.2 * 3600.0, 1.0E-7, 1.0E-8, NULL, NULL, NULL, NULL, NULL, NULL,
 };
 /* }==== */
 
@@ -266,7 +266,7 @@ static const double wide_f[] = {1, 1, 1, 1, 1};
 static const mgrt_list wide_list[] = {{5, 0, 0, wide_n, wide_u, wide_f}};
 static const mgrt_model wide = {
     "wide", "wide.mg", 0, NULL, 0, NULL, 1, one_state, zero_rhs, NULL,
-    5, wide_output, 1, wide_list, 0.0, 1.0, 0.5, 1.0E-8, 1.0E-8, NULL, NULL, NULL, NULL,
+    5, wide_output, 1, wide_list, 0.0, 1.0, 0.5, 1.0E-8, 1.0E-8, NULL, NULL, NULL, NULL, NULL, NULL,
 };
 /* }==== */
 
@@ -292,7 +292,7 @@ static const double tx_f[] = {1, 1};
 static const mgrt_list tx_list[] = {{2, 0, 0, tx_n, tx_u, tx_f}};
 static const mgrt_model blow = {
     "blow", "blow.mg", 0, NULL, 0, NULL, 1, blow_state, blow_rhs, NULL,
-    2, tx_output, 1, tx_list, 0.0, 2.0, 0.01, 1.0E-8, 1.0E-8, NULL, NULL, NULL, NULL,
+    2, tx_output, 1, tx_list, 0.0, 2.0, 0.01, 1.0E-8, 1.0E-8, NULL, NULL, NULL, NULL, NULL, NULL,
 };
 /* }==== */
 
@@ -310,7 +310,7 @@ static int sing_rhs(double t, const double *y, double *dy, const double *c)
 
 static const mgrt_model sing = {
     "sing", "sing.mg", 0, NULL, 0, NULL, 1, blow_state, sing_rhs, NULL,
-    2, tx_output, 1, tx_list, 0.0, 1.0, 0.1, 1.0E-8, 1.0E-8, NULL, NULL, NULL, NULL,
+    2, tx_output, 1, tx_list, 0.0, 1.0, 0.1, 1.0E-8, 1.0E-8, NULL, NULL, NULL, NULL, NULL, NULL,
 };
 /* }==== */
 
@@ -344,7 +344,7 @@ static const double miss_f[] = {1, 0.017453292519943295, 1};
 static const mgrt_list miss_list[] = {{3, 0, 0, miss_n, miss_u, miss_f}};
 static const mgrt_model miss = {
     "miss", "miss.mg", 2, miss_consts, 1, miss_derive, 2, miss_states, miss_rhs, NULL,
-    3, miss_output, 1, miss_list, 0.0, 1.0, NAN, 1.0E-8, 1.0E-8, NULL, NULL, NULL, NULL,
+    3, miss_output, 1, miss_list, 0.0, 1.0, NAN, 1.0E-8, 1.0E-8, NULL, NULL, NULL, NULL, NULL, NULL,
 };
 /* }==== */
 
@@ -358,7 +358,7 @@ static int nan_output(double t, const double *y, const double *c, double *cols)
 
 static const mgrt_model nanout = {
     "nanout", "nanout.mg", 0, NULL, 0, NULL, 1, blow_state, sing_rhs, NULL,
-    2, nan_output, 1, tx_list, 0.0, 0.5, 0.1, 1.0E-8, 1.0E-8, NULL, NULL, NULL, NULL,
+    2, nan_output, 1, tx_list, 0.0, 0.5, 0.1, 1.0E-8, 1.0E-8, NULL, NULL, NULL, NULL, NULL, NULL,
 };
 /* }==== */
 

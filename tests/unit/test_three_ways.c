@@ -29,7 +29,7 @@ static Model *load(const char *path)
     buf[n] = 0;
     diag_init(path, buf, n);
     Program *p = parse_file(path, buf, n);
-    EvalOptions opt = {path, "t", NULL, UNITS_ERROR, 0, 0, EOM_AUTO};
+    EvalOptions opt = {.path = path, .base = "t", .units = UNITS_ERROR, .eom = EOM_AUTO};
     EvalResult r = eval_program(p, &opt);
     if (r.errors || !r.model) {
         printf("%s: %d errors, model %p\n", path, r.errors, (void *)r.model);
