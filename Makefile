@@ -171,7 +171,9 @@ $(FUZZ_B)/fuzz_mgc: $(FUZZ_OBJ)
 .PHONY: fuzz
 
 #   make mutants N=20000   the mutation test of make test (tests/e2e/mutants.sh) with N mutants
-#                   of the fuzz corpus instead of 2 per seed; failing ones kept in build/mutants-failed
+#                   of the fuzz corpus instead of 2 per seed; failing ones kept in build/mutants-failed;
+#                   with MUTANTS_OF=accepted MUTANTS_CC=1, mutants of the seeds mgc accepts, the C of
+#                   each accepted mutant compiled and linked (tests/e2e/mutants_cc.sh, issue 26)
 N ?= 20000
 mutants: all
 	@mkdir -p $(B)/mutants && cd $(B)/mutants && MGC_TOP=$(CURDIR) MGC=$(CURDIR)/mgc MUTANTS=$(N) \

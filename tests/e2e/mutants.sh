@@ -12,6 +12,11 @@
 #   MUTANT_SEED=S  another fixed set (default 16)
 #   MUTANTS_KEEP=DIR  where failing mutants are copied (default ./mutants-failed)
 #   MUTANTS_JOBS=J    mgc processes at a time (default 2)
+#   MUTANTS_CC=1      also compile and link the C of every mutant mgc accepts ($CC -O0 -Wall
+#               -Wextra -Werror with libmgrt and CVODE): C that does not compile fails the
+#               mutant (issue 26; tests/e2e/mutants_cc.sh)
+#   MUTANTS_OF=accepted  mutate only the seeds that mgc accepts (exit 0), so that many mutants
+#               are accepted too
 # Ends with `mutants: N mutants of S seeds: A compiled, B rejected with diagnostics, C exit 2, 0 failed ...`.
 set -u
 . "$(dirname "$0")/lib/common.sh"
@@ -30,7 +35,16 @@ if [ "${1:-}" = "--batch" ]; then
         rc=$?
         b=${f##*/}
         case $rc in
-        0) echo "ok0 $f" ;;
+        0) why=""
+           if [ "${MUTANTS_CC:-0}" = 1 ]; then
+               for c in $(cd "$work" && find . -name '*.c' | sort); do
+                   (cd "$work" && exec timeout -s KILL 120 ${CC:-cc} -O0 -std=c11 -D_DEFAULT_SOURCE -Wall -Wextra -Werror \
+                       -I"$top/runtime" -o "${c%.c}.prog" "$c" "$top/build/libmgrt.a" -lsundials_cvode \
+                       -lsundials_nvecserial -lm) >"$work.cc" 2>&1 ||
+                       why="its C ($c) does not compile: $(grep -m1 -E 'error|warning' "$work.cc")"
+               done
+           fi
+           if [ -n "$why" ]; then echo "FAIL $f $why"; else echo "ok0 $f"; fi ;;
         1) if grep -Eq "^[^:]*$b:[0-9]+:[0-9]+: error: " "$work.err"; then echo "ok1 $f"
            else echo "FAIL $f exit 1 without a FILE:LINE:COL diagnostic: $(head -1 "$work.err")"; fi ;;
         2) if grep -q "error: " "$work.err"; then echo "ok2 $f"; else echo "FAIL $f exit 2 without an error line"; fi ;;
@@ -39,7 +53,7 @@ if [ "${1:-}" = "--batch" ]; then
            else echo "FAIL $f exit status $rc: $(head -1 "$work.err")"; fi ;;
         esac
     done >>"$res"
-    rm -rf "$work" "$work.out" "$work.err"
+    rm -rf "$work" "$work.out" "$work.err" "$work.cc"
     exit 0
 fi
 
@@ -49,6 +63,14 @@ keep=${MUTANTS_KEEP:-$(pwd)/mutants-failed}
 dir=$(pwd)/mutants.dir
 rm -rf "$dir" && mkdir -p "$dir/corpus" "$dir/m" || exit 1
 sh "$top/tests/fuzz/corpus.sh" "$dir/corpus" >"$dir/corpus.log" || { cat "$dir/corpus.log"; exit 1; }
+if [ "${MUTANTS_OF:-all}" = accepted ]; then
+    # only the seeds mgc accepts (exit 0 with --no-build), each tried in a directory of its own
+    for s in "$dir"/corpus/*.mg; do
+        rm -rf "$dir/try" && mkdir "$dir/try"
+        (cd "$dir/try" && exec timeout -s KILL "$limit" "$mgc" --no-build "$s") >/dev/null 2>&1 || rm -f "$s"
+    done
+    rm -rf "$dir/try"
+fi
 nseeds=$(ls "$dir/corpus" | wc -l)
 [ "$nseeds" -gt 0 ] || { echo "no seeds"; exit 1; }
 total=${MUTANTS:-$((2 * nseeds))}
@@ -77,4 +99,5 @@ if [ "$nf" -gt 0 ] || [ "$done_n" -ne "$nm" ]; then
     exit 1
 fi
 rm -rf "$dir"
-echo "mutants: $nm mutants of $nseeds seeds (seed $seed): $c0 compiled, $c1 rejected with diagnostics, $c2 exit 2, 0 failed (0 crashes, 0 hangs), in $took s"
+cc=""; [ "${MUTANTS_CC:-0}" = 1 ] && cc=" (their C compiled and linked)"
+echo "mutants: $nm mutants of $nseeds seeds (seed $seed): $c0 compiled$cc, $c1 rejected with diagnostics, $c2 exit 2, 0 failed (0 crashes, 0 hangs), in $took s"
