@@ -454,9 +454,16 @@ static Val *matrix_power(Val *x, Val *y, Ast *a, LowerCtx *lc)
         if (e && e->kind == V_SCALAR)
             return val_scalar(ex_pow(e->s, y->s));
     }
-    Val *p = x, *base = x;
-    for (int64_t e = n - 1; e > 0 && p && mat_is(p); e--)
-        p = mat_mul(p, base, a->loc, lc);
+    /* by squaring: the bits of n from the top */
+    int top = 62;
+    while (!((n >> top) & 1))
+        top--;
+    Val *p = x;
+    for (int bit = top - 1; bit >= 0 && p; bit--) {
+        p = mat_mul(p, p, a->loc, lc);
+        if (p && ((n >> bit) & 1))
+            p = mat_mul(p, x, a->loc, lc);
+    }
     return p;
 }
 
@@ -640,6 +647,11 @@ Val *ev_select(Eval *ev, Val *m, Ast *at, Ast **idx, int nidx, LowerCtx *lc)
             return NULL;
         ki = 1;
     } else {
+        if (nidx == 1 && m->kind == V_MATRIX && cols > 1 && idx[0]->kind == AST_SPAN) {
+            diag_error(idx[0]->loc, "a range as the only index needs a row, a column or an array; this is %s", mat_desc(m));
+            lc->failed = 1;
+            return NULL;
+        }
         if (!(ki = ev_index_range(ev, idx[0], rows, &ilo, &ihi, lc)))
             return NULL;
         if (nidx == 2 && !(kj = ev_index_range(ev, idx[1], cols, &jlo, &jhi, lc)))

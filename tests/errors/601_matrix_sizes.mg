@@ -1,4 +1,4 @@
-% matrix algebra (0.9): sizes that do not agree, in products, sums, powers and block literals
+% matrix algebra (0.9): sizes that do not agree, in products, sums, powers, block literals and a range
 A = [1, 2, 3; 4, 5, 6]
 B = [1, 2; 3, 4]
 P = A*B
@@ -9,3 +9,4 @@ Dv = B/A
 U = [A, B; B, B]
 V = [A; B]
 W = [A, GetIdentityMatrix(3)]
+Wv = A[:]

@@ -10,6 +10,7 @@ Dif = A - 2*B
 Prod = A*B
 Half = A/2
 Sq = A^2
+Fib = [1, 1; 1, 0]^7
 Row = [1, 2, 3]
 Col = [4; 5; 6]
 Inner = Row*Col
