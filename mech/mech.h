@@ -56,6 +56,10 @@ struct Point {
     Vec *a;                     /* a_this_N> when set */
     int v_given;                /* v or a set by SetVelocity, SetAcceleration or v_P_N> = (not from pos) */
     int translated;             /* its velocity comes from its position (Translate), v and a formed on demand */
+    Frame *weld;                /* Translate or SetPositionVelocity from `from` used the two-point formulas of this
+                                 * frame (P and from both welded to it, or it was named: language.md 4.2), or NULL:
+                                 * the velocity is from the derivative of the position */
+    int vel_only;               /* SetPositionVelocity: a_this_N> is derived (Dt of v), not set */
     Vec *vc, *ac;               /* v_this_N>, a_this_N> formed from the position during statement vc_gen, ac_gen */
     int vc_gen, ac_gen;
     Frame *body;                /* the body whose Bcm/Bo this is */
@@ -63,9 +67,11 @@ struct Point {
 };
 
 /* the applied forces and torques (mech/force.c): F on `on` and -F on `from` (from == NULL:
- * external), one record per (on, from) */
-typedef struct Force { Point *on, *from; Vec *F; } Force;
-typedef struct Torque { Frame *on, *from; Vec *T; } Torque;
+ * external), one record per (on, from); Fd (Td) is the part of F (T) that dampers added,
+ * which statics leaves out (language.md 7.2: at rest, dampers drop out); Fs is the part that
+ * springs added, along the line between the two points, whose moments cancel (GetResultantMoment) */
+typedef struct Force { Point *on, *from; Vec *F, *Fd, *Fs; } Force;
+typedef struct Torque { Frame *on, *from; Vec *T, *Td; } Torque;
 
 /* records keyed by a pair of ids: the forces and the torques by (on, from), mech/force.c */
 typedef struct Registry {
@@ -140,17 +146,40 @@ int  simple_rotation(Frame *b, Frame *a, int axis, Ex *q, int line);  /* axis 0.
 int  sequence_rotation(Frame *b, Frame *a, int body, const int axes[3], int n, Ex **q, int with_w, int line);
 
 /* points */
+/* the frame f is welded to: f, or the frame it is declared fixed in (RigidFrame A(B)), and so on */
+Frame *frame_weld_root(Frame *f);
+/* the frame p and o are both welded to by their declarations (Point P(B), Bo, Bcm, No, Point Q(N);
+ * through RigidFrame A(B), a point of A is welded to B too): p's, or NULL (language.md 4.2) */
+Frame *point_welded(Point *p, Point *o);
+/* v_p_N> and a_p_N> from p's position from p->from, by p->weld's two-point formulas or by
+ * differentiating the position (what Translate sets, and what is formed on demand) */
+int  point_link_velocity(Point *p, Vec **out);
+int  point_link_acceleration(Point *p, Vec **out);
 int  point_position(Point *p, Point *o, Vec **out);        /* p_o_p> */
 int  point_velocity(Point *p, Frame *f, Vec **out);        /* v_p_f> */
 int  point_acceleration(Point *p, Frame *f, Vec **out);    /* a_p_f> */
 Vec *point_force(Point *p, Point *from);                   /* resultant on p (from: NULL external, else the pair) */
 void add_force(Point *on, Point *from, Vec *F);
 void add_torque(Frame *on, Frame *from, Vec *T);
+/* the same for a damper's force or torque, which is also recorded as the record's damper part */
+void add_force_damper(Point *on, Point *from, Vec *F);
+void add_force_spring(Point *on, Point *from, Vec *F);
+void add_torque_damper(Frame *on, Frame *from, Vec *T);
+/* an assignment Force_P_O> := ... replaced the record: its damper part is not known any more */
+void force_replaced(Point *on, Point *from);
+void torque_replaced(Frame *on, Frame *from);
+/* a damper's force or torque on the relative velocity rel: -c*rel, or with the rate exponent
+ * n (NULL: 1) -c*|rel|^(n-1)*rel, regular at rel = 0 (language.md 5.1) */
+int  damper_law(Vec *rel, Ex *c, Ex *n, Vec **out);
 Vec *frame_torque(Frame *b, Frame *from);
 
 /* objects with mass: particles (Point) and bodies (Frame) */
 typedef struct MObj { Point *p; Frame *b; } MObj;
-typedef struct ObjSet { int n; MObj *v; int all; } ObjSet;     /* all: System */
+/* a set of objects: all: System; for the resultants, GetDynamics and GetStatics it may also
+ * hold points without mass ({p, NULL}) and frames without mass ({NULL, f}); massless: 1 + the
+ * index of the first member that is a frame without mass (System( A, B ) with A a RigidFrame),
+ * which the getters that need mass refuse, 0 if none */
+typedef struct ObjSet { int n; MObj *v; int all, massless; } ObjSet;
 
 int  set_mass(ObjSet *s, Ex **out);
 int  set_kinetic_energy(ObjSet *s, Ex **out);
@@ -163,10 +192,22 @@ int  set_dynamics(ObjSet *s, Vec **out);                   /* inertia minus appl
 int  set_dynamics_moment(ObjSet *s, Point *o, Vec **out);
 int  set_resultant_force(ObjSet *s, Vec **out);
 int  set_resultant_moment(ObjSet *s, Point *o, Vec **out);
+int  set_resultant_torque(ObjSet *s, Vec **out);           /* the torques alone */
+int  set_pair_force(ObjSet *q, ObjSet *p, Vec **out);      /* on the objects of q from those of p */
+int  set_pair_torque(ObjSet *q, ObjSet *p, Vec **out);
+int  set_statics(ObjSet *s, Point *o, Vec **out);          /* -resultant force, or moment about o */
 ObjSet *system_all(void);
 
 /* Kane's and Lagrange's methods: nu speeds, nq coordinates (with their derivative syms) */
 int  kane_dynamics(int nu, Sym **u, Ex ***out);
+/* the two halves of Kane's equations (language.md 7.2): the generalized effective forces
+ * (the inertia terms, -Fr*) and the generalized active forces Fr, Kane = effective - Fr */
+int  kane_effective(int nu, Sym **u, Ex ***out);
+int  kane_generalized_force(int nu, Sym **u, Ex ***out);
+/* statics: -Fr without the dampers' terms, every speed and every derivative of a variable
+ * zero (kane_at_rest) */
+int  kane_statics(int nu, Sym **u, Ex ***out);
+Ex  *kane_at_rest(Ex *e, int nu, Sym **u);
 /* Gibbs-Appell's equations in the accelerations ud[r] (the speeds' derivatives), formed
  * with partial accelerations: an independent derivation for mgc --check */
 int  appell_dynamics(int nu, Sym **ud, Ex ***out);
@@ -183,5 +224,7 @@ int  lagrange_kinetic_vars_ok(int nq, Sym **q, Sym **qd);
 /* the same equations by differentiating the kinetic energy as 7.3 writes them: slower,
  * an independent derivation for mgc --check */
 int  lagrange_dynamics_energy(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out);
+/* statics by Lagrange's method: D(U, qj) - Qj at rest (language.md 7.2); U may be NULL */
+int  lagrange_statics(int nq, Sym **q, Sym **qd, Ex *U, Ex ***out);
 
 #endif
