@@ -289,22 +289,6 @@ static Dim val_dim(Val *v)
         }
         return r;
     }
-    if (v->kind == V_MATRIX || v->kind == V_ARRAY) {
-        /* the common dimension of the elements (0 fits every one); a matrix of mixed
-         * dimensions (a state matrix) has none, and is not checked */
-        int n = v->kind == V_MATRIX ? v->rows * v->cols : v->rows;
-        Dim r = {1, 1, udim_none()};
-        for (int i = 0; i < n; i++) {
-            Dim d = val_dim(v->el[i]);
-            if (!d.known)
-                return unknown();
-            if (r.any)
-                r = d;
-            else if (!d.any && !udim_eq(r.d, d.d))
-                return unknown();
-        }
-        return r;
-    }
     if (v->kind == V_DYADIC && v->d->n) {
         Dim r = ex_dim(v->d->t[0].c, 0);
         for (int i = 1; i < v->d->n && r.known; i++) {

@@ -6,8 +6,7 @@
 # GetColumns (counts and selections), the identity, zero and diagonal matrices, matrices of vectors
 # (Dot and Cross with a vector, a product with a matrix of scalars); and the numeric
 # inverse of a 5x5: GetInverse(F)*F and F*GetInverse(F) are the identity to 1e-14 in every element;
-# a matrix entry that is 0 fits every dimension (9.6), also as a factor of a product, and the terms of
-# a sum of matrices whose elements have one dimension each are checked (a mixed matrix is not).
+# and a matrix entry that is 0 fits every dimension (9.6), also as a factor of a product.
 set -u
 . "$(dirname "$0")/lib/common.sh"
 "$mgc" --echo --no-build "$top/tests/scripts/matrix_algebra.mg" >echo.txt 2>err.txt || { echo "FAIL: mgc"; cat err.txt; exit 1; }
@@ -88,14 +87,9 @@ z = max(abs(K11/m), abs(K12/m), abs(2*K12^2/m))
 Kd = Kmat/m
 w = max(abs(Kd[1, 1]), abs(Kd[1, 2]))
 bad = max(abs(K11/m), abs(K11))
-Mm = [m, 0; 0, m]
-Ok = Mm*Kmat/m - Kmat
-Mixed = [m, k; k, m] + [2*m, k; k, m]
-Bad2 = Mm*Kmat - Kmat
 MG
 "$mgc" --no-build zero.mg >out.txt 2>&1
-check "0 entries fit every dimension; a matrix's is its elements'; two mismatches reported" sh -c '
-    [ $(grep -c ": error:" out.txt) -eq 2 ] &&
-    grep -qF "zero.mg:9:23: error: the arguments of max must have one dimension: '"'"'abs(K11/m)'"'"' is 1/s^2, '"'"'abs(K11)'"'"' is kg/s^2" out.txt &&
-    grep -qF "zero.mg:13:8: error: dimension mismatch in a sum: '"'"'Mm*Kmat'"'"' is kg^2/s^2, '"'"'Kmat'"'"' is kg/s^2" out.txt'
+check "0 entries fit every dimension; one mismatch reported" sh -c '
+    [ $(grep -c ": error:" out.txt) -eq 1 ] &&
+    grep -qF "zero.mg:9:23: error: the arguments of max must have one dimension: '"'"'abs(K11/m)'"'"' is 1/s^2, '"'"'abs(K11)'"'"' is kg/s^2" out.txt'
 exit $fail
