@@ -131,8 +131,11 @@ MATH_AS("atanDegrees", 1, "scalar", degrees_out, FN_ATAN)
 MATH_AS("atan2Degrees", 2, "scalar, scalar", degrees_out, FN_ATAN2)
 
 /* ---- commands written as statements (7.4, 10.7, 11.2, 9.4) ---- */
-STATEMENT("Solve", 2, CMD_MANY, "equations, variable...", CORE, solve, 0, 0, "equations and the unknowns to solve for")
+STATEMENT("Solve", 2, CMD_MANY, "equations, variable|variable=scalar+unit...", CORE, solve, 0, 0,
+          "equations and the unknowns to solve for")
 STATEMENT("SolveDt", 2, CMD_MANY, "equations, variable...", CORE, solve, 1, 0, "equations and the unknowns to solve for")
+FUNCTION("Solve", 2, CMD_MANY, "equations, variable|variable=scalar+unit...", CORE, solve_value, 0, CMD_NO_N,
+         "equations and the unknowns to solve for")
 STATEMENT("Echo", 0, CMD_MANY, "scalar|vector|dyadic|matrix|array...", CORE, echo, 0, 0, NULL)
 STATEMENT("Constrain", 1, 1, "name[variable...]", CORE, constrain, 0, 0, "Name[unknowns]")
 STATEMENT("Animate", 2, 256, "frame, point, object...", CORE, animate, 0, 0,
@@ -303,12 +306,16 @@ FUNCTION("Factor", 1, CMD_MANY, "scalar|vector|array|matrix, [scalar...]", CORE,
          CMD_NO_N | CMD_COUNT_SELECTS | CMD_REDEFINES, NULL)
 FUNCTION("FactorQuadratic", 1, CMD_MANY, "scalar|vector|array|matrix, [scalar...]", CORE, each, 0,
          CMD_NO_N | CMD_COUNT_SELECTS | CMD_REDEFINES, NULL)
+FUNCTION("FactorLinear", 1, CMD_MANY, "scalar|vector|array|matrix, [scalar...]", CORE, each, 0,
+         CMD_NO_N | CMD_COUNT_SELECTS | CMD_REDEFINES, NULL)
+FUNCTION("GetCoefficient", 2, CMD_MANY, "scalar|array|matrix, scalar...", CORE, coefficient, 0, CMD_NO_N,
+         "equations and the names whose coefficients are wanted")
 FUNCTION("Evaluate", 1, CMD_MANY, "scalar|vector|array|matrix, [name=scalar...]", CORE, each, 0, CMD_NO_N | CMD_COUNT_SELECTS,
          NULL)
-FUNCTION("EvaluateToNumber", 1, CMD_MANY, "scalar|vector|array|matrix", CORE, each, 0,
+FUNCTION("EvaluateToNumber", 1, CMD_MANY, "scalar|vector|array|matrix, [name=scalar+unit...]", CORE, each, 0,
          CMD_NO_N | CMD_COUNT_SELECTS | CMD_AT_INPUT, NULL)
-FUNCTION("EvaluateAtInput", 1, CMD_MANY, "scalar|vector|array|matrix", CORE, each, 0, CMD_NO_N | CMD_COUNT_SELECTS | CMD_AT_INPUT,
-         NULL)
+FUNCTION("EvaluateAtInput", 1, CMD_MANY, "scalar|vector|array|matrix, [name=scalar+unit...]", CORE, each, 0,
+         CMD_NO_N | CMD_COUNT_SELECTS | CMD_AT_INPUT, NULL)
 SCALAR("Evaluate", 1, CMD_MANY, "scalar, [name=scalar...]", CORE, evaluate, 0, CMD_RAW_ARGS)
 SCALAR("sqrt", 1, 1, "scalar", CORE, sqrt, 0, 0)
 SCALAR("Squared", 1, 1, "scalar", CORE, sqrt, 1, 0)
@@ -318,14 +325,15 @@ SCALAR("Explicit", 1, CMD_MANY, "scalar", CORE, explicit, 0, 0)
 SCALAR("Expand", 1, 1, "scalar", CORE, expand, 0, 0)
 SCALAR("Factor", 1, CMD_MANY, "scalar, [scalar...]", CORE, factor, 0, 0)
 SCALAR("FactorQuadratic", 1, CMD_MANY, "scalar, [scalar...]", CORE, factor, 0, 0)
-SCALAR("EvaluateToNumber", 1, 1, "scalar", CORE, to_number, 0, CMD_AT_INPUT)
-SCALAR("EvaluateAtInput", 1, 1, "scalar", CORE, to_number, 0, CMD_AT_INPUT)
+SCALAR("FactorLinear", 1, CMD_MANY, "scalar, [scalar...]", CORE, factor, 0, 0)
+SCALAR("EvaluateToNumber", 1, CMD_MANY, "scalar, [name=scalar+unit...]", CORE, to_number, 0, CMD_AT_INPUT | CMD_RAW_ARGS)
+SCALAR("EvaluateAtInput", 1, CMD_MANY, "scalar, [name=scalar+unit...]", CORE, to_number, 0, CMD_AT_INPUT | CMD_RAW_ARGS)
+SCALAR("Input", 1, 1, "scalar", CORE, input_value, 0, 0)
 FUNCTION("DtDt", 1, CMD_MANY, "scalar|vector|array|matrix, [frame]", CORE, dtdt, 0, CMD_NO_N | CMD_COUNT_SELECTS, NULL)
 
 /* ---- LATER (language.md, "How to read this document") ---- */
 FUNCTION("Linearize", -1, 0, "scalar|vector|array|matrix, name=scalar...", LATER, none, 0, 0, NULL)
 FUNCTION("Zee", -1, 0, "any", LATER, none, 0, 0, NULL)
-FUNCTION("FactorLinear", -1, 0, "scalar|vector|array|matrix, scalar...", LATER, none, 0, 0, NULL)
 FUNCTION("GetTaylorSeries", -1, 0, "scalar|vector|array|matrix, range, name=scalar...", LATER, none, 0, 0, NULL)
 FUNCTION("Factorial", -1, 0, "scalar", LATER, none, 0, 0, NULL)
 FUNCTION("Spline", -1, 0, "any...", LATER, none, 0, 0, NULL)

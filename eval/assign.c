@@ -28,6 +28,7 @@ static void assign_array(Eval *ev, Stmt *s, Ast *n, Val *v)
     e->kind = E_ARRAY;
     e->val = v;
     e->def_line[0] = s->line;
+    ent_ct_mark(ev, e, e->name, n->loc);
     /* the results of GetDynamicsKane and GetDynamicsLagrange print one line per element,
      * any other array on one line (language.md 0.8) */
     Ast *r = s->rhs;
@@ -105,6 +106,8 @@ static void assign_element(Eval *ev, Stmt *s, Ast *lhs)
     } else if (e->val->el[i - 1] && s->op == '=')
         diag_warning(n->loc, "'%s[%d]' is redefined; use ':=' to redefine on purpose", e->name, (int)i);
     e->val->el[i - 1] = v;
+    if (ev->ct_srcs.n)
+        ent_ct_mark(ev, e, e->name, n->loc);
     ev_respond(ev, arena_printf("%s[%d]", e->name, (int)i), v);
 }
 

@@ -3,6 +3,8 @@
  * Dt, D, Explicit, Evaluate, Expand, Factor, EvaluateToNumber. */
 #include "cmd_fn.h"
 
+#include "ctval.h"
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -504,36 +506,105 @@ Ex *cmd_expand(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
     return ex_expand(definition_of(a->args[0], args[0]));
 }
 
-/* Factor, FactorQuadratic: mathematically equal (language.md 7.9): common factors out, or
- * collected in the given variables */
+/* Factor, FactorQuadratic, FactorLinear: simplification commands, mathematically equal to
+ * their argument, that never fail (language.md 7.9): common factors out, or the terms
+ * collected in the listed names.  A listed name that is no longer a symbol (a dependent
+ * speed that SolveDt defined, which its definition replaced) is not collected in. */
 Ex *cmd_factor(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
 {
     (void)ev;
     (void)c;
+    (void)lc;
     Ex *x = definition_of(a->args[0], args[0]);
     if (n == 1)
         return ex_factor(x);
     Sym **vars = arena_alloc((size_t)(n - 1) * sizeof *vars);
-    for (int i = 1; i < n; i++) {
-        if (args[i]->kind != EX_SYM) {
-            diag_error(a->args[i]->loc, "%s collects in names of variables or constants", a->text);
+    int nv = 0;
+    for (int i = 1; i < n; i++)
+        if (args[i]->kind == EX_SYM && args[i]->u.sym->kind != SYM_PI)
+            vars[nv++] = args[i]->u.sym;
+    return nv ? ex_collect(x, nv, vars) : ex_factor(x);
+}
+
+/* GetCoefficient( eqs, x1, x2, ... ) (7.9): the matrix of D(eqs[i], xj) with the listed names
+ * then set to 0, the coefficients of their first powers; one expression gives a row */
+Val *cmd_coefficient(Eval *ev, Val *r, Ast *a, const Cmd *c, LowerCtx *lc)
+{
+    (void)r;
+    (void)c;
+    Val *f = cmd_arg(ev, a->args[0], lc);
+    if (!f)
+        return NULL;
+    int n = f->kind == V_SCALAR ? 1 : f->kind == V_ARRAY || f->kind == V_MATRIX ? elements(f) : -1;
+    for (int i = 0; n > 0 && f->kind != V_SCALAR && i < n; i++)
+        if (!f->el[i] || f->el[i]->kind != V_SCALAR)
+            n = -1;
+    if (n < 0) {
+        diag_error(a->args[0]->loc, "GetCoefficient expects a scalar or an array of scalars, got %s", val_kind_name(f->kind));
+        lc->failed = 1;
+        return NULL;
+    }
+    int m = a->nargs - 1;
+    Sym **x = arena_alloc((size_t)m * sizeof *x);
+    Ex **zero = arena_alloc((size_t)m * sizeof *zero);
+    for (int j = 0; j < m; j++) {
+        Ex *s = ev_lower(ev, a->args[j + 1], lc);
+        if (!s)
+            return NULL;
+        Ast *t = a->args[j + 1]->kind == AST_MARK ? a->args[j + 1]->a : a->args[j + 1];
+        int sk = s->kind == EX_SYM ? (int)s->u.sym->kind : -1;
+        if (sk != SYM_VAR && sk != SYM_SPEC && sk != SYM_CONST) {
+            diag_error(a->args[j + 1]->loc, "GetCoefficient needs the names of variables, specified quantities or constants; "
+                       "'%s' is %s", ast_source_text(a->args[j + 1]->loc),
+                       sk == SYM_NAME ? "an assigned name" : t->kind != AST_NAME ? "not a name"
+                       : sk < 0 ? "defined by an equation" : "not one");
             lc->failed = 1;
             return NULL;
         }
-        vars[i - 1] = args[i]->u.sym;
+        x[j] = s->u.sym;
+        zero[j] = ex_zero;
     }
-    return ex_collect(x, n - 1, vars);
+    Val *out = arena_alloc(sizeof *out);
+    out->kind = V_MATRIX;
+    out->rows = n;
+    out->cols = m;
+    out->el = arena_alloc((size_t)(n * m + 1) * sizeof *out->el);
+    for (int i = 0; i < n; i++) {
+        Ex *e = ex_explicit(f->kind == V_SCALAR ? f->s : f->el[i]->s);
+        for (int j = 0; j < m; j++)
+            out->el[i * m + j] = val_scalar(ex_subst_n(ex_diff(e, x[j]), m, x, zero));
+    }
+    return out;
 }
 
-/* EvaluateToNumber(expr), EvaluateAtInput(expr) */
+/* EvaluateToNumber( expr [, x = v [unit], ...] ), EvaluateAtInput (7.7) outside an Input item:
+ * the values at compile time (ctval.c), with the listed ones in place of those names' */
 Ex *cmd_to_number(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
+{
+    (void)n;
+    (void)c;
+    Ex *e = args ? args[0] : ev_lower(ev, a->args[0], lc);
+    if (!e || !(e = ct_listed(ev, a, 1, e, lc)))
+        return NULL;
+    double v;
+    const char *missing;
+    if (!ct_number(ev, e, &v, &missing)) {
+        diag_error(a->args[0]->loc, "'%s' has no value; %s needs a number", missing, c->name);
+        lc->failed = 1;
+        return NULL;
+    }
+    return ex_float(v, NULL);
+}
+
+/* Input( x ): the value of x (an expression) at compile time, in SI units (7.7) */
+Ex *cmd_input_value(Eval *ev, Ast *a, Ex **args, int n, const Cmd *c, LowerCtx *lc)
 {
     (void)n;
     (void)c;
     double v;
     const char *missing;
-    if (!ev_numeric(ev, args[0], &v, &missing)) {
-        diag_error(a->args[0]->loc, "'%s' has no value; EvaluateToNumber needs a number", missing);
+    if (!ct_number(ev, args[0], &v, &missing)) {
+        diag_error(a->args[0]->loc, "'%s' has no Input value yet; Input( %s ) needs one", missing, missing);
         lc->failed = 1;
         return NULL;
     }

@@ -1,48 +1,222 @@
 /* eval/cmd_solve.c - the solving statements (language.md 7.4, 6, 10.7): Solve, SolveDt,
- * Constrain and SolveSetInput. */
+ * Constrain and SolveSetInput; the value of `ans = Solve( ... )`; the numeric Solve with
+ * guesses (at compile time, by numeric/lm.c's damped least squares). */
 #include "cmd_solve.h"
 
+#include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
+#include "ctval.h"
 #include "ent.h"
+#include "lm.h"
 
-/* Solve (dt = 0) and SolveDt (dt = 1) */
-static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
+/* ---- the numeric Solve( eqs, x1 = guess1 [unit], ... ) (7.4) ---- */
+
+/* the unknowns' guesses given (`x = guess`): 1 for all, 0 for none, -1 after the error */
+static int guessed(Ast *call)
+{
+    int n = call->nargs - 1, g = 0;
+    for (int i = 1; i < call->nargs; i++)
+        g += call->args[i]->kind == AST_EQ;
+    if (g && g != n) {
+        diag_error(call->name_loc, "%s needs a guess for every unknown (x = guess) or for none", call->text);
+        return -1;
+    }
+    return g > 0;
+}
+
+/* x = guess [unit]: the unknown and the guess, a number at compile time in SI units */
+static int guess_arg(Eval *ev, Ast *g, Unknown *u, double *x)
+{
+    if (g->op != '=' || !solve_unknown(ev, g->a, u))
+        return g->op != '=' ? (diag_error(g->loc, "Solve expects 'name = guess'"), 0) : 0;
+    Ast *va = g->b->kind == AST_UNIT ? g->b->a : g->b;
+    LowerCtx lc = {0};
+    Ex *v = ev_lower(ev, va, &lc);
+    UnitValue un;
+    const char *missing;
+    if (!v)
+        return 0;
+    if (!ct_number(ev, v, x, &missing)) {
+        diag_error(va->loc, "'%s' has no value; a guess must be a number", missing);
+        return 0;
+    }
+    if (g->b->kind == AST_UNIT) {
+        if (!ev_unit(ev, g->b->unit, &un))
+            return 0;
+        *x *= un.factor;
+    }
+    return 1;
+}
+
+/* the system of the numeric solve: equations, Jacobian and terms, every definition applied */
+typedef struct NumSys {
+    CtEnv *c;
+    int n;
+    Unknown *u;
+    Ex **f, **J;
+    int *nterm;
+    Ex ***term;
+} NumSys;
+
+static int num_eval(void *ctx, const double *x, double *f, double *J, double *mag)
+{
+    NumSys *s = ctx;
+    int n = s->n;
+    for (int j = 0; j < n; j++)
+        ct_set(s->c, s->u[j].sym, x[j]);
+    for (int i = 0; i < n; i++) {
+        if (!ct_eval_expanded(s->c, s->f[i], &f[i]))
+            return -1;
+        mag[i] = 0;
+        for (int k = 0; k < s->nterm[i]; k++) {
+            double t;
+            if (!ct_eval_expanded(s->c, s->term[i][k], &t))
+                return -1;
+            if (fabs(t) > mag[i] || isnan(t))
+                mag[i] = fabs(t);
+        }
+        for (int j = 0; j < n; j++)
+            if (!ct_eval_expanded(s->c, s->J[i * n + j], &J[i * n + j]))
+                return -1;
+    }
+    return 0;
+}
+
+static void num_system(Eval *ev, NumSys *s, Ex **eqs)
+{
+    int n = s->n;
+    s->f = arena_alloc((size_t)n * sizeof *s->f);
+    s->J = arena_alloc((size_t)(n * n) * sizeof *s->J);
+    s->nterm = arena_alloc((size_t)n * sizeof *s->nterm);
+    s->term = arena_alloc((size_t)n * sizeof *s->term);
+    for (int i = 0; i < n; i++) {
+        Ex *e = s->f[i] = ct_expand(ev, eqs[i]);
+        /* the terms as the sum adds them, for the test of convergence (10.7) */
+        int nt = e->kind == EX_ADD ? e->u.add.n + 1 : 1;
+        s->term[i] = arena_alloc((size_t)nt * sizeof **s->term);
+        if (e->kind == EX_ADD) {
+            for (int k = 0; k < e->u.add.n; k++)
+                s->term[i][s->nterm[i]++] = ex_mul(ex_num(e->u.add.coefs[k]), e->u.add.terms[k]);
+            if (!num_is_zero(e->u.add.coef))
+                s->term[i][s->nterm[i]++] = ex_num(e->u.add.coef);
+        } else
+            s->term[i][s->nterm[i]++] = e;
+        for (int j = 0; j < n; j++)
+            s->J[i * n + j] = ex_diff(e, s->u[j].sym);
+    }
+}
+
+/* eqs = 0 solved numerically for the unknowns from the guesses x (the solution on return);
+ * every other name takes its value at compile time (7.7).  0 after the error at where. */
+static int solve_numeric(Eval *ev, Ex **eqs, int n, Unknown *u, double *x, Loc where)
+{
+    NumSys s = {ct_begin(ev), n, u, NULL, NULL, NULL, NULL};
+    num_system(ev, &s, eqs);
+    double *f = xmalloc((size_t)(n * n + 2 * n) * sizeof *f), *J = f + n, *mag = J + n * n;
+    int ok = num_eval(&s, x, f, J, mag) == 0;
+    if (!ok)
+        diag_error(where, "'%s' has no value; Solve needs a number (give it an Input value, or solve for it)",
+                   ct_missing(s.c));
+    MgnumLmResult res = {0};
+    if (ok && mgnum_lm_solve(n, n, x, num_eval, &s, &res) != MGNUM_LM_CONVERGED) {
+        diag_error(where, "Solve did not converge: residual %.1E after %d iteration%s%s", res.residual, res.iterations,
+                   res.iterations == 1 ? "" : "s", res.status == MGNUM_LM_ZERO_JACOBIAN ? "; the Jacobian is zero there" : "");
+        ok = 0;
+    }
+    free(f);
+    ct_end(s.c, ok);
+    return ok;
+}
+
+/* The unknowns, and their solutions: symbolic (Solve( eqs, x1, x2 )) or numeric, from the
+ * guesses (Solve( eqs, x1 = g1, ... )); NULL after the error (*nu the unknowns found, their
+ * Solve failed: they are not reported again) */
+static Ex **solve_call(Eval *ev, Ast *call, int dt, Unknown **uo, int *nu, int *numeric)
 {
     PtrVec eqs = {0}, locs = {0};
-    int n = call->nargs - 1;
-    Unknown *u = arena_alloc((size_t)n * sizeof *u);
+    int n = call->nargs - 1, g = guessed(call);
+    Unknown *u = *uo = arena_alloc((size_t)n * sizeof *u);
+    double *x = arena_alloc((size_t)n * sizeof *x);
+    *nu = 0;
+    *numeric = g > 0;
+    if (g < 0)
+        return NULL;
+    if (g && dt) {
+        diag_error(call->name_loc, "SolveDt solves symbolically; give the unknowns without guesses");
+        return NULL;
+    }
     if (!solve_equations(ev, call->args[0], &eqs, &locs)) {
         /* reported; the unknowns stay undefined without a second error at ODE() */
-        for (int i = 0; i < n; i++)
-            if (solve_unknown(ev, call->args[i + 1], &u[i]))
-                u[i].e->unsolved = 1;
-        return;
+        for (int i = 0; i < n; i++) {
+            Ast *a = call->args[i + 1];
+            if (solve_unknown(ev, a->kind == AST_EQ ? a->a : a, &u[*nu]))
+                ++*nu;
+        }
+        return NULL;
     }
-    for (int i = 0; i < n; i++)
-        if (!solve_unknown(ev, call->args[i + 1], &u[i]))
-            return;
+    for (int i = 0; i < n; i++) {
+        if (g ? !guess_arg(ev, call->args[i + 1], &u[i], &x[i]) : !solve_unknown(ev, call->args[i + 1], &u[i]))
+            return NULL;
+        *nu = i + 1;
+    }
     if (eqs.n != n) {
         diag_error(call->name_loc, "%d equation%s but %d unknown%s", eqs.n, eqs.n == 1 ? "" : "s", n, n == 1 ? "" : "s");
-        return;
+        *nu = 0;
+        return NULL;
     }
     Loc *lv = arena_alloc((size_t)n * sizeof *lv);
     for (int i = 0; i < n; i++) {
         lv[i] = *(Loc *)locs.v[i];
         eqs.v[i] = ev_apply_defs(ev, eqs.v[i]);
     }
-    Ex **x = solve_linear(ev, (Ex **)eqs.v, lv, n, u, call->name_loc);
+    if (g) {
+        if (!solve_numeric(ev, (Ex **)eqs.v, n, u, x, call->name_loc))
+            return NULL;
+        Ex **r = arena_alloc((size_t)n * sizeof *r);
+        for (int i = 0; i < n; i++)
+            r[i] = ex_float(x[i], NULL);
+        return r;
+    }
+    Ex **r = solve_linear(ev, (Ex **)eqs.v, lv, n, u, call->name_loc);
+    if (r && ev->opt->check && !dt) {
+        Sym **xs = arena_alloc((size_t)n * sizeof *xs);
+        for (int i = 0; i < n; i++)
+            xs[i] = u[i].sym;
+        ev_check_solve(ev, call->args[0], (Ex **)eqs.v, xs, r, n);
+    }
+    return r;
+}
+
+/* ans = Solve( eqs, x1, x2, ... ) and ans = Solve( eqs, x1 = g1, ... ): the column of the
+ * solutions, in the order of the unknowns (one unknown: its solution, a scalar); the unknowns
+ * are not defined (7.4) */
+Val *cmd_solve_value(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
+{
+    (void)r;
+    (void)c;
+    Unknown *u;
+    int nu, numeric;
+    Ex **x = solve_call(ev, call, 0, &u, &nu, &numeric);
+    if (!x) {
+        lc->failed = 1;
+        return NULL;
+    }
+    return call->nargs == 2 ? val_scalar(x[0]) : cmd_array_of(call->nargs - 1, x);
+}
+
+/* Solve (dt = 0) and SolveDt (dt = 1) */
+static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
+{
+    Unknown *u;
+    int n, numeric;
+    Ex **x = solve_call(ev, call, dt, &u, &n, &numeric);
     if (!x) {
         for (int i = 0; i < n; i++)
             u[i].e->unsolved = 1;
         return;
-    }
-    if (ev->opt->check && !dt) {
-        Sym **xs = arena_alloc((size_t)n * sizeof *xs);
-        for (int i = 0; i < n; i++)
-            xs[i] = u[i].sym;
-        ev_check_solve(ev, call->args[0], (Ex **)eqs.v, xs, x, n);
     }
     for (int i = 0; i < n; i++) {
         Ent *e = u[i].e;
@@ -61,8 +235,6 @@ static void solve_stmt(Eval *ev, Stmt *s, Ast *call, int dt)
         }
     }
 }
-
-/* }==== */
 
 /* SolveSetInput( eqs, x1 = guess1 [unit], ... ) (10.7): each guess is an Input item; the
  * equations are solved for the names when the program starts (ode.c builds the system). */

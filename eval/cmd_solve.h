@@ -5,5 +5,6 @@
 #include "cmd.h"
 
 CmdStmtFn stmt_solve, stmt_constrain, stmt_setinput;
+CmdFn cmd_solve_value;
 
 #endif

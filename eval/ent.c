@@ -67,6 +67,7 @@ int ent_define(Eval *ev, Ent *e, int k, Ex *value, Stmt *s, int op, Loc loc)
     if (s) {
         e->def_line[k] = s->line;
         e->def_text[k] = ast_source_raw(s->loc);
+        ent_ct_mark(ev, e, name, loc);
     }
     if (!fresh)
         ex_defs_changed();
@@ -76,6 +77,21 @@ int ent_define(Eval *ev, Ent *e, int k, Ex *value, Stmt *s, int op, Loc loc)
         tr_respond(ev, name, l);
     }
     return 1;
+}
+
+void ent_ct_mark(Eval *ev, Ent *e, const char *name, Loc loc)
+{
+    if (!ev->ct_srcs.n) {
+        if (e->kind == E_NAME || e->kind == E_ARRAY)
+            e->ct = NULL;               /* defined anew */
+        return;
+    }
+    e->ct = arena_alloc(sizeof *e->ct);
+    for (int i = 0; i < ev->ct_srcs.n; i++)
+        vec_push(e->ct, ev->ct_srcs.v[i]);
+    e->ct_loc = loc;
+    e->ct_name = name;
+    e->ct_warned = 0;
 }
 
 void ent_undefine(Eval *ev, Ent *e, int k)

@@ -11,6 +11,9 @@
  * definition; a value that depends on e itself is an error (at the right side of an
  * assignment, else at loc), and nothing is written: 0. */
 int ent_define(Eval *ev, Ent *e, int k, Ex *value, Stmt *s, int op, Loc loc);
+/* e is defined by the current statement: when that used values at compile time (ev->ct_srcs,
+ * language.md 7.7), e remembers them for the warning where the program uses e (name, at loc) */
+void ent_ct_mark(Eval *ev, Ent *e, const char *name, Loc loc);
 /* e^(k) has no definition any more (SolveDt's derivatives, found again) */
 void ent_undefine(Eval *ev, Ent *e, int k);
 

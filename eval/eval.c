@@ -232,6 +232,7 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
         tr_echo_through(&ev, s->line);
         ev.silent = s->silent;
         ev.cur = s;
+        ev.ct_srcs.n = 0;           /* the values at compile time this statement uses (7.7) */
         ev.pending_rec = NULL;
         ev.pending_eqs = NULL;
         ev.pending_lazy = 0;

@@ -72,6 +72,13 @@ typedef struct Ent {
     int sign;                   /* Constant b+ ('+': not negative), k- ('-': not positive), or 0 */
     const char *in_unit;        /* the unit the constant's value was last given in, or NULL */
     double in_factor;
+    int decl_kept, decl_has;    /* CONST: the value of its declaration, kept before an Input item */
+    double decl_value;          /* replaced it (ode.c), for the values at compile time (ctval.c) */
+    PtrVec *ct;                 /* defined from values at compile time (7.7): the constants and states
+                                 * whose values were used (Sym*), or NULL; ct_loc: where */
+    Loc ct_loc;
+    const char *ct_name;        /* the name the warning gives (x'') */
+    int ct_warned;
 } Ent;
 
 /* the scratch state of one expression: failed (an error was reported), quiet_unknown (an
@@ -88,7 +95,8 @@ typedef struct EvCalls {
     Ex *(*scalar)(struct Eval *ev, Ast *a, Ex *first, LowerCtx *lc);
 } EvCalls;
 
-typedef struct InputItem { AstItem *item; Stmt *stmt; int seen; } InputItem;   /* seen: read by an earlier ODE */
+/* seen: read by an earlier ODE; ct: its value at compile time (ctval.c: 0 not yet, 1 ct_value, -1 none) */
+typedef struct InputItem { AstItem *item; Stmt *stmt; int seen; int ct; double ct_value; } InputItem;
 /* one SolveSetInput statement: its equations as they stood there, and the unknowns' names */
 typedef struct SetInputStmt { Stmt *stmt; int n; Ex **eqs; Ast **x; } SetInputStmt;
 /* an Output or OutputPlot list; or one list of an Animate statement (11.2), whose columns
@@ -118,6 +126,11 @@ typedef struct Eval {
     PtrVec novalue;             /* Sym* already warned about: "'k' has no value" (once per name) */
     PtrVec settings;            /* the session settings warned about (once per name, 11.2) */
     int after_ode_warned;
+    /* values at compile time (language.md 7.7, ctval.c): the Input items they read are the
+     * first ct_before ones when ct_limited (an Input item's own value), else all so far; the
+     * constants and states whose values the current statement used (Sym*) */
+    int ct_limited, ct_before;
+    PtrVec ct_srcs;
     Loc tfinal_loc;
     int saw_tfinal;
     /* transcript */

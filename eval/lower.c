@@ -133,6 +133,19 @@ int ev_const_sign(Ex *e)
     return c->kind != E_CONST ? 0 : c->sign == '+' ? 1 : c->sign == '-' ? -1 : 0;
 }
 
+void ev_ct_read(Eval *ev, const Ent *e)
+{
+    if (!e->ct)
+        return;
+    for (int i = 0; i < e->ct->n; i++) {
+        int seen = 0;
+        for (int j = 0; j < ev->ct_srcs.n && !seen; j++)
+            seen = ev->ct_srcs.v[j] == e->ct->v[i];
+        if (!seen)
+            vec_push(&ev->ct_srcs, e->ct->v[i]);
+    }
+}
+
 Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc)
 {
     const char *name = a->text;
@@ -188,6 +201,7 @@ Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc)
             lc->failed = 1;
             return NULL;
         }
+        ev_ct_read(ev, e);          /* a definition from values at compile time (7.7) */
         return ev_apply_defs(ev, ex_sym(ev_deriv_sym(e, marks)));
     case E_FRAME: case E_POINT: case E_ARRAY: case E_VEC: case E_DYAD:
         diag_error(a->loc, "'%s' is %s; a scalar is expected here", e->name,

@@ -18,5 +18,8 @@ Ex *ev_lower_call(Eval *ev, Ast *a, LowerCtx *lc);
 Ex *ev_lower_call_with(Eval *ev, Ast *a, Ex *first, LowerCtx *lc);
 int ev_const_sign(Ex *e);                   /* 1: a constant b+, -1: k-, else 0 (1.3) */
 Ex *ev_name_value(Eval *ev, Ast *a, int marks, LowerCtx *lc);
+/* e is read: a definition made from values at compile time (e->ct) adds its sources to the
+ * statement's (ev->ct_srcs, language.md 7.7) */
+void ev_ct_read(Eval *ev, const Ent *e);
 
 #endif

@@ -3,6 +3,7 @@
 #include "ode.h"
 
 #include "check.h"
+#include "ctval.h"
 #include "dims.h"
 #include "lower.h"
 #include "solve.h"
@@ -132,6 +133,11 @@ static void input_constant(AstItem *it, Ent *e, int marks, InValue *iv)
         diag_error(it->value->loc, "'%s' must not be %s", e->name, e->sign == '+' ? "negative" : "positive");
         return;
     }
+    if (!e->decl_kept) {            /* the declaration's value, for the values at compile time (7.7) */
+        e->decl_kept = 1;
+        e->decl_has = e->has_value;
+        e->decl_value = e->value;
+    }
     e->has_value = 1;
     e->value = iv->x * iv->f;
     e->init = iv->init;
@@ -157,12 +163,13 @@ static void input_item(Build *b, InputItem *in)
     LowerCtx lc = {0};
     InValue iv = {.f = 1};
     const Cmd *c = it->value->kind == AST_CALL ? cmd_find(it->value->text, CK_FUNCTION) : NULL;
-    if (c && (c->flags & CMD_AT_INPUT) && it->value->nargs == 1) {
-        /* computed when the program starts, from the constants and initial values */
+    if (c && (c->flags & CMD_AT_INPUT) && it->value->nargs >= 1) {
+        /* computed when the program starts, from the constants and initial values, with the
+         * listed values of EvaluateToNumber( expr, x = v, ... ) in place of those names' (7.7) */
         Ex *init = ev_lower(ev, it->value->args[0], &lc);
-        if (!init)
+        if (!init || !(init = ct_listed(ev, it->value, 1, init, &lc)))
             return;
-        iv.init = ev_apply_defs(ev, ex_explicit(init));
+        iv.init = init;
         if (it->unit) {
             diag_error(it->unit->loc, "an EvaluateToNumber value takes no unit: the result is in SI units");
             return;
@@ -227,6 +234,7 @@ static void use_sym(Build *b, Sym *s)
     if (s->kind == SYM_NAME) {
         if (!idset_add(&b->used, s->id))
             return;
+        ct_warn(b->ev, e, e->name);         /* a number fixed at compile time (7.7) */
         collect(b, e->def[0]);          /* what it needs comes first */
         vec_push(&b->names, e);
     } else if (s->kind == SYM_CONST) {
@@ -362,7 +370,10 @@ static void add_column(Build *b, MList *l, Ast *target, AstUnit *unit, int line,
 {
     Eval *ev = b->ev;
     LowerCtx lc = {0};
+    ev->ct_srcs.n = 0;
     Ex *v = ev_lower(ev, target, &lc);
+    if (v)
+        ct_warn_srcs(ev, &ev->ct_srcs, name ? name : ast_source_text(target->loc), target->loc);
     UnitValue u;
     double f = 1;
     const char *utext = NULL;
@@ -611,9 +622,11 @@ static int model_system(Build *b, Stmt *ode)
         for (int i = 0; i < nrec; i++)
             collect(b, m->rec->x[i]);
     } else if (ode->nargs) {
+        ev->ct_srcs.n = 0;
         int n = ev_implicit_system(ev, ode, &m->imp_x, &m->imp_A, &m->imp_b);
         if (n < 0)
             return 0;
+        ct_warn_srcs(ev, &ev->ct_srcs, ast_source_text(ode->args[0]->loc), ode->args[0]->loc);
         if (ev->opt->check)
             ev_check_system(ev, ode->args[0], m->imp_x, m->imp_A, m->imp_b, n);
         m->nimp = n;
@@ -676,6 +689,7 @@ static void model_states(Build *b, Stmt *ode)
                 st->rate = ex_sym(ev_deriv_sym(e, low));          /* solved at every step */
             } else {
                 st->rate = ev_apply_defs(ev, e->def[low]);
+                ct_warn(ev, e, e->ct_name);
                 st->rate_line = e->def_line[low];
                 st->rate_text = e->def_text[low];
             }
@@ -823,7 +837,10 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
     for (int i = 0; i < ev->inputs.n; i++) {
         InputItem *in = ev->inputs.v[i];
         diag_mute(in->seen);            /* an earlier ODE statement reported its errors */
+        ev->ct_limited = 1;             /* Input( x ) in it: the items before it (7.7) */
+        ev->ct_before = i;
         input_item(&b, in);
+        ev->ct_limited = 0;
         diag_mute(0);
         in->seen = 1;
     }

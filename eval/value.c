@@ -390,6 +390,8 @@ static Val *named_value(Eval *ev, Ast *a, Ent *e, LowerCtx *lc)
         v->ent = e;
         return v;
     }
+    if (e && e->kind == E_ARRAY)
+        ev_ct_read(ev, e);
     if (e && e->kind == E_ARRAY && e->val->kind == V_MATRIX) {
         Val *v = val_matrix(e->val->rows, e->val->cols);
         for (int i = 0; i < e->val->rows * e->val->cols; i++)
@@ -572,6 +574,7 @@ static Val *index_expr(Eval *ev, Ast *a, LowerCtx *lc)
                 lc->failed = 1;
                 return NULL;
             }
+            ev_ct_read(ev, e);
             return val_apply(ev, e->val->el[i - 1]);
         }
     }

@@ -64,6 +64,7 @@ static void report(Loc loc, const char *kind, const char *fmt, va_list ap)
 }
 
 void diag_mute(int on) { muted = on; }
+int diag_muted(void) { return muted; }
 
 /* the diagnostics held while diag_hold(1) (the parser's), in the order made */
 typedef struct Held { Loc loc; const char *kind; char *msg; } Held;

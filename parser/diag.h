@@ -29,6 +29,7 @@ void diag_defer(Loc loc, int warn, const char *fmt, ...) MG_PRINTF(3, 4);
 /* on: diag_error, diag_warning and diag_defer report nothing (a statement that an earlier
  * ODE statement already checked, language.md 10.3, is read again for the next run) */
 void diag_mute(int on);
+int diag_muted(void);                /* diag_mute's state, to restore it */
 void diag_flush_deferred(void);
 /* Diagnostics come in the order of the statements that cause them (language.md,
  * "Diagnostics"), but the parser reads the whole file before eval runs a statement: with

@@ -15,7 +15,7 @@ for want in "AddForceGravity	method	CORE	body,particle,system	1..1	vector	a grav
             "Express	function	CORE	-	2..2	vector|dyadic|array|matrix, frame	a vector or dyadic and a frame" \
             "Dt	function	CORE	-	1..n	scalar|vector|array|matrix, [frame]	-" \
             "Constant	keyword	CORE	-	any	name[+|-][=scalar+unit]...	-" \
-            "Solve	statement	CORE	-	2..n	equations, variable...	equations and the unknowns to solve for" \
+            "Solve	statement	CORE	-	2..n	equations, variable|variable=scalar+unit...	equations and the unknowns to solve for" \
             "atan2	math	CORE	-	2..2	scalar, scalar	-" \
             "sinDegrees	math	CORE	-	1..1	scalar	-" \
             "Plot	statement	ignored	-	0..n	any...	-" \
