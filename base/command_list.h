@@ -87,15 +87,20 @@ KEYWORD(POINTS, "Points", "name|name(frame)...", objects, 0)
 KEYWORD(INPUT, "Input", "name=scalar+unit...", inputs, 0)
 KEYWORD(OUTPUT, "Output", "scalar+unit...", outputs, 0)
 KEYWORD(OUTPUTPLOT, "OutputPlot", "scalar+unit...", output_plots, 0)
+KEYWORD(PLOTOUTPUT, "PlotOutput", "scalar+unit...", output_plots, 0)
 KEYWORD(SETUNITSYSTEM, "SetUnitSystem", "word, word, word", unit_system, CMD_KW_CALL)
 KEYWORD(UNITSYSTEM, "UnitSystem", "word, word, word", unit_system, CMD_KW_CALL)
 KEYWORD(ODE, "ODE", "[equations, variable...] [file]", none, 0)
 KEYWORD(SAVE, "Save", "file", none, 0)
 KEYWORD(QUIT, "Quit", "-", none, 0)
 KEYWORD(SETINPUT, "SetInput", "name=scalar+unit...", inputs, 0)
+/* `Code ODE() NAME`, the older spelling of the ODE statement (11.2): a keyword when a word
+ * follows it (the parser); `Code Algebraic(...)` and `Code Nonlinear(...)`: LATER rows below */
+KEYWORD(CODE, "Code", "ODE([equations, variable...]) [file]", code, CMD_KW_WORD)
 
-/* ---- predefined names (0.10): reserved (CMD_BOTH: among objects too) ---- */
-PREDEFINED(SYSTEM, "System", CMD_BOTH)
+/* ---- predefined names (0.10): reserved among quantities (CMD_BOTH: among objects too;
+ * CMD_OBJECTS: among objects only, 0.3) ---- */
+PREDEFINED(SYSTEM, "System", CMD_OBJECTS)
 PREDEFINED(NEWTONIAN, "Newtonian", CMD_BOTH)
 PREDEFINED(T, "t", 0)
 PREDEFINED(PI, "pi", 0)
@@ -144,10 +149,14 @@ STATEMENT("SolveSetInput", 2, CMD_MANY, "equations, name=scalar+unit...", CORE, 
           "equations and 'name = guess' items")
 STATEMENT("SetUnitSystem", -1, 0, "word, word, word", CORE, unit_system_call, 0, 0, NULL)
 STATEMENT("UnitSystem", -1, 0, "word, word, word", CORE, unit_system_call, 0, 0, NULL)
+STATEMENT("SetDigits", 1, 1, "scalar", CORE, set_digits, 0, 0, "a number of significant digits from 1 to 17")
 STATEMENT("Help", 0, CMD_MANY, "any...", IGNORED, ignored, 0, CMD_WORDS, NULL)
 STATEMENT("Plot", 0, CMD_MANY, "any...", IGNORED, ignored, 0, CMD_WORDS, NULL)
 STATEMENT("SetWorkingDirectory", 0, CMD_MANY, "any...", IGNORED, ignored, 0, CMD_WORDS, NULL)
 STATEMENT("Run", 0, CMD_MANY, "any...", IGNORED, ignored, 0, CMD_WORDS, NULL)
+/* the forms of `Code` other than `Code ODE()` (11.2) */
+STATEMENT("Code Algebraic", -1, 0, "any...", LATER, none, 0, 0, NULL)
+STATEMENT("Code Nonlinear", -1, 0, "any...", LATER, none, 0, 0, NULL)
 
 /* ---- the session settings of MotionGenesis (11.2): any arguments, the words ON and OFF
  * included, and the words after the name without parentheses; one warning per name ---- */
@@ -234,12 +243,15 @@ METHOD("AddForce", RV_POINTS | RV_BODY, 1, 2, "[point], vector", CORE, add_force
        "a force vector, or a point and a force vector", NULL, NULL)
 METHOD("AddForceSpring", RV_POINTS | RV_BODY, 2, 3, "point, scalar+unit, [scalar+unit]", CORE, spring_damper, 0, CMD_OWN_RECV,
        "a point, a stiffness and an optional natural length", NULL, NULL)
-METHOD("AddForceDamper", RV_POINTS | RV_BODY, 2, 2, "point, scalar+unit", CORE, spring_damper, 1, CMD_OWN_RECV,
-       "a point and a damping constant", NULL, NULL)
+METHOD("AddForceDamper", RV_POINTS | RV_BODY, 2, 3, "point, scalar+unit, [scalar]", CORE, spring_damper, 1, CMD_OWN_RECV,
+       "a point, a damping constant and an optional rate exponent", NULL, NULL)
 METHOD("AddForceGravity", RV_MASSES, 1, 1, "vector", CORE, gravity, 0, 0, "a gravitational acceleration vector", NULL,
        "it has no mass, so no gravity force")
 METHOD("AddTorque", RV_FRAMES, 1, 2, "[frame], vector", CORE, add_torque, 0, 0, "a torque vector, or a frame and a torque vector",
        NULL, "apply a force to it, or a torque to a frame or body")
+METHOD("AddTorqueDamper", RV_FRAMES, 2, 3, "frame, scalar+unit, [scalar]", CORE, torque_damper, 0, 0,
+       "a frame, a damping constant and an optional rate exponent", NULL,
+       "apply a force damper to it, or a torque damper to a frame or body")
 
 /* ---- getters of frames and points (3.2, 4.1), cmd_get.c ---- */
 METHOD("GetAngularVelocity", RV_FRAMES, 1, 1, "frame", CORE, frame_getter, 0, 0, "a frame", NULL, NULL)
@@ -262,6 +274,8 @@ METHOD("GetKineticEnergy", RV_MASSES, 0, 0, "-", CORE, set_getter, GET_KINETIC_E
        "it has no mass, so no kinetic energy")
 METHOD("GetLinearMomentum", RV_MASSES, 0, 0, "-", CORE, set_getter, GET_LINEAR_MOMENTUM, 0, "no arguments", "linear momentum",
        "it has no mass, so no linear momentum")
+METHOD("GetTranslationalMomentum", RV_MASSES, 0, 0, "-", CORE, set_getter, GET_LINEAR_MOMENTUM, 0, "no arguments",
+       "translational momentum", "it has no mass, so no translational momentum")
 METHOD("GetAngularMomentum", RV_MASSES, 1, 1, "point", CORE, set_getter, GET_ANGULAR_MOMENTUM, 0, "a point", "angular momentum",
        "it has no mass, so no angular momentum")
 METHOD("GetCmPosition", RV_MASSES, 1, 1, "point", CORE, set_getter, GET_CM_POSITION, 0, "a point", "mass centre",
@@ -269,12 +283,24 @@ METHOD("GetCmPosition", RV_MASSES, 1, 1, "point", CORE, set_getter, GET_CM_POSIT
 METHOD("GetForceGravityPotentialEnergy", RV_MASSES, 2, 2, "vector, point", CORE, set_getter, GET_GRAVITY_POTENTIAL, 0,
        "a gravity vector and a point", "gravity potential energy", "it has no mass, so no gravity potential energy")
 METHOD("GetPower", RV_MASSES | RV_POINT, 0, 0, "-", CORE, set_getter, GET_POWER, 0, "no arguments", NULL, "it has no mass")
-METHOD("GetDynamics", RV_MASSES | RV_POINT, 0, 1, "[point]", CORE, set_getter, GET_DYNAMICS, 0, "no arguments, or a point", NULL,
-       "it has no mass")
-METHOD("GetResultantForce", RV_MASSES | RV_POINT, 0, 0, "-", CORE, set_getter, GET_RESULTANT_FORCE, 0, "no arguments", NULL,
-       "it has no mass")
-METHOD("GetResultantMoment", RV_MASSES | RV_POINT, 1, 1, "point", CORE, set_getter, GET_RESULTANT_MOMENT, 0, "a point", NULL,
-       "it has no mass")
+METHOD("GetDynamics", RV_MASSES | RV_POINT | RV_FRAME, 0, 1, "[point]", CORE, set_getter, GET_DYNAMICS, 0,
+       "no arguments, or a point", NULL, "it has no mass")
+METHOD("GetStatics", RV_MASSES | RV_POINT | RV_FRAME, 0, 1, "[point]", CORE, set_getter, GET_STATICS, 0,
+       "no arguments, or a point", NULL, "it has no mass")
+METHOD("GetResultantForce", RV_MASSES | RV_POINT | RV_FRAME, 0, 1, "[point|particle|frame|body]", CORE, set_getter,
+       GET_RESULTANT_FORCE, 0, "no arguments, or the object the forces come from", NULL, "it has no mass")
+METHOD("GetNetForce", RV_MASSES | RV_POINT | RV_FRAME, 0, 1, "[point|particle|frame|body]", CORE, set_getter,
+       GET_RESULTANT_FORCE, 0, "no arguments, or the object the forces come from", NULL, "it has no mass")
+METHOD("GetResultantMoment", RV_MASSES | RV_POINT | RV_FRAME, 1, 1, "point", CORE, set_getter, GET_RESULTANT_MOMENT, 0,
+       "a point", NULL, "it has no mass")
+METHOD("GetMomentOfForces", RV_MASSES | RV_POINT | RV_FRAME, 1, 1, "point", CORE, set_getter, GET_RESULTANT_MOMENT, 0,
+       "a point", NULL, "it has no mass")
+METHOD("GetResultantTorque", RV_MASSES | RV_FRAME, 0, 1, "[frame]", CORE, set_getter, GET_RESULTANT_TORQUE, 0,
+       "no arguments, or the frame the torques come from", NULL, "it takes forces, not torques")
+METHOD("GetNetTorque", RV_MASSES | RV_FRAME, 0, 1, "[frame]", CORE, set_getter, GET_RESULTANT_TORQUE, 0,
+       "no arguments, or the frame the torques come from", NULL, "it takes forces, not torques")
+METHOD("GetForceSpringPotentialEnergy", RV_POINTS | RV_BODY, 2, 3, "point, scalar+unit, [scalar+unit]", CORE, spring_potential,
+       0, 0, "a point, a stiffness and an optional natural length", NULL, NULL)
 
 /* ---- equations of motion (1.6, 7.2, 7.3), cmd_dyn.c ---- */
 METHOD("GetDynamicsKane", RV_SYSTEM, 0, 0, "-", CORE, kane, 0, CMD_OWN_RECV | CMD_EOM_KANE, "no arguments", NULL, NULL)
@@ -283,6 +309,14 @@ METHOD("GetDynamicsLagrange", RV_SYSTEM, 0, 1, "[scalar|name=scalar]", CORE, lag
        "no arguments, or the potential energy (SystemPotential = U)", NULL, NULL)
 FUNCTION("GetDynamicsLagrange", 0, 1, "[scalar|name=scalar]", CORE, lagrange, 0, CMD_EOM_LAGRANGE,
          "no arguments, or the potential energy (SystemPotential = U)")
+METHOD("GetGeneralizedForce", RV_SYSTEM, 0, 0, "-", CORE, generalized, GEN_FORCE, CMD_OWN_RECV, "no arguments", NULL, NULL)
+METHOD("GetGeneralizedEffectiveForce", RV_SYSTEM, 0, 0, "-", CORE, generalized, GEN_EFFECTIVE, CMD_OWN_RECV, "no arguments",
+       NULL, NULL)
+METHOD("GetStaticsKane", RV_SYSTEM, 0, 0, "-", CORE, generalized, GEN_STATICS, CMD_OWN_RECV, "no arguments", NULL, NULL)
+METHOD("GetStaticsLagrange", RV_SYSTEM, 0, 1, "[scalar|name=scalar]", CORE, statics_lagrange, 0, CMD_OWN_RECV,
+       "no arguments, or the potential energy (SystemPotential = U)", NULL, NULL)
+FUNCTION("GetStaticsLagrange", 0, 1, "[scalar|name=scalar]", CORE, statics_lagrange, 0, 0,
+         "no arguments, or the potential energy (SystemPotential = U)")
 FUNCTION("SetGeneralizedSpeed", -1, 0, "variable...", CORE, gen_speeds, 0, CMD_NO_N, NULL)
 FUNCTION("SetGeneralizedSpeeds", -1, 0, "variable...", CORE, gen_speeds, 0, CMD_NO_N, NULL)
 FUNCTION("SetGeneralizedCoordinate", -1, 0, "variable...", CORE, gen_coords, 0, CMD_NO_N, NULL)
@@ -290,8 +324,8 @@ FUNCTION("SetGeneralizedCoordinates", -1, 0, "variable...", CORE, gen_coords, 0,
 
 /* ---- functions of vectors and the symbolic commands (7.5-7.9), cmd_fn.c ---- */
 FUNCTION("System", 1, CMD_MANY, "body|particle...", CORE, system, 0, CMD_COUNT_SELECTS, NULL)
-FUNCTION("Dot", 2, 2, "vector|dyadic, vector|dyadic", CORE, dot_cross, 0, CMD_NO_N, "2 arguments")
-FUNCTION("Cross", 2, 2, "vector, vector", CORE, dot_cross, 1, CMD_NO_N, "2 arguments")
+FUNCTION("Dot", 2, 2, "vector|dyadic|array|matrix, vector|dyadic|array|matrix", CORE, dot_cross, 0, CMD_NO_N, "2 arguments")
+FUNCTION("Cross", 2, 2, "vector|array|matrix, vector|array|matrix", CORE, dot_cross, 1, CMD_NO_N, "2 arguments")
 FUNCTION("Express", 2, 2, "vector|dyadic|array|matrix, frame", CORE, express, 0, CMD_NO_N, "a vector or dyadic and a frame")
 FUNCTION("GetMagnitude", 1, 1, "vector", CORE, magnitude, 0, CMD_NO_N, "one vector")
 FUNCTION("GetMagnitudeSquared", 1, 1, "vector", CORE, magnitude, 1, CMD_NO_N, "one vector")
@@ -331,19 +365,37 @@ SCALAR("EvaluateAtInput", 1, CMD_MANY, "scalar, [name=scalar+unit...]", CORE, to
 SCALAR("Input", 1, 1, "scalar", CORE, input_value, 0, 0)
 FUNCTION("DtDt", 1, CMD_MANY, "scalar|vector|array|matrix, [frame]", CORE, dtdt, 0, CMD_NO_N | CMD_COUNT_SELECTS, NULL)
 
+/* ---- matrices (0.9), cmd_matrix.c ---- */
+FUNCTION("GetTranspose", 1, 1, "matrix|array|scalar", CORE, transpose, 0, CMD_NO_N, "one matrix")
+FUNCTION("GetDeterminant", 1, 1, "matrix|scalar", CORE, det_trace, 0, CMD_NO_N, "one square matrix")
+FUNCTION("GetTrace", 1, 1, "matrix|scalar", CORE, det_trace, 1, CMD_NO_N, "one square matrix")
+FUNCTION("GetInverse", 1, 1, "matrix|scalar", CORE, inverse, 0, CMD_NO_N, "one square matrix")
+FUNCTION("GetElement", 2, 3, "matrix|array, scalar|range, [scalar|range]", CORE, element, 0, CMD_NO_N,
+         "a matrix and one or two indices or ranges")
+FUNCTION("GetRows", 1, CMD_MANY, "matrix|array, [scalar|range...]", CORE, rows_cols, 0, CMD_NO_N, NULL)
+FUNCTION("GetColumns", 1, CMD_MANY, "matrix|array, [scalar|range...]", CORE, rows_cols, 1, CMD_NO_N, NULL)
+FUNCTION("GetIdentityMatrix", 1, 2, "scalar, [scalar]", CORE, identity_zero, 0, CMD_NO_N, "one or two sizes")
+FUNCTION("GetZeroMatrix", 1, 2, "scalar, [scalar]", CORE, identity_zero, 1, CMD_NO_N, "one or two sizes")
+FUNCTION("GetDiagonalMatrix", 1, 3, "array|matrix|scalar, [scalar], [scalar]", CORE, diagonal, 0, CMD_NO_N,
+         "an array or a square matrix, or one or two sizes and the diagonal element")
+FUNCTION("GetEigen", 1, 2, "matrix|dyadic, [name]", CORE, eigen, 0, CMD_NO_N,
+         "a square matrix or a dyadic, and optionally a name for the eigenvectors")
+
+/* ---- linearization (7.9), cmd_lin.c ---- */
+FUNCTION("Linearize", -1, 0, "scalar|vector|array|matrix, name[=scalar+unit]...", CORE, linearize, LIN_01, CMD_NO_N, NULL)
+FUNCTION("Linearize0", -1, 0, "scalar|vector|array|matrix, name[=scalar+unit]...", CORE, linearize, LIN_0, CMD_NO_N, NULL)
+FUNCTION("Linearize1", -1, 0, "scalar|vector|array|matrix, name[=scalar+unit]...", CORE, linearize, LIN_1, CMD_NO_N, NULL)
+FUNCTION("GetTaylorSeries", -1, 0, "scalar|vector|array|matrix, range, name[=scalar+unit]...", CORE, linearize, LIN_TAYLOR, CMD_NO_N,
+         NULL)
+
 /* ---- LATER (language.md, "How to read this document") ---- */
-FUNCTION("Linearize", -1, 0, "scalar|vector|array|matrix, name=scalar...", LATER, none, 0, 0, NULL)
 FUNCTION("Zee", -1, 0, "any", LATER, none, 0, 0, NULL)
-FUNCTION("GetTaylorSeries", -1, 0, "scalar|vector|array|matrix, range, name=scalar...", LATER, none, 0, 0, NULL)
 FUNCTION("Factorial", -1, 0, "scalar", LATER, none, 0, 0, NULL)
 FUNCTION("Spline", -1, 0, "any...", LATER, none, 0, 0, NULL)
 FUNCTION("randomInteger", -1, 0, "any...", LATER, none, 0, 0, NULL)
-METHOD("AddTorqueDamper", RV_FRAMES, -1, 0, "frame, scalar+unit, [scalar]", LATER, none, 0, 0, NULL, NULL, NULL)
 METHOD("AddForceInverseSquare", RV_POINTS | RV_BODY, -1, 0, "any...", LATER, none, 0, 0, NULL, NULL, NULL)
 METHOD("AddForceLinearActuator", RV_POINTS | RV_BODY, -1, 0, "any...", LATER, none, 0, 0, NULL, NULL, NULL)
 STATEMENT("SetDt", -1, 0, "name=scalar", LATER, none, 0, 0, NULL)
-METHOD("GetForceSpringPotentialEnergy", RV_POINTS | RV_BODY, -1, 0, "point, scalar+unit, [scalar+unit]", LATER, none, 0, 0, NULL,
-       NULL, NULL)
 METHOD("GetGeneralizedMomentum", RV_MASSES, -1, 0, "-", LATER, none, 0, 0, NULL, NULL, NULL)
 METHOD("GetInertiaMatrix", RV_MASSES, -1, 0, "any...", LATER, none, 0, 0, NULL, NULL, NULL)
 METHOD("GetEnergyCheckKane", RV_SYSTEM, -1, 0, "any...", LATER, none, 0, 0, NULL, NULL, NULL)
