@@ -143,7 +143,7 @@ FUNCTION("Solve", 2, CMD_MANY, "equations, variable|variable=scalar+unit...", CO
          "equations and the unknowns to solve for")
 STATEMENT("Echo", 0, CMD_MANY, "scalar|vector|dyadic|matrix|array...", CORE, echo, 0, 0, NULL)
 STATEMENT("Constrain", 1, 1, "name[variable...]", CORE, constrain, 0, 0, "Name[unknowns]")
-STATEMENT("Animate", 2, 256, "frame, point, object...", CORE, animate, 0, 0,
+STATEMENT("Animate", 2, CMD_MANY, "frame, point, object...", CORE, animate, 0, 0,
           "a frame, a point and the objects to animate: Animate(N, No, A, B)")
 STATEMENT("SolveSetInput", 2, CMD_MANY, "equations, name=scalar+unit...", CORE, setinput, 0, 0,
           "equations and 'name = guess' items")
@@ -219,10 +219,11 @@ METHOD("SetAngularVelocityAcceleration", RV_FRAMES, 2, 2, "frame, vector", CORE,
        "a frame and a vector", NULL, NULL)
 
 /* ---- translational kinematics (4.1), cmd_kin.c ---- */
-METHOD("Translate", RV_POINTS, 2, 2, "point, vector", CORE, translate, TR_TRANSLATE, 0, "a point and a position vector", NULL, NULL)
+METHOD("Translate", RV_POINTS, 2, 3, "point, vector, [frame]", CORE, translate, TR_TRANSLATE, 0,
+       "a point, a position vector and an optional frame", NULL, NULL)
 METHOD("SetPosition", RV_POINTS, 2, 2, "point, vector", CORE, translate, TR_SETPOS, 0, "a point and a position vector", NULL, NULL)
-METHOD("SetPositionVelocity", RV_POINTS, 2, 2, "point, vector", CORE, translate, TR_POSVEL, 0, "a point and a position vector",
-       NULL, NULL)
+METHOD("SetPositionVelocity", RV_POINTS, 2, 3, "point, vector, [frame]", CORE, translate, TR_POSVEL, 0,
+       "a point, a position vector and an optional frame", NULL, NULL)
 METHOD("SetVelocity", RV_POINTS, 2, 3, "frame, vector|point, [frame]", CORE, set_velocity, KIN_VEL, 0,
        "a frame and a vector (or a point)", NULL, NULL)
 METHOD("SetAcceleration", RV_POINTS, 2, 3, "frame, vector|point, [frame]", CORE, set_velocity, KIN_ACC, 0,
