@@ -3,7 +3,7 @@
 % the horizontal Nx>), link B about the elbow Bo (qB relative to A); a payload P hangs at B's
 % tip. System.GetStaticsKane() gives the equilibrium equations (every speed and rate zero),
 % Solve gives the holding torques TA (on A from N) and TB (on B from A) at every pose, and
-% EvaluateToNumber their values at one.
+% EvaluateAtInput their values at one.
 NewtonianFrame N
 RigidBody      A, B
 Particle       P
@@ -24,6 +24,6 @@ A.AddTorque( N, TA*Nz> )                     % shoulder motor: on A, and -TA*Nz>
 B.AddTorque( A, TB*Nz> )                     % elbow motor: on B, and -TB*Nz> on A
 Zero = System.GetStaticsKane()               % -Fr at rest: one equation per speed
 Solve( Zero, TA, TB )                        % TA, TB in terms of the pose
-% the torques that hold the arm at qA = 30 deg, qB = -45 deg
-TAnum = EvaluateToNumber( Evaluate( TA, qA = pi/6, qB = -pi/4 ) )   % -> TAnum = 23.43083 (N*m)
-TBnum = EvaluateToNumber( Evaluate( TB, qA = pi/6, qB = -pi/4 ) )   % -> TBnum = 6.609323 (N*m)
+% the torques that hold the arm at one pose
+TAnum = EvaluateAtInput( TA, qA = 30 deg, qB = -45 deg )   % -> TAnum = 23.43083 (N*m)
+TBnum = EvaluateAtInput( TB, qA = 30 deg, qB = -45 deg )   % -> TBnum = 6.609323 (N*m)

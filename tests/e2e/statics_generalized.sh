@@ -9,7 +9,8 @@
 #            form (written by hand) to 1e-12 of its largest value, and Kane = Fe - Fr exactly
 #   statics: inputs/linkage_statics.mg's holding torques (GetStaticsKane, then Solve) equal the
 #            closed form to 1e-12 of their largest value over a sweep of poses, and so do those of
-#            GetStaticsLagrange and of the moment form System(B, P).GetStatics(Bo)
+#            GetStaticsLagrange and of the moment form System(B, P).GetStatics(Bo); and the
+#            script's own EvaluateAtInput values at one pose, to their 7 printed digits
 #   massless: a link A without mass (a RigidFrame) driven by a torque, carrying a rod B: at Kane's
 #            accelerations, Dot(System( A, B ).GetDynamics( No ), Nz>) and Dot(B.GetDynamics(Bo), Nz>)
 #            are within 1e-12 of the size of the inertia terms (A adds no inertia, only what acts
@@ -146,6 +147,14 @@ awk '/^Solve\( Zero, TA, TB \)/ { while ((getline l < "extra.mg") > 0) print l; 
      END { exit !found }' "$top/inputs/linkage_statics.mg" > link.mg ||
     { echo "FAIL: inputs/linkage_statics.mg has no Solve( Zero, TA, TB )"; exit 1; }
 cat sweep.mg >> link.mg
+# the script itself: its EvaluateAtInput values at qA = 30 deg, qB = -45 deg, to their 7 digits
+"$mgc" --echo --no-build "$top/inputs/linkage_statics.mg" > ls.echo || { echo "FAIL: inputs/linkage_statics.mg"; exit 1; }
+v=$(awk '/^-> \([0-9]+\) T[AB]num = / { printf "%s ", $5 }' ls.echo)
+echo "inputs/linkage_statics.mg: TAnum, TBnum = $v(N*m)"
+check "linkage_statics.mg's EvaluateAtInput values = closed form to 7 digits" awk -v v="$v" 'BEGIN { n = split(v, x, " ")
+    g = 9.81; LA = 0.6; LB = 0.45; mA = 2; mB = 1.5; mP = 0.8; pi = atan2(0, -1); qA = pi/6; qB = -pi/4
+    TB = g*LB*cos(qA + qB)*(mB/2 + mP); TA = g*LA*cos(qA)*(mA/2 + mB + mP) + TB
+    exit !(n == 2 && (x[1] - TA)^2 <= (5e-7*TA)^2 && (x[2] - TB)^2 <= (5e-7*TB)^2) }'
 "$mgc" link.mg && ./link -q --no-plot || { echo "FAIL: link.mg"; exit 1; }
 m=$(colmax link.1 2 3 4 5 6 7 8)
 echo "linkage: largest |closed form| TA, TB (N*m): $(echo "$m" | cut -d' ' -f1,2)"
