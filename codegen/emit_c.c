@@ -473,6 +473,8 @@ static void c_fn_begin(Walk *w, CgFn fn)
         fprintf(f, "static int %s_derive(double *c)\n{\n", P);
         return;
     case CG_INITIAL:
+        if (w->initial_solves)      /* an Input value reads an unknown: model_solve follows */
+            fprintf(f, "static int %s_solve(double t, const double *y, const double *c, double *mg_x);\n\n", P);
         fprintf(f, "/* Input values given as EvaluateToNumber(...): computed at start */\n");
         fprintf(f, "static int %s_initial(double *c, double *y)\n{\n    const double t = ", P);
         c_double(f, m->tInitial);

@@ -522,36 +522,74 @@ static const char *direct_id(Sym *s, void *ctx)
     return walk_id(s, &w->nm);
 }
 
+/* Does e read one of the unknowns of ODE(eqs, unknowns)? */
+static int reads_unknown(const Model *m, Ex *e)
+{
+    for (int i = 0; i < m->nimp; i++)
+        if (ex_depends_on(e, m->imp_x[i]))
+            return 1;
+    return 0;
+}
+
 /* The Input values in dependency order: one is computed once those it reads are.  Their
  * common subexpressions are shared (one plan for all): a local is written where it is first
  * used, and whatever it reads was computed before that, since the value that first uses it
- * reads it too. */
+ * reads it too.  A value that reads an unknown of ODE(eqs, unknowns) (`X = I*q''` with q''
+ * in the list, language-choices.md) comes after the solve at the initial state, itself after
+ * the values of the constants and states it reads. */
 int walk_initial(Walk *w)
 {
     const Model *m = w->m;
-    int any = 0;
+    int any = 0, solve = 0;
     for (int i = 0; i < m->nconst; i++)
-        any |= m->consts[i].init != NULL;
+        any |= m->consts[i].init != NULL, solve |= m->consts[i].init && reads_unknown(m, m->consts[i].init);
     for (int i = 0; i < m->nstate; i++)
-        any |= m->states[i].init != NULL;
+        any |= m->states[i].init != NULL, solve |= m->states[i].init && reads_unknown(m, m->states[i].init);
     if (!any)
         return 0;
+    Uses su = {.m = m};             /* what the solve reads */
+    if (solve) {
+        if (m->rec) {
+            for (int k = 0; k < m->rec->n; k++)
+                uses_scan(&su, m->rec->def[k]);
+            for (int i = 0; i < m->nimp; i++)
+                uses_scan(&su, m->rec->x[i]);
+        } else {
+            for (int i = 0; i < m->nimp * m->nimp; i++)
+                uses_scan(&su, m->imp_A[i]);
+            for (int i = 0; i < m->nimp; i++)
+                uses_scan(&su, m->imp_b[i]);
+        }
+    }
+    w->initial_solves = solve;
     w->em->fn_begin(w, CG_INITIAL);
-    int nc = m->nconst, ns = m->nstate, no = 0;
-    char *done = xcalloc((size_t)(nc + ns + 1), 1);
-    int *order = xmalloc((size_t)(nc + ns + 1) * sizeof *order);
-    for (int pass = 0; pass <= nc + ns; pass++) {
+    int nc = m->nconst, ns = m->nstate, no = 0, nn = nc + ns + solve;   /* node nc + ns: the solve */
+    char *done = xcalloc((size_t)(nn + 1), 1);
+    int *order = xmalloc((size_t)(nn + 1) * sizeof *order);
+    for (int pass = 0; pass <= nn; pass++) {
         int progress = 0;
-        for (int k = 0; k < nc + ns; k++) {
-            Ex *e = k < nc ? m->consts[k].init : m->states[k - nc].init;
-            if (!e || done[k])
+        for (int i = 0; i < nn; i++) {
+            int k = solve ? (i ? i - 1 : nc + ns) : i;  /* the solve first: before its readers, even in a cycle */
+            Ex *e = k < nc ? m->consts[k].init : k < nc + ns ? m->states[k - nc].init : NULL;
+            if ((!e && k < nc + ns) || done[k])
                 continue;
             int ready = 1;
-            for (int j = 0; j < nc + ns && ready; j++) {
-                Ex *o = j < nc ? m->consts[j].init : m->states[j - nc].init;
-                Sym *sj = j < nc ? m->consts[j].sym : m->states[j - nc].sym;
-                if (j != k && o && !done[j] && pass < nc + ns && ex_depends_on(e, sj))
+            if (k == nc + ns) {
+                for (int j = 0; j < nc + ns && ready; j++) {
+                    Ex *o = j < nc ? m->consts[j].init : m->states[j - nc].init;
+                    Sym *sj = j < nc ? m->consts[j].sym : m->states[j - nc].sym;
+                    if (o && !done[j] && pass < nn && uses_has(&su, sj))
+                        ready = 0;
+                }
+            } else {
+                if (solve && !done[nc + ns] && pass < nn && reads_unknown(m, e))
                     ready = 0;
+                for (int j = 0; j < nc + ns && ready; j++) {
+                    Ex *o = j < nc ? m->consts[j].init : m->states[j - nc].init;
+                    Sym *sj = j < nc ? m->consts[j].sym : m->states[j - nc].sym;
+                    if (j != k && o && !done[j] && pass < nn && ex_depends_on(e, sj))
+                        ready = 0;
+                }
             }
             if (!ready)
                 continue;
@@ -563,19 +601,32 @@ int walk_initial(Walk *w)
             break;
     }
     Ex **roots = xmalloc((size_t)(no + 1) * sizeof *roots);
+    int nr = 0;
     for (int p = 0; p < no; p++)
-        roots[p] = order[p] < nc ? m->consts[order[p]].init : m->states[order[p] - nc].init;
-    Cse *cs = walk_plan_syms(w, direct_id, w, no, roots);
-    for (int p = 0; p < no; p++) {
+        if (order[p] < nc + ns)
+            roots[nr++] = order[p] < nc ? m->consts[order[p]].init : m->states[order[p] - nc].init;
+    Cse *cs = walk_plan_syms(w, direct_id, w, nr, roots);
+    for (int p = 0, r = 0; p < no; p++) {
         int k = order[p];
+        if (k == nc + ns) {
+            w->em->solve_call(w, m->nimp);
+            for (int i = 0; i < m->nimp; i++)
+                for (int j = 0; j < nr; j++)
+                    if (ex_depends_on(roots[j], m->imp_x[i])) {
+                        walk_decl(w, walk_id(m->imp_x[i], &w->nm), elem(w, CG_X, i), NULL);
+                        break;
+                    }
+            continue;
+        }
         const char *at = k < nc ? elem(w, CG_C, walk_const_index(w, m->consts[k].sym)) : elem(w, CG_Y, k - nc);
-        const char *text = cse_def(cs, w->f, w->em->indent, roots[p], at);     /* used again: read back */
+        const char *text = cse_def(cs, w->f, w->em->indent, roots[r++], at);     /* used again: read back */
         w->em->store(w, NULL, at, text, k < nc ? m->consts[k].sym->name : m->states[k - nc].sym->name, 1);
     }
     cse_free(cs);
     free(roots);
     free(order);
     free(done);
+    uses_free(&su);
     w->em->fn_end(w, CG_INITIAL);
     return 1;
 }

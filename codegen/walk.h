@@ -108,6 +108,7 @@ struct Walk {
     Ex **jac;
     int *jac_at;        /* i + j*n of each */
     int split_nodes;    /* model_solve in parts above this many nodes (0: never) */
+    int initial_solves; /* walk_initial: an Input value reads an unknown of ODE(eqs, unknowns) */
     void *ctx;          /* the emitter's own */
 };
 
