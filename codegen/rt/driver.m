@@ -219,8 +219,11 @@ catch err
     mg_report(mg, err, p.tInitial, VAR);
     return;
 end
-% the tables
+% the tables; when one cannot be created, nothing is written: the tables and the directories
+% made so far go again (10.5)
 fids = zeros(1, size(mg.lists, 1));
+paths = {};
+made = {};
 for k = 1:numel(fids)
     file = sprintf('%s.%d', mg.name, k);
     path = file;
@@ -229,15 +232,29 @@ for k = 1:numel(fids)
     end
     dir = fileparts(path);              % a NAME with a directory, below 'out' (10.3)
     if ~isempty(dir) && ~exist(dir, 'dir')
-        mkdir(dir);
+        missing = {};                   % dir and its missing parents, which mkdir makes too
+        d = dir;
+        while ~isempty(d) && ~exist(d, 'dir')
+            missing = [{d}, missing];
+            d = fileparts(d);
+        end
+        [ok, msg] = mkdir(dir);
+        if ~ok
+            mg_error(mg, sprintf('cannot create directory ''%s'': %s', dir, msg));
+            mg_unwrite(fids(1:k - 1), paths, made);
+            status = 2;
+            return;
+        end
+        made = [made, missing];
     end
     fids(k) = fopen(path, 'w');
     if fids(k) < 0
         mg_error(mg, sprintf('cannot create ''%s''', path));
-        fclose_all(fids(1:k - 1));
+        mg_unwrite(fids(1:k - 1), paths, made);
         status = 2;
         return;
     end
+    paths{k} = path;
     [line3, line4] = mg_header(mg.lists{k, 2}, mg.lists{k, 3});
     fprintf(fids(k), '%% FILE: %s\n%%\n%s\n%s\n\n', file, line3, line4);
     if k == 1 && ~quiet
@@ -246,7 +263,7 @@ for k = 1:numel(fids)
 end
 if st.record || mg.record_always
     if ~mg_record(mg, st, u, VAR, p)
-        fclose_all(fids);
+        mg_unwrite(fids, paths, made);
         status = 2;
         return;
     end
@@ -612,6 +629,18 @@ else
 end
 if any(format == 'E')
     s = upper(s);
+end
+end
+
+function mg_unwrite(fids, paths, made)
+% a run that writes nothing after all: its open tables closed and removed, the directories it
+% made removed (the deepest first)
+fclose_all(fids);
+for k = 1:numel(paths)
+    delete(paths{k});
+end
+for k = numel(made):-1:1
+    rmdir(made{k});
 end
 end
 
