@@ -555,12 +555,17 @@ static void c_pivot(Walk *w, const char *id)
                   "        return -1;\n    }\n", id, id);
 }
 
+static void c_guard(Walk *w, const char *d, const char *scale, const char *what)
+{
+    fprintf(w->f, "    if (!(fabs(%s) > 1e-12*(%s))) {\n        mgrt_fail(\"%s\");\n        return -1;\n    }\n", d, scale, what);
+}
+
 static const CgEmitter c_emitter = {
     .lang = &ex_langs[LANG_C], .reserved = taken, .pi = "MG_PI", .indent = "    ",
     .array = c_arrays, .open = "[", .close = "]", .base = 0, .flat = 1,
     .local_kw = "const double ", .end = ";", .com_open = "/* ", .com_close = " */",
     .fn_begin = c_fn_begin, .fn_end = c_fn_end, .solve_call = c_solve_call, .solve = c_solve, .store = c_store, .solve_split = emit_solve_split,
-    .rec = c_rec, .pivot = c_pivot, .rec_split = c_rec_split,
+    .rec = c_rec, .pivot = c_pivot, .guard = c_guard, .rec_split = c_rec_split,
     .part = c_part, .max_abs = c_max_abs,
 };
 

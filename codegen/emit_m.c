@@ -169,12 +169,20 @@ static void m_pivot(Walk *w, const char *id)
     fprintf(w->f, "if ~(%s > 0)\n    mg_fail(t, VAR, 'singular mass matrix in ODE equations (%s is not positive)');\nend\n", id, id);
 }
 
+static void m_guard(Walk *w, const char *d, const char *scale, const char *what)
+{
+    fprintf(w->f, "if ~(abs(%s) > 1e-12*(%s))\n    mg_fail(t, VAR, '", d, scale);
+    for (const char *c = what; *c; c++)
+        fputs(*c == '\'' ? "''" : (char[2]){*c, 0}, w->f);
+    fprintf(w->f, "');\nend\n");
+}
+
 static const CgEmitter m_emitter = {
     .lang = &ex_langs[LANG_M], .reserved = m_reserved, .pi = "pi", .indent = "",
     .array = m_arrays, .open = "(", .close = ")", .base = 1, .flat = 0,
     .local_kw = "", .end = ";", .com_open = "% ", .com_close = "",
     .fn_begin = m_fn_begin, .fn_end = m_fn_end, .solve_call = m_solve_call, .solve = m_solve, .store = m_store, .solve_split = NULL,
-    .rec = m_rec, .pivot = m_pivot, .max_abs = m_max_abs,
+    .rec = m_rec, .pivot = m_pivot, .guard = m_guard, .max_abs = m_max_abs,
 };
 
 /* the quantity table of the help text */

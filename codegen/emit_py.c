@@ -166,12 +166,17 @@ static void py_pivot(Walk *w, const char *id)
     fprintf(w->f, "    if not (%s > 0):\n        raise MgFail(\"singular mass matrix in ODE equations (%s is not positive)\")\n", id, id);
 }
 
+static void py_guard(Walk *w, const char *d, const char *scale, const char *what)
+{
+    fprintf(w->f, "    if not (abs(%s) > 1e-12*(%s)):\n        raise MgFail(\"%s\")\n", d, scale, what);
+}
+
 static const CgEmitter py_emitter = {
     .lang = &ex_langs[LANG_PY], .reserved = py_reserved, .pi = "pi", .indent = "    ",
     .array = py_arrays, .open = "[", .close = "]", .base = 0, .flat = 0,
     .local_kw = "", .end = "", .com_open = "# ", .com_close = "",
     .fn_begin = py_fn_begin, .fn_end = py_fn_end, .solve_call = py_solve_call, .solve = py_solve, .store = py_store, .solve_split = NULL,
-    .rec = py_rec, .pivot = py_pivot, .max_abs = py_max_abs,
+    .rec = py_rec, .pivot = py_pivot, .guard = py_guard, .max_abs = py_max_abs,
 };
 
 /* the quantity table: a comment line each, then the data the driver reads */

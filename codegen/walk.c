@@ -359,9 +359,55 @@ Cse *walk_plan_syms(Walk *w, SymCNameFn name, void *ctx, int n, Ex **roots)
     return cs;
 }
 
+void uses_guards(Uses *u)
+{
+    u->guards = u->m->nguard > 0;
+    for (int i = 0; i < u->m->nguard; i++) {
+        uses_scan(u, u->m->guards[i].d);
+        uses_scan(u, u->m->guards[i].scale);
+    }
+}
+
+/* does e mention an assigned name (a local computed after the solve's unknowns)? */
+static int mentions_name(Ex *e, IdSet *seen)
+{
+    if (e->kind == EX_NUM || !idset_add(seen, e->id))
+        return 0;
+    if (e->kind == EX_SYM)
+        return e->u.sym->kind == SYM_NAME;
+    Ex *pair[2];
+    Ex *const *ops;
+    int k = ex_operands(e, pair, &ops);
+    for (int i = 0; i < k; i++)
+        if (mentions_name(ops[i], seen))
+            return 1;
+    return 0;
+}
+
+/* the guards that mention assigned names (late) or not */
+static void walk_guards(Walk *w, Cse *cs, int late)
+{
+    const Model *m = w->m;
+    for (int i = 0; i < m->nguard; i++) {
+        const MGuard *g = &m->guards[i];
+        IdSet seen = {0};
+        int named = mentions_name(g->d, &seen) || mentions_name(g->scale, &seen);
+        idset_free(&seen);
+        if (named != late)
+            continue;
+        const char *d = cse_expr(cs, w->f, w->em->indent, g->d);
+        const char *sc = cse_expr(cs, w->f, w->em->indent, g->scale);
+        w->em->guard(w, d, sc, g->what);
+    }
+}
+
 Cse *walk_plan(Walk *w, Uses *u, int n, Ex **roots)
 {
     Cse *cs = walk_plan_syms(w, walk_id, &w->nm, 0, NULL);
+    for (int i = 0; u->guards && i < w->m->nguard; i++) {
+        cse_use(cs, w->m->guards[i].d);
+        cse_use(cs, w->m->guards[i].scale);
+    }
     for (int i = 0; i < w->m->nname; i++)
         if (uses_has(u, w->m->names[i].sym))
             cse_use(cs, w->m->names[i].def);
@@ -419,6 +465,8 @@ void walk_prologue(Walk *w, Uses *u, int with_states, Cse *cs)
     const Model *m = w->m;
     const char *in = w->em->indent;
     walk_declare(w, u, with_states);
+    if (u->guards)
+        walk_guards(w, cs, 0);
     int need = 0;
     for (int i = 0; i < m->nimp; i++)
         need |= uses_has(u, m->imp_x[i]);
@@ -437,6 +485,8 @@ void walk_prologue(Walk *w, Uses *u, int with_states, Cse *cs)
         walk_comment(w, in, n->line, n->text);
         walk_decl(w, id, text, NULL);
     }
+    if (u->guards)
+        walk_guards(w, cs, 1);
 }
 
 /* ---- the functions ---- */
@@ -678,6 +728,7 @@ int walk_rhs(Walk *w)
     Uses u = {.m = m};
     for (int i = 0; i < m->nstate; i++)
         uses_scan(&u, m->states[i].rate);
+    uses_guards(&u);
     em->fn_begin(w, CG_RHS);
     Ex **roots = xmalloc((size_t)(m->nstate + 1) * sizeof *roots);
     for (int i = 0; i < m->nstate; i++)
@@ -709,6 +760,7 @@ int walk_output(Walk *w)
     for (int i = 0; i < m->nlist; i++)
         for (int j = 0; j < m->lists[i].ncol; j++)
             uses_scan(&u, m->lists[i].cols[j].expr);
+    uses_guards(&u);
     em->fn_begin(w, CG_OUTPUT);
     int ncols = walk_count_cols(m);
     Ex **roots = xmalloc((size_t)(ncols + 1) * sizeof *roots);
@@ -919,6 +971,12 @@ static Model *hoisted(Walk *w, const Model *m)
     for (int i = 0; i < m->nname; i++) {
         h->names[i] = m->names[i];
         h->names[i].def = hoist(w->hs, m->names[i].def);
+    }
+    h->guards = arena_alloc((size_t)(m->nguard + 1) * sizeof *h->guards);
+    for (int i = 0; i < m->nguard; i++) {
+        h->guards[i] = m->guards[i];
+        h->guards[i].d = hoist(w->hs, m->guards[i].d);
+        h->guards[i].scale = hoist(w->hs, m->guards[i].scale);
     }
     if (m->nimp) {
         int n = m->nimp;

@@ -54,7 +54,8 @@ typedef struct Names {
 } Names;
 
 /* the symbols a function reads; m: the (hoisted) model whose name definitions count */
-typedef struct Uses { Sym **v; int n, cap; int sign; IdSet seen; const Model *m; IdSet syms; } Uses;
+/* guards: the function checks the model's guards (MGuard) before it computes anything else */
+typedef struct Uses { Sym **v; int n, cap; int sign; IdSet seen; const Model *m; IdSet syms; int guards; } Uses;
 
 typedef struct Walk Walk;
 
@@ -93,6 +94,9 @@ typedef struct CgEmitter {
     void (*pivot)(Walk *w, const char *id);
     /* the recursive form in several functions (C, --split); 0: not done, one function then */
     int (*rec_split)(Walk *w);
+    /* a divisor d of a Solve's solution (MGuard) that must not vanish: reports `what`
+     * (its text has no quotes of the target's strings) when not |d| > 1e-12 * scale */
+    void (*guard)(Walk *w, const char *d, const char *scale, const char *what);
     /* SolveSetInput: the largest of |v[0]|, ..., |v[n-1]| (n >= 1) as an expression */
     const char *(*max_abs)(Walk *w, int n, const char *const *v);
 } CgEmitter;
@@ -126,6 +130,8 @@ int  uses_has(Uses *u, Sym *s);
 void uses_add(Uses *u, Sym *s);
 void uses_scan(Uses *u, Ex *e);
 void uses_free(Uses *u);
+/* the function checks the model's guards: their symbols are used */
+void uses_guards(Uses *u);
 
 /* the statements every target writes the same way, from the CgEmitter's syntax */
 void walk_comment_to(const Walk *w, FILE *f, const char *indent, int line, const char *text);

@@ -110,6 +110,7 @@ typedef struct Eval {
     PtrVec inputs;              /* InputItem* */
     PtrVec outlists;            /* OutList* */
     PtrVec setinputs;           /* SetInputStmt*, in script order */
+    PtrVec guards;              /* SolveGuard* (solve.h): the divisors of the Solve statements */
     Stmt *ode;                  /* the (last) ODE statement, once seen */
     int animate;                /* an Animate statement was seen: NAME.in is always written */
     PtrVec runs;                /* Model* of the ODE statements before the last one (10.3) */

@@ -78,6 +78,14 @@ typedef struct MRec {
     int nbody, njoint;
 } MRec;
 
+/* a divisor of a Solve's solution (eval/solve.h SolveGuard) that the model computes: the
+ * right-hand side and the output function report `what` when |d| <= 1e-12 * scale */
+typedef struct MGuard {
+    Ex *d, *scale;
+    int line;                   /* the Solve statement */
+    const char *what;
+} MGuard;
+
 typedef struct Model {
     const char *name;           /* program stem */
     const char *source;         /* script base name ("orbit.mg") */
@@ -106,6 +114,8 @@ typedef struct Model {
     const char *imp_text;
     MRec *rec;                  /* not NULL: the unknowns by the recursive form (imp_A, imp_b NULL) */
     MSetInput *setinput;        /* NULL when the script has no SolveSetInput before this ODE */
+    int nguard;
+    MGuard *guards;             /* the divisors of the Solve statements that the model computes */
 } Model;
 
 /* A script of several ODE statements (language.md 10.3), or one whose NAME holds a directory:

@@ -378,6 +378,32 @@ static void set_input_system(Build *b, Stmt *ode)
         m->setinput = si;
 }
 
+/* The divisors of the Solve statements (SolveGuard) that the model computes: the right-hand
+ * side and the outputs check them. */
+static void model_guards(Build *b)
+{
+    Eval *ev = b->ev;
+    Model *m = b->m;
+    m->guards = arena_alloc((size_t)(ev->guards.n + 1) * sizeof *m->guards);
+    for (int i = 0; i < ev->guards.n; i++) {
+        SolveGuard *g = ev->guards.v[i];
+        Ex *d = ev_apply_defs(ev, g->d);
+        int used = idset_has(&b->seen, d->id);
+        for (int j = 0; j < g->nx && !used; j++)
+            used = idset_has(&b->seen, ev_apply_defs(ev, g->x[j])->id);
+        if (d->kind == EX_NUM || !used)
+            continue;
+        int dup = 0;
+        for (int k = 0; k < m->nguard && !dup; k++)
+            dup = m->guards[k].d == d;
+        if (dup)
+            continue;
+        Ex *sc = ev_apply_defs(ev, g->scale);
+        collect(b, sc);
+        m->guards[m->nguard++] = (MGuard){d, sc, g->line, g->what};
+    }
+}
+
 /* ---- Output ---- */
 
 static void add_column(Build *b, MList *l, Ast *target, AstUnit *unit, int line, const char *name, const char *uname)
@@ -849,6 +875,7 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
     model_states(&b, ode);
     set_input_system(&b, ode);
     model_outputs(&b);
+    model_guards(&b);
     model_times(m, ode);
     model_specified(ev, m, ode);
     model_names(&b);

@@ -1,6 +1,8 @@
 /* eval/solve.c - the linear solver of Solve, SolveDt and ODE(eqs, unknowns): the unknowns'
- * names resolved, the equations split into A x = b, solved symbolically (Cramer's rule up to
- * 3 unknowns, else Gaussian elimination); the recursive form of ODE(Kane, ...). */
+ * names resolved, the equations split into A x = b, solved symbolically (Cramer's rule with
+ * multiplied-out determinants for small systems of up to 3 unknowns, else by the blocks of the
+ * block triangular form, below), with the divisors that vary during a run as guards of the
+ * generated program (SolveGuard, Model.guards); the recursive form of ODE(Kane, ...). */
 #include "solve.h"
 
 #include <math.h>
@@ -14,6 +16,10 @@
 #include "lower.h"
 #include "symtab.h"
 #include "value.h"
+
+/* Cramer's rule with expanded determinants only for small entries: the expansion of a
+ * large 3 x 3 determinant costs seconds (the bicycle's front wheel) */
+enum { CRAMER_EXPAND_MAX = 400 };
 
 int solve_unknown(Eval *ev, Ast *a, Unknown *u)
 {
@@ -196,10 +202,388 @@ static Ex *det3(Ex **M, int n)
     return ex_addv(3, t);
 }
 
+/* ---- the block triangular form and the blocks' solves ----
+ *
+ * The rows are matched to the unknowns on the entries that are not identically zero, and
+ * the unknowns ordered by the strongly connected components of "the row matched to x_j
+ * mentions x_k" (Tarjan): A is then block triangular, exactly, since every entry outside
+ * the blocks is the node 0, so det A is the product of the blocks' determinants.  Each
+ * block is solved after the blocks it reads: one unknown by division by its coefficient,
+ * up to CRAMER_MAX unknowns by Cramer's rule with every determinant expanded along its
+ * rows (the minors of each set of columns built once).  Neither divides by anything but a
+ * factor of det A, so a regular system gives finite, correct values at every state where
+ * it is regular, whatever the order of its rows (language.md 7.4): a pivot chosen because
+ * it is not zero at random states may vanish at every state the model reaches (the
+ * bicycle's front wheel, issue 25).  Larger blocks are eliminated with pivots chosen by
+ * their magnitude at random states.  Every divisor that is not a constant is a guard of
+ * the generated program (SolveGuard): it reports the set singular at the time it is. */
+enum { CRAMER_MAX = 8 };
+
+typedef struct Btf {
+    int n;
+    const Ex *const *A;
+    int *rowof;             /* the row matched to unknown j */
+    int *colof;             /* the unknown matched to row i */
+    char *seen;
+    /* Tarjan */
+    int *index, *low, *stack, *onstack, sp, counter;
+    int *order, norder;     /* the unknowns, block after block */
+    int *bstart, nblock;    /* block k: order[bstart[k] .. bstart[k + 1] - 1] */
+} Btf;
+
+static int nz(const Btf *t, int i, int j) { return !ex_is_zero((Ex *)t->A[i * t->n + j]); }
+
+static int augment(Btf *t, int i)
+{
+    for (int j = 0; j < t->n; j++) {
+        if (!nz(t, i, j) || t->seen[j])
+            continue;
+        t->seen[j] = 1;
+        if (t->rowof[j] < 0 || augment(t, t->rowof[j])) {
+            t->rowof[j] = i;
+            t->colof[i] = j;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+static void strongconnect(Btf *t, int v)
+{
+    t->index[v] = t->low[v] = ++t->counter;
+    t->stack[t->sp++] = v;
+    t->onstack[v] = 1;
+    int r = t->rowof[v];
+    for (int w = 0; w < t->n; w++) {
+        if (w == v || !nz(t, r, w))
+            continue;
+        if (!t->index[w]) {
+            strongconnect(t, w);
+            if (t->low[w] < t->low[v])
+                t->low[v] = t->low[w];
+        } else if (t->onstack[w] && t->index[w] < t->low[v])
+            t->low[v] = t->index[w];
+    }
+    if (t->low[v] == t->index[v]) {
+        /* a block; its unknowns in ascending order, so the block's text is the same
+         * whatever the order the stack gives them */
+        int start = t->norder, w;
+        t->bstart[t->nblock++] = start;
+        do {
+            w = t->stack[--t->sp];
+            t->onstack[w] = 0;
+            int k = t->norder++;
+            while (k > start && t->order[k - 1] > w) {
+                t->order[k] = t->order[k - 1];
+                k--;
+            }
+            t->order[k] = w;
+        } while (w != v);
+    }
+}
+
+/* 0 when no matching exists: the matrix is singular whatever its entries' values */
+static int btf(Btf *t, int n, Ex **A)
+{
+    memset(t, 0, sizeof *t);
+    t->n = n;
+    t->A = (const Ex *const *)A;
+    int *mem = xcalloc((size_t)(9 * n + 1), sizeof *mem);
+    t->rowof = mem;
+    t->colof = mem + n;
+    t->index = mem + 2 * n;
+    t->low = mem + 3 * n;
+    t->stack = mem + 4 * n;
+    t->onstack = mem + 5 * n;
+    t->order = mem + 6 * n;
+    t->bstart = mem + 7 * n;
+    t->seen = xmalloc((size_t)n + 1);
+    for (int j = 0; j < n; j++)
+        t->rowof[j] = t->colof[j] = -1;
+    for (int i = 0; i < n; i++) {
+        memset(t->seen, 0, (size_t)n);
+        if (!augment(t, i))
+            return 0;
+    }
+    for (int v = 0; v < n; v++) {
+        if (!t->index[v])
+            strongconnect(t, v);
+    }
+    t->bstart[t->nblock] = n;
+    return 1;
+}
+
+static void btf_free(Btf *t)
+{
+    free(t->rowof);
+    free(t->seen);
+}
+
+/* the value of e at the k-th random point (pivot_value) */
+static double at_point(Ex *e, int k) { return ex_eval(e, pivot_value, (void *)(intptr_t)k); }
+
+/* the determinant of the m x m matrix M (row-major) with column jc replaced by rhs (jc < 0:
+ * none), rows k.. with the columns of the set S (|S| = m - k), along row k */
+typedef struct Minors { Ex **M, **rhs; int m, jc; Ex **memo, **base; } Minors;
+
+static Ex *minor_det(Minors *mi, unsigned S)
+{
+    if (!S)
+        return ex_one;
+    if (mi->jc >= 0 && !(S & 1u << mi->jc))
+        return mi->base[S];
+    if (mi->memo[S])
+        return mi->memo[S];
+    int k = mi->m - __builtin_popcount(S), sign = 1, nt = 0;
+    Ex *t[CRAMER_MAX];
+    for (int c = 0; c < mi->m; c++) {
+        if (!(S & 1u << c))
+            continue;
+        Ex *a = c == mi->jc ? mi->rhs[k] : mi->M[k * mi->m + c];
+        if (!ex_is_zero(a)) {
+            Ex *d = minor_det(mi, S & ~(1u << c));
+            if (!ex_is_zero(d))
+                t[nt++] = sign > 0 ? ex_mul(a, d) : ex_neg(ex_mul(a, d));
+        }
+        sign = -sign;
+    }
+    return mi->memo[S] = ex_addv(nt, t);
+}
+
+/* the divisor d is not identically zero: away from zero at a random point relative to its
+ * bound there (bound_of), or not zero numerically */
+static int det_nonzero(Ex *d, Ex *scale)
+{
+    for (int k = 1; k <= 3; k++) {
+        double v = at_point(d, k), s = at_point(scale, k);
+        if (isfinite(v) && isfinite(s) && fabs(v) > 1e-9 * s)
+            return 1;
+    }
+    return !ex_is_zero(d) && !expr_is_zero_numeric(d, 2);
+}
+
+/* A bound of |e| that sees through cancellation: the sum of its terms' bounds, the product
+ * of its factors' (of a factor with a negative exponent, its magnitude), 1 for sin and cos,
+ * |x| for anything else.  A divisor far below its bound has cancelled to rounding (the
+ * coefficient of thetaB' in the bicycle's front-wheel row, -0.3*cos(q) + 0.3*cos(q)) or sits
+ * at a zero of sin or cos: the guards' scale. */
+typedef struct Bound { int *ids; Ex **val; size_t cap, n; } Bound;
+
+static Ex *absval(Ex *e)
+{
+    if (e->kind == EX_NUM)
+        return ex_num(num_sign(e->u.num) < 0 ? num_neg(e->u.num) : e->u.num);
+    return ex_fn1(FN_ABS, e);
+}
+
+static Ex *bound(Bound *bd, Ex *e)
+{
+    if (e->kind == EX_NUM || e->kind == EX_SYM)
+        return absval(e);
+    if (bd->n * 2 >= bd->cap) {
+        size_t cap = bd->cap ? 2 * bd->cap : 64;
+        int *ids = xmalloc(cap * sizeof *ids);
+        Ex **val = xmalloc(cap * sizeof *val);
+        for (size_t i = 0; i < cap; i++)
+            ids[i] = -1;
+        for (size_t i = 0; i < bd->cap; i++)
+            if (bd->ids[i] >= 0) {
+                size_t h = (size_t)bd->ids[i] * 2654435761u & (cap - 1);
+                while (ids[h] >= 0)
+                    h = (h + 1) & (cap - 1);
+                ids[h] = bd->ids[i];
+                val[h] = bd->val[i];
+            }
+        free(bd->ids);
+        free(bd->val);
+        bd->ids = ids;
+        bd->val = val;
+        bd->cap = cap;
+    }
+    size_t h = (size_t)e->id * 2654435761u & (bd->cap - 1);
+    while (bd->ids[h] >= 0) {
+        if (bd->ids[h] == e->id)
+            return bd->val[h];
+        h = (h + 1) & (bd->cap - 1);
+    }
+    Ex *r = NULL;
+    switch (e->kind) {
+    case EX_ADD: {
+        int n = e->u.add.n;
+        Ex **t = xmalloc((size_t)(n + 1) * sizeof *t);
+        for (int i = 0; i < n; i++)
+            t[i] = ex_mul(absval(ex_num(e->u.add.coefs[i])), bound(bd, e->u.add.terms[i]));
+        t[n] = absval(ex_num(e->u.add.coef));
+        r = ex_addv(n + 1, t);
+        free(t);
+        break;
+    }
+    case EX_MUL: {
+        int n = e->u.mul.n;
+        Ex **f = xmalloc((size_t)(n + 1) * sizeof *f);
+        for (int i = 0; i < n; i++) {
+            Ex *b = e->u.mul.bases[i];
+            Num k = e->u.mul.exps[i];
+            f[i] = num_sign(k) > 0 ? ex_pow(bound(bd, b), ex_num(k)) : ex_pow(absval(b), ex_num(k));
+        }
+        f[n] = absval(ex_num(e->u.mul.coef));
+        r = ex_mulv(n + 1, f);
+        free(f);
+        break;
+    }
+    case EX_FN:
+        r = e->u.fn.fn == FN_SIN || e->u.fn.fn == FN_COS ? ex_one : absval(e);
+        break;
+    case EX_NUM: case EX_SYM: case EX_POW:
+        r = absval(e);
+        break;
+    }
+    /* the table may have grown: find the slot again */
+    h = (size_t)e->id * 2654435761u & (bd->cap - 1);
+    while (bd->ids[h] >= 0)
+        h = (h + 1) & (bd->cap - 1);
+    bd->ids[h] = e->id;
+    bd->val[h] = r;
+    bd->n++;
+    return r;
+}
+
+static Ex *bound_of(Ex *e)
+{
+    Bound bd = {0};
+    Ex *r = bound(&bd, e);
+    free(bd.ids);
+    free(bd.val);
+    return r;
+}
+
+/* does e vary during a run (mention a variable, a specified quantity or t)? */
+static int varies(Ex *e, IdSet *seen)
+{
+    if (e->kind == EX_NUM || !idset_add(seen, e->id))
+        return 0;
+    if (e->kind == EX_SYM) {
+        Sym *s = e->u.sym;
+        if (s->kind == SYM_VAR || s->kind == SYM_SPEC || s->kind == SYM_T)
+            return 1;
+        return s->kind == SYM_NAME && s->def && varies(s->def, seen);
+    }
+    Ex *pair[2];
+    Ex *const *ops;
+    int k = ex_operands(e, pair, &ops);
+    for (int i = 0; i < k; i++)
+        if (varies(ops[i], seen))
+            return 1;
+    return 0;
+}
+
+static const char *unknown_names(Unknown *u, const int *cols, int m, int quoted)
+{
+    char names[512] = "";
+    for (int j = 0; j < m; j++) {
+        size_t l = strlen(names);
+        snprintf(names + l, sizeof names - l, quoted ? "%s'%s'" : "%s%s", j ? ", " : "", u[cols ? cols[j] : j].sym->name);
+    }
+    return arena_strdup(names);
+}
+
+/* the divisor d of the unknowns cols[0..m-1] must not vanish while the program runs: a guard
+ * on its factors that vary and can vanish (positive exponents), with their bound as scale */
+static void add_guard(Eval *ev, Ex *d, Unknown *u, const int *cols, int m, Loc where)
+{
+    if (d->kind == EX_MUL) {
+        int n = d->u.mul.n, k = 0;
+        Ex **f = xmalloc((size_t)(n + 1) * sizeof *f);
+        for (int i = 0; i < n; i++) {
+            IdSet seen = {0};
+            int v = num_sign(d->u.mul.exps[i]) > 0 && varies(d->u.mul.bases[i], &seen);
+            idset_free(&seen);
+            if (v)
+                f[k++] = d->u.mul.bases[i];     /* the same zeros; a square would halve the digits */
+        }
+        d = ex_mulv(k, f);
+        free(f);
+    }
+    IdSet seen = {0};
+    int v = varies(d, &seen);
+    idset_free(&seen);
+    if (!v)
+        return;
+    SolveGuard *g = arena_alloc(sizeof *g);
+    g->d = d;
+    g->scale = bound_of(d);
+    g->line = where.line;
+    g->what = arena_printf("%s of line %d is singular: its equations do not determine %s", ast_source_text(where),
+                           where.line, unknown_names(u, cols, m, 0));
+    vec_push(&ev->guards, g);
+}
+
+/* the m x m block (rows, cols) by Gaussian elimination, each pivot the entry of largest
+ * magnitude at a random point; the unknowns into x[cols[j]]; 0 if singular */
+static int eliminate(Eval *ev, Ex **A0, int n, Ex **rhs, const int *rows, const int *cols, int m, Unknown *u,
+                     Loc where, Ex **x)
+{
+    Ex **A = xmalloc((size_t)(m * m) * sizeof *A), **b = xmalloc((size_t)m * sizeof *b);
+    for (int r = 0; r < m; r++) {
+        for (int c = 0; c < m; c++)
+            A[r * m + c] = A0[rows[r] * n + cols[c]];
+        b[r] = rhs[r];
+    }
+    int ok = 1;
+    for (int c = 0; c < m && ok; c++) {
+        int p = -1;
+        double best = 0;
+        for (int r = c; r < m; r++) {
+            Ex *a = A[r * m + c];
+            if (ex_is_zero(a))
+                continue;
+            double v = fabs(at_point(a, 1));
+            if (!isfinite(v))
+                v = 0;
+            if (p < 0 || v > best) {
+                p = r;
+                best = v;
+            }
+        }
+        if (p < 0 || !pivot_nonzero(A[p * m + c])) {
+            ok = 0;
+            break;
+        }
+        if (p != c) {
+            for (int j = 0; j < m; j++) {
+                Ex *t = A[c * m + j];
+                A[c * m + j] = A[p * m + j];
+                A[p * m + j] = t;
+            }
+            Ex *t = b[c];
+            b[c] = b[p];
+            b[p] = t;
+        }
+        Ex *piv = A[c * m + c];
+        add_guard(ev, piv, u, cols, m, where);
+        for (int r = c + 1; r < m; r++) {
+            if (ex_is_zero(A[r * m + c]))
+                continue;
+            Ex *f = ex_div(A[r * m + c], piv);
+            for (int j = c; j < m; j++)
+                A[r * m + j] = ex_sub(A[r * m + j], ex_mul(f, A[c * m + j]));
+            b[r] = ex_sub(b[r], ex_mul(f, b[c]));
+        }
+    }
+    for (int i = m - 1; i >= 0 && ok; i--) {
+        Ex *s = b[i];
+        for (int j = i + 1; j < m; j++)
+            s = ex_sub(s, ex_mul(A[i * m + j], x[cols[j]]));
+        x[cols[i]] = over(s, A[i * m + i]);
+    }
+    free(A);
+    free(b);
+    return ok;
+}
+
 /* eqs: lowered equations (= 0).  Solves symbolically; NULL on error. */
 Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc where)
 {
-    (void)ev;
     Ex **A = xmalloc((size_t)(n * n) * sizeof *A);
     Ex **b = xmalloc((size_t)n * sizeof *b);
     if (!linear_system(eqs, eqloc, n, u, A, b)) {
@@ -207,7 +591,7 @@ Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc where)
         free(b);
         return NULL;
     }
-    if (n <= 3) {
+    if (n <= 3 && ex_dag_size(n * n, A) <= CRAMER_EXPAND_MAX) {
         /* Cramer's rule with expanded determinants: small systems (kinematical equations,
          * planar mechanisms) come out in closed form, with sin^2+cos^2 collapsed */
         Ex *d = ex_expand(det3(A, n));
@@ -220,63 +604,96 @@ Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc where)
                         M[r * n + c] = c == j ? b[r] : A[r * n + c];
                 x[j] = over(ex_expand(det3(M, n)), d);
             }
+            int first = ev->guards.n;
+            add_guard(ev, d, u, NULL, n, where);
+            for (int i = first; i < ev->guards.n; i++) {
+                SolveGuard *g = ev->guards.v[i];
+                g->nx = n;
+                g->x = x;
+            }
             free(A);
             free(b);
             return x;
         }
     }
-    /* Gaussian elimination on structurally non-zero pivots */
-    int *perm = xmalloc((size_t)n * sizeof *perm);
-    for (int i = 0; i < n; i++)
-        perm[i] = i;
-    for (int c = 0; c < n; c++) {
-        int p = -1;
-        for (int r = c; r < n; r++)
-            if (!ex_is_zero(A[r * n + c]) && pivot_nonzero(A[r * n + c])) {
-                p = r;
-                break;
-            }
-        if (p < 0) {
-            char names[512] = "";
-            for (int j = 0; j < n; j++) {
-                size_t l = strlen(names);
-                snprintf(names + l, sizeof names - l, "%s'%s'", j ? ", " : "", u[j].sym->name);
-            }
-            diag_error(where, "cannot solve for %s: the coefficient matrix is singular", names);
-            free(A);
-            free(b);
-            free(perm);
-            return NULL;
-        }
-        if (p != c) {
-            for (int j = 0; j < n; j++) {
-                Ex *t = A[c * n + j];
-                A[c * n + j] = A[p * n + j];
-                A[p * n + j] = t;
-            }
-            Ex *t = b[c];
-            b[c] = b[p];
-            b[p] = t;
-        }
-        for (int r = c + 1; r < n; r++) {
-            if (ex_is_zero(A[r * n + c]))
-                continue;
-            Ex *f = ex_div(A[r * n + c], A[c * n + c]);
-            for (int j = c; j < n; j++)
-                A[r * n + j] = ex_sub(A[r * n + j], ex_mul(f, A[c * n + j]));
-            b[r] = ex_sub(b[r], ex_mul(f, b[c]));
-        }
-    }
+    Btf t;
+    int first_guard = ev->guards.n;
     Ex **x = arena_alloc((size_t)n * sizeof *x);
-    for (int i = n - 1; i >= 0; i--) {
-        Ex *s = b[i];
-        for (int j = i + 1; j < n; j++)
-            s = ex_sub(s, ex_mul(A[i * n + j], x[j]));
-        x[i] = over(s, A[i * n + i]);
+    int ok = btf(&t, n, A);
+    for (int k = 0; ok && k < t.nblock; k++) {
+        int m = t.bstart[k + 1] - t.bstart[k];
+        const int *cols = t.order + t.bstart[k];
+        int rows[CRAMER_MAX + 1], *rw = m <= CRAMER_MAX ? rows : xmalloc((size_t)m * sizeof *rw);
+        Ex **rhs = xmalloc((size_t)m * sizeof *rhs);
+        /* the block's rows in ascending order; its right-hand sides less the unknowns solved */
+        for (int c = 0; c < m; c++) {
+            int r = t.rowof[cols[c]], q = c;
+            while (q > 0 && rw[q - 1] > r) {
+                rw[q] = rw[q - 1];
+                q--;
+            }
+            rw[q] = r;
+        }
+        for (int r = 0; r < m; r++) {
+            int i = rw[r], nt = 0;
+            Ex **terms = xmalloc((size_t)(n + 1) * sizeof *terms);
+            terms[nt++] = b[i];
+            for (int j = 0; j < n; j++) {
+                int inblock = 0;
+                for (int c = 0; c < m; c++)
+                    inblock |= cols[c] == j;
+                if (!inblock && !ex_is_zero(A[i * n + j]))
+                    terms[nt++] = ex_neg(ex_mul(A[i * n + j], x[j]));
+            }
+            rhs[r] = ex_addv(nt, terms);
+            free(terms);
+        }
+        if (m > CRAMER_MAX) {
+            ok = eliminate(ev, A, n, rhs, rw, cols, m, u, where, x);
+        } else {
+            Ex *M[CRAMER_MAX * CRAMER_MAX];
+            for (int r = 0; r < m; r++)
+                for (int c = 0; c < m; c++)
+                    M[r * m + c] = A[rw[r] * n + cols[c]];
+            size_t ns = (size_t)1 << m;
+            Ex **base = xcalloc(ns, sizeof *base), **memo = xcalloc(ns, sizeof *memo);
+            Minors mi = {M, rhs, m, -1, base, NULL};
+            Ex *d = minor_det(&mi, (unsigned)ns - 1);
+            Ex *scale = bound_of(d);
+            if (m == 1 ? !pivot_nonzero(d) : !det_nonzero(d, scale))
+                ok = 0;
+            else {
+                add_guard(ev, d, u, cols, m, where);
+                for (int j = 0; j < m; j++) {
+                    if (m == 1) {
+                        x[cols[0]] = over(rhs[0], d);
+                        break;
+                    }
+                    memset(memo, 0, ns * sizeof *memo);
+                    Minors mj = {M, rhs, m, j, memo, base};
+                    x[cols[j]] = over(minor_det(&mj, (unsigned)ns - 1), d);
+                }
+            }
+            free(base);
+            free(memo);
+        }
+        if (rw != rows)
+            free(rw);
+        free(rhs);
     }
+    btf_free(&t);
     free(A);
     free(b);
-    free(perm);
+    if (!ok) {
+        diag_error(where, "cannot solve for %s: the coefficient matrix is singular", unknown_names(u, NULL, n, 1));
+        ev->guards.n = first_guard;
+        return NULL;
+    }
+    for (int i = first_guard; i < ev->guards.n; i++) {
+        SolveGuard *g = ev->guards.v[i];
+        g->nx = n;
+        g->x = x;
+    }
     return x;
 }
 

@@ -6,6 +6,16 @@
 #include "eval_int.h"
 
 /* an unknown: a variable's or specified's derivative */
+/* a divisor of a Solve's solution that varies during a run: the generated program reports
+ * `what` when |d| <= 1e-12 * scale (scale bounds |d|: the product of the rows' magnitudes) */
+typedef struct SolveGuard {
+    Ex *d, *scale;
+    int line;
+    const char *what;
+    int nx;
+    Ex **x;                     /* the solution: a model that computes one of them checks d */
+} SolveGuard;
+
 typedef struct Unknown { Ent *e; int k; Sym *sym; Loc loc; } Unknown;
 int solve_unknown(Eval *ev, Ast *a, Unknown *u);                 /* the unknown named by a; 0 after the error */
 /* the equations of Solve's first argument, each meaning "= 0" (their locations in locs) */

@@ -80,20 +80,11 @@ FrontHeight = Dot( CF.GetPosition(No), Nz> )  % the configuration constraint: 0 
 % The rear wheel: its contact point has no horizontal velocity (its vertical velocity is 0 already).
 % The front wheel: its contact point has no velocity; the vertical row is the front contact height
 % differentiated (FrontHeight' = Dot(v_CF_N>, Nz>), since the rim is horizontal where it touches).
-% One SolveDt for both wheels: with 3 unknowns (the front wheel alone) mgc tries Cramer's rule
-% first and spends 4 s expanding a determinant it then discards; with 5 it eliminates at once.
-% ROW ORDER (needed until issue 25 is done): the front wheel's rows lateral, vertical,
-% longitudinal.  Today mgc solves these rows by Gaussian elimination in the order given, and
-% accepts a coefficient as a pivot when it is not 0 at random states, which do not keep the front
-% wheel on the ground.  Each unknown must therefore meet the row that determines it: x' and y'
-% the rear rows, psi' the lateral row, thetaB' the vertical one, thetaF' the longitudinal one.
-% In the natural order (Ax>, Ay>, Az>) the pivot of psi' is its coefficient in the longitudinal
-% row, 0 when the bicycle is upright: the program stops at t = 0 ('Speed' is not finite).  With
-% Ay>, Ax>, Az> the pivot of thetaB' is its coefficient in the longitudinal row, 0 wherever the
-% front wheel touches the ground (pitching about the rear contact moves the front contact
-% vertically): the rates are wrong (thetaB' = 0 at a lean of 0.1 rad and a steer of 0.2 rad,
-% where it is -0.0065 rad/s) and CVODE fails.  The natural order works with the unknowns
-% listed as x', y', thetaF', psi', thetaB'.
+% Any order of the rows gives the same solution (issue 25): mgc orders the unknowns by the blocks
+% of the coefficient matrix and solves each block by Cramer's rule, dividing only by factors of
+% its determinant, which is not 0 wherever the wheels touch the ground (docs/language-choices.md,
+% "Solve and SolveDt"); two statements (the rear rows for x', y', then the front rows) solve
+% the same.
 Roll[1] = Dot( CR.GetVelocity(N), Nx> )       % rear wheel
 Roll[2] = Dot( CR.GetVelocity(N), Ny> )
 Roll[3] = Dot( CF.GetVelocity(N), Ay> )       % front wheel: lateral
