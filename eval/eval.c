@@ -70,6 +70,34 @@ static void save_stmt(Eval *ev, Stmt *s)
     fclose(f);
 }
 
+/* The variables named in a failed statement (a command, or an assignment to a derivative):
+ * it may have been the one that defined their derivatives (`B.SetRotationMatrixODE( A, ...,
+ * e0, e1, e2, e3 )`), so the ODE statement does not report them undefined (language.md,
+ * "Diagnostics": one mistake, one message) */
+static void failed_names(Eval *ev, const Ast *a)
+{
+    if (!a)
+        return;
+    if (a->kind == AST_NAME && !a->suffix) {
+        Ent *e = ev_lookup_in(ev, a->text, 0);
+        if (e && e->kind == E_VAR)
+            e->undef_quiet = 1;
+        return;
+    }
+    failed_names(ev, a->a);
+    failed_names(ev, a->b);
+    for (int i = 0; i < a->nargs; i++)
+        failed_names(ev, a->args[i]);
+}
+
+static void statement_failed(Eval *ev, Stmt *s)
+{
+    if (s->kind == ST_EXPR)
+        failed_names(ev, s->rhs);
+    else if (s->kind == ST_ASSIGN && s->lhs && s->lhs->kind == AST_MARK)
+        failed_names(ev, s->lhs);
+}
+
 static void exec(Eval *ev, Stmt *s)
 {
     switch (s->kind) {
@@ -126,7 +154,8 @@ static ModelRuns *program_runs(Eval *ev)
     p->source = ((Model *)ev->runs.v[0])->source;
     p->nrun = ev->runs.n;
     p->runs = (Model **)ev->runs.v;
-    int bad = 0;
+    /* the target first: `ODE() bmi`, `Input x := 2`, `ODE() bmi.m` is a second target (10.3) */
+    int bad = ev_program_target(ev, p, (Stmt **)ev->run_stmts.v) < 0;
     for (int i = 0; i < p->nrun; i++) {
         p->c_only |= p->runs[i]->c_only;
         for (int j = 0; j < i; j++)
@@ -138,8 +167,6 @@ static ModelRuns *program_runs(Eval *ev)
                 bad = 1;
             }
     }
-    if (!bad && ev_program_target(ev, p, (Stmt **)ev->run_stmts.v) < 0)
-        bad = 1;
     return bad ? NULL : p;
 }
 
@@ -192,6 +219,26 @@ static int over_limit(Eval *ev, Loc loc)
     return 1;
 }
 
+/* Does the script give units (language.md 9.6)?  A unit of mass or length anywhere, or a
+ * SetUnitSystem; the units of angle and of time alone (deg, rad, s, min, ...) do not count. */
+static int script_units(const Program *prog)
+{
+    for (int i = 0; i < prog->nunits; i++) {
+        UnitValue u;
+        if (!unit_lookup(prog->units[i]->name, &u) ||
+            (!udim_is_none(u.dim) && !udim_eq(u.dim, udim_base(UD_T))))
+            return 1;
+    }
+    for (int i = 0; i < prog->nstmts; i++) {
+        const Stmt *s = prog->stmts[i];
+        Keyword k = s->kind == ST_KEYWORD ? s->kw
+                    : s->kind == ST_EXPR && s->rhs && s->rhs->kind == AST_CALL ? kw_lookup(s->rhs->text) : KW_NONE;
+        if (k == KW_SETUNITSYSTEM || k == KW_UNITSYSTEM)
+            return 1;
+    }
+    return 0;
+}
+
 /* what the memory budget's message names while an ODE statement's model is formed */
 static const char *model_what(Eval *ev, Stmt *s)
 {
@@ -225,7 +272,7 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     ex_init();
     ex_set_deriv_hook(ev_deriv_hook);
     ex_set_digits(7);           /* language.md 11.1, until a SetDigits */
-    dims_reset(opt->units);
+    dims_reset(opt->units, !opt->units_given && !script_units(prog));
     ev.zp = transcript_names(&ev);
     mech = NULL;
     ev.want_tr = opt->echo;
@@ -233,11 +280,15 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
         ev.want_tr |= prog->stmts[i]->kind == ST_SAVE;                /* a new model: mech_init on first use */
     int nfailed = 0;            /* the names of unknown statements, failed from their line on */
     int last_ode = -1, nodes = 0;
-    for (int i = 0; i < prog->nstmts; i++)
-        if (prog->stmts[i]->kind == ST_ODE) {
+    /* twin[i]: `ODE() bmi.m` right after `ODE() bmi`, the same run in another target (10.3) */
+    char *twin = arena_alloc((size_t)prog->nstmts + 1);
+    for (int i = 0; i < prog->nstmts; i++) {
+        twin[i] = i > 0 && ev_ode_twin(&ev, prog->stmts[i - 1], prog->stmts[i]);
+        if (prog->stmts[i]->kind == ST_ODE && !twin[i]) {
             last_ode = i;
             nodes++;
         }
+    }
     ev.multi = nodes > 1 || (last_ode >= 0 && prog->stmts[last_ode]->stem && strchr(prog->stmts[last_ode]->stem, '/'));
     for (int i = 0; i < prog->nstmts; i++) {
         Stmt *s = prog->stmts[i];
@@ -257,6 +308,19 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
         if (mech)
             mech->kin_gen++;            /* velocities formed from positions are kept for one statement */
         node_budget(&ev);
+        if (twin[i]) {
+            /* its own program of one run, named by its NAME */
+            int multi = ev.multi;
+            ev.multi = 0;
+            diag_set_what(model_what(&ev, s));
+            Model *m = ev_build_model(&ev, s, NULL);
+            ev.multi = multi;
+            if (over_limit(&ev, s->loc))
+                m = NULL;
+            if (m)
+                vec_push(&ev.twins, m);
+            continue;
+        }
         if (s->kind == ST_ODE && i < last_ode) {
             /* an ODE statement before the last one: a run of the model as it stands (10.3) */
             diag_set_what(model_what(&ev, s));
@@ -274,15 +338,18 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
                          ev.ode->stem ? ev.ode->stem : opt->base);
             continue;
         }
+        int errors = diag_error_count();
         exec(&ev, s);
         over_limit(&ev, s->loc);
+        if (diag_error_count() > errors)
+            statement_failed(&ev, s);
     }
     diag_release(INT_MAX);      /* the parser's diagnostics after the last statement */
     tr_echo_through(&ev, prog->quit_line ? prog->quit_line : 1 << 30);
     tr_finish(&ev);
     ev.silent = 0;
 
-    EvalResult res = {NULL, NULL, 0};
+    EvalResult res = {NULL, NULL, (Model **)ev.twins.v, ev.twins.n, 0};
     Stmt *ode = ev.ode;
     Stmt implicit = {0};
     if (!ode && !diag_too_many() && ev.saw_tfinal) {
