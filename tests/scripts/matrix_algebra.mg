@@ -34,6 +34,10 @@ invT3 = GetInverse(T3)
 I3 = invT3*T3
 T4 = [2, 1, 0, 0; 1, 2, 1, 0; 0, 1, 2, 1; 0, 0, 1, 2]
 detT4 = GetDeterminant(T4)
+H4 = [1, 1/2, 1/3, 1/4; 1/2, 1/3, 1/4, 1/5; 1/3, 1/4, 1/5, 1/6; 1/4, 1/5, 1/6, 1/7]
+detH4 = GetDeterminant(H4)
+% beyond 12x12 the determinant of the numbers
+det13 = GetDeterminant(GetDiagonalMatrix(13, 3))
 % numeric inverse of a 5x5
 F5 = [4.1, 1.2, 0.3, 0, 2; 1, 5.5, 1, 0.2, 0; 0.7, 1, 6, 1, 0.4; 0, 0.3, 1, 7.2, 1; 2, 0, 0.4, 1, 8]
 R5 = GetInverse(F5)*F5 - GetIdentityMatrix(5)
