@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "ctval.h"
 #include "linalg.h"
 #include "matrix.h"
 
@@ -88,18 +89,21 @@ static int sizes_fit(Ast *a, int rows, int cols, LowerCtx *lc)
     return 0;
 }
 
-/* the numbers of a square matrix of scalars at compile time (language.md 7.7), row-major;
- * NULL after `'k' has no value; WHO needs numbers` */
+/* the numbers of a square matrix of scalars at compile time (language.md 7.7, "Values at compile
+ * time": eval/ctval.c, whose sources of the numbers are kept for its warning), row-major; NULL,
+ * after `'k' has no value; WHO needs numbers` when who is given */
 static double *numbers_of(Eval *ev, Val *m, int n, Ast *at, const char *who, LowerCtx *lc)
 {
     double *x = arena_alloc(((size_t)n * (size_t)n + 1) * sizeof *x);
+    CtEnv *c = ct_begin(ev);
     for (int i = 0; i < n * n; i++) {
-        const char *missing = NULL;
-        if (!ev_numeric(ev, m->el[i]->s, &x[i], &missing)) {
+        if (!ct_eval(c, m->el[i]->s, &x[i])) {
             if (who) {
+                const char *missing = ct_missing(c);
                 diag_error(at->loc, "'%s' has no value; %s needs numbers", missing ? missing : "?", who);
                 lc->failed = 1;
             }
+            ct_end(c, 0);
             return NULL;
         }
         if (!isfinite(x[i])) {
@@ -107,9 +111,11 @@ static double *numbers_of(Eval *ev, Val *m, int n, Ast *at, const char *who, Low
                 diag_error(at->loc, "element [%d,%d] of the matrix is not a finite number", i / n + 1, i % n + 1);
                 lc->failed = 1;
             }
+            ct_end(c, 0);
             return NULL;
         }
     }
+    ct_end(c, 1);
     return x;
 }
 

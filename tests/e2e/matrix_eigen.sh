@@ -8,7 +8,8 @@
 #  * inertia dyadics (tests/scripts/principal_axes.mg): a body with a product of inertia has the
 #    principal moments 2, 4, 5 and the axes (Bx> -+ By>)/sqrt(2), Bz>, orthonormal to 1e-14; a
 #    dyadic with moments 1, 2, 4 along the axes of a frame turned by three angles has those moments
-#    to 1e-14 and those axes (up to sign) to 1e-14.
+#    to 1e-14 and those axes (up to sign) to 1e-14;
+#  * the numbers are the values at compile time (7.7): an Input value of a constant counts.
 set -u
 . "$(dirname "$0")/lib/common.sh"
 for s in tests/scripts/two_mass_chain.mg tests/scripts/principal_axes.mg; do
@@ -50,4 +51,14 @@ check "its axes those of the turned frame, up to sign: U^T*B_C diagonal" \
         found = 1; exit }
         END { exit (found && !bad) ? 0 : 1 }' got.txt
 check "and each diagonal element +-1 to 1e-14" small ErrG 1e-14 9
+# the numbers are the values at compile time (7.7): a constant given its value by Input has it
+cat >ct.mg <<'MG'
+Constant k, m = 2 kg
+Input k = 100 N/m
+W = GetEigen( [k/m, 0; 0, 2*k/m] )
+Wi = GetInverse( [k, 0, 0, 0; 0, k, 0, 0; 0, 0, m, 0; 0, 0, 0, m] )
+MG
+"$mgc" --echo --no-build ct.mg >ct.txt 2>ct.err
+check "GetEigen and GetInverse with a value given by Input" sh -c '[ ! -s ct.err ] &&
+    grep -qxF -- "-> (4) W = [50;  100]" ct.txt && grep -qxF -- "-> (6) Wi = [0.01, 0, 0, 0;  0, 0.01, 0, 0;  0, 0, 0.5, 0;  0, 0, 0, 0.5]" ct.txt'
 exit $fail
