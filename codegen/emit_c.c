@@ -555,12 +555,17 @@ static void c_pivot(Walk *w, const char *id)
                   "        return -1;\n    }\n", id, id);
 }
 
+static void c_guard(Walk *w, const char *d, const char *scale, const char *what)
+{
+    fprintf(w->f, "    if (!(fabs(%s) > 1e-12*(%s))) {\n        mgrt_fail(\"%s\");\n        return -1;\n    }\n", d, scale, what);
+}
+
 static const CgEmitter c_emitter = {
     .lang = &ex_langs[LANG_C], .reserved = taken, .pi = "MG_PI", .indent = "    ",
     .array = c_arrays, .open = "[", .close = "]", .base = 0, .flat = 1,
     .local_kw = "const double ", .end = ";", .com_open = "/* ", .com_close = " */",
     .fn_begin = c_fn_begin, .fn_end = c_fn_end, .solve_call = c_solve_call, .solve = c_solve, .store = c_store, .solve_split = emit_solve_split,
-    .rec = c_rec, .pivot = c_pivot, .rec_split = c_rec_split,
+    .rec = c_rec, .pivot = c_pivot, .guard = c_guard, .rec_split = c_rec_split,
     .part = c_part, .max_abs = c_max_abs,
 };
 
@@ -668,6 +673,20 @@ static int emit_setinput(Walk *g, int nset)
         int k = walk_setinput_slot(g, j, &arr);
         fprintf(f, "%s%d", j ? ", " : "", arr == CG_C ? k : nset + k);
     }
+    const MSetInput *si = g->orig->setinput;
+    if (!si->replay) {
+        fprintf(f, "};\nstatic const mgrt_setinput %s_setinput_system = {%d, %s_setinput_slots, %s_setinput};\n\n", P, n, P, P);
+        return 1;
+    }
+    /* a solve ended by a later Input (10.7): where the replayed unknowns start, which keep their value */
+    fprintf(f, "};\n/* a later Input ended this solve (10.7): the values the last run that solved it started\n"
+               " * from (NAN: solved as usual), and the names re-set since (1), which keep the value given */\n");
+    fprintf(f, "static const double %s_setinput_guess[] = {", P);
+    for (int j = 0; j < n; j++)
+        fprintf(f, "%s%s", j ? ", " : "", si->replay[j] ? walk_double(g, si->guess[j]) : "NAN");
+    fprintf(f, "};\nstatic const unsigned char %s_setinput_keep[] = {", P);
+    for (int j = 0; j < n; j++)
+        fprintf(f, "%s%d", j ? ", " : "", si->keep[j]);
     fprintf(f, "};\nstatic const mgrt_setinput %s_setinput_system = {%d, %s_setinput_slots, %s_setinput};\n\n", P, n, P, P);
     return 1;
 }
@@ -918,6 +937,8 @@ static void emit_run(FILE *f, const Model *orig, int split_nodes, int *nset_out)
     fprintf(f, ",\n    .initial = %s", has_initial ? fname("initial") : "NULL");
     if (has_setinput)
         fprintf(f, ",\n    .setinput = &%s_setinput_system", P);
+    if (has_setinput && orig->setinput->replay)
+        fprintf(f, ",\n    .setinput_guess = %s_setinput_guess, .setinput_keep = %s_setinput_keep", P, P);
     fprintf(f, ",\n    .record = &%s_record", P);
     fprintf(f, ",\n};\n\n");
     *nset_out = nset;

@@ -16,6 +16,7 @@ typedef struct EvalOptions {
     const char *base;           /* its base name without directory and extension */
     const char *out_name;       /* -o NAME, or NULL */
     UnitsMode units;
+    int units_given;            /* --units=MODE was given: no script is exempt as without units (9.6) */
     int echo;                   /* print the transcript on stdout */
     int check;                  /* compare each Solve with Kane's and Lagrange's methods */
     int eom;                    /* EOM_AUTO, EOM_DENSE, EOM_RECURSIVE (mgc --eom=) */
@@ -29,6 +30,9 @@ enum { EOM_AUTO_MIN_SPEEDS = 5 };
 typedef struct EvalResult {
     Model *model;               /* NULL for a derivation (no ODE), and with runs */
     ModelRuns *runs;            /* several ODE statements (10.3), else NULL */
+    Model **twins;              /* `ODE() bmi.m` after `ODE() bmi`: the same run written as its own
+                                 * program in another target (10.3) */
+    int ntwins;
     int errors;
 } EvalResult;
 

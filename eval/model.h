@@ -61,6 +61,12 @@ typedef struct MSetInput {
     Sym **x;
     int line;                   /* the (last) SolveSetInput statement */
     const char *text;
+    /* A solve that a later `Input x := ...` of a listed name ended (10.7): replay[j] marks the
+     * unknowns of such a statement, which start from guess[j] (SI: the values the last run that
+     * solved it started from) and, when keep[j] (the re-set names), end at the value this run
+     * gives them; NULL when no unknown is replayed */
+    char *replay, *keep;
+    double *guess;
 } MSetInput;
 
 /* ODE(Kane, unknowns) for a tree of bodies, in its recursive form (mgc --eom, mech/aba.h):
@@ -77,6 +83,14 @@ typedef struct MRec {
     Ex **x;                     /* x[i]: the value of the unknown imp_x[i] */
     int nbody, njoint;
 } MRec;
+
+/* a divisor of a Solve's solution (eval/solve.h SolveGuard) that the model computes: the
+ * right-hand side and the output function report `what` when |d| <= 1e-12 * scale */
+typedef struct MGuard {
+    Ex *d, *scale;
+    int line;                   /* the Solve statement */
+    const char *what;
+} MGuard;
 
 typedef struct Model {
     const char *name;           /* program stem */
@@ -106,6 +120,8 @@ typedef struct Model {
     const char *imp_text;
     MRec *rec;                  /* not NULL: the unknowns by the recursive form (imp_A, imp_b NULL) */
     MSetInput *setinput;        /* NULL when the script has no SolveSetInput before this ODE */
+    int nguard;
+    MGuard *guards;             /* the divisors of the Solve statements that the model computes */
 } Model;
 
 /* A script of several ODE statements (language.md 10.3), or one whose NAME holds a directory:
