@@ -71,9 +71,9 @@ $(B)/rt/%.o: %.c
 	$(CC) $(CFLAGS) $(WARN) $(INC) -MMD -MP -c -o $@ $<
 
 # the drivers of NAME.py and NAME.m (the same for every model) as C strings
-$(B)/rt_text.h: codegen/rt/driver.py codegen/rt/driver.m tools/embed.sh
+$(B)/rt_text.h: runtime/driver.py runtime/driver.m tools/embed.sh
 	@mkdir -p $(B)
-	sh tools/embed.sh codegen/rt/driver.py codegen/rt/driver.m > $@
+	sh tools/embed.sh runtime/driver.py runtime/driver.m > $@
 $(B)/codegen/emit_py.o $(B)/codegen/emit_m.o: $(B)/rt_text.h
 
 mgc: $(MGC_OBJ)

@@ -3,7 +3,7 @@
  * in MotionGenesis's own .m files: the quantity table at the top, mdlDerivatives and
  * mdlOutputs with Simulink's (t, VAR, u) signature, and an empty EventDetection.  The
  * functions come from the walk (walk.h); the driver, the same for every model, is
- * codegen/rt/driver.m (build/rt_text.h). */
+ * runtime/driver.m (build/rt_text.h). */
 #include "codegen.h"
 
 #include "rt_text.h"

@@ -2,7 +2,7 @@
  * NumPy and SciPy that integrates with solve_ivp's DOP853 and writes the tables of 10.4,
  * and a module whose rhs(t, y, c), output(t, y, c) and default vectors c0, y0 another
  * program can use.  The functions come from the walk (walk.h); the driver, the same for
- * every model, is codegen/rt/driver.py (build/rt_text.h). */
+ * every model, is runtime/driver.py (build/rt_text.h). */
 #include "codegen.h"
 
 #include "rt_text.h"

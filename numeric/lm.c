@@ -1,5 +1,5 @@
 /* numeric/lm.c - the damped least-squares solve of language.md 10.7 (numeric/lm.h).
- * Written as plain loops in a fixed order: codegen/rt/driver.py and driver.m repeat every
+ * Written as plain loops in a fixed order: runtime/driver.py and driver.m repeat every
  * operation, so that NAME.py and NAME.m compute the same doubles as the C program. */
 #include <math.h>
 #include <stdlib.h>

@@ -2,7 +2,7 @@
  *
  * A leaf module, plain C11 with no library: both mgc (the numeric `Solve( eqs, x = guess, ... )`
  * of 7.4, at compile time) and libmgrt (SolveSetInput at the start of a run) link it, and the
- * drivers of NAME.m and NAME.py (codegen/rt/driver.m, driver.py) repeat it operation for
+ * drivers of NAME.m and NAME.py (runtime/driver.m, driver.py) repeat it operation for
  * operation, so that the three programs take the same steps and fail with the same message.
  *
  * The iteration, from the guesses x:

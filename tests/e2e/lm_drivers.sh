@@ -1,8 +1,8 @@
 #!/bin/sh
 # tier: slow
 # tests/e2e/lm_drivers.sh - the damped least-squares solve of language.md 10.7 in the three
-# implementations: numeric/lm.c (libmgrt, mgc), mg_lm_solve of codegen/rt/driver.py (NAME.py,
-# /usr/bin/python3) and of codegen/rt/driver.m (NAME.m, GNU Octave), taken out of the drivers
+# implementations: numeric/lm.c (libmgrt, mgc), mg_lm_solve of runtime/driver.py (NAME.py,
+# /usr/bin/python3) and of runtime/driver.m (NAME.m, GNU Octave), taken out of the drivers
 # as they are embedded.  Each runs the same problems and prints every point it evaluates and its
 # result (%.17g); the three traces must be identical, character for character:
 #   the four-bar of 10.7 (converges to qB = 74.47751 deg, qC = 45.52249 deg; its first step is
@@ -119,7 +119,7 @@ check "C: Ln = 6 m stops after 100 iterations" grep -q "^not converged 100 " c.o
 check "C: a rank-1 Jacobian (x1 + x2 = 2 twice): the solution nearest the guesses (0, 0.5), (0.75, 1.25)" awk '/^rank 1$/ { getline
     while ($1 == "eval") getline; exit !($1 == "converged" && ($4 - 0.75)^2 + ($5 - 1.25)^2 < 1e-24) }' c.out
 
-# ---- Python: mg_lm_solve and its helpers out of codegen/rt/driver.py ----
+# ---- Python: mg_lm_solve and its helpers out of runtime/driver.py ----
 cat > lm.py <<'EOF'
 import ast, math, sys
 from math import nan, sqrt, sin, cos
@@ -192,16 +192,16 @@ run("circles", 3, 2, [1.0, 1.0], circles)
 run("zero", 1, 1, [0.0], zero)
 run("rank 1", 2, 2, [0.0, 0.5], rank1)
 EOF
-$py lm.py "$top/codegen/rt/driver.py" >py.out 2>py.err
+$py lm.py "$top/runtime/driver.py" >py.out 2>py.err
 check "Python: mg_lm_solve of driver.py runs" test $? -eq 0 -a ! -s py.err
 [ -s py.err ] && cat py.err
 check "Python: every point and every result are the C's ($(grep -c '^eval' c.out) evaluations)" cmp -s c.out py.out
 cmp c.out py.out | head -1
 
-# ---- Octave: mg_lm_solve and its helpers out of codegen/rt/driver.m ----
+# ---- Octave: mg_lm_solve and its helpers out of runtime/driver.m ----
 awk '/^function / { out = ""; s = $0; sub(/^function +/, "", s); sub(/^.*= */, "", s); sub(/[ (].*$/, "", s)
                     if (s == "mg_lm_solve" || s == "mg_sum_squares" || s == "mg_cholesky_solve") out = s ".m" }
-     out != "" { print > out }' "$top/codegen/rt/driver.m"
+     out != "" { print > out }' "$top/runtime/driver.m"
 check "driver.m has mg_lm_solve, mg_sum_squares and mg_cholesky_solve" test -s mg_lm_solve.m -a -s mg_sum_squares.m -a -s mg_cholesky_solve.m
 cat > lm_trace.m <<'EOF'
 function lm_trace(x)

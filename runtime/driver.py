@@ -1,4 +1,4 @@
-# ---- the driver: the same for every model (mgc's codegen/rt/driver.py) ----
+# ---- the driver: the same for every model (mgc's runtime/driver.py) ----
 
 class MgFail(Exception):
     """A run-time failure of the model (a singular matrix, a domain error)."""

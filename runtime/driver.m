@@ -1,4 +1,4 @@
-% ---- the driver: the same for every model (mgc's codegen/rt/driver.m) ----
+% ---- the driver: the same for every model (mgc's runtime/driver.m) ----
 
 function status = mg_run(mg, varargin)
 % one run: name-value overrides (SI), checks, ode45 between the print times, the tables
