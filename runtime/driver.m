@@ -116,7 +116,7 @@ for k = 1:2:numel(args)
         st.p.(mg.params{ip, 1}) = double(value);
     elseif strcmpi(name, 'maxRows')
         if ~(value >= 1 && value == round(value))
-            mg_error(mg, sprintf('''maxRows'' takes a whole number of rows (1 or more), not %g', value));
+            mg_error(mg, sprintf('''maxRows'' takes a whole number of rows, 1 or more, not %g', value));
             return;
         end
         st.maxRows = value;

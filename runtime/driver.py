@@ -246,7 +246,7 @@ class MgRun:
                 self.only_run = val
             elif key == "--max-rows":
                 if not val.isdigit() or int(val) < 1:
-                    return self.error("--max-rows takes a whole number of rows (1 or more), not '%s'" % val)
+                    return self.error("--max-rows takes a whole number of rows, 1 or more, not '%s'" % val)
                 self.max_rows = int(val)
             elif key == "--set":
                 rc, used = self.set(val, argv[i + 1] if i + 1 < len(argv) else None)
