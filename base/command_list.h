@@ -189,8 +189,8 @@ METHOD("RotatePositiveZ", RV_FRAMES, 2, 2, "frame, scalar", CORE, rotate, ROT_Z,
 METHOD("RotateNegativeX", RV_FRAMES, 2, 2, "frame, scalar", CORE, rotate, ROT_X | ROT_NEG, 0, "a frame and an angle", NULL, NULL)
 METHOD("RotateNegativeY", RV_FRAMES, 2, 2, "frame, scalar", CORE, rotate, ROT_Y | ROT_NEG, 0, "a frame and an angle", NULL, NULL)
 METHOD("RotateNegativeZ", RV_FRAMES, 2, 2, "frame, scalar", CORE, rotate, ROT_Z | ROT_NEG, 0, "a frame and an angle", NULL, NULL)
-METHOD("Rotate", RV_FRAMES, 3, CMD_MANY, "frame, sequence, scalar...", CORE, rotate, ROT_SEQ, 0,
-       "a frame, a rotation sequence and its angles", NULL, NULL)
+METHOD("Rotate", RV_FRAMES, 3, CMD_MANY, "frame, sequence|vector, scalar...", CORE, rotate, ROT_SEQ, 0,
+       "a frame, a rotation sequence and its angles (or an axis and an angle)", NULL, NULL)
 METHOD("SetRotationMatrixX", RV_FRAMES, 2, 2, "frame, scalar", CORE, rotate, ROT_X | ROT_MATRIX, 0, "a frame and an angle", NULL, NULL)
 METHOD("SetRotationMatrixY", RV_FRAMES, 2, 2, "frame, scalar", CORE, rotate, ROT_Y | ROT_MATRIX, 0, "a frame and an angle", NULL, NULL)
 METHOD("SetRotationMatrixZ", RV_FRAMES, 2, 2, "frame, scalar", CORE, rotate, ROT_Z | ROT_MATRIX, 0, "a frame and an angle", NULL, NULL)
@@ -206,10 +206,12 @@ METHOD("SetRotationMatrixNegativeY", RV_FRAMES, 2, 2, "frame, scalar", CORE, rot
        "a frame and an angle", NULL, NULL)
 METHOD("SetRotationMatrixNegativeZ", RV_FRAMES, 2, 2, "frame, scalar", CORE, rotate, ROT_Z | ROT_NEG | ROT_MATRIX, 0,
        "a frame and an angle", NULL, NULL)
-METHOD("SetRotationMatrix", RV_FRAMES, 3, CMD_MANY, "frame, sequence, scalar...", CORE, rotate, ROT_SEQ | ROT_MATRIX, 0,
-       "a frame, a rotation sequence and its angles", NULL, NULL)
+METHOD("SetRotationMatrix", RV_FRAMES, 3, CMD_MANY, "frame, sequence|vector, scalar...", CORE, rotate, ROT_SEQ | ROT_MATRIX, 0,
+       "a frame, a rotation sequence and its angles (or EulerParameters and e0, e1, e2, e3, or an axis and an angle)", NULL, NULL)
 METHOD("SetRotationMatrixODE", RV_FRAMES, 3, CMD_MANY, "frame, sequence, variable...", CORE, rotation_ode, 0, 0,
-       "a frame, a rotation sequence and its angles", NULL, NULL)
+       "a frame, a rotation sequence and its angles (or EulerParameters and e0, e1, e2, e3)", NULL, NULL)
+METHOD("SetEulerParameterODE", RV_FRAMES, 5, 5, "frame, variable, variable, variable, variable", CORE, rotation_ode, ROT_EULER, 0,
+       "a frame and the Euler parameters e0, e1, e2, e3", NULL, NULL)
 METHOD("SetAngularVelocity", RV_FRAMES, 2, 2, "frame, vector", CORE, angular, KIN_VEL, 0, "a frame and a vector", NULL, NULL)
 METHOD("SetAngularAcceleration", RV_FRAMES, 2, 2, "frame, vector", CORE, angular, KIN_ACC, 0, "a frame and a vector", NULL, NULL)
 METHOD("SetAngularVelocityAcceleration", RV_FRAMES, 2, 2, "frame, vector", CORE, angular, KIN_VEL | KIN_ACC, 0,

@@ -98,7 +98,7 @@ enum {
 };
 
 /* the variants of eval's shared handlers (the variant column) */
-enum { ROT_X = 0, ROT_Y = 1, ROT_Z = 2, ROT_SEQ = 3, ROT_AXIS = 3, ROT_NEG = 4, ROT_MATRIX = 8 };  /* cmd_rotate */
+enum { ROT_X = 0, ROT_Y = 1, ROT_Z = 2, ROT_SEQ = 3, ROT_AXIS = 3, ROT_NEG = 4, ROT_MATRIX = 8, ROT_EULER = 16 };  /* cmd_rotate; ROT_EULER: cmd_rotation_ode */
 enum { KIN_VEL = 1, KIN_ACC = 2 };                      /* cmd_angular, cmd_set_velocity */
 enum { TR_TRANSLATE, TR_SETPOS, TR_POSVEL };           /* cmd_translate */
 enum { LIN_01, LIN_0, LIN_1, LIN_TAYLOR };              /* cmd_linearize: Linearize, 0, 1, GetTaylorSeries */

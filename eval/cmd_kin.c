@@ -2,6 +2,8 @@
  * Translate, SetPosition, Set*Velocity/Acceleration of points and frames. */
 #include "cmd_kin.h"
 
+#include "ent.h"
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -99,6 +101,118 @@ static int check_orient(Frame *b, Frame *a, Ast *call, LowerCtx *lc)
     return 1;
 }
 
+/* the word EulerParameters or its synonym Quaternion (3.2) in place of a rotation sequence */
+static int is_euler_word(Ast *a)
+{
+    return a->kind == AST_NAME && !a->suffix && (strcasecmp(a->text, "EulerParameters") == 0 || strcasecmp(a->text, "Quaternion") == 0);
+}
+
+/* the four Euler parameters e0..e3, call->args[first...]: their values, and (u, when not NULL)
+ * their derivatives' unknowns (Variables, for their ODEs) */
+static int euler_args(Eval *ev, Ast *call, int first, Ex *e[4], Unknown *u, LowerCtx *lc)
+{
+    if (call->nargs != first + 4) {
+        diag_error(call->name_loc, "%s with Euler parameters expects 4 of them (e0, e1, e2, e3)", call->text);
+        lc->failed = 1;
+        return 0;
+    }
+    for (int i = 0; i < 4; i++) {
+        Ast *x = call->args[first + i];
+        if (!(e[i] = cmd_arg_scalar(ev, x, call->text, lc)))
+            return 0;
+        if (!u)
+            continue;
+        if (x->kind != AST_NAME || x->suffix) {
+            diag_error(x->loc, "%s needs the names of the Euler parameters", call->text);
+            lc->failed = 1;
+            return 0;
+        }
+        Ast *d = ast_un(AST_MARK, x->loc, x);
+        d->marks = 1;
+        if (!solve_unknown(ev, d, &u[i])) {
+            lc->failed = 1;
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* SetRotationMatrixODE( A, EulerParameters, e0, e1, e2, e3 ), SetEulerParameterODE( A, e0, ... ):
+ * B_A from the parameters, then e0'..e3' from the measures of w_B_A> (set before) along B's
+ * axes (3.2).  first: the index of e0 among the arguments */
+static int euler_ode(Eval *ev, Frame *b, Frame *a, Ast *call, int first, LowerCtx *lc)
+{
+    Ex *e[4], *w[3], *rate[4];
+    Unknown u[4];
+    if (!euler_args(ev, call, first, e, u, lc))
+        return 0;
+    Vec *given = b->w;
+    b->parent = NULL;
+    b->oriented = 0;
+    if (!check_orient(b, a, call, lc))
+        return 0;
+    euler_rotation(b, a, e, call->loc.line);
+    b->w = given;
+    for (int i = 0; i < 4; i++)
+        b->euler[i] = u[i].e->d[0];
+    respond_rotation_matrix_only(ev, b, a, 1);
+    for (int i = 0; i < 3; i++)
+        if (!vec_dot(given, vec_unit(b, i), &w[i]))
+            return cmd_fail(call->name_loc, lc) != NULL;
+    euler_rates(e, w, rate);
+    for (int i = 0; i < 4; i++)
+        ent_define(ev, u[i].e, 1, ev_apply_defs(ev, rate[i]), ev->cur, '=', u[i].loc);
+    return 1;
+}
+
+/* B.Rotate( A, u>, q ), B.SetRotationMatrix( A, u>, q ): by q about u> / GetMagnitude(u>), whose
+ * measures in A must not change (3.2) */
+static int axis_cmd(Eval *ev, Frame *b, Frame *a, Ast *call, int matrix_only, LowerCtx *lc)
+{
+    Vec *v = cmd_arg_vec(ev, call->args[1], call->text, lc), *va;
+    if (!v)
+        return 0;
+    if (call->nargs != 3) {
+        diag_error(call->name_loc, "%s with an axis expects 1 angle", call->text);
+        lc->failed = 1;
+        return 0;
+    }
+    Ex *q = cmd_arg_scalar(ev, call->args[2], call->text, lc);
+    if (!q)
+        return 0;
+    dims_angle(call->args[2]->loc, val_scalar(q), ast_source_text(call->args[2]->loc));
+    if (!check_orient(b, a, call, lc))
+        return 0;
+    if (!vec_express(v, a, &va))
+        return cmd_fail(call->args[1]->loc, lc) != NULL;
+    Ex *u[3] = {ex_zero, ex_zero, ex_zero}, *m2 = ex_zero;
+    for (int k = 0; k < va->n; k++)
+        u[va->t[k].i] = ev_apply_defs(ev, va->t[k].c);
+    for (int i = 0; i < 3; i++) {
+        if (!ex_is_zero(ev_apply_defs(ev, ex_dt(u[i])))) {
+            diag_error(call->args[1]->loc, "the axis of %s must be fixed in '%s'", call->text, a->name);
+            lc->failed = 1;
+            return 0;
+        }
+        m2 = ex_add(m2, ex_mul(u[i], u[i]));
+    }
+    if (ex_is_zero(m2)) {
+        diag_error(call->args[1]->loc, "the axis of %s is 0>", call->text);
+        lc->failed = 1;
+        return 0;
+    }
+    if (!ex_is_one(m2)) {
+        Ex *inv = ex_pow(m2, ex_rat(-1, 2));
+        for (int i = 0; i < 3; i++)
+            u[i] = ex_mul(u[i], inv);
+    }
+    axis_rotation(b, a, u, q, !matrix_only, call->loc.line);
+    if (matrix_only)
+        b->w = b->fixed_in ? vec_zero() : NULL;
+    respond_rotation(ev, b, a, 0);
+    return 1;
+}
+
 /* RotateX / RotatePositiveX / RotateNegativeX / SetRotationMatrixX... / Rotate(A, seq, q...):
  * variant ROT_X, ROT_Y, ROT_Z or ROT_SEQ, with ROT_NEG (the angle is -q) and ROT_MATRIX (B_A only) */
 static int rotate_cmd(Eval *ev, Frame *b, Ast *call, int variant, LowerCtx *lc)
@@ -130,8 +244,24 @@ static int rotate_cmd(Eval *ev, Frame *b, Ast *call, int variant, LowerCtx *lc)
         return 0;
     Ast *sq = call->args[1];
     int body, axes[3], n = 0;
-    if (sq->kind == AST_NAME)
-        n = parse_sequence(sq->text, &body, axes);
+    if (is_euler_word(sq)) {
+        if (!matrix_only) {
+            diag_error(sq->loc, "'%s' is not a rotation sequence; Euler parameters orient a frame with SetRotationMatrix or "
+                       "SetRotationMatrixODE", sq->text);
+            lc->failed = 1;
+            return 0;
+        }
+        Ex *e[4];
+        if (!euler_args(ev, call, 2, e, NULL, lc) || !check_orient(b, a, call, lc))
+            return 0;
+        euler_rotation(b, a, e, call->loc.line);
+        b->w = b->fixed_in ? vec_zero() : NULL;
+        respond_rotation(ev, b, a, 1);
+        return 1;
+    }
+    if (sq->kind != AST_NAME || sq->suffix)
+        return axis_cmd(ev, b, a, call, matrix_only, lc);
+    n = parse_sequence(sq->text, &body, axes);
     if (!n) {
         diag_error(sq->loc, "'%s' is not a rotation sequence", ast_source_text(sq->loc));
         lc->failed = 1;
@@ -157,9 +287,11 @@ static int rotate_cmd(Eval *ev, Frame *b, Ast *call, int variant, LowerCtx *lc)
     return 1;
 }
 
-/* B.SetRotationMatrixODE( A, BodyXYZ, q1, q2, q3 ): B_A, and q1', q2', q3' from the
- * angular velocity set before (language.md 3.2) */
-static int rotation_ode_cmd(Eval *ev, Frame *b, Ast *call, LowerCtx *lc)
+/* B.SetRotationMatrixODE( A, BodyXYZ, q1, q2, q3 ): B_A, and q1', q2', q3' from the angular
+ * velocity set before; with EulerParameters (or Quaternion) e0, ..., e3, and
+ * B.SetEulerParameterODE( A, e0, ..., e3 ) (variant ROT_EULER): B_A from them and their ODEs
+ * (language.md 3.2) */
+static int rotation_ode_cmd(Eval *ev, Frame *b, Ast *call, int variant, LowerCtx *lc)
 {
     Frame *a = cmd_arg_frame(ev, call->args[0], lc);
     if (!a)
@@ -170,6 +302,8 @@ static int rotation_ode_cmd(Eval *ev, Frame *b, Ast *call, LowerCtx *lc)
         return 0;
     }
     Ast *sq = call->args[1];
+    if (variant == ROT_EULER || is_euler_word(sq))
+        return euler_ode(ev, b, a, call, variant == ROT_EULER ? 1 : 2, lc);
     int body, axes[3], n = 0;
     if (sq->kind == AST_NAME)
         n = parse_sequence(sq->text, &body, axes);
@@ -544,10 +678,9 @@ Val *cmd_rotate(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
 
 Val *cmd_rotation_ode(Eval *ev, Val *r, Ast *call, const Cmd *c, LowerCtx *lc)
 {
-    (void)c;
     if (r->f->oriented || r->f->w)
         freeze_lazy();
-    rotation_ode_cmd(ev, r->f, call, lc);
+    rotation_ode_cmd(ev, r->f, call, c->variant, lc);
     return NULL;
 }
 

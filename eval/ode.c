@@ -696,6 +696,46 @@ static void model_states(Build *b, Stmt *ode)
     }
 }
 
+/* the Euler parameters of a frame (SetRotationMatrixODE( A, EulerParameters, ... ), language.md 3.2)
+ * are used as written: a warning, once, when all four have Input values (numbers) whose squares'
+ * sum differs from 1 by more than 1E-6, at the last Input item of them */
+static void euler_inputs(Build *b, Stmt *ode)
+{
+    Eval *ev = b->ev;
+    Model *m = b->m;
+    for (int i = 0; mech && i < mech->frames.n; i++) {
+        Frame *f = mech->frames.v[i];
+        if (!f->euler[0] || f->euler_warned)
+            continue;
+        double sum = 0;
+        int all = 1;
+        for (int k = 0; k < 4 && all; k++) {
+            int found = 0;
+            for (int j = 0; j < m->nstate && !found; j++) {
+                MState *st = &m->states[j];
+                if (st->sym == f->euler[k] && st->has_value && !st->init) {
+                    found = 1;
+                    sum += st->value * st->value;
+                }
+            }
+            all = found;
+        }
+        if (!all || !(fabs(sum - 1) > 1e-6))
+            continue;
+        Loc at = ode->kw_loc.line ? ode->kw_loc : ode->loc;
+        for (int j = 0; j < ev->inputs.n; j++) {
+            Ast *t = ((InputItem *)ev->inputs.v[j])->item->target;
+            for (int k = 0; k < 4; k++)
+                if (t->kind == AST_NAME && name_eq(t->text, f->euler[k]->name))
+                    at = t->loc;
+        }
+        diag_warning(at, "the Euler parameters of '%s' have %s^2+%s^2+%s^2+%s^2 = %.10g at Input", f->name, f->euler[0]->name,
+                     f->euler[1]->name, f->euler[2]->name, f->euler[3]->name, sum);
+        f->euler_warned = 1;
+    }
+}
+
+
 /* the output lists: the Output, OutputPlot and Animate lists in statement order (with no
  * Output or OutputPlot at all: first t and every state, in SI units) */
 static void model_outputs(Build *b)
@@ -828,6 +868,7 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
         in->seen = 1;
     }
     model_states(&b, ode);
+    euler_inputs(&b, ode);
     set_input_system(&b, ode);
     model_outputs(&b);
     model_times(m, ode);

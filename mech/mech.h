@@ -37,6 +37,9 @@ struct Frame {
     int mass_failed;            /* a SetMass that failed, or its absence reported: not reported again */
     int kin_reported;           /* its unknown orientation or angular velocity was reported once */
     Dyad *inertia;              /* about cm */
+    Sym *euler[4];              /* SetRotationMatrixODE(A, EulerParameters, ...): e0..e3, for the check of their
+                                 * Input values (language.md 3.2), or NULL */
+    int euler_warned;           /* that check warned */
     int declared_line;
     void *user;
 };
@@ -144,6 +147,12 @@ int  frame_w(Frame *b, Frame *a, Vec **out);               /* w_b_a> */
 int  frame_alf(Frame *b, Frame *a, Vec **out);             /* alf_b_a> */
 int  simple_rotation(Frame *b, Frame *a, int axis, Ex *q, int line);  /* axis 0..2, q may be negated by caller */
 int  sequence_rotation(Frame *b, Frame *a, int body, const int axes[3], int n, Ex **q, int with_w, int line);
+/* B_A from Euler parameters e0..e3 (language.md 3.2; not normalized), no angular velocity */
+int  euler_rotation(Frame *b, Frame *a, Ex *e[4], int line);
+/* e0'..e3' from the measures of w_B_A> along Bx>, By>, Bz> (3.2) */
+void euler_rates(Ex *e[4], Ex *w[3], Ex *rate_out[4]);
+/* by q about the unit vector of measures u in A (3.2); with_w: w_B_A> = q'*u> */
+int  axis_rotation(Frame *b, Frame *a, Ex *u[3], Ex *q, int with_w, int line);
 
 /* points */
 /* the frame f is welded to: f, or the frame it is declared fixed in (RigidFrame A(B)), and so on */

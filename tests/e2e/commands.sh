@@ -10,7 +10,7 @@ fail=0
 for want in "AddForceGravity	method	CORE	body,particle,system	1..1	vector	a gravitational acceleration vector" \
             "SetMass	method	CORE	body,particle	1..1	scalar+unit|name=scalar+unit	one mass" \
             "Translate	method	CORE	point,particle	2..3	point, vector, [frame]	a point, a position vector and an optional frame" \
-            "Rotate	method	CORE	frame,body	3..n	frame, sequence, scalar...	a frame, a rotation sequence and its angles" \
+            "Rotate	method	CORE	frame,body	3..n	frame, sequence|vector, scalar...	a frame, a rotation sequence and its angles (or an axis and an angle)" \
             "GetDynamicsKane	method	CORE	system	0..0	-	no arguments" \
             "Express	function	CORE	-	2..2	vector|dyadic|array|matrix, frame	a vector or dyadic and a frame" \
             "Dt	function	CORE	-	1..n	scalar|vector|array|matrix, [frame]	-" \
