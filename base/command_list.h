@@ -15,6 +15,7 @@
  *   MATH_AS(name, arity, args, fn, variant)
  *   SETTING(name)
  *   PREDEFINED(id, name, flags)
+ *   AUTOLEV(name, form)
  *
  *   name     the name, as the messages spell it (names compare without case)
  *   id       KEYWORD: the parser's KW_<id>; MATH: sym's FN_<id>; PREDEFINED: eval's PRE_<id>
@@ -34,6 +35,8 @@
  *   why      METHOD: the reason after "'P' is a point; " for a receiver it does not accept
  *            (%s: the command)
  *   cname, mname, pyname   MATH: the function's name in C, MATLAB/Octave and Python (sym/print.c)
+ *   form     AUTOLEV: a statement of Autolev 4.1 only (language.md 12), which decides the dialect:
+ *            AL_WORD a statement that starts with the name, AL_CALL the name before '(' anywhere
  *
  * Rows of one name and kind: the first one is used.  A FUNCTION with CMD_COUNT_SELECTS and a
  * SCALAR of the same name are one function: the FUNCTION takes arguments of any kind, the
@@ -66,6 +69,9 @@
 #endif
 #ifndef PREDEFINED
 #define PREDEFINED(id, name, flags)
+#endif
+#ifndef AUTOLEV
+#define AUTOLEV(name, form)
 #endif
 
 /* ---- statement keywords (language.md 1, 10; recognised at the start of a statement) ---- */
@@ -136,8 +142,11 @@ MATH_AS("atanDegrees", 1, "scalar", degrees_out, FN_ATAN)
 MATH_AS("atan2Degrees", 2, "scalar, scalar", degrees_out, FN_ATAN2)
 
 /* ---- commands written as statements (7.4, 10.7, 11.2, 9.4) ---- */
-STATEMENT("Solve", 2, CMD_MANY, "equations, variable...", CORE, solve, 0, 0, "equations and the unknowns to solve for")
+STATEMENT("Solve", 2, CMD_MANY, "equations, variable|variable=scalar+unit...", CORE, solve, 0, 0,
+          "equations and the unknowns to solve for")
 STATEMENT("SolveDt", 2, CMD_MANY, "equations, variable...", CORE, solve, 1, 0, "equations and the unknowns to solve for")
+FUNCTION("Solve", 2, CMD_MANY, "equations, variable|variable=scalar+unit...", CORE, solve_value, 0, CMD_NO_N,
+         "equations and the unknowns to solve for")
 STATEMENT("Echo", 0, CMD_MANY, "scalar|vector|dyadic|matrix|array...", CORE, echo, 0, 0, NULL)
 STATEMENT("Constrain", 1, 1, "name[variable...]", CORE, constrain, 0, 0, "Name[unknowns]")
 STATEMENT("Animate", 2, CMD_MANY, "frame, point, object...", CORE, animate, 0, 0,
@@ -340,12 +349,16 @@ FUNCTION("Factor", 1, CMD_MANY, "scalar|vector|array|matrix, [scalar...]", CORE,
          CMD_NO_N | CMD_COUNT_SELECTS | CMD_REDEFINES, NULL)
 FUNCTION("FactorQuadratic", 1, CMD_MANY, "scalar|vector|array|matrix, [scalar...]", CORE, each, 0,
          CMD_NO_N | CMD_COUNT_SELECTS | CMD_REDEFINES, NULL)
+FUNCTION("FactorLinear", 1, CMD_MANY, "scalar|vector|array|matrix, [scalar...]", CORE, each, 0,
+         CMD_NO_N | CMD_COUNT_SELECTS | CMD_REDEFINES, NULL)
+FUNCTION("GetCoefficient", 2, CMD_MANY, "scalar|array|matrix, scalar...", CORE, coefficient, 0, CMD_NO_N,
+         "equations and the names whose coefficients are wanted")
 FUNCTION("Evaluate", 1, CMD_MANY, "scalar|vector|array|matrix, [name=scalar...]", CORE, each, 0, CMD_NO_N | CMD_COUNT_SELECTS,
          NULL)
-FUNCTION("EvaluateToNumber", 1, CMD_MANY, "scalar|vector|array|matrix", CORE, each, 0,
+FUNCTION("EvaluateToNumber", 1, CMD_MANY, "scalar|vector|array|matrix, [name=scalar+unit...]", CORE, each, 0,
          CMD_NO_N | CMD_COUNT_SELECTS | CMD_AT_INPUT, NULL)
-FUNCTION("EvaluateAtInput", 1, CMD_MANY, "scalar|vector|array|matrix", CORE, each, 0, CMD_NO_N | CMD_COUNT_SELECTS | CMD_AT_INPUT,
-         NULL)
+FUNCTION("EvaluateAtInput", 1, CMD_MANY, "scalar|vector|array|matrix, [name=scalar+unit...]", CORE, each, 0,
+         CMD_NO_N | CMD_COUNT_SELECTS | CMD_AT_INPUT, NULL)
 SCALAR("Evaluate", 1, CMD_MANY, "scalar, [name=scalar...]", CORE, evaluate, 0, CMD_RAW_ARGS)
 SCALAR("sqrt", 1, 1, "scalar", CORE, sqrt, 0, 0)
 SCALAR("Squared", 1, 1, "scalar", CORE, sqrt, 1, 0)
@@ -355,8 +368,10 @@ SCALAR("Explicit", 1, CMD_MANY, "scalar", CORE, explicit, 0, 0)
 SCALAR("Expand", 1, 1, "scalar", CORE, expand, 0, 0)
 SCALAR("Factor", 1, CMD_MANY, "scalar, [scalar...]", CORE, factor, 0, 0)
 SCALAR("FactorQuadratic", 1, CMD_MANY, "scalar, [scalar...]", CORE, factor, 0, 0)
-SCALAR("EvaluateToNumber", 1, 1, "scalar", CORE, to_number, 0, CMD_AT_INPUT)
-SCALAR("EvaluateAtInput", 1, 1, "scalar", CORE, to_number, 0, CMD_AT_INPUT)
+SCALAR("FactorLinear", 1, CMD_MANY, "scalar, [scalar...]", CORE, factor, 0, 0)
+SCALAR("EvaluateToNumber", 1, CMD_MANY, "scalar, [name=scalar+unit...]", CORE, to_number, 0, CMD_AT_INPUT | CMD_RAW_ARGS)
+SCALAR("EvaluateAtInput", 1, CMD_MANY, "scalar, [name=scalar+unit...]", CORE, to_number, 0, CMD_AT_INPUT | CMD_RAW_ARGS)
+SCALAR("Input", 1, 1, "scalar", CORE, input_value, 0, 0)
 FUNCTION("DtDt", 1, CMD_MANY, "scalar|vector|array|matrix, [frame]", CORE, dtdt, 0, CMD_NO_N | CMD_COUNT_SELECTS, NULL)
 
 /* ---- matrices (0.9), cmd_matrix.c ---- */
@@ -382,9 +397,25 @@ FUNCTION("Linearize1", -1, 0, "scalar|vector|array|matrix, name[=scalar+unit]...
 FUNCTION("GetTaylorSeries", -1, 0, "scalar|vector|array|matrix, range, name[=scalar+unit]...", CORE, linearize, LIN_TAYLOR, CMD_NO_N,
          NULL)
 
+/* ---- the statements of Autolev 4.1 that MotionGenesis does not have (language.md 12): the first
+ * statement that only one dialect has chooses it (parser/dialect.c); in a MotionGenesis file they are
+ * unknown, with the hint `(an Autolev 4.1 statement)`.  `Newtonian`, the plurals (`Constants`,
+ * `Particles`, ...), `Input`, `Output` are valid in both and decide nothing. ---- */
+AUTOLEV("FRAMES", AL_WORD)
+AUTOLEV("BODIES", AL_WORD)
+AUTOLEV("MOTIONVARIABLES", AL_WORD)
+AUTOLEV("AUTOZ", AL_WORD)
+AUTOLEV("MASS", AL_WORD)
+AUTOLEV("INERTIA", AL_WORD)
+AUTOLEV("SIMPROT", AL_CALL)
+AUTOLEV("KANE", AL_CALL)
+AUTOLEV("FR", AL_CALL)
+AUTOLEV("FRSTAR", AL_CALL)
+AUTOLEV("V2PTS", AL_CALL)
+AUTOLEV("A2PTS", AL_CALL)
+
 /* ---- LATER (language.md, "How to read this document") ---- */
 FUNCTION("Zee", -1, 0, "any", LATER, none, 0, 0, NULL)
-FUNCTION("FactorLinear", -1, 0, "scalar|vector|array|matrix, scalar...", LATER, none, 0, 0, NULL)
 FUNCTION("Factorial", -1, 0, "scalar", LATER, none, 0, 0, NULL)
 FUNCTION("Spline", -1, 0, "any...", LATER, none, 0, 0, NULL)
 FUNCTION("randomInteger", -1, 0, "any...", LATER, none, 0, 0, NULL)
@@ -407,3 +438,4 @@ METHOD("SetPoissonParameterODE", RV_FRAMES, -1, 0, "frame, variable...", LATER, 
 #undef MATH_AS
 #undef SETTING
 #undef PREDEFINED
+#undef AUTOLEV

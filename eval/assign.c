@@ -28,6 +28,7 @@ static void assign_array(Eval *ev, Stmt *s, Ast *n, Val *v)
     e->kind = E_ARRAY;
     e->val = v;
     e->def_line[0] = s->line;
+    ent_ct_mark(ev, e, e->name, n->loc);
     /* the results of GetDynamicsKane and GetDynamicsLagrange print one line per element,
      * any other array on one line (language.md 0.8) */
     Ast *r = s->rhs;
@@ -74,6 +75,17 @@ static void assign_element(Eval *ev, Stmt *s, Ast *lhs)
     if (!v) {
         if (!e)
             ev_mark_failed(ev, n->text, n->loc);
+        else if (e->kind == E_ARRAY) {
+            /* the element failed: its uses are not reported again (language.md, "Diagnostics") */
+            if (i > e->nfailed_el) {
+                unsigned char *f = arena_alloc((size_t)i);
+                if (e->nfailed_el)
+                    memcpy(f, e->failed_el, (size_t)e->nfailed_el);
+                e->failed_el = f;
+                e->nfailed_el = (int)i;
+            }
+            e->failed_el[i - 1] = 1;
+        }
         return;
     }
     if (e && e->kind == E_FAILED)
@@ -105,6 +117,8 @@ static void assign_element(Eval *ev, Stmt *s, Ast *lhs)
     } else if (e->val->el[i - 1] && s->op == '=')
         diag_warning(n->loc, "'%s[%d]' is redefined; use ':=' to redefine on purpose", e->name, (int)i);
     e->val->el[i - 1] = v;
+    if (ev->ct_srcs.n)
+        ent_ct_mark(ev, e, e->name, n->loc);
     ev_respond(ev, arena_printf("%s[%d]", e->name, (int)i), v);
 }
 

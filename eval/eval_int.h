@@ -60,9 +60,14 @@ typedef struct Ent {
     Point *point;
     int particle, body;
     Val *val;                   /* E_ARRAY (el may hold NULL for unassigned), E_VEC, E_DYAD */
+    unsigned char *failed_el;   /* E_ARRAY: failed_el[i] when the assignment of element i + 1 failed
+                                 * (reported there: its uses are not reported again) */
+    int nfailed_el;
     int created;                /* a name a declaration created (No, Bcm): reserved */
     int imp_order;              /* the derivative that ODE(eqs, ...) solves for, or -1 */
     int unsolved;               /* an unknown of a Solve that failed (reported there) */
+    int undef_quiet;            /* VAR: named in a failed statement, or reported undefined by an ODE
+                                 * statement: `no equation defines` is not said (again) */
     int method;                 /* ARRAY: 'K' from GetDynamicsKane, 'L' from GetDynamicsLagrange (--check) */
     RecProg *rec;               /* ARRAY from GetDynamicsKane: its recursive form (mech/aba.h), or NULL */
     Ex **rec_eqs;               /* the equations as formed (the form stands while the elements do) */
@@ -73,6 +78,13 @@ typedef struct Ent {
     int sign;                   /* Constant b+ ('+': not negative), k- ('-': not positive), or 0 */
     const char *in_unit;        /* the unit the constant's value was last given in, or NULL */
     double in_factor;
+    int decl_kept, decl_has;    /* CONST: the value of its declaration, kept before an Input item */
+    double decl_value;          /* replaced it (ode.c), for the values at compile time (ctval.c) */
+    PtrVec *ct;                 /* defined from values at compile time (7.7): the constants and states
+                                 * whose values were used (Sym*), or NULL; ct_loc: where */
+    Loc ct_loc;
+    const char *ct_name;        /* the name the warning gives (x'') */
+    int ct_warned;
 } Ent;
 
 /* the scratch state of one expression: failed (an error was reported), quiet_unknown (an
@@ -89,9 +101,10 @@ typedef struct EvCalls {
     Ex *(*scalar)(struct Eval *ev, Ast *a, Ex *first, LowerCtx *lc);
 } EvCalls;
 
-typedef struct InputItem { AstItem *item; Stmt *stmt; int seen; } InputItem;   /* seen: read by an earlier ODE */
+/* seen: read by an earlier ODE; ct: its value at compile time (ctval.c: 0 not yet, 1 ct_value, -1 none) */
+typedef struct InputItem { AstItem *item; Stmt *stmt; int seen; int ct; double ct_value; } InputItem;
 /* one SolveSetInput statement: its equations as they stood there, and the unknowns' names */
-typedef struct SetInputStmt { Stmt *stmt; int n; Ex **eqs; Ast **x; } SetInputStmt;
+typedef struct SetInputStmt { Stmt *stmt; int n; Ex **eqs; Ast **x; int seen; } SetInputStmt;   /* seen: as InputItem's */
 /* an Output or OutputPlot list; or one list of an Animate statement (11.2), whose columns
  * have the names and units given here instead of their text */
 typedef struct OutList { Stmt *stmt; int plot; int animate; const char **names, **units; int seen; } OutList;
@@ -114,11 +127,17 @@ typedef struct Eval {
     int animate;                /* an Animate statement was seen: NAME.in is always written */
     PtrVec runs;                /* Model* of the ODE statements before the last one (10.3) */
     PtrVec run_stmts;           /* their ODE statements */
+    PtrVec twins;               /* Model* of `ODE() bmi.m` after `ODE() bmi`: the same run, another target */
     int multi;                  /* several ODE statements, or the last one's NAME holds a directory:
                                  * the NAMEs are the runs' table stems, not the program's name */
     PtrVec novalue;             /* Sym* already warned about: "'k' has no value" (once per name) */
     PtrVec settings;            /* the session settings warned about (once per name, 11.2) */
     int after_ode_warned;
+    /* values at compile time (language.md 7.7, ctval.c): the Input items they read are the
+     * first ct_before ones when ct_limited (an Input item's own value), else all so far; the
+     * constants and states whose values the current statement used (Sym*) */
+    int ct_limited, ct_before;
+    PtrVec ct_srcs;
     Loc tfinal_loc;
     int saw_tfinal;
     /* transcript */

@@ -399,6 +399,8 @@ static Val *named_value(Eval *ev, Ast *a, Ent *e, LowerCtx *lc)
         v->ent = e;
         return v;
     }
+    if (e && e->kind == E_ARRAY)
+        ev_ct_read(ev, e);
     if (e && e->kind == E_ARRAY && e->val->kind == V_MATRIX) {
         Val *v = val_matrix(e->val->rows, e->val->cols);
         for (int i = 0; i < e->val->rows * e->val->cols; i++)
@@ -408,7 +410,8 @@ static Val *named_value(Eval *ev, Ast *a, Ent *e, LowerCtx *lc)
     if (e && e->kind == E_ARRAY) {
         for (int i = 0; i < e->val->rows; i++)
             if (!e->val->el[i]) {
-                diag_error(a->loc, "'%s[%d]' was never assigned", e->name, i + 1);
+                if (!(i < e->nfailed_el && e->failed_el[i]))       /* reported where it failed */
+                    diag_error(a->loc, "'%s[%d]' was never assigned", e->name, i + 1);
                 lc->failed = 1;
                 return NULL;
             }
@@ -705,10 +708,12 @@ static Val *index_expr(Eval *ev, Ast *a, LowerCtx *lc)
                 return NULL;
             }
             if (i > e->val->rows || !e->val->el[i - 1]) {
-                diag_error(a->loc, "'%s[%d]' was never assigned", e->name, i);
+                if (!(i <= e->nfailed_el && e->failed_el[i - 1]))     /* reported where it failed */
+                    diag_error(a->loc, "'%s[%d]' was never assigned", e->name, i);
                 lc->failed = 1;
                 return NULL;
             }
+            ev_ct_read(ev, e);
             return val_apply(ev, e->val->el[i - 1]);
         }
     }
