@@ -1,4 +1,4 @@
-# ---- the driver: the same for every model (mgc's codegen/rt/driver.py) ----
+# ---- the driver: the same for every model (mgc's runtime/driver.py) ----
 
 class MgFail(Exception):
     """A run-time failure of the model (a singular matrix, a domain error)."""
@@ -246,7 +246,7 @@ class MgRun:
                 self.only_run = val
             elif key == "--max-rows":
                 if not val.isdigit() or int(val) < 1:
-                    return self.error("--max-rows takes a whole number of rows (1 or more), not '%s'" % val)
+                    return self.error("--max-rows takes a whole number of rows, 1 or more, not '%s'" % val)
                 self.max_rows = int(val)
             elif key == "--set":
                 rc, used = self.set(val, argv[i + 1] if i + 1 < len(argv) else None)
