@@ -9,10 +9,14 @@
  * (that would compare mgc with itself). One line per comparison,
  *   check: A and B: max relative difference X over N random states
  * and at the end `max relative difference: X`, or `max relative difference: none (REASON)`
- * when no independent method applied. */
+ * when no independent method applied.  Every Solve is also compared with its own equations
+ * solved numerically at the Input state and at states near it that satisfy SolveSetInput
+ * (ev_check_input, below). */
 #include "check.h"
 
+#include "lm.h"
 #include "lower.h"
+#include "solve.h"
 #include "symtab.h"
 
 #include <math.h>
@@ -583,4 +587,229 @@ out:
     free(rv.v);
     free(rv.slot);
     free(dv);
+}
+
+/* ---- the Solve statements at the Input state ----
+ * Random states do not satisfy a model's configuration constraints (the bicycle's front wheel
+ * on the ground), and a solution that divides by a coefficient vanishing on them passes there.
+ * So every Solve and SolveDt is also compared at the Input state of each model (after its
+ * SolveSetInput, by the damped least squares of 10.7) and at INPUT_NEAR states near it that
+ * satisfy the SolveSetInput equations too (each other state moved by up to 5% of 1 + its size,
+ * the SolveSetInput unknowns solved again): its solution against the equations solved
+ * numerically with partial pivoting. */
+enum { INPUT_NEAR = 3 };
+
+typedef struct InVals { int n; Sym **s; double *v; int nx; Sym **x; const double *xv; double t; int missing, depth; } InVals;
+
+static double in_val(Sym *s, void *ctx)
+{
+    InVals *iv = ctx;
+    if (s->kind == SYM_T)
+        return iv->t;
+    for (int i = 0; i < iv->nx; i++)
+        if (iv->x[i] == s)
+            return iv->xv[i];
+    for (int i = 0; i < iv->n; i++)
+        if (iv->s[i] == s) {
+            iv->missing |= isnan(iv->v[i]);
+            return iv->v[i];
+        }
+    /* a derivative that a later statement defined (psi' in the rear wheel's SolveDt) */
+    Ent *e = s->kind == SYM_VAR || s->kind == SYM_SPEC ? s->user : NULL;
+    if (e && s->order <= MAX_ORDER && e->def[s->order] && iv->depth < 50) {
+        iv->depth++;
+        double v = ex_eval(e->def[s->order], in_val, iv);
+        iv->depth--;
+        return v;
+    }
+    iv->missing = 1;
+    return NAN;
+}
+
+static void in_set(InVals *iv, Sym *s, double v)
+{
+    for (int i = 0; i < iv->n; i++)
+        if (iv->s[i] == s) {
+            iv->v[i] = v;
+            return;
+        }
+}
+
+typedef struct InLm { InVals *iv; const MSetInput *si; Ex **J; } InLm;
+
+static int in_lm_eval(void *ctx, const double *x, double *f, double *J, double *mag)
+{
+    InLm *l = ctx;
+    int n = l->si->n;
+    for (int j = 0; j < n; j++)
+        in_set(l->iv, l->si->x[j], x[j]);
+    for (int i = 0; i < n; i++) {
+        f[i] = ex_eval(l->si->eqs[i], in_val, l->iv);
+        mag[i] = 0;
+        for (int j = 0; j < n; j++)
+            J[i * n + j] = ex_eval(l->J[i * n + j], in_val, l->iv);
+        if (!isfinite(f[i]))
+            return -1;
+    }
+    return 0;
+}
+
+static int in_setinput(InVals *iv, const MSetInput *si, Ex **J)
+{
+    int n = si->n;
+    double *x = xmalloc((size_t)n * sizeof *x);
+    for (int j = 0; j < n; j++)
+        x[j] = in_val(si->x[j], iv);
+    InLm l = {iv, si, J};
+    MgnumLmResult res = {0};
+    int ok = mgnum_lm_solve(n, n, x, in_lm_eval, &l, &res) == MGNUM_LM_CONVERGED;
+    for (int j = 0; j < n; j++)
+        in_set(iv, si->x[j], x[j]);
+    free(x);
+    return ok;
+}
+
+/* the largest difference of r's solution from the numeric one at iv (*mag: the numeric one's
+ * largest magnitude); -1: a value is missing (a specified quantity), -2: the equations are
+ * singular there */
+static double in_compare(InVals *iv, const SolveRecord *r, double *mag)
+{
+    int n = r->n;
+    double *A = xmalloc((size_t)(n * n + 4 * n) * sizeof *A), *b = A + n * n, *x = b + n, *e = x + n, *s = e + n;
+    iv->nx = n;
+    iv->x = r->x;
+    iv->xv = e;
+    for (int j = 0; j < n; j++)
+        e[j] = 0;
+    for (int i = 0; i < n; i++)
+        b[i] = -ex_eval(r->eqs[i], in_val, iv);
+    for (int j = 0; j < n; j++) {
+        e[j] = 1;
+        for (int i = 0; i < n; i++)
+            A[i * n + j] = ex_eval(r->eqs[i], in_val, iv) + b[i];
+        e[j] = 0;
+    }
+    iv->nx = 0;
+    double worst = 0, scale = 0;
+    iv->missing = 0;
+    for (int j = 0; j < n; j++)
+        s[j] = ex_eval(r->sol[j], in_val, iv);
+    int ok = !iv->missing;
+    for (int i = 0; i < n * n + n; i++)
+        ok &= isfinite(A[i]) != 0;
+    if (!ok) {
+        free(A);
+        return -1;
+    }
+    if (!gauss(A, b, n, x)) {
+        free(A);
+        return -2;
+    }
+    for (int j = 0; j < n; j++)
+        scale = fmax(scale, fabs(x[j]));
+    for (int j = 0; j < n; j++) {
+        double d = fabs(s[j] - x[j]);
+        worst = isfinite(d) && d <= worst ? worst : isfinite(d) ? d : INFINITY;
+    }
+    free(A);
+    *mag = scale;
+    return worst;
+}
+
+void ev_check_input(Eval *ev, const Model *m)
+{
+    if (!ev->solves.n)
+        return;
+    InVals iv = {0};
+    iv.t = m->tInitial;
+    iv.s = xmalloc((size_t)(m->nconst + m->nstate + 1) * sizeof *iv.s);
+    iv.v = xmalloc((size_t)(m->nconst + m->nstate + 1) * sizeof *iv.v);
+    for (int i = 0; i < m->nconst; i++) {
+        iv.s[iv.n] = m->consts[i].sym;
+        iv.v[iv.n++] = m->consts[i].has_value ? m->consts[i].value : NAN;
+    }
+    for (int i = 0; i < m->nstate; i++) {
+        iv.s[iv.n] = m->states[i].sym;
+        iv.v[iv.n++] = m->states[i].has_value ? m->states[i].value : NAN;
+    }
+    /* the expression constants, in order (each reads those before it) */
+    for (int i = 0; i < m->nconst; i++)
+        if (m->consts[i].def)
+            iv.v[i] = ex_eval(m->consts[i].def, in_val, &iv);
+    const MSetInput *si = m->setinput;
+    Ex **J = NULL;
+    int consistent = 1;
+    if (si) {
+        J = xmalloc((size_t)(si->n * si->n) * sizeof *J);
+        for (int i = 0; i < si->n; i++)
+            for (int j = 0; j < si->n; j++)
+                J[i * si->n + j] = ex_diff(si->eqs[i], si->x[j]);
+        consistent = in_setinput(&iv, si, J);
+    }
+    /* the EvaluateToNumber values, after SolveSetInput as in the program */
+    for (int i = 0; i < m->nconst; i++)
+        if (m->consts[i].init)
+            iv.v[i] = ex_eval(m->consts[i].init, in_val, &iv);
+    for (int i = 0; i < m->nstate; i++)
+        if (m->states[i].init)
+            iv.v[m->nconst + i] = ex_eval(m->states[i].init, in_val, &iv);
+    double *v0 = xmalloc((size_t)(iv.n + 1) * sizeof *v0);
+    memcpy(v0, iv.v, (size_t)iv.n * sizeof *v0);
+    double *worst = xcalloc((size_t)ev->solves.n + 1, sizeof *worst);
+    int *states = xcalloc((size_t)ev->solves.n + 1, sizeof *states);
+    /* the differences relative to the largest value at any of the states: at the Input state
+     * alone a steady motion's accelerations are 0 to rounding */
+    double *scale = xcalloc((size_t)ev->solves.n + 1, sizeof *scale);
+    for (int k = 0; k <= INPUT_NEAR && consistent; k++) {
+        if (k) {
+            memcpy(iv.v, v0, (size_t)iv.n * sizeof *v0);
+            for (int i = 0; i < m->nstate; i++) {
+                Sym *s = m->states[i].sym;
+                int listed = 0;
+                for (int j = 0; si && j < si->n; j++)
+                    listed |= si->x[j] == s;
+                Pick p = {k, 0, NULL, NULL};
+                double *v = &iv.v[m->nconst + i];
+                if (!listed && isfinite(*v))
+                    *v += 0.1 * (pick(s, &p) - 1) * (1 + fabs(*v));
+            }
+            if (si && !in_setinput(&iv, si, J))
+                continue;
+        }
+        for (int r = 0; r < ev->solves.n; r++) {
+            double mag = 0, d = in_compare(&iv, ev->solves.v[r], &mag);
+            if (worst[r] >= 0 && (d < 0 || d > worst[r]))
+                worst[r] = d;
+            if (d >= 0) {
+                states[r]++;
+                scale[r] = fmax(scale[r], mag);
+            }
+        }
+    }
+    for (int r = 0; r < ev->solves.n; r++) {
+        const SolveRecord *sr = ev->solves.v[r];
+        if (worst[r] >= 0)
+            worst[r] = worst[r] == 0 ? 0 : worst[r] / fmax(scale[r], 1e-300);
+        if (!consistent)
+            printf("check: %s at the Input state: SolveSetInput did not converge there\n", sr->what);
+        else if (worst[r] == -1)
+            printf("check: %s at the Input state does not apply: a value is missing there\n", sr->what);
+        else if (worst[r] == -2)
+            printf("check: %s at the Input state: its equations are singular there\n", sr->what);
+        else {
+            printf("check: %s and its equations solved numerically: max relative difference %.3e at the Input state"
+                   " and %d state%s near it%s\n", sr->what, worst[r], states[r] - 1, states[r] == 2 ? "" : "s",
+                   si ? " that satisfy SolveSetInput" : "");
+            /* it raises the total where a method applied (else: none, as before) */
+            if (overall >= 0 && worst[r] > overall)
+                overall = worst[r];
+        }
+    }
+    free(worst);
+    free(scale);
+    free(states);
+    free(v0);
+    free(J);
+    free(iv.s);
+    free(iv.v);
 }

@@ -11,4 +11,8 @@ void ev_check_system(Eval *ev, Ast *eqs, Sym **x, Ex **A, Ex **b, int n);
 void ev_check_recursive(Eval *ev, const MRec *r, Sym **rx, int nr, Sym **x, Ex **A, Ex **b, int n);
 void ev_check_finish(Eval *ev);
 
+/* every Solve and SolveDt at the Input state of model m and at states near it that satisfy its
+ * SolveSetInput equations (after the model is built) */
+void ev_check_input(Eval *ev, const Model *m);
+
 #endif

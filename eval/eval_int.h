@@ -124,6 +124,7 @@ typedef struct Eval {
     PtrVec outlists;            /* OutList* */
     PtrVec setinputs;           /* SetInputStmt*, in script order */
     PtrVec guards;              /* SolveGuard* (solve.h): the divisors of the Solve statements */
+    PtrVec solves;              /* SolveRecord* (solve.h), with --check: compared at the Input state */
     Stmt *ode;                  /* the (last) ODE statement, once seen */
     int animate;                /* an Animate statement was seen: NAME.in is always written */
     PtrVec runs;                /* Model* of the ODE statements before the last one (10.3) */

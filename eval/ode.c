@@ -994,6 +994,8 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
     idset_free(&b.seen);
     idset_free(&b.used);
     idset_free(&b.cused);
+    if (ev->opt->check && m->name)
+        ev_check_input(ev, m);
     return m->name ? m : NULL;
 }
 

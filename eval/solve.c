@@ -521,7 +521,7 @@ static void add_guard(Eval *ev, Ex *d, Unknown *u, const int *cols, int m, Loc w
 /* the m x m block (rows, cols) by Gaussian elimination, each pivot the entry of largest
  * magnitude at a random point; the unknowns into x[cols[j]]; 0 if singular */
 static int eliminate(Eval *ev, Ex **A0, int n, Ex **rhs, const int *rows, const int *cols, int m, Unknown *u,
-                     Loc where, Ex **x)
+                     Loc where, Ex **x, int in_order)
 {
     Ex **A = xmalloc((size_t)(m * m) * sizeof *A), **b = xmalloc((size_t)m * sizeof *b);
     for (int r = 0; r < m; r++) {
@@ -544,6 +544,8 @@ static int eliminate(Eval *ev, Ex **A0, int n, Ex **rhs, const int *rows, const 
                 p = r;
                 best = v;
             }
+            if (in_order && pivot_nonzero(a))
+                break;
         }
         if (p < 0 || !pivot_nonzero(A[p * m + c])) {
             ok = 0;
@@ -581,6 +583,25 @@ static int eliminate(Eval *ev, Ex **A0, int n, Ex **rhs, const int *rows, const 
     return ok;
 }
 
+/* with --check: the solve, for the comparison at the Input state */
+static void record_solve(Eval *ev, Ex **eqs, int n, Unknown *u, Ex **x, Loc where)
+{
+    if (!ev->opt->check)
+        return;
+    SolveRecord *r = arena_alloc(sizeof *r);
+    r->n = n;
+    r->line = where.line;
+    r->what = arena_printf("%s of line %d", ast_source_text(where), where.line);
+    r->eqs = arena_alloc((size_t)n * sizeof *r->eqs);
+    r->x = arena_alloc((size_t)n * sizeof *r->x);
+    r->sol = x;
+    for (int i = 0; i < n; i++) {
+        r->eqs[i] = eqs[i];
+        r->x[i] = u[i].sym;
+    }
+    vec_push(&ev->solves, r);
+}
+
 /* eqs: lowered equations (= 0).  Solves symbolically; NULL on error. */
 Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc where)
 {
@@ -613,6 +634,7 @@ Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc where)
             }
             free(A);
             free(b);
+            record_solve(ev, eqs, n, u, x, where);
             return x;
         }
     }
@@ -620,6 +642,16 @@ Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc where)
     int first_guard = ev->guards.n;
     Ex **x = arena_alloc((size_t)n * sizeof *x);
     int ok = btf(&t, n, A);
+    if (ok && getenv("MGC_SOLVE_IN_ORDER")) {
+        /* internal, for tests/e2e/check_input.sh: the elimination of before issue 25, in the
+         * given order with the first pivot that is not 0 at random states */
+        int *idx = xmalloc((size_t)n * sizeof *idx);
+        for (int i = 0; i < n; i++)
+            idx[i] = i;
+        ok = eliminate(ev, A, n, b, idx, idx, n, u, where, x, 1);
+        free(idx);
+        t.nblock = 0;
+    }
     for (int k = 0; ok && k < t.nblock; k++) {
         int m = t.bstart[k + 1] - t.bstart[k];
         const int *cols = t.order + t.bstart[k];
@@ -649,7 +681,7 @@ Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc where)
             free(terms);
         }
         if (m > CRAMER_MAX) {
-            ok = eliminate(ev, A, n, rhs, rw, cols, m, u, where, x);
+            ok = eliminate(ev, A, n, rhs, rw, cols, m, u, where, x, 0);
         } else {
             Ex *M[CRAMER_MAX * CRAMER_MAX];
             for (int r = 0; r < m; r++)
@@ -694,6 +726,7 @@ Ex **solve_linear(Eval *ev, Ex **eqs, Loc *eqloc, int n, Unknown *u, Loc where)
         g->nx = n;
         g->x = x;
     }
+    record_solve(ev, eqs, n, u, x, where);
     return x;
 }
 

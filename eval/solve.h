@@ -16,6 +16,10 @@ typedef struct SolveGuard {
     Ex **x;                     /* the solution: a model that computes one of them checks d */
 } SolveGuard;
 
+/* a Solve that mgc --check compares at the Input state (check.c ev_check_input): eqs = 0,
+ * linear in the unknowns x, and the solution sol */
+typedef struct SolveRecord { int n, line; const char *what; Ex **eqs; Sym **x; Ex **sol; } SolveRecord;
+
 typedef struct Unknown { Ent *e; int k; Sym *sym; Loc loc; } Unknown;
 int solve_unknown(Eval *ev, Ast *a, Unknown *u);                 /* the unknown named by a; 0 after the error */
 /* the equations of Solve's first argument, each meaning "= 0" (their locations in locs) */
