@@ -459,6 +459,95 @@ Ex *ex_explicit(Ex *e)
     return r;
 }
 
+/* The terms of a product of two sums, like terms gathered as they come: n*m products, but new
+ * nodes only for the distinct terms (issue 26: a sum of 4,000 terms times itself made 4,000
+ * partial sums of 4,000 terms each before adding them, gigabytes). */
+typedef struct Acc { Ex **t; Num *c; int n, cap; int *slot; size_t scap; } Acc;
+
+static size_t acc_hash(const Ex *t, size_t cap) { return ((size_t)t->id * 2654435761u) & (cap - 1); }
+
+static void acc_put(Acc *a, Ex *t, Num c)
+{
+    if (2 * ((size_t)a->n + 1) > a->scap) {
+        size_t cap = a->scap ? 2 * a->scap : 256;
+        int *s = xcalloc(cap, sizeof *s);
+        for (int i = 0; i < a->n; i++) {
+            size_t j = acc_hash(a->t[i], cap);
+            while (s[j])
+                j = (j + 1) & (cap - 1);
+            s[j] = i + 1;
+        }
+        free(a->slot);
+        a->slot = s;
+        a->scap = cap;
+    }
+    size_t j = acc_hash(t, a->scap);
+    for (; a->slot[j]; j = (j + 1) & (a->scap - 1))
+        if (a->t[a->slot[j] - 1] == t) {
+            a->c[a->slot[j] - 1] = num_add(a->c[a->slot[j] - 1], c);
+            return;
+        }
+    if (a->n == a->cap) {
+        a->cap = a->cap ? 2 * a->cap : 64;
+        a->t = xrealloc(a->t, (size_t)a->cap * sizeof *a->t);
+        a->c = xrealloc(a->c, (size_t)a->cap * sizeof *a->c);
+    }
+    a->t[a->n] = t;
+    a->c[a->n] = c;
+    a->slot[j] = ++a->n;
+}
+
+/* c*p into the accumulator, p split into its number and the rest */
+static void acc_term(Acc *a, Ex *p, Num c)
+{
+    if (p->kind == EX_NUM) {
+        acc_put(a, ex_one, num_mul(c, p->u.num));
+    } else if (p->kind == EX_ADD) {
+        for (int i = 0; i < p->u.add.n; i++)
+            acc_put(a, p->u.add.terms[i], num_mul(c, p->u.add.coefs[i]));
+        acc_put(a, ex_one, num_mul(c, p->u.add.coef));
+    } else if (p->kind == EX_MUL && !num_is_one(p->u.mul.coef)) {
+        acc_put(a, ex_monomial(num_int(1), p->u.mul.n, p->u.mul.bases, p->u.mul.exps), num_mul(c, p->u.mul.coef));
+    } else {
+        acc_put(a, p, c);
+    }
+}
+
+/* an integer power (2 to 16) of a sum, which expand_mul multiplies out */
+static int power_of_sum(const Ex *a)
+{
+    return a->kind == EX_MUL && a->u.mul.n == 1 && a->u.mul.bases[0]->kind == EX_ADD && num_is_int(a->u.mul.exps[0])
+           && a->u.mul.exps[0].p > 1 && a->u.mul.exps[0].p <= 16;
+}
+
+/* a*b for two sums */
+static Ex *expand_sums(Ex *a, Ex *b)
+{
+    Acc acc = {0};
+    int n = a->u.add.n, m = b->u.add.n;
+    for (int i = 0; i <= n; i++) {
+        Ex *ta = i < n ? a->u.add.terms[i] : ex_one;
+        Num ca = i < n ? a->u.add.coefs[i] : a->u.add.coef;
+        if (num_is_zero(ca))
+            continue;
+        for (int j = 0; j <= m; j++) {
+            Ex *tb = j < m ? b->u.add.terms[j] : ex_one;
+            Num cb = j < m ? b->u.add.coefs[j] : b->u.add.coef;
+            if (num_is_zero(cb))
+                continue;
+            Ex *p = ex_mul(ta, tb);
+            if (power_of_sum(p))
+                p = expand_mul(p, ex_one);
+            acc_term(&acc, p, num_mul(ca, cb));
+        }
+    }
+    Ex *r = ex_lincomb(acc.n, acc.t, acc.c);
+    free(acc.t);
+    free(acc.c);
+    free(acc.slot);
+    return r;
+}
+
 /* a*b with sums distributed; integer powers of sums are multiplied out */
 static Ex *expand_mul(Ex *a, Ex *b)
 {
@@ -472,6 +561,8 @@ static Ex *expand_mul(Ex *a, Ex *b)
     if (b->kind == EX_MUL && b->u.mul.n == 1 && b->u.mul.bases[0]->kind == EX_ADD
         && num_is_int(b->u.mul.exps[0]) && b->u.mul.exps[0].p > 1 && b->u.mul.exps[0].p <= 16)
         return expand_mul(b, a);
+    if (a->kind == EX_ADD && b->kind == EX_ADD)
+        return expand_sums(a, b);
     if (a->kind == EX_ADD) {
         int n = a->u.add.n;
         Ex **v = xmalloc((size_t)(n + 1) * sizeof *v);

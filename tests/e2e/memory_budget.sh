@@ -4,19 +4,17 @@
 # large: the statement would need more than N MB (the budget is L MB)`, exit 1, no C file,
 # and mgc's resident size (GNU time's maximum, when /usr/bin/time is there) stays below the
 # budget; a small model under the same budget builds its C; a budget that is not a number of
-# MB is a usage error (exit 2).  The script is tests/fuzz/slow/expand_exponential_time.mg's
-# Expand (a polynomial of degree 128 in two constants: about 1 GB without a budget), cut
-# short at 40 MB (300 MB under make asan) in about 0.2 s of CPU.
+# MB is a usage error (exit 2).  The script multiplies out the 16th power of a sum of nine
+# terms (735,471 terms: 950 MB and 10 s without a budget), cut short at 40 MB (300 MB under
+# make asan) in about 0.5 s of CPU.
 set -u
 . "$(dirname "$0")/lib/common.sh"
-# written by a loop, not a here-document: tests/fuzz/corpus.sh would make it a seed of the
-# mutation test, whose mutants would take 11 s and 1 GB each without this small budget
+# written by echo, not a here-document: tests/fuzz/corpus.sh would make it a seed of the
+# mutation test, whose mutants would take 10 s and 1 GB each without this small budget
 {
-    echo "Constant a, b"
-    echo "x1 = a + b"
-    for k in 2 3 4 5 6 7 8; do echo "x$k = x$((k - 1))*x$((k - 1)) + a"; done
-    echo "c = 2 + 3"
-    echo "y = Expand(Explicit(x8))"
+    echo "Constant a, b, c, d, e, f, g, h"
+    echo "c0 = 2 + 3"
+    echo "y = Expand((a + b + c + d + e + f + g + h + 1)^16)"
     echo "Variable q'"
     echo "q' = -q + a"
     echo "Input a = 1, q = 1, tFinal = 1"
@@ -30,12 +28,12 @@ timer=
 MGC_MEMORY_LIMIT=$L $timer "$mgc" --echo --no-build big.mg >out.txt 2>err.txt
 rc=$?
 check "exit 1 at the budget (got $rc)" [ $rc -eq 1 ]
-need=$(sed -n "1s/^big\.mg:11:1: error: expression too large: the statement would need more than \([0-9]*\) MB (the budget is $L MB)\$/\1/p" err.txt)
-check "the error at line 11, column 1, with the budget ($L MB) and more than it (${need:-?} MB)" [ "${need:-0}" -gt $L ]
-check "then the source line and the caret line" sh -c 'sed -n 2p err.txt | grep -qx "y = Expand(Explicit(x8))" &&
+need=$(sed -n "1s/^big\.mg:3:1: error: expression too large: the statement would need more than \([0-9]*\) MB (the budget is $L MB)\$/\1/p" err.txt)
+check "the error at line 3, column 1, with the budget ($L MB) and more than it (${need:-?} MB)" [ "${need:-0}" -gt $L ]
+check "then the source line and the caret line" sh -c 'sed -n 2p err.txt | grep -qx "y = Expand((a + b + c + d + e + f + g + h + 1)^16)" &&
     sed -n 3p err.txt | grep -qx "^^*"'
 check "one diagnostic, nothing after it" [ "$(grep -c ': error: ' err.txt)" -eq 1 ] && [ "$(wc -l <err.txt)" -eq 3 ]
-check "the statements before it answered (c = 5 in the transcript)" grep -q -- '-> ([0-9]*) c = 5' out.txt
+check "the statements before it answered (c0 = 5 in the transcript)" grep -q -- '-> ([0-9]*) c0 = 5' out.txt
 check "no C file" [ ! -e big.c ]
 if [ -n "$timer" ]; then
     kb=$(tail -1 rss.txt)

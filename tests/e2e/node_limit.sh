@@ -12,7 +12,8 @@ unset MGC_NODE_LIMIT
 first() { grep -E '^[^ ]+:[0-9]+:[0-9]+: ' err.txt | head -1; }
 nerr() { grep -cE '^[^ ]+:[0-9]+:[0-9]+: error: ' err.txt; }
 
-# Expand of a product of 8 sums: 165 terms, some 1,500 to 2,000 nodes made
+# Expand of a product of 8 sums: 165 terms, some 190 nodes made (sym/diff.c gathers the like
+# terms of each product of two sums as they come)
 cat > expand.mg <<'EOF'
 Variable x, y, z
 e = Expand((x+y+z+1)*(x+y+z+2)*(x+y+z+3)*(x+y+z+4)*(x+y+z+5)*(x+y+z+6)*(x+y+z+7)*(x+y+z+8))
@@ -22,9 +23,9 @@ EOF
 "$mgc" --echo expand.mg >out.txt 2>err.txt
 check "Expand of 8 sums, no limit set: exit 0" test $? -eq 0
 check "... e has its 165 terms" sh -c "test \$(grep '^-> ([0-9]*) e = ' out.txt | tr '+' '\n' | wc -l) -eq 165"
-MGC_NODE_LIMIT=1000 "$mgc" --echo expand.mg >out.txt 2>err.txt
+MGC_NODE_LIMIT=100 "$mgc" --echo expand.mg >out.txt 2>err.txt
 rc=$?
-check "Expand of 8 sums, limit 1000 nodes: exit 1 (not a signal: $rc)" test $rc -eq 1
+check "Expand of 8 sums, limit 100 nodes: exit 1 (not a signal: $rc)" test $rc -eq 1
 check "... expression too large at the Expand" test "$(first)" = "expand.mg:2:5: error: expression too large"
 check "... one error: f = e + 1 does not report e again ($(nerr))" test "$(nerr)" -eq 1
 check "... the next statement runs (g = x + 2)" grep -q '^-> ([0-9]*) g = x + 2$' out.txt
