@@ -183,10 +183,10 @@ Val *mat_transpose(Val *m)
 
 Val *mat_identity(int rows, int cols)
 {
-    Val *m = mat_new(rows, cols);
+    Val *m = mat_new(rows, cols), *one = scalar(ex_one), *zero = scalar(ex_zero);
     for (int i = 0; i < rows; i++)
         for (int j = 0; j < cols; j++)
-            m->el[i * cols + j] = scalar(i == j ? ex_one : ex_zero);
+            m->el[i * cols + j] = i == j ? one : zero;
     return m;
 }
 
