@@ -143,6 +143,8 @@ FUNCTION("Solve", 2, CMD_MANY, "equations, variable|variable=scalar+unit...", CO
          "equations and the unknowns to solve for")
 STATEMENT("Echo", 0, CMD_MANY, "scalar|vector|dyadic|matrix|array...", CORE, echo, 0, 0, NULL)
 STATEMENT("Constrain", 1, 1, "name[variable...]", CORE, constrain, 0, 0, "Name[unknowns]")
+STATEMENT("SetDt", 1, CMD_MANY, "name=scalar...", CORE, setdt, 1, 0, "x = expression for each prescribed variable")
+STATEMENT("SetNoDt", 1, CMD_MANY, "name=scalar...", CORE, setdt, 0, 0, "x = expression")
 STATEMENT("Animate", 2, CMD_MANY, "frame, point, object...", CORE, animate, 0, 0,
           "a frame, a point and the objects to animate: Animate(N, No, A, B)")
 STATEMENT("SolveSetInput", 2, CMD_MANY, "equations, name=scalar+unit...", CORE, setinput, 0, 0,
@@ -396,7 +398,6 @@ FUNCTION("Spline", -1, 0, "any...", LATER, none, 0, 0, NULL)
 FUNCTION("randomInteger", -1, 0, "any...", LATER, none, 0, 0, NULL)
 METHOD("AddForceInverseSquare", RV_POINTS | RV_BODY, -1, 0, "any...", LATER, none, 0, 0, NULL, NULL, NULL)
 METHOD("AddForceLinearActuator", RV_POINTS | RV_BODY, -1, 0, "any...", LATER, none, 0, 0, NULL, NULL, NULL)
-STATEMENT("SetDt", -1, 0, "name=scalar", LATER, none, 0, 0, NULL)
 METHOD("GetGeneralizedMomentum", RV_MASSES, -1, 0, "-", LATER, none, 0, 0, NULL, NULL, NULL)
 METHOD("GetInertiaMatrix", RV_MASSES, -1, 0, "any...", LATER, none, 0, 0, NULL, NULL, NULL)
 METHOD("GetEnergyCheckKane", RV_SYSTEM, -1, 0, "any...", LATER, none, 0, 0, NULL, NULL, NULL)

@@ -81,7 +81,8 @@ static int gen_coords_cmd(Eval *ev, Ast *call, LowerCtx *lc)
     return 1;
 }
 
-/* default coordinates: variables of order 2 whose second derivative is not defined */
+/* default coordinates: variables of order 2 whose second derivative is not defined, or that
+ * SetDt prescribed (6.1: their rows give the forces the motion needs) */
 static void default_coords(Eval *ev, PtrVec *out)
 {
     if (ev->coords_set) {
@@ -90,7 +91,7 @@ static void default_coords(Eval *ev, PtrVec *out)
     }
     for (int i = 0; i < ev->ents.n; i++) {
         Ent *e = ev->ents.v[i];
-        if (e->kind == E_VAR && e->order == 2 && !e->def[2] && !e->def[1] && !e->def[0])
+        if (e->kind == E_VAR && e->order == 2 && ((!e->def[2] && !e->def[1] && !e->def[0]) || e->prescribed))
             vec_push(out, e);
     }
 }
@@ -159,7 +160,8 @@ static int only_ode_reads(Eval *ev, Ast *call, int nu, Sym **u)
 }
 
 /* The independent generalized speeds as they stand (1.6): SetGeneralizedSpeed's list, or the
- * first derivatives of the default coordinates, less the speeds SolveDt made dependent. */
+ * first derivatives of the default coordinates, less the speeds SolveDt made dependent (a
+ * speed SetDt prescribed stays one, 6.1). */
 PtrVec cmd_independent_speeds(Eval *ev)
 {
     PtrVec speeds = {0};
@@ -175,7 +177,7 @@ PtrVec cmd_independent_speeds(Eval *ev)
     for (int i = 0; i < speeds.n; i++) {
         Sym *s = speeds.v[i];
         Ent *e = s->user;
-        if (!e->def[s->order])
+        if (!e->def[s->order] || e->prescribed)
             vec_push(&u, s);
     }
     return u;
@@ -190,6 +192,9 @@ static RecProg *recursive_form(Eval *ev, Ast *call, int nu, Sym **u, Ex **tau)
     RecProg *rp = NULL;
     if (!(o->eom == EOM_RECURSIVE || (o->eom == EOM_AUTO && (nu > EOM_AUTO_MIN_SPEEDS || o->check))))
         return NULL;
+    for (int i = 0; i < nu; i++)
+        if (((Ent *)u[i]->user)->prescribed)
+            return NULL;                /* a speed SetDt prescribed (6.1): the dense form */
     if (mech_recursive(nu, u, tau, &rp))
         return rp;
     if (o->eom == EOM_RECURSIVE)
@@ -263,7 +268,7 @@ static int lagrange_setup(Eval *ev, Ast *call, const char *cmd, LagSetup *ls, Lo
     Sym **qs = arena_alloc((size_t)q.n * sizeof *qs), **qd = arena_alloc((size_t)q.n * sizeof *qd);
     for (int i = 0; i < q.n; i++) {
         Ent *e = q.v[i];
-        if (e->def[1]) {
+        if (e->def[1] && !e->prescribed) {
             diag_error(call->name_loc, "'%s'' is defined at line %d; %s needs %s' free", e->name, e->def_line[1], cmd, e->name);
             lc->failed = 1;
             return 0;

@@ -182,10 +182,18 @@ static Ex **solve_call(Eval *ev, Ast *call, int dt, Unknown **uo, int *nu, int *
     }
     Ex **r = solve_linear(ev, (Ex **)eqs.v, lv, n, u, call->name_loc);
     if (r && ev->opt->check && !dt) {
+        /* the other methods derive the motion with SetDt's definitions applied (6.1), and so are
+         * the script's equations and solutions compared with them */
+        int was = ev_prescribed_open(ev, 1);
         Sym **xs = arena_alloc((size_t)n * sizeof *xs);
-        for (int i = 0; i < n; i++)
+        Ex **e = arena_alloc((size_t)n * sizeof *e), **rc = arena_alloc((size_t)n * sizeof *rc);
+        for (int i = 0; i < n; i++) {
             xs[i] = u[i].sym;
-        ev_check_solve(ev, call->args[0], (Ex **)eqs.v, xs, r, n);
+            e[i] = ev_apply_defs(ev, eqs.v[i]);
+            rc[i] = ev_apply_defs(ev, r[i]);
+        }
+        ev_check_solve(ev, call->args[0], e, xs, rc, n);
+        ev_prescribed_open(ev, was);
     }
     return r;
 }
@@ -301,6 +309,77 @@ void stmt_setinput(Eval *ev, Stmt *s, Ast *a, const Cmd *c)
 void stmt_solve(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
 {
     solve_stmt(ev, s, call, c->variant);
+}
+
+static const char *kind_phrase(const Ent *e)
+{
+    switch (e->kind) {
+    case E_CONST: return "a constant";
+    case E_NAME: return "an assigned name";
+    case E_FRAME: return e->body ? "a body" : "a frame";
+    case E_POINT: return e->particle ? "a particle" : "a point";
+    case E_ARRAY: return e->val && e->val->kind == V_MATRIX ? "a matrix" : "an array";
+    case E_VEC: return "a vector";
+    case E_DYAD: return "a dyadic";
+    case E_VAR: case E_SPEC: case E_FAILED: break;
+    }
+    return "not one";
+}
+
+/* SetDt( x = expr, ... ) (dt = 1) and SetNoDt( x = expr, ... ) (dt = 0), prescribed motion
+ * (6.1): x, a declared variable or specified quantity, is expr, and with SetDt its derivatives
+ * up to x's declared order are Dt(expr), DtDt(expr), ...  SetDt's names keep their symbols in
+ * the statements that follow (Ent.prescribed, ev_prescribed_open): a generalized speed given by
+ * SetDt stays one, so Kane's partial velocities are taken in it and its row gives the force
+ * the motion needs; the generated program and the values at compile time apply the
+ * definitions.  SetNoDt defines x alone; its derivatives stay as they were. */
+void stmt_setdt(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
+{
+    int dt = c->variant;
+    for (int i = 0; i < call->nargs; i++) {
+        Ast *g = call->args[i];
+        Ast *t = g->kind == AST_EQ ? g->a : NULL;
+        if (!t || g->op != '=' || t->kind != AST_NAME || t->suffix) {
+            diag_error(t && t->kind == AST_MARK ? t->loc : g->loc, "%s expects 'x = expression', x a declared variable%s",
+                       c->name, t && t->kind == AST_MARK ? " (its derivatives follow from x)" : "");
+            continue;
+        }
+        Ent *e = ev_lookup(ev, t->text);
+        if (e && e->kind == E_FAILED)
+            continue;
+        if (!e || (e->kind != E_VAR && e->kind != E_SPEC)) {
+            if (e)
+                diag_error(t->loc, "%s defines a variable or a specified quantity; '%s' is %s", c->name, t->text, kind_phrase(e));
+            else
+                diag_error(t->loc, "'%s' is not declared", t->text);
+            continue;
+        }
+        LowerCtx lc = {0};
+        Ex *v = ev_lower(ev, g->b, &lc);
+        if (!v)
+            continue;
+        int was = e->prescribed;
+        e->prescribed = 0;              /* its own definitions: the self-reference check sees them */
+        if (!ent_define(ev, e, 0, v, s, '=', t->loc)) {
+            e->prescribed = was;
+            continue;
+        }
+        e->solved = 1;
+        e->no_dt = !dt;
+        if (dt) {
+            for (int k = 1; k <= e->order; k++) {
+                ent_undefine(ev, e, k);
+                ent_define(ev, e, k, ev_apply_defs(ev, ex_dt(e->def[k - 1])), s, ':', t->loc);
+            }
+            if (!was)
+                ev->nprescribed++;
+            e->prescribed = 1;
+        } else if (was)
+            ev->nprescribed--;
+        ex_defs_changed();
+        if (mech)
+            mech->kin_gen++;            /* velocities kept for the statement saw the old ones */
+    }
 }
 
 /* Constrain( Dependent[u2, u3] ): SolveDt( Dependent, u2, u3 ) */

@@ -4,7 +4,7 @@
 
 #include "cmd.h"
 
-CmdStmtFn stmt_solve, stmt_constrain, stmt_setinput;
+CmdStmtFn stmt_solve, stmt_constrain, stmt_setinput, stmt_setdt;
 CmdFn cmd_solve_value;
 
 #endif

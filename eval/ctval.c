@@ -79,12 +79,14 @@ void ct_end(CtEnv *c, int log)
 
 Ex *ct_expand(Eval *ev, Ex *e)
 {
+    int was = ev_prescribed_open(ev, 1);        /* SetDt's definitions too (6.1) */
     for (int guard = 0; guard < 64; guard++) {
         Ex *x = ev_apply_defs(ev, ex_explicit(e));
         if (x == e)
             break;
         e = x;
     }
+    ev_prescribed_open(ev, was);
     return e;
 }
 

@@ -80,6 +80,10 @@ typedef struct Ent {
     Loc ct_loc;
     const char *ct_name;        /* the name the warning gives (x'') */
     int ct_warned;
+    int prescribed;             /* VAR, SPEC: given by SetDt (6.1): its definitions are held back, the
+                                 * name kept, until ev_prescribed_open (the generated program, values
+                                 * at compile time); a generalized speed stays one */
+    int no_dt;                  /* VAR, SPEC: given by SetNoDt: its derivatives are not found from it */
 } Ent;
 
 /* the scratch state of one expression: failed (an error was reported), quiet_unknown (an
@@ -132,6 +136,9 @@ typedef struct Eval {
      * constants and states whose values the current statement used (Sym*) */
     int ct_limited, ct_before;
     PtrVec ct_srcs;
+    /* prescribed motion (6.1): how many names SetDt gave, and whether their definitions are
+     * applied now (ev_prescribed_open) */
+    int nprescribed, prescribed_open;
     Loc tfinal_loc;
     int saw_tfinal;
     /* transcript */

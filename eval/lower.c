@@ -18,12 +18,12 @@ static Ex *defs_map(Sym *s, void *ctx)
     if (s->kind != SYM_VAR && s->kind != SYM_SPEC)
         return NULL;
     Ent *e = s->user;
-    if (!e || s->order > MAX_ORDER)
+    if (!e || s->order > MAX_ORDER || (e->prescribed && !ev->prescribed_open))
         return NULL;
     if (e->def[s->order])
         return ev_apply_defs(ev, e->def[s->order]);
-    /* a derivative above a defined one: differentiate the definition */
-    for (int k = s->order - 1; k >= 0; k--)
+    /* a derivative above a defined one: differentiate the definition (not SetNoDt's) */
+    for (int k = s->order - 1; k >= 0 && !e->no_dt; k--)
         if (e->def[k]) {
             Ex *d = e->def[k];
             for (int j = k; j < s->order; j++)
@@ -36,6 +36,18 @@ static Ex *defs_map(Sym *s, void *ctx)
 Ex *ev_apply_defs(Eval *ev, Ex *e)
 {
     return ex_subst_defs(e, defs_map, ev);      /* memo valid until a definition changes */
+}
+
+int ev_prescribed_open(Eval *ev, int on)
+{
+    int was = ev->prescribed_open;
+    if (ev->nprescribed && was != on) {
+        ev->prescribed_open = on;
+        ex_defs_changed();                      /* the memo of the definitions applied */
+        if (mech)
+            mech->kin_gen++;                    /* and the velocities kept for the statement */
+    }
+    return was;
 }
 
 /* values of constants with numbers, for constant expressions */

@@ -8,6 +8,10 @@
 
 Ex *ev_lower(Eval *ev, Ast *a, LowerCtx *lc);                   /* a scalar-valued expression */
 Ex *ev_apply_defs(Eval *ev, Ex *e);
+/* on: ev_apply_defs applies the definitions SetDt gave too (6.1: the generated program and the
+ * values at compile time need them; the statements keep the names, so that Kane's partial
+ * velocities are taken in the prescribed speeds); returns the state before, to restore */
+int ev_prescribed_open(Eval *ev, int on);
 int ev_numeric(Eval *ev, Ex *e, double *out, const char **missing);
 Ex *ev_subst_one(Ex *e, Sym *s, Ex *v);
 int ev_literal(Ex *e);                  /* only numbers, pi and functions of them */

@@ -837,7 +837,7 @@ static void model_names(Build *b)
     }
 }
 
-Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
+static Model *build_model(Eval *ev, Stmt *ode, const char *out_name)
 {
     Build b = {ev, NULL, {0}, {0}, {0}, {0}, {0}, {0}, {0}, {0}};
     Model *m = arena_alloc(sizeof *m);
@@ -880,6 +880,16 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
     idset_free(&b.used);
     idset_free(&b.cused);
     return m->name ? m : NULL;
+}
+
+/* the model of ODE statement ode, with SetDt's definitions applied (6.1: the program computes
+ * the prescribed names from t) */
+Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
+{
+    int was = ev_prescribed_open(ev, 1);
+    Model *m = build_model(ev, ode, out_name);
+    ev_prescribed_open(ev, was);
+    return m;
 }
 
 void ev_model_dims(Eval *ev, Model *m)
