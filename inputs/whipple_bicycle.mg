@@ -134,14 +134,14 @@ Echo( EvaluateToNumber( M ), EvaluateToNumber( C1 ), EvaluateToNumber( K0 ), Eva
 % every real part is negative, between the paper's weave and capsize speeds, 4.292382536341 and
 % 6.024262015388 m/s.
 A = [GetZeroMatrix(2), GetIdentityMatrix(2); -GetInverse(M)*K, -v*GetInverse(M)*C1];
-Eig0 = GetEigen( Evaluate( A, v = 0 ) )
-Eig2 = GetEigen( Evaluate( A, v = 2 ) )
-Eig5 = GetEigen( Evaluate( A, v = 5 ) )
-Eig8 = GetEigen( Evaluate( A, v = 8 ) )
-Weave1 = GetEigen( Evaluate( A, v = 4.2923 ) )
-Weave2 = GetEigen( Evaluate( A, v = 4.2924 ) )
-Capsize1 = GetEigen( Evaluate( A, v = 6.0242 ) )
-Capsize2 = GetEigen( Evaluate( A, v = 6.0243 ) )
+Eig0 = GetEigen( EvaluateAtInput( A, v = 0 m/s ) )
+Eig2 = GetEigen( EvaluateAtInput( A, v = 2 m/s ) )
+Eig5 = GetEigen( EvaluateAtInput( A, v = 5 m/s ) )
+Eig8 = GetEigen( EvaluateAtInput( A, v = 8 m/s ) )
+Weave1 = GetEigen( EvaluateAtInput( A, v = 4.2923 m/s ) )
+Weave2 = GetEigen( EvaluateAtInput( A, v = 4.2924 m/s ) )
+Capsize1 = GetEigen( EvaluateAtInput( A, v = 6.0242 m/s ) )
+Capsize2 = GetEigen( EvaluateAtInput( A, v = 6.0243 m/s ) )
 SetDigits( 7 )
 %
 % ---- initial values: upright straight run at speed v, with the lean rate of the paper's
