@@ -1,8 +1,8 @@
 #!/bin/sh
 # tier: slow
 # tests/e2e/bicycle.sh - the Whipple bicycle of inputs/whipple_bicycle.mg against the published
-# benchmark (Meijaard, Papadopoulos, Ruina and Schwab 2007; issue 24), with no linearization in
-# mgc.  About 15 s on a busy machine: mgc derives the model twice (0.2 s each), the rest is gcc
+# benchmark (Meijaard, Papadopoulos, Ruina and Schwab 2007; issue 24), independently of mgc's
+# Linearize (which tests/e2e/bicycle_linear.sh checks on the same script).  About 15 s on a busy machine: mgc derives the model twice (0.2 s each), the rest is gcc
 # (the model's C twice, 120 KB each) and the runs.
 #  1. mgc --no-main; lib/bicycle_fd.c differentiates its right-hand side about the upright
 #     straight run by central differences (Richardson-extrapolated) and compares the 4x4
