@@ -18,6 +18,7 @@
 
 #include "ast.h"
 #include "codegen.h"
+#include "dialect.h"
 #include "eval.h"
 
 #define MGC_VERSION "0.1.0"
@@ -200,6 +201,7 @@ static int write_file(const Model *m, const char *ext, int no_main, int split, c
 typedef struct Cli {
     EvalOptions opt;
     int no_build, check_only, no_main, split;
+    int dialect;                /* 0: by content; --dialect=motiongenesis 1, autolev 2 */
     const char *file;
 } Cli;
 
@@ -258,6 +260,17 @@ static int set_units(Cli *c, const char *v)
     if (k < 0)
         return OPT_UNKNOWN;
     c->opt.units = (UnitsMode)k;
+    c->opt.units_given = 1;
+    return OPT_OK;
+}
+
+static int set_dialect(Cli *c, const char *v)
+{
+    static const char *const dialects[] = {"motiongenesis", "autolev"};
+    int k = word_of(v, dialects, 2);
+    if (k < 0)
+        return OPT_UNKNOWN;
+    c->dialect = k + 1;
     return OPT_OK;
 }
 
@@ -306,6 +319,9 @@ static const Opt opts[] = {
      "recursive (the articulated-body algorithm, O(n) per evaluation),\n"
      "dense (the mass matrix, factored at each evaluation), or auto\n"
      "(default: recursive above %d speeds, where it is the faster)", EOM_AUTO_MIN_SPEEDS, set_eom},
+    {"--dialect=", 0, 9, "[--dialect=motiongenesis|autolev]", "--dialect=D",
+     "the dialect of FILE; by default the first statement that only one of\n"
+     "MotionGenesis and Autolev 4.1 has decides, whatever FILE's extension", 0, set_dialect},
     {"--check", 0, 2, "[--check]", "--check",
      "derive the motion of every Solve and ODE(eqs, unknowns) again (Kane,\n"
      "Gibbs-Appell, Lagrange) and print the largest relative difference; no files", 0, set_check},
@@ -392,21 +408,37 @@ static int parse_args(Cli *c, int argc, char **argv)
     return OPT_OK;
 }
 
+/* the program of one run: NAME.c (and NAME.h for --no-main) built into ./NAME, or NAME.m, NAME.py */
+static int write_model(const Cli *c, const Model *m)
+{
+    int status = write_file(m, cg_ext[m->target], c->no_main, c->split, NULL);
+    if (!status && c->no_main)
+        status = write_file(m, "h", 1, c->split, NULL);
+    if (!status && !c->no_build && !m->c_only && m->target == LANG_C) {
+        status = build(m->name);
+        if (status)                     /* no .c file and no program after an error */
+            unlink(arena_printf("%s.c", m->name));
+    }
+    return status;
+}
+
 /* the script c->file: parse, evaluate, write the program and build it; the exit status */
 static int compile(Cli *c)
 {
     const char *file = c->file;
     EvalOptions *opt = &c->opt;
-    size_t n = strlen(file);
-    if (n > 3 && strcmp(file + n - 3, ".al") == 0) {
-        fprintf(stderr, "%s: error: the Autolev dialect is not supported by this version of mgc\n", file);
-        return 1;
-    }
     size_t len;
     char *text = read_file(file, &len);
     if (!text) {
         fprintf(stderr, "mgc: error: cannot read '%s': %s\n", file, strerror(errno));
         return 2;
+    }
+    /* the dialect by content, not by the extension (language.md 12) */
+    Loc at = {1, 1, 0, 0};
+    if (c->dialect == 2 || (c->dialect == 0 && dialect_autolev(text, len, &at))) {
+        diag_init(file, text, len);
+        diag_error(at, "the Autolev dialect is not supported by this version of mgc");
+        return 1;
     }
     const char *slash = strrchr(file, '/');
     char *base = arena_strdup(slash ? slash + 1 : file);
@@ -439,15 +471,11 @@ static int compile(Cli *c)
                 unlink(arena_printf("%s.c", p->name));
         }
     } else if (r.model && !c->check_only) {
-        status = write_file(r.model, cg_ext[r.model->target], c->no_main, c->split, NULL);
-        if (!status && c->no_main)
-            status = write_file(r.model, "h", 1, c->split, NULL);
-        if (!status && !c->no_build && !r.model->c_only && r.model->target == LANG_C) {
-            status = build(r.model->name);
-            if (status)                     /* no .c file and no program after an error */
-                unlink(arena_printf("%s.c", r.model->name));
-        }
+        status = write_model(c, r.model);
     }
+    /* `ODE() bmi` then `ODE() bmi.m`: the same run written beside the program (10.3) */
+    for (int i = 0; i < r.ntwins && !status && !c->check_only; i++)
+        status = write_model(c, r.twins[i]);
     return status;
 }
 

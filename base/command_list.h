@@ -15,6 +15,7 @@
  *   MATH_AS(name, arity, args, fn, variant)
  *   SETTING(name)
  *   PREDEFINED(id, name, flags)
+ *   AUTOLEV(name, form)
  *
  *   name     the name, as the messages spell it (names compare without case)
  *   id       KEYWORD: the parser's KW_<id>; MATH: sym's FN_<id>; PREDEFINED: eval's PRE_<id>
@@ -34,6 +35,8 @@
  *   why      METHOD: the reason after "'P' is a point; " for a receiver it does not accept
  *            (%s: the command)
  *   cname, mname, pyname   MATH: the function's name in C, MATLAB/Octave and Python (sym/print.c)
+ *   form     AUTOLEV: a statement of Autolev 4.1 only (language.md 12), which decides the dialect:
+ *            AL_WORD a statement that starts with the name, AL_CALL the name before '(' anywhere
  *
  * Rows of one name and kind: the first one is used.  A FUNCTION with CMD_COUNT_SELECTS and a
  * SCALAR of the same name are one function: the FUNCTION takes arguments of any kind, the
@@ -66,6 +69,9 @@
 #endif
 #ifndef PREDEFINED
 #define PREDEFINED(id, name, flags)
+#endif
+#ifndef AUTOLEV
+#define AUTOLEV(name, form)
 #endif
 
 /* ---- statement keywords (language.md 1, 10; recognised at the start of a statement) ---- */
@@ -192,8 +198,8 @@ METHOD("RotatePositiveZ", RV_FRAMES, 2, 2, "frame, scalar", CORE, rotate, ROT_Z,
 METHOD("RotateNegativeX", RV_FRAMES, 2, 2, "frame, scalar", CORE, rotate, ROT_X | ROT_NEG, 0, "a frame and an angle", NULL, NULL)
 METHOD("RotateNegativeY", RV_FRAMES, 2, 2, "frame, scalar", CORE, rotate, ROT_Y | ROT_NEG, 0, "a frame and an angle", NULL, NULL)
 METHOD("RotateNegativeZ", RV_FRAMES, 2, 2, "frame, scalar", CORE, rotate, ROT_Z | ROT_NEG, 0, "a frame and an angle", NULL, NULL)
-METHOD("Rotate", RV_FRAMES, 3, CMD_MANY, "frame, sequence, scalar...", CORE, rotate, ROT_SEQ, 0,
-       "a frame, a rotation sequence and its angles", NULL, NULL)
+METHOD("Rotate", RV_FRAMES, 3, CMD_MANY, "frame, sequence|vector, scalar...", CORE, rotate, ROT_SEQ, 0,
+       "a frame, a rotation sequence and its angles (or an axis and an angle)", NULL, NULL)
 METHOD("SetRotationMatrixX", RV_FRAMES, 2, 2, "frame, scalar", CORE, rotate, ROT_X | ROT_MATRIX, 0, "a frame and an angle", NULL, NULL)
 METHOD("SetRotationMatrixY", RV_FRAMES, 2, 2, "frame, scalar", CORE, rotate, ROT_Y | ROT_MATRIX, 0, "a frame and an angle", NULL, NULL)
 METHOD("SetRotationMatrixZ", RV_FRAMES, 2, 2, "frame, scalar", CORE, rotate, ROT_Z | ROT_MATRIX, 0, "a frame and an angle", NULL, NULL)
@@ -209,10 +215,12 @@ METHOD("SetRotationMatrixNegativeY", RV_FRAMES, 2, 2, "frame, scalar", CORE, rot
        "a frame and an angle", NULL, NULL)
 METHOD("SetRotationMatrixNegativeZ", RV_FRAMES, 2, 2, "frame, scalar", CORE, rotate, ROT_Z | ROT_NEG | ROT_MATRIX, 0,
        "a frame and an angle", NULL, NULL)
-METHOD("SetRotationMatrix", RV_FRAMES, 3, CMD_MANY, "frame, sequence, scalar...", CORE, rotate, ROT_SEQ | ROT_MATRIX, 0,
-       "a frame, a rotation sequence and its angles", NULL, NULL)
+METHOD("SetRotationMatrix", RV_FRAMES, 3, CMD_MANY, "frame, sequence|vector, scalar...", CORE, rotate, ROT_SEQ | ROT_MATRIX, 0,
+       "a frame, a rotation sequence and its angles (or EulerParameters and e0, e1, e2, e3, or an axis and an angle)", NULL, NULL)
 METHOD("SetRotationMatrixODE", RV_FRAMES, 3, CMD_MANY, "frame, sequence, variable...", CORE, rotation_ode, 0, 0,
-       "a frame, a rotation sequence and its angles", NULL, NULL)
+       "a frame, a rotation sequence and its angles (or EulerParameters and e0, e1, e2, e3)", NULL, NULL)
+METHOD("SetEulerParameterODE", RV_FRAMES, 5, 5, "frame, variable, variable, variable, variable", CORE, rotation_ode, ROT_EULER, 0,
+       "a frame and the Euler parameters e0, e1, e2, e3", NULL, NULL)
 METHOD("SetAngularVelocity", RV_FRAMES, 2, 2, "frame, vector", CORE, angular, KIN_VEL, 0, "a frame and a vector", NULL, NULL)
 METHOD("SetAngularAcceleration", RV_FRAMES, 2, 2, "frame, vector", CORE, angular, KIN_ACC, 0, "a frame and a vector", NULL, NULL)
 METHOD("SetAngularVelocityAcceleration", RV_FRAMES, 2, 2, "frame, vector", CORE, angular, KIN_VEL | KIN_ACC, 0,
@@ -389,6 +397,23 @@ FUNCTION("Linearize1", -1, 0, "scalar|vector|array|matrix, name[=scalar+unit]...
 FUNCTION("GetTaylorSeries", -1, 0, "scalar|vector|array|matrix, range, name[=scalar+unit]...", CORE, linearize, LIN_TAYLOR, CMD_NO_N,
          NULL)
 
+/* ---- the statements of Autolev 4.1 that MotionGenesis does not have (language.md 12): the first
+ * statement that only one dialect has chooses it (parser/dialect.c); in a MotionGenesis file they are
+ * unknown, with the hint `(an Autolev 4.1 statement)`.  `Newtonian`, the plurals (`Constants`,
+ * `Particles`, ...), `Input`, `Output` are valid in both and decide nothing. ---- */
+AUTOLEV("FRAMES", AL_WORD)
+AUTOLEV("BODIES", AL_WORD)
+AUTOLEV("MOTIONVARIABLES", AL_WORD)
+AUTOLEV("AUTOZ", AL_WORD)
+AUTOLEV("MASS", AL_WORD)
+AUTOLEV("INERTIA", AL_WORD)
+AUTOLEV("SIMPROT", AL_CALL)
+AUTOLEV("KANE", AL_CALL)
+AUTOLEV("FR", AL_CALL)
+AUTOLEV("FRSTAR", AL_CALL)
+AUTOLEV("V2PTS", AL_CALL)
+AUTOLEV("A2PTS", AL_CALL)
+
 /* ---- LATER (language.md, "How to read this document") ---- */
 FUNCTION("Zee", -1, 0, "any", LATER, none, 0, 0, NULL)
 FUNCTION("Factorial", -1, 0, "scalar", LATER, none, 0, 0, NULL)
@@ -413,3 +438,4 @@ METHOD("SetPoissonParameterODE", RV_FRAMES, -1, 0, "frame, variable...", LATER, 
 #undef MATH_AS
 #undef SETTING
 #undef PREDEFINED
+#undef AUTOLEV

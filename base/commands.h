@@ -98,7 +98,7 @@ enum {
 };
 
 /* the variants of eval's shared handlers (the variant column) */
-enum { ROT_X = 0, ROT_Y = 1, ROT_Z = 2, ROT_SEQ = 3, ROT_AXIS = 3, ROT_NEG = 4, ROT_MATRIX = 8 };  /* cmd_rotate */
+enum { ROT_X = 0, ROT_Y = 1, ROT_Z = 2, ROT_SEQ = 3, ROT_AXIS = 3, ROT_NEG = 4, ROT_MATRIX = 8, ROT_EULER = 16 };  /* cmd_rotate; ROT_EULER: cmd_rotation_ode */
 enum { KIN_VEL = 1, KIN_ACC = 2 };                      /* cmd_angular, cmd_set_velocity */
 enum { TR_TRANSLATE, TR_SETPOS, TR_POSVEL };           /* cmd_translate */
 enum { LIN_01, LIN_0, LIN_1, LIN_TAYLOR };              /* cmd_linearize: Linearize, 0, 1, GetTaylorSeries */
@@ -125,6 +125,13 @@ typedef struct Cmd {
     const char *what;           /* getters of 7.8: what a massless member of System(...) has none of */
     const char *why;            /* after "'P' is a point; " for a receiver not in recv (%s: the command) */
 } Cmd;
+
+/* the statements of Autolev 4.1 only (AUTOLEV rows, language.md 12) */
+enum { AL_WORD = 1, AL_CALL = 2 };
+typedef struct AutolevRow { const char *name; int form; } AutolevRow;
+extern const AutolevRow autolev_rows[];     /* ended by a NULL name */
+/* form (AL_WORD or AL_CALL) if name is an Autolev-only statement of that form, else 0 */
+int autolev_form(const char *name, int form);
 
 extern const Cmd cmd_rows[];    /* in the order of base/command_list.h, ended by a NULL name */
 enum { CMD_NROWS =

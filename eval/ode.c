@@ -10,6 +10,7 @@
 #include "symtab.h"
 #include "value.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -83,7 +84,6 @@ static void input_param(Build *b, AstItem *it, int param, int marks, int has_val
 /* the initial value of a state: x or one of its derivatives below the defined one */
 static void input_state(Build *b, AstItem *it, Ent *e, int marks, InValue *iv)
 {
-    Eval *ev = b->ev;
     Ast *t = it->target;
     int low = lowest_defined(e);
     if (e->kind == E_VAR && e->order == 0 && low < 0) {
@@ -118,11 +118,11 @@ static void input_state(Build *b, AstItem *it, Ent *e, int marks, InValue *iv)
         if (!e->dim_known) {
             e->dim_known = 1;
             e->dim = d;
-        } else if (!udim_eq(d, e->dim) && ev->opt->units != UNITS_OFF) {
+        } else if (!udim_eq(d, e->dim)) {
             char buf[64];
             UDim have = udim_div(e->dim, udim_pow(udim_base(UD_T), marks, 1));
-            diag_defer(it->unit->loc, ev->opt->units == UNITS_WARN, "unit '%s' does not match the dimension of '%s' (%s)",
-                       ast_source_text(it->unit->loc), ev_deriv_sym(e, marks)->name, udim_str(have, buf, sizeof buf));
+            dims_report(it->unit->loc, "unit '%s' does not match the dimension of '%s' (%s)",
+                        ast_source_text(it->unit->loc), ev_deriv_sym(e, marks)->name, udim_str(have, buf, sizeof buf));
         }
     }
 }
@@ -321,6 +321,53 @@ static Sym *foreign_sym(Model *m, Ex *e, IdSet *seen)
     return NULL;
 }
 
+/* the value that the run `m` gives x (a constant or a state), SI */
+static double run_value(const Model *m, Sym *x)
+{
+    for (int i = 0; i < m->nconst; i++)
+        if (m->consts[i].sym == x)
+            return m->consts[i].value;
+    for (int i = 0; i < m->nstate; i++)
+        if (m->states[i].sym == x)
+            return m->states[i].value;
+    return NAN;
+}
+
+/* A later `Input x := ...` of a name that the statement st lists (10.7): after the first ODE
+ * statement after st, it ends the solve for the runs after it.  keep[i] marks the re-set
+ * names; returns the run (an index of ev->runs) whose values the other names keep, the last
+ * one that solved st, or -1 when st is solved as usual for the run of `ode`. */
+static int ended_solve(Eval *ev, const SetInputStmt *st, const Stmt *ode, char *keep)
+{
+    int first = -1;
+    for (int r = 0; r < ev->run_stmts.n && first < 0; r++)
+        if (((Stmt *)ev->run_stmts.v[r])->loc.off > st->stmt->loc.off)
+            first = r;
+    if (first < 0)
+        return -1;
+    int first_off = ((Stmt *)ev->run_stmts.v[first])->loc.off, end = INT_MAX, any = 0;
+    for (int k = 0; k < ev->inputs.n; k++) {
+        InputItem *in = ev->inputs.v[k];
+        int off = in->stmt->loc.off;
+        if (off <= first_off || off >= ode->loc.off || in->stmt == st->stmt)
+            continue;
+        for (int i = 0; i < st->n; i++)
+            if (name_eq(ast_source_text(in->item->target->loc), ast_source_text(st->x[i]->loc))) {
+                keep[i] = 1;
+                any = 1;
+                if (off < end)
+                    end = off;
+            }
+    }
+    if (!any)
+        return -1;
+    int from = first;
+    for (int r = first; r < ev->run_stmts.n; r++)
+        if (((Stmt *)ev->run_stmts.v[r])->loc.off < end)
+            from = r;
+    return from;
+}
+
 /* The SolveSetInput statements before this ODE, as one system: a statement whose unknowns
  * a later one lists again is replaced by that one. */
 static void set_input_system(Build *b, Stmt *ode)
@@ -336,8 +383,13 @@ static void set_input_system(Build *b, Stmt *ode)
         cap += ((SetInputStmt *)ev->setinputs.v[k])->n;
     si->eqs = arena_alloc((size_t)cap * sizeof *si->eqs);
     si->x = arena_alloc((size_t)cap * sizeof *si->x);
+    char *replay = arena_alloc((size_t)cap), *keep = arena_alloc((size_t)cap);
+    double *guess = arena_alloc((size_t)cap * sizeof *guess);
+    int any_replay = 0;
     for (int k = 0; k < nsi; k++) {
         SetInputStmt *st = ev->setinputs.v[k];
+        diag_mute(st->seen);            /* an earlier ODE statement reported its errors */
+        st->seen = 1;
         Sym **xs = arena_alloc((size_t)st->n * sizeof *xs);
         int ok = 1;
         for (int i = 0; i < st->n; i++) {
@@ -365,6 +417,8 @@ static void set_input_system(Build *b, Stmt *ode)
         }
         if (later)
             continue;
+        char *kept = arena_alloc((size_t)st->n);
+        int from = ended_solve(ev, st, ode, kept);
         for (int i = 0; i < st->n; i++) {
             Ex *eq = ev_apply_defs(ev, ex_explicit(st->eqs[i]));
             IdSet seen = {0};
@@ -372,18 +426,54 @@ static void set_input_system(Build *b, Stmt *ode)
             idset_free(&seen);
             if (f) {
                 diag_error(st->stmt->loc, "SolveSetInput's equations may use only constants, states and t, not '%s'", f->name);
+                diag_mute(0);
                 return;
             }
             si->eqs[si->n] = eq;
+            replay[si->n] = from >= 0;
+            keep[si->n] = from >= 0 && kept[i];
+            guess[si->n] = from >= 0 ? run_value(ev->runs.v[from], xs[i]) : NAN;
+            any_replay |= from >= 0;
             si->x[si->n++] = xs[i];
             collect(b, eq);
         }
         si->line = st->stmt->line;
         si->text = ast_source_raw(st->stmt->loc);
     }
-    (void)ode;
+    diag_mute(0);
+    if (any_replay) {
+        si->replay = replay;
+        si->keep = keep;
+        si->guess = guess;
+    }
     if (si->n)
         m->setinput = si;
+}
+
+/* The divisors of the Solve statements (SolveGuard) that the model computes: the right-hand
+ * side and the outputs check them. */
+static void model_guards(Build *b)
+{
+    Eval *ev = b->ev;
+    Model *m = b->m;
+    m->guards = arena_alloc((size_t)(ev->guards.n + 1) * sizeof *m->guards);
+    for (int i = 0; i < ev->guards.n; i++) {
+        SolveGuard *g = ev->guards.v[i];
+        Ex *d = ev_apply_defs(ev, g->d);
+        int used = idset_has(&b->seen, d->id);
+        for (int j = 0; j < g->nx && !used; j++)
+            used = idset_has(&b->seen, ev_apply_defs(ev, g->x[j])->id);
+        if (d->kind == EX_NUM || !used)
+            continue;
+        int dup = 0;
+        for (int k = 0; k < m->nguard && !dup; k++)
+            dup = m->guards[k].d == d;
+        if (dup)
+            continue;
+        Ex *sc = ev_apply_defs(ev, g->scale);
+        collect(b, sc);
+        m->guards[m->nguard++] = (MGuard){d, sc, g->line, g->what};
+    }
 }
 
 /* ---- Output ---- */
@@ -555,8 +645,31 @@ static const char *program_name(Eval *ev, Stmt *ode, const char *out_name, int *
     return name;
 }
 
-static const char *const target_what[LANG_COUNT] = {
-    [LANG_C] = "the C program", [LANG_M] = "the MATLAB/Octave program (.m)", [LANG_PY] = "the Python program (.py)"};
+/* the stem of an ODE statement's NAME (the file's base name without one) and its target */
+static const char *twin_stem(const Eval *ev, const Stmt *s, LangId *target)
+{
+    *target = LANG_C;
+    if (!s->stem)
+        return ev->opt->base;
+    char *n = arena_strdup(s->stem);
+    char *dot = strrchr(n, '.');
+    if (dot && (name_eq(dot, ".m") || name_eq(dot, ".py") || name_eq(dot, ".c"))) {
+        *target = name_eq(dot, ".m") ? LANG_M : name_eq(dot, ".py") ? LANG_PY : LANG_C;
+        *dot = 0;
+    }
+    return n;
+}
+
+int ev_ode_twin(const Eval *ev, const Stmt *prev, const Stmt *s)
+{
+    if (ev->opt->out_name || prev->kind != ST_ODE || s->kind != ST_ODE)
+        return 0;                   /* -o NAME chooses one target for every run */
+    LangId a, b;
+    const char *sa = twin_stem(ev, prev, &a), *sb = twin_stem(ev, s, &b);
+    return a != b && strcmp(sa, sb) == 0 && !strchr(sa, '/');
+}
+
+static const char *const target_short[LANG_COUNT] = {[LANG_C] = "C", [LANG_M] = ".m", [LANG_PY] = ".py"};
 
 /* The name and target of a program of several runs (10.3): -o NAME (NAME.m, NAME.py) chooses
  * both for every run; else the program is named after the file and its runs' NAMEs choose the
@@ -578,9 +691,8 @@ int ev_program_target(Eval *ev, ModelRuns *p, Stmt **stmts)
             if (p->runs[i]->target != t) {
                 Stmt *s = stmts[i];
                 diag_error(s->stem ? s->stem_loc : s->kw_loc,
-                           "this ODE statement asks for %s, the one at line %d for %s; the runs of a script make "
-                           "one program: give every NAME the same extension, or choose with -o NAME.m or -o NAME.py",
-                           target_what[p->runs[i]->target], stmts[0]->line, target_what[t]);
+                           "'%s' needs the target of the earlier runs (%s); write each target's runs in a script of its own",
+                           s->stem ? s->stem : ev->opt->base, target_short[t]);
                 return -1;
             }
         for (int i = 0; i < p->nrun && t != LANG_C; i++)
@@ -684,10 +796,12 @@ static void model_states(Build *b, Stmt *ode)
     }
     for (int i = 0; i < ev->ents.n; i++) {
         Ent *e = ev->ents.v[i];
-        if (e->kind == E_VAR && e->order >= 1 && lowest_defined(e) < 0 && !e->unsolved)
+        if (e->kind == E_VAR && e->order >= 1 && lowest_defined(e) < 0 && !e->unsolved && !e->undef_quiet) {
             diag_error(ode->kw_loc.line ? ode->kw_loc : ode->loc,
                        "no equation defines '%s'; solve for it, or list it in ODE(eqs, ...)",
                        ev_deriv_sym(e, e->order)->name);
+            e->undef_quiet = 1;     /* once, not again at a later ODE statement */
+        }
     }
     for (int k = 0; k < maxorder; k++) {
         for (int i = 0; i < ev->ents.n; i++) {
@@ -728,6 +842,46 @@ static void model_states(Build *b, Stmt *ode)
         }
     }
 }
+
+/* the Euler parameters of a frame (SetRotationMatrixODE( A, EulerParameters, ... ), language.md 3.2)
+ * are used as written: a warning, once, when all four have Input values (numbers) whose squares'
+ * sum differs from 1 by more than 1E-6, at the last Input item of them */
+static void euler_inputs(Build *b, Stmt *ode)
+{
+    Eval *ev = b->ev;
+    Model *m = b->m;
+    for (int i = 0; mech && i < mech->frames.n; i++) {
+        Frame *f = mech->frames.v[i];
+        if (!f->euler[0] || f->euler_warned)
+            continue;
+        double sum = 0;
+        int all = 1;
+        for (int k = 0; k < 4 && all; k++) {
+            int found = 0;
+            for (int j = 0; j < m->nstate && !found; j++) {
+                MState *st = &m->states[j];
+                if (st->sym == f->euler[k] && st->has_value && !st->init) {
+                    found = 1;
+                    sum += st->value * st->value;
+                }
+            }
+            all = found;
+        }
+        if (!all || !(fabs(sum - 1) > 1e-6))
+            continue;
+        Loc at = ode->kw_loc.line ? ode->kw_loc : ode->loc;
+        for (int j = 0; j < ev->inputs.n; j++) {
+            Ast *t = ((InputItem *)ev->inputs.v[j])->item->target;
+            for (int k = 0; k < 4; k++)
+                if (t->kind == AST_NAME && name_eq(t->text, f->euler[k]->name))
+                    at = t->loc;
+        }
+        diag_warning(at, "the Euler parameters of '%s' have %s^2+%s^2+%s^2+%s^2 = %.10g at Input", f->name, f->euler[0]->name,
+                     f->euler[1]->name, f->euler[2]->name, f->euler[3]->name, sum);
+        f->euler_warned = 1;
+    }
+}
+
 
 /* the output lists: the Output, OutputPlot and Animate lists in statement order (with no
  * Output or OutputPlot at all: first t and every state, in SI units) */
@@ -864,8 +1018,10 @@ Model *ev_build_model(Eval *ev, Stmt *ode, const char *out_name)
         in->seen = 1;
     }
     model_states(&b, ode);
+    euler_inputs(&b, ode);
     set_input_system(&b, ode);
     model_outputs(&b);
+    model_guards(&b);
     model_times(m, ode);
     model_specified(ev, m, ode);
     model_names(&b);
