@@ -158,7 +158,8 @@ int  axis_rotation(Frame *b, Frame *a, Ex *u[3], Ex *q, int with_w, int line);
 /* the frame f is welded to: f, or the frame it is declared fixed in (RigidFrame A(B)), and so on */
 Frame *frame_weld_root(Frame *f);
 /* the frame p and o are both welded to by their declarations (Point P(B), Bo, Bcm, No, Point Q(N);
- * through RigidFrame A(B), a point of A is welded to B too): p's, or NULL (language.md 4.2) */
+ * through RigidFrame A(B), a point of A is welded to B too): the root of p's frame (B for a point of
+ * A, whose angular velocity is B's even while A's orientation in B is not set), or NULL (language.md 4.2) */
 Frame *point_welded(Point *p, Point *o);
 /* v_p_N> and a_p_N> from p's position from p->from, by p->weld's two-point formulas or by
  * differentiating the position (what Translate sets, and what is formed on demand) */

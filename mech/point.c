@@ -20,7 +20,7 @@ Frame *point_welded(Point *p, Point *o)
 {
     if (!p->fixed_in || !o->fixed_in || frame_weld_root(p->fixed_in) != frame_weld_root(o->fixed_in))
         return NULL;
-    return p->fixed_in;
+    return frame_weld_root(p->fixed_in);
 }
 
 /* v_P_N> = v_O_N> + Cross(w_B_N>, r>) for P welded to B, else v_O_N> + Dt(r>, N) (language.md 4.2) */

@@ -6,8 +6,9 @@
 # on a carrier C turned by th about Nz>; Ba (Point Ba(B)) is the ball's material point at -R*Cy>
 # from Bcm, so v_Ba_N> = v_Bcm_N> + Cross(w_B_N>, -R*Cy>) holds the spin term -R*q'*Cz>
 # (= -R*sin(q)*q'*By> - R*cos(q)*q'*Bz>), which the differentiating rule (Dt(-R*Cy>, N) = R*th'*Cx>,
-# C's point there) lacks: the responses below fail under the old rule (checked by hand: main's mgc
-# before the welded rule printed v_Ba_N> = x'*Nx> + R*th'*Cx> and v_Q_N> = 0>).
+# C's point there) lacks; a point of RigidFrame D(B) is welded to B too.  The responses below fail
+# under the old rule (checked by hand: mgc before the welded rule printed v_Ba_N> = x'*Nx> +
+# R*th'*Cx> and v_Q_N> = 0>).
 set -u
 . "$(dirname "$0")/lib/common.sh"
 cat > w.mg <<'EOF'
@@ -28,6 +29,9 @@ Ba.SetPositionVelocity( Bcm, -R*Cy> )
 P.Translate( Bcm, -R*Cy>, B )
 P.SetPositionVelocity( Bcm, -R*Cy>, B )
 Pw.Translate( Bcm, s*Bx> )
+RigidFrame D( B )
+Point Dp( D )
+Dp.SetPositionVelocity( Bcm, -R*Cy> )
 EOF
 "$mgc" --echo w.mg > w.txt 2> w.err || { echo "FAIL: mgc w.mg"; cat w.err; exit 1; }
 has() { grep -qxF -- "$1" w.txt || { echo "FAIL: no line '$1' in:"; grep -- '->' w.txt; fail=1; }; }
@@ -47,8 +51,10 @@ has "-> (38) a_P_N> = $ball_a"
 has "-> (41) v_P_N> = $ball_v"
 # the declaration wins over a position that moves on B (no s'), with the warning of 4.2
 has "-> (44) v_Pw_N> = x'*Nx> + s*th'*Cy>"
+# a point of a frame fixed in B (not oriented in B) is welded to B: B's two-point formula
+has "-> (50) v_Dp_N> = $ball_v"
 grep -qF "w.mg:17:20: warning: 'Pw' is welded to 'B' but p_Bcm_Pw> changes in 'B'; declare Pw without a frame if it moves on B" w.err \
     || { echo "FAIL: the warning for Pw"; cat w.err; fail=1; }
 [ "$(grep -c 'warning' w.err)" = 1 ] || { echo "FAIL: one warning expected"; cat w.err; fail=1; }
-[ $fail = 0 ] && echo "ok   welded rule: 9 responses and the warning"
+[ $fail = 0 ] && echo "ok   welded rule: 10 responses and the warning"
 exit $fail
