@@ -361,10 +361,7 @@ static Ex *rest_map(Sym *s, void *ctx)
 Ex *kane_at_rest(Ex *e, int nu, Sym **u)
 {
     Rest r = {nu, u, {0}, {0}};
-    Ex *z = ex_subst(e, rest_map, &r);
-    free(r.names.v);
-    free(r.vals.v);
-    return z;
+    return ex_subst(e, rest_map, &r);     /* r's vectors are in the compilation's arena */
 }
 
 int kane_statics(int nu, Sym **u, Ex ***out)

@@ -4,7 +4,7 @@
 # the fuzz seeds and regressions, the scripts of tests/, the here-documents of tests/e2e/ and the
 # code examples of language.md), made by tests/fuzz/mutate.awk (characters deleted and inserted,
 # tokens of the language inserted and dropped, lines duplicated, deleted, moved, swapped, names
-# replaced, the file truncated), each run through `mgc --no-build` under a time limit.
+# replaced, the file truncated), each run through `mgc --no-build` under a limit of CPU time (ten times it on the clock).
 # It fails on any signal (a crash), a hang (over LIMIT s), an exit status other than 0, 1 or 2,
 # an exit 1 without a `FILE:LINE:COL: error:` diagnostic, or an exit 2 without an error line.
 #   MUTANTS=N   mutants in all, spread evenly over the seeds (default 2 per seed, about 400,
@@ -31,7 +31,8 @@ if [ "${1:-}" = "--batch" ]; then
     for f in "$@"; do
         # empty the work directory if the last mutant left files (no process otherwise)
         for x in "$work"/*; do [ -e "$x" ] && rm -rf "$work"/* 2>/dev/null; break; done
-        (cd "$work" && exec timeout -s KILL "$limit" "$mgc" --no-build "$f") >"$work.out" 2>"$work.err"
+        # the limit is CPU time (a loaded machine does not fail a mutant), ten times that on the clock
+        (cd "$work" && ulimit -t "$limit" && exec timeout -s KILL $((limit * 10)) "$mgc" --no-build "$f") >"$work.out" 2>"$work.err"
         rc=$?
         b=${f##*/}
         case $rc in
@@ -48,7 +49,8 @@ if [ "${1:-}" = "--batch" ]; then
         1) if grep -Eq "^[^:]*$b:[0-9]+:[0-9]+: error: " "$work.err"; then echo "ok1 $f"
            else echo "FAIL $f exit 1 without a FILE:LINE:COL diagnostic: $(head -1 "$work.err")"; fi ;;
         2) if grep -q "error: " "$work.err"; then echo "ok2 $f"; else echo "FAIL $f exit 2 without an error line"; fi ;;
-        137) echo "FAIL $f hang: killed after $limit s" ;;
+        137) echo "FAIL $f hang: killed after $((limit * 10)) s on the clock" ;;
+        152) echo "FAIL $f hang: more than $limit s of CPU time" ;;
         *) if [ $rc -gt 128 ]; then echo "FAIL $f signal $((rc - 128)) (exit $rc)"
            else echo "FAIL $f exit status $rc: $(head -1 "$work.err")"; fi ;;
         esac
