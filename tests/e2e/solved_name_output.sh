@@ -7,11 +7,10 @@
 #     (relative 2e-6: the table's 7 digits); X0 = EvaluateToNumber( Y ) = -2 m g L sin(30 deg);
 #   ODE( Kane, q'' ) (dense and --eom=recursive): the same rows, and X0 from model_initial, which
 #     solves at the initial state; through --no-main, NAME_output at 9 states against the
-#     closed form to 1e-10 relative and NAME_init's X0 to 1e-12; the .py program's table is
-#     the C program's (the same 7 digits).
+#     closed form to 1e-10 relative and NAME_init's X0 to 1e-12 (the .m and .py programs:
+#     targets_solved_name.sh).
 set -u
 . "$(dirname "$0")/lib/common.sh"
-. "$(dirname "$0")/lib/targets.sh"
 fail=0
 model() {  # model NAME SOLVE ODE: the pendulum script
     cat <<EOF
@@ -82,7 +81,4 @@ C
         ${CC:-cc} -std=c11 -D_DEFAULT_SOURCE -Wall -Wextra -Werror -I"$top/runtime" -o host host.c $v.c "$top/build/libmgrt.a" -lm &&
         ./host) || { echo "FAIL $v --no-main"; fail=1; }
 done
-# the Python program of the ODE( Kane, q'' ) model: model_initial calls model_solve there too
-mkdir -p py && model p2 "" "ODE( Kane, q'' ) p2.py" | sed 's/ p2\.py p2$/ p2.py/' > py/p2.mg
-(cd py && "$MGC" p2.mg && "$py" p2.py >/dev/null 2>err) && rows py/p2.1 "ODE(Kane, q'') as p2.py" || { cat py/err 2>/dev/null | tail -3; fail=1; }
 exit $fail
