@@ -330,8 +330,15 @@ static Ex *minor_det(Minors *mi, unsigned S)
 {
     if (!S)
         return ex_one;
-    if (mi->jc >= 0 && !(S & 1u << mi->jc))
+    if (mi->jc >= 0 && !(S & 1u << mi->jc)) {
+        /* a minor without the replaced column: the determinant's own, unless its pass never
+         * reached it (a zero coefficient where the right-hand side is not: found by tests/gen) */
+        if (!mi->base[S]) {
+            Minors b = {mi->M, mi->rhs, mi->m, -1, mi->base, NULL};
+            mi->base[S] = minor_det(&b, S);
+        }
         return mi->base[S];
+    }
     if (mi->memo[S])
         return mi->memo[S];
     int k = mi->m - __builtin_popcount(S), sign = 1, nt = 0;
