@@ -23,8 +23,11 @@ set -u
 # under the sanitizers of make asan, mgc's resident size is several times larger
 L=40
 [ -n "${ASAN_OPTIONS:-}" ] && L=300
+# the resident size is checked without the sanitizers only: under make asan it holds ASan's shadow
+# memory and its quarantine of freed blocks, which mgc neither allocates nor can count (317 MB seen
+# against a budget of 300 MB, while mgc stopped at the line as it should)
 timer=
-[ -x /usr/bin/time ] && timer="/usr/bin/time -f %M -o rss.txt"
+[ -x /usr/bin/time ] && [ -z "${ASAN_OPTIONS:-}" ] && timer="/usr/bin/time -f %M -o rss.txt"
 MGC_MEMORY_LIMIT=$L $timer "$mgc" --echo --no-build big.mg >out.txt 2>err.txt
 rc=$?
 check "exit 1 at the budget (got $rc)" [ $rc -eq 1 ]
