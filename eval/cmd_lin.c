@@ -24,9 +24,13 @@ typedef struct LinPoint {
 
 static Sym *eps_sym(void)
 {
-    static Sym *eps;            /* one symbol for every call: a memo of D in it stays right */
-    if (!eps)
+    /* one symbol for every call of a compilation, so that a memo of D in it stays right; a new
+     * compilation (a new t: the fuzzer runs many in one process) has freed the old one's arena */
+    static Sym *eps, *eps_t;
+    if (!eps || eps_t != sym_t()) {
         eps = sym_new("eps%", SYM_CONST, 0, NULL);
+        eps_t = sym_t();
+    }
     return eps;
 }
 
