@@ -113,10 +113,11 @@ static void exec(Eval *ev, Stmt *s)
     }
 }
 
-/* Every variable of declared order >= 1 has a defined derivative (implicit ODE). */
-static int all_defined(Eval *ev)
+/* The first variable of declared order >= 1 none of whose derivatives is defined, or NULL;
+ * *any says whether there is such a variable at all (an implicit ODE needs one, and none undefined). */
+static Ent *first_undefined(Eval *ev, int *any)
 {
-    int any = 0;
+    *any = 0;
     for (int i = 0; i < ev->ents.n; i++) {
         Ent *e = ev->ents.v[i];
         if (e->kind != E_VAR || e->order < 1)
@@ -125,23 +126,8 @@ static int all_defined(Eval *ev)
         for (int k = 0; k <= e->order; k++)
             def |= e->def[k] != NULL;
         if (!def)
-            return 0;
-        any = 1;
-    }
-    return any;
-}
-
-static const char *first_undefined(Eval *ev)
-{
-    for (int i = 0; i < ev->ents.n; i++) {
-        Ent *e = ev->ents.v[i];
-        if (e->kind != E_VAR || e->order < 1)
-            continue;
-        int def = 0;
-        for (int k = 0; k <= e->order; k++)
-            def |= e->def[k] != NULL;
-        if (!def)
-            return ev_marks_name(e, e->order);
+            return e;
+        *any = 1;
     }
     return NULL;
 }
@@ -355,14 +341,15 @@ EvalResult eval_program(Program *prog, const EvalOptions *opt)
     Stmt *ode = ev.ode;
     Stmt implicit = {0};
     if (!ode && !diag_too_many() && ev.saw_tfinal) {
-        if (all_defined(&ev)) {
+        int any;
+        Ent *u = first_undefined(&ev, &any);
+        if (any && !u) {
             implicit.kind = ST_ODE;
             implicit.loc = ev.tfinal_loc;
             ode = &implicit;
         } else {
-            const char *u = first_undefined(&ev);
             diag_warning(ev.tfinal_loc, "no program is written: there is no ODE statement, and no equation defines '%s'",
-                         u ? u : "?");
+                         u ? ev_marks_name(u, u->order) : "?");
         }
     }
     if (ode && !diag_too_many()) {
