@@ -11,15 +11,8 @@
 set -u
 . "$(dirname "$0")/lib/common.sh"
 . "$(dirname "$0")/lib/targets.sh"
-cat > two.mg <<'EOF2'
-Constant k = 4 N/m, m = 2 kg
-Variable x''
-x'' = -k/m*x
-Input x = 0.1 m, x' = 0 m/s, tFinal = 1 s, tStep = 0.1 s
-Output t s, x m
-Output t s, x' m/s
-ODE() two.m
-EOF2
+. "$(dirname "$0")/lib/osc_model.sh"
+osc_model "Output t s, x' m/s" "ODE() two.m" >two.mg
 "$mgc" two.mg >mgc.out 2>mgc.err || { cat mgc.err; echo "FAIL mgc two.mg"; exit 1; }
 # each case: a directory cI with what is in the way, the arguments, the message expected
 cat > cases.m <<'EOF2'

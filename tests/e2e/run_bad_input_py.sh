@@ -9,50 +9,7 @@
 # SciPy).
 set -u
 . "$(dirname "$0")/lib/common.sh"
-[ -f "$top/build/libmgrt.a" ] || { echo "libmgrt is not built"; exit 77; }
-mkdir -p badin && cd badin || exit 1
-cat > osc.mg <<'EOF2'
-Constant k = 4 N/m, m = 2 kg
-Variable x''
-x'' = -k/m*x
-Input x = 0.1 m, x' = 0 m/s, tFinal = 1 s, tStep = 0.1 s
-Output t s, x m
-OutputPlot t s, x' m/s
-ODE() osc
-EOF2
-cat > two.mg <<'EOF2'
-Constant k = 4 N/m, m = 2 kg
-Variable x''
-x'' = -k/m*x
-Input x = 0.1 m, x' = 0 m/s, tFinal = 1 s, tStep = 0.1 s
-Output t s, x m
-ODE() first/osc
-Input x := 0.2 m
-ODE() second/osc
-EOF2
-"$mgc" osc.mg >out.txt 2>err.txt && "$mgc" two.mg >>out.txt 2>>err.txt
-check "osc.mg and two.mg build" test $? -eq 0 -a -x osc -a -x two
-[ -x osc ] && [ -x two ] || { sed 's/^/     | /' err.txt; exit 1; }
-mkdir -p w && cd w || exit 1
-
-# one line on standard error: the program's name, "error:", the message
-one_line() { test "$(wc -l <err.txt)" -eq 1 && grep -Eq "$1" err.txt; }
-# the directory holds only the files the test put there (out.txt, err.txt, and $keep)
-keep=""
-untouched() {
-    left=$(find . -mindepth 1 | sed 's|^\./||' | grep -Ev '^(out|err)\.txt$' | sort | tr '\n' ' ')
-    test "$left" = "$keep"
-}
-bad() {  # bad DESCRIPTION REGEX PROGRAM ARGS...: exit 2, REGEX on one line, nothing written
-    what=$1; re=$2; prog=$3; shift 3
-    "../$prog" -q --no-plot "$@" >out.txt 2>err.txt
-    rc=$?
-    check "$prog $what: exit 2 ($rc)" test $rc -eq 2
-    check "$prog $what: one line /$re/" one_line "$re"
-    check "$prog $what: nothing written" untouched
-    one_line "$re" || sed 's/^/     | /' err.txt
-    untouched || echo "     | left: $left"
-}
+. "$(dirname "$0")/lib/bad_input.sh"
 
 # NAME.py takes the same options and gives the same messages (when NumPy and SciPy are there)
 py=/usr/bin/python3
