@@ -93,18 +93,25 @@ static void bputn(Buf *b, const char *s, size_t n)
 }
 static void bputs(Buf *b, const char *s) { bputn(b, s, strlen(s)); }
 static void bputc(Buf *b, char c) { bputn(b, &c, 1); }
+/* the text that FMT and AP make, in new memory */
+static char *vsprintf_new(const char *fmt, va_list ap)
+{
+    va_list aq;
+    va_copy(aq, ap);
+    int n = vsnprintf(NULL, 0, fmt, aq);
+    va_end(aq);
+    char *t = xmalloc((size_t)n + 1);
+    vsnprintf(t, (size_t)n + 1, fmt, ap);
+    return t;
+}
 static void bprintf(Buf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 static void bprintf(Buf *b, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    int n = vsnprintf(NULL, 0, fmt, ap);
+    char *t = vsprintf_new(fmt, ap);
     va_end(ap);
-    char *t = xmalloc((size_t)n + 1);
-    va_start(ap, fmt);
-    vsnprintf(t, (size_t)n + 1, fmt, ap);
-    va_end(ap);
-    bputn(b, t, (size_t)n);
+    bputs(b, t);
     free(t);
 }
 /* the text, and an empty buffer */
@@ -120,11 +127,7 @@ static char *sprintf_new(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    int n = vsnprintf(NULL, 0, fmt, ap);
-    va_end(ap);
-    char *t = xmalloc((size_t)n + 1);
-    va_start(ap, fmt);
-    vsnprintf(t, (size_t)n + 1, fmt, ap);
+    char *t = vsprintf_new(fmt, ap);
     va_end(ap);
     return t;
 }
@@ -435,6 +438,17 @@ static int table_has(const char *name, int form)
     return c && c->from_table && c->tag == T_CORE;
 }
 
+/* PATH open for reading, or mggen's message and exit 2 */
+static FILE *open_input(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) {
+        fprintf(stderr, "mggen: cannot read '%s': %s\n", path, strerror(errno));
+        exit(2);
+    }
+    return f;
+}
+
 /* The table: every row of COMMANDS.  When COMMANDS gives no kinds (mgc before its table had
  * them), KINDS gives them: for each row of COMMANDS without ARGS, those of the KINDS row of the
  * same name and kind; and the KINDS rows COMMANDS does not have are added, the keywords,
@@ -442,11 +456,7 @@ static int table_has(const char *name, int form)
  * others as PENDING (break mode only: the older mgc may not know them). */
 static void read_table(const char *commands, const char *kinds)
 {
-    FILE *f = fopen(commands, "r");
-    if (!f) {
-        fprintf(stderr, "mggen: cannot read '%s': %s\n", commands, strerror(errno));
-        exit(2);
-    }
+    FILE *f = open_input(commands);
     char line[8192];
     int with_args = 0;
     while (fgets(line, sizeof line, f)) {
@@ -459,10 +469,7 @@ static void read_table(const char *commands, const char *kinds)
     }
     fclose(f);
     if (kinds && !with_args) {
-        if (!(f = fopen(kinds, "r"))) {
-            fprintf(stderr, "mggen: cannot read '%s': %s\n", kinds, strerror(errno));
-            exit(2);
-        }
+        f = open_input(kinds);
         int nold = ncmd;
         while (fgets(line, sizeof line, f)) {
             Cmd k;
@@ -540,11 +547,7 @@ static int sym_height(const char *s)
 
 static void read_grammar(const char *path)
 {
-    FILE *f = fopen(path, "r");
-    if (!f) {
-        fprintf(stderr, "mggen: cannot read '%s': %s\n", path, strerror(errno));
-        exit(2);
-    }
+    FILE *f = open_input(path);
     char line[4096];
     int capalt = 0;
     while (fgets(line, sizeof line, f)) {
@@ -645,24 +648,23 @@ static char *fresh(const char *prefix)
     return sprintf_new("%s%d", prefix, ++G.counter);
 }
 
-static void add_line(const char *text)
+/* a line of the script, in the current role; add_line_own keeps TEXT (new memory) */
+static void add_line_own(char *text)
 {
-    Line l = {xstrdup(text), G.role};
+    Line l = {text, G.role};
     PUSH(G.ln, G.nln, G.capln, l);
 }
+static void add_line(const char *text) { add_line_own(xstrdup(text)); }
+/* the buffer's text as a line, and an empty buffer */
+static void add_buf(Buf *b) { add_line_own(btake(b)); }
 static void add_linef(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 static void add_linef(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    int n = vsnprintf(NULL, 0, fmt, ap);
+    char *t = vsprintf_new(fmt, ap);
     va_end(ap);
-    char *t = xmalloc((size_t)n + 1);
-    va_start(ap, fmt);
-    vsnprintf(t, (size_t)n + 1, fmt, ap);
-    va_end(ap);
-    Line l = {t, G.role};
-    PUSH(G.ln, G.nln, G.capln, l);
+    add_line_own(t);
 }
 
 static Qty *add_q(const char *name, int cls, int ty, Dim d)
@@ -671,6 +673,8 @@ static Qty *add_q(const char *name, int cls, int ty, Dim d)
     PUSH(G.q, G.nq, G.capq, q);
     return &G.q[G.nq - 1];
 }
+/* a scalar NAME of dimension D that the Output statement may list */
+static void add_output_q(const char *name, Dim d) { add_q(name, Q_NAME, TY_S, d)->output = 1; }
 
 static int add_o(const char *name, int cls, int frame)
 {
@@ -1698,8 +1702,7 @@ static void prelude(void)
             add_o(cm, O_POINT, f);
             free(nm); free(o); free(cm);
         }
-        add_line(b.s);
-        free(btake(&b));
+        add_buf(&b);
     }
     if (npart) {
         bputs(&b, "Particle ");
@@ -1709,8 +1712,7 @@ static void prelude(void)
             add_o(nm, O_PARTICLE, -1);
             free(nm);
         }
-        add_line(b.s);
-        free(btake(&b));
+        add_buf(&b);
     }
     if (nframe) {
         bputs(&b, "RigidFrame ");
@@ -1722,8 +1724,7 @@ static void prelude(void)
             add_o(o, O_POINT, f);
             free(nm); free(o);
         }
-        add_line(b.s);
-        free(btake(&b));
+        add_buf(&b);
     }
     /* points fixed in N */
     if (chance(50)) {
@@ -1756,8 +1757,7 @@ static void prelude(void)
         add_q(cs[i].name, Q_CONST, TY_S, cs[i].d);
     }
     if (nc)
-        add_line(b.s);
-    free(btake(&b));
+        add_buf(&b);
     if (!find_q("g")) {
         if (G.units)
             add_line("Constant g = 9.8 m/s^2");
@@ -1801,8 +1801,7 @@ static void prelude(void)
         q->output = 1;
         free(nm);
     }
-    add_line(b.s);
-    free(btake(&b));
+    add_buf(&b);
     if (chance(30)) {
         add_line("Specified Fs");
         if (!G.units)
@@ -1822,8 +1821,7 @@ static void prelude(void)
             bprintf(&b, "%s.SetMass(%s = ", o->name, m);
             value_unit(&b, DM, num_pos());
             bputc(&b, ')');
-            add_line(b.s);
-            free(btake(&b));
+            add_buf(&b);
             add_q(m, Q_CONST, TY_S, DM);
             o->massset = 1;
             free(m);
@@ -1840,8 +1838,7 @@ static void prelude(void)
                 bprintf(&b, "%s.SetMass(%s = ", o->name, m);
                 value_unit(&b, DM, num_pos());
                 bputc(&b, ')');
-                add_line(b.s);
-                free(btake(&b));
+                add_buf(&b);
                 if (form == 1) {
                     bprintf(&b, "%s.SetInertia(%scm, %s = ", o->name, o->name, ii);
                     value_unit(&b, DINERTIA, "0.2");
@@ -1855,8 +1852,7 @@ static void prelude(void)
                             o->name, o->name, o->name, o->name, o->name, o->name);
                 }
             }
-            add_line(b.s);
-            free(btake(&b));
+            add_buf(&b);
             add_q(m, Q_CONST, TY_S, DM);
             if (form != 3)
                 add_q(ii, Q_CONST, TY_S, DINERTIA);
@@ -1939,8 +1935,7 @@ static void prelude(void)
                 value_unit(&b, dpowt(q->dim, k), k == 0 ? "0.1" : chance(50) ? "0" : "0.2");
         }
     }
-    add_line(b.s);
-    free(btake(&b));
+    add_buf(&b);
 }
 /* }==== */
 
@@ -1951,43 +1946,30 @@ static void st_assign_scalar(void)
     char *nm = fresh("s");
     char *e = scalar_text(d, rin(0, 4));
     add_linef("%s %s %s", nm, chance(90) ? "=" : ":=", e);
-    Qty *q = add_q(nm, Q_NAME, TY_S, d);
-    q->output = 1;
+    add_output_q(nm, d);
     free(nm);
     free(e);
 }
 
-static void st_assign_vector(void)
+/* vN> = a vector (and at times a component of it as an Output candidate), or dyN>> = a dyadic */
+static void st_assign_tensor(int ty)
 {
     Dim d = rand_dim();
     Buf b = {0};
-    char *nm = fresh("v");
-    bprintf(&b, "%s> = ", nm);
-    gen_vector(&b, d, rin(0, 3));
-    add_line(b.s);
-    free(btake(&b));
-    add_q(nm, Q_NAME, TY_V, d);
-    if (chance(50)) {
-        /* a component of it as an Output candidate */
+    char *nm = fresh(ty == TY_V ? "v" : "dy");
+    bprintf(&b, "%s%s = ", nm, ty == TY_V ? ">" : ">>");
+    if (ty == TY_V)
+        gen_vector(&b, d, rin(0, 3));
+    else
+        gen_dyadic(&b, d, rin(0, 2));
+    add_buf(&b);
+    add_q(nm, Q_NAME, ty, d);
+    if (ty == TY_V && chance(50)) {
         char *s = fresh("s");
         add_linef("%s = Dot(%s>, %s%c>)", s, nm, oframe(), "xyz"[rnd(3)]);
-        Qty *q = add_q(s, Q_NAME, TY_S, d);
-        q->output = 1;
+        add_output_q(s, d);
         free(s);
     }
-    free(nm);
-}
-
-static void st_assign_dyadic(void)
-{
-    Dim d = rand_dim();
-    Buf b = {0};
-    char *nm = fresh("dy");
-    bprintf(&b, "%s>> = ", nm);
-    gen_dyadic(&b, d, rin(0, 2));
-    add_line(b.s);
-    free(btake(&b));
-    add_q(nm, Q_NAME, TY_D, d);
     free(nm);
 }
 
@@ -1999,8 +1981,7 @@ static void st_expr(void)
     case 0: gen_vector(&b, d, rin(0, 3)); break;
     default: gen_scalar(&b, d, rin(0, 3)); break;
     }
-    add_line(b.s);
-    free(btake(&b));
+    add_buf(&b);
 }
 
 static void st_echo(void)
@@ -2014,8 +1995,7 @@ static void st_echo(void)
         gen_arg(&b, (int[]){KD_SCALAR, KD_VECTOR, KD_DYADIC, KD_MATRIX, KD_ARRAY}[rnd(5)], n > 50 ? 0 : rin(0, 2));
     }
     bputc(&b, ')');
-    add_line(b.s);
-    free(btake(&b));
+    add_buf(&b);
 }
 
 /* max(a1, ..., an): n from 2 to 1000, with 64, 65 and 1000 now and then */
@@ -2035,10 +2015,8 @@ static void st_minmax(void)
         gen_scalar(&b, d, n > 30 ? 0 : 1);
     }
     bputc(&b, ')');
-    add_line(b.s);
-    free(btake(&b));
-    Qty *q = add_q(nm, Q_NAME, TY_S, d);
-    q->output = 1;
+    add_buf(&b);
+    add_output_q(nm, d);
     free(nm);
 }
 
@@ -2054,8 +2032,7 @@ static void st_matrix(void)
     char *nm = fresh("M");
     bprintf(&b, "%s = ", nm);
     gen_matrix_literal(&b, r, c, d, 1);
-    add_line(b.s);
-    free(btake(&b));
+    add_buf(&b);
     Qty *q = add_q(nm, Q_NAME, c == 1 ? TY_A : TY_M, d);
     q->rows = r;
     q->cols = c;
@@ -2106,10 +2083,8 @@ static void st_range(void)
         bprintf(&b, ", %s%d = ", nm, c);
         value_unit(&b, D0, "1.5");
     }
-    add_line(b.s);
-    free(btake(&b));
-    Qty *q = add_q(s, Q_NAME, TY_S, DT);
-    q->output = 1;
+    add_buf(&b);
+    add_output_q(s, DT);
     (void)kind;
     free(s);
     free(nm);
@@ -2136,13 +2111,11 @@ static void st_constant(void)
         value_unit(&b, d, num_pos());
     } else {
         bprintf(&b, "Constant %s", nm);
-        add_line(b.s);
-        free(btake(&b));
+        add_buf(&b);
         bprintf(&b, "Input %s = ", nm);
         value_unit(&b, d, num_pos());
     }
-    add_line(b.s);
-    free(btake(&b));
+    add_buf(&b);
     add_q(nm, Q_CONST, TY_S, d);
     free(nm);
 }
@@ -2279,8 +2252,7 @@ static void st_force(void)
         break;
     }
     G.lm = save;
-    add_line(b.s);
-    free(btake(&b));
+    add_buf(&b);
 }
 
 static void st_solve(void)
@@ -2358,8 +2330,7 @@ static void st_frame(const char *cmd)
         oriented = strncasecmp(cmd, "SetRotationMatrix", 17) != 0;
     }
     G.lm = save;
-    add_line(b.s);
-    free(btake(&b));
+    add_buf(&b);
     G.o[o].oriented = oriented;
     free(f);
     free(fo);
@@ -2392,8 +2363,7 @@ static void st_point(const char *cmd)
         gen_vector(&b, strcasecmp(cmd, "SetAcceleration") ? DVEL : DACC, 1);
         bputc(&b, ')');
         G.lm = save;
-        add_line(b.s);
-        free(btake(&b));
+        add_buf(&b);
         free(p);
         return;                     /* a velocity without a position: not a known point */
     }
@@ -2407,8 +2377,7 @@ static void st_point(const char *cmd)
         bputc(&b, ')');
         G.lm = save;
     }
-    add_line(b.s);
-    free(btake(&b));
+    add_buf(&b);
     G.o[o].velknown = strcasecmp(cmd, "SetPosition") != 0;
     free(p);
 }
@@ -2422,16 +2391,14 @@ static void st_particle(void)
     bprintf(&b, "%s.SetMass(", p);
     gen_arg(&b, KD_MASS, 0);
     bputc(&b, ')');
-    add_line(b.s);
-    free(btake(&b));
+    add_buf(&b);
     int save = G.lm;
     G.lm = LM_POS;
     bprintf(&b, "%s.Translate(%s, ", p, kpoint());
     gen_vector(&b, DL, 1);
     bputc(&b, ')');
     G.lm = save;
-    add_line(b.s);
-    free(btake(&b));
+    add_buf(&b);
     int o = add_o(p, O_PARTICLE, -1);
     G.o[o].massset = 1;
     G.o[o].velknown = 1;
@@ -2498,8 +2465,7 @@ static void st_speeds(void)
             bprintf(&b, "%s%s'", n++ ? ", " : "", G.q[i].name);
     bputc(&b, ')');
     if (n)
-        add_line(b.s);
-    free(btake(&b));
+        add_buf(&b);
     G.speeds_set = 1;
 }
 
@@ -2682,8 +2648,7 @@ static void st_call(void)
     write_call(&b, c, kinds, nargs, nargs > 20 ? 0 : rin(0, 2));
     free(kinds);
     bputc(&b, ')');
-    add_line(b.s);
-    free(btake(&b));
+    add_buf(&b);
     if (assign) {
         /* a scalar of a dimension not tracked: an Output column, not a leaf */
         Qty *q = add_q(nm, Q_NAME, TY_S, D0);
@@ -2705,8 +2670,7 @@ static void st_animate(void)
         bprintf(&b, ", %s", G.o[k > 1 ? k : 1].name);
     }
     bputc(&b, ')');
-    add_line(b.s);
-    free(btake(&b));
+    add_buf(&b);
 }
 
 /* wrappers: a statement continued on the next line with `&`, two on one line, a comment */
@@ -2756,8 +2720,8 @@ static void middle(int count)
     for (int i = 0; i < count; i++) {
         switch (pick_weighted(w, NW)) {
         case 0: st_assign_scalar(); break;
-        case 1: st_assign_vector(); break;
-        case 2: st_assign_dyadic(); break;
+        case 1: st_assign_tensor(TY_V); break;
+        case 2: st_assign_tensor(TY_D); break;
         case 3: st_expr(); break;
         case 4: st_echo(); break;
         case 5: st_call(); break;
@@ -2804,8 +2768,7 @@ static void tail(const char *progname)
             gen_scalar(&b, dim(0, 0, -1), rin(0, 2));
             bputs(&b, ")");
         }
-        add_line(b.s);
-        free(btake(&b));
+        add_buf(&b);
         q->defined = 1;
     }
     int ndof = 0;
@@ -2825,8 +2788,7 @@ static void tail(const char *progname)
                 if (G.q[i].dof)
                     bprintf(&b, ", %s''", G.q[i].name);
             bputc(&b, ')');
-            add_line(b.s);
-            free(btake(&b));
+            add_buf(&b);
         }
     } else if (style < 7) {
         add_line(chance(70) ? "Dyn = System.GetDynamicsLagrange()" : "Dyn = GetDynamicsLagrange()");
@@ -2835,8 +2797,7 @@ static void tail(const char *progname)
             if (G.q[i].dof)
                 bprintf(&b, ", %s''", G.q[i].name);
         bputc(&b, ')');
-        add_line(b.s);
-        free(btake(&b));
+        add_buf(&b);
     } else {
         /* the equations written out: q'' = -w^2*q + a small term of the middle's quantities */
         for (int i = 0; i < G.nq; i++) {
@@ -2849,8 +2810,7 @@ static void tail(const char *progname)
                 gen_scalar(&b, dpowt(q->dim, 2), rin(0, 2));
                 bputc(&b, ')');
             }
-            add_line(b.s);
-            free(btake(&b));
+            add_buf(&b);
         }
     }
     /* Output: the coordinates, and quantities of the middle (which the C then computes) */
@@ -2874,8 +2834,7 @@ static void tail(const char *progname)
             if (++ncol > 12)
                 break;
         }
-        add_line(b.s);
-        free(btake(&b));
+        add_buf(&b);
     }
     /* the ODE: written, implicit (tFinal given, every derivative defined) or ODE(eqs, ...) */
     if (odeform) {
@@ -2884,8 +2843,7 @@ static void tail(const char *progname)
             if (G.q[i].dof)
                 bprintf(&b, ", %s''", G.q[i].name);
         bprintf(&b, ") %s", progname);
-        add_line(b.s);
-        free(btake(&b));
+        add_buf(&b);
         return;
     }
     if (chance(20)) {
@@ -3038,6 +2996,28 @@ static void insert_line(int at, const char *text)
     G.nln++;
 }
 
+/* TEXT inserted at line AT as the break WHAT (its name returned); insert_break_own frees TEXT */
+static const char *insert_break(int at, const char *text, const char *what)
+{
+    insert_line(at, text);
+    break_line = at;
+    return what;
+}
+/* line AT replaced by TEXT (new memory) as the break WHAT */
+static const char *replace_break(int at, char *text, const char *what)
+{
+    free(G.ln[at].text);
+    G.ln[at].text = text;
+    break_line = at;
+    return what;
+}
+static const char *insert_break_own(int at, char *text, const char *what)
+{
+    insert_break(at, text, what);
+    free(text);
+    return what;
+}
+
 /* one break: returns its name; break_line is the line (index into G.ln, 0-based) */
 static const char *do_break(void)
 {
@@ -3054,44 +3034,19 @@ static const char *do_break(void)
         mid = G.nln - 1;
     static const int w[] = {14, 8, 8, 6, 8, 5, 3, 3, 6, 4, 4, 3, 4, 4, 3, 3, 3, 2, 2, 3, 2, 4};
     int k = pick_weighted(w, (int)(sizeof w / sizeof w[0]));
-    char *t;
     switch (k) {
     case 0:
-        t = wrong_call();
-        insert_line(mid, t);
-        free(t);
-        break_line = mid;
-        return "wrong-call";
+        return insert_break_own(mid, wrong_call(), "wrong-call");
     case 1:
-        t = miscount_call(1);
-        insert_line(mid, t);
-        free(t);
-        break_line = mid;
-        return "wrong-kind";
+        return insert_break_own(mid, miscount_call(1), "wrong-kind");
     case 2:
-        t = miscount_call(0);
-        insert_line(mid, t);
-        free(t);
-        break_line = mid;
-        return "wrong-count";
+        return insert_break_own(mid, miscount_call(0), "wrong-count");
     case 3:
-        t = grammar_stmt();
-        insert_line(mid, t);
-        free(t);
-        break_line = mid;
-        return "grammar";
+        return insert_break_own(mid, grammar_stmt(), "grammar");
     case 4:
-        t = char_edit(G.ln[any].text);
-        free(G.ln[any].text);
-        G.ln[any].text = t;
-        break_line = any;
-        return "char-edit";
+        return replace_break(any, char_edit(G.ln[any].text), "char-edit");
     case 5:
-        t = misspell(G.ln[any].text);
-        free(G.ln[any].text);
-        G.ln[any].text = t;
-        break_line = any;
-        return "misspelt";
+        return replace_break(any, misspell(G.ln[any].text), "misspelt");
     case 6: {
         /* nesting past the limit */
         G.role = R_MIDDLE;
@@ -3115,9 +3070,7 @@ static const char *do_break(void)
         static const char *const r[] = {"Constant hh{1:10001}", "Variable vv{10001}'", "Constant hh{0:3}", "Constant hh{5:2}",
                                         "Constant hh{1:1E9}", "Constant hh{1:2.5}", "Specified hh{1:100000}", "Constant hh{1:3, 1:2}",
                                         "Variable vv{1:3}''", "Constant hh{1:99999999999999999999}"};
-        insert_line(mid, r[rnd(10)]);
-        break_line = mid;
-        return "range";
+        return insert_break(mid, r[rnd(10)], "range");
     }
     case 8:
         /* a line deleted */
@@ -3190,49 +3143,36 @@ static const char *do_break(void)
         static const char *const r[] = {"RigidBody B1", "Particle Q1", "Constant g = 2", "Variable qB1''", "NewtonianFrame N2",
                                         "Point No", "Constant Nx = 1", "RigidFrame Bcm", "Constant t", "Variable pi"};
         if (chance(50) && nbody)
-            insert_line(mid, chance(50) ? "B1.RotateX(N, 0.5)" : "B1cm.Translate(No, 0>)");
-        else
-            insert_line(mid, r[rnd(10)]);
-        break_line = mid;
-        return "redeclared";
+            return insert_break(mid, chance(50) ? "B1.RotateX(N, 0.5)" : "B1cm.Translate(No, 0>)", "redeclared");
+        return insert_break(mid, r[rnd(10)], "redeclared");
     }
     case 15: {
         /* a unit that does not match, or is unknown */
         static const char *const r[] = {"Constant cc = 2 meterz", "Input qB1 = 3 kg", "Constant cc = 2 lb", "Input tFinal = 2 m",
                                         "Constant cc = 2 m/s^2.5", "Constant cc = 2 m^999999", "Constant cc = 2 kg*(m", "Input absError = 1 s",
                                         "Constant cc = sqrt(g) m", "Output t m, g kg"};
-        insert_line(mid, r[rnd(10)]);
-        break_line = mid;
-        return "unit";
+        return insert_break(mid, r[rnd(10)], "unit");
     }
     case 16: {
         /* numbers: too large, division by zero, huge exact integers */
         static const char *const r[] = {"ss = 1/0", "ss = 0^-1", "ss = sqrt(-4)", "ss = log(-1)", "ss = 123456789012345678901234567890",
                                         "ss = 2^100000", "ss = 10^400", "ss = 1E308*1E308", "ss = (2^64)^(2^64)", "ss = 1.0E400",
                                         "ss = 0^0", "ss = (-8)^(1/3)", "ss = 1/(1 - 1)", "ss = 1E-400"};
-        insert_line(mid, r[rnd(14)]);
-        break_line = mid;
-        return "numbers";
+        return insert_break(mid, r[rnd(14)], "numbers");
     }
     case 17:
-        insert_line(mid, chance(50) ? "Quit" : "Save out.txt");
-        break_line = mid;
-        return "quit-save";
+        return insert_break(mid, chance(50) ? "Quit" : "Save out.txt", "quit-save");
     case 18: {
         /* ragged or odd matrices */
         static const char *const r[] = {"MM = [1, 2; 3]", "MM = []", "MM = [;]", "MM = [1, , 2]", "MM = [Nx>, 1]", "MM = [[1, 2]; [3]]",
                                         "MM = [1, 2; 3, 4]*[1, 2, 3]", "MM = [1; 2][3]", "MM = [1, 2; 3, 4][0, 1]", "MM = [1][1, 1, 1]"};
-        insert_line(mid, r[rnd(10)]);
-        break_line = mid;
-        return "matrix";
+        return insert_break(mid, r[rnd(10)], "matrix");
     }
     case 19: {
         /* the Output and ODE statements broken */
         static const char *const r[] = {"Output x = 2", "Output", "ODE() ../up", "ODE() /abs", "ODE(Dyn) p", "ODE(1, 2, 3) p",
                                         "ODE() p.f", "ODE() my-prog.m", "Output t, Nx>", "OutputPlot N"};
-        insert_line(mid, r[rnd(10)]);
-        break_line = mid;
-        return "output-ode";
+        return insert_break(mid, r[rnd(10)], "output-ode");
     }
     case 20: {
         /* valid, but large: definitions that square the one before, expanded or differentiated,
@@ -3270,11 +3210,7 @@ static const char *do_break(void)
                 size_t e = at;
                 while (isalnum((unsigned char)s[e]) || s[e] == '_')
                     e++;
-                t = sprintf_new("%.*sundeclared%d%s", (int)at, s, rin(1, 9), s + e);
-                free(s);
-                G.ln[any].text = t;
-                break_line = any;
-                return "undeclared";
+                return replace_break(any, sprintf_new("%.*sundeclared%d%s", (int)at, s, rin(1, 9), s + e), "undeclared");
             }
         }
         break_line = any;
