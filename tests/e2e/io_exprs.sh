@@ -25,22 +25,9 @@
 # function in an Input value and in SolveSetInput's Jacobian (of abs) is defined in the C.
 set -u
 . "$(dirname "$0")/lib/common.sh"
+. "$(dirname "$0")/lib/energy_chain.sh"
 cc=${CC:-cc}
-n=6
-sh "$top/bench/gen_chain.sh" chain3d $n ode energy_chain > chain.mg || exit 1
-awk '
-/^Input  q1 = / { print "Input  q1 = 0.2992 rad, q1'"'"' = 0.5 rad/s"; next }
-/^Input  tFinal/ { print "Input  tFinal = 1 s, tStep = 0.05 s, absError = 1.0E-12, relError = 1.0E-12"; next }
-/^Output / {
-    print "KE = System.GetKineticEnergy()"
-    print "PE = System.GetForceGravityPotentialEnergy( -g*Nz>, No )"
-    print "Constant       Ekin = 0.3 J, E0"
-    print "SolveSetInput( KE - Ekin, q1'"'"' = 0.5 rad/s )"
-    print "Input  E0 = EvaluateToNumber( KE + PE )"
-    print "Drift = KE + PE - E0"
-    print "Output t s, KE J, PE J, Drift J"
-    next }
-{ print }' chain.mg > energy_chain.mg
+energy_chain "Input  tFinal = 1 s, tStep = 0.05 s, absError = 1.0E-12, relError = 1.0E-12" || exit 1
 
 # fnsize FILE START: the bytes of the function whose first line matches START, to its end
 # (C: the line "}"; MATLAB: "end"; Python: the next "def" or the end of the file)

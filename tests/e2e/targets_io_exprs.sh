@@ -11,25 +11,13 @@
 #     in each target): row 1 (x = 1) is the C program's as printed.
 set -u
 . "$(dirname "$0")/lib/common.sh"
+. "$(dirname "$0")/lib/energy_chain.sh"
 . "$(dirname "$0")/lib/targets.sh"
 oct() {  # oct DIR EXPR: run EXPR in GNU Octave in DIR; its status is what EXPR returns
     (cd "$1" && octave --no-gui --norc --eval "exit($2)" >out 2>err)
 }
 row1() { sed -n 6p "$1"; }
-sh "$top/bench/gen_chain.sh" chain3d 6 ode energy_chain > chain.mg || exit 1
-awk '
-/^Input  q1 = / { print "Input  q1 = 0.2992 rad, q1'"'"' = 0.5 rad/s"; next }
-/^Input  tFinal/ { print "Input  tFinal = 0.2 s, tStep = 0.02 s, absError = 1.0E-10, relError = 1.0E-10"; next }
-/^Output / {
-    print "KE = System.GetKineticEnergy()"
-    print "PE = System.GetForceGravityPotentialEnergy( -g*Nz>, No )"
-    print "Constant       Ekin = 0.3 J, E0"
-    print "SolveSetInput( KE - Ekin, q1'"'"' = 0.5 rad/s )"
-    print "Input  E0 = EvaluateToNumber( KE + PE )"
-    print "Drift = KE + PE - E0"
-    print "Output t s, KE J, PE J, Drift J"
-    next }
-{ print }' chain.mg > energy_chain.mg
+energy_chain "Input  tFinal = 0.2 s, tStep = 0.02 s, absError = 1.0E-10, relError = 1.0E-10" || exit 1
 awk 'BEGIN {
     print "Constant h = 0.5"
     print "Variable x'"'"'"
