@@ -741,6 +741,22 @@ static int collapse_pythagoras(Acc *a)
     return found;
 }
 
+/* TMP (an Add or a Mul with its coefficient and count set) with A's pairs as its terms and
+ * coefficients (E and C point into TMP), interned: intern copies what it keeps */
+static Ex *intern_pairs(Ex *tmp, const Acc *a, Ex ***e, Num **c)
+{
+    *e = xmalloc((size_t)a->n * sizeof(Ex *));
+    *c = xmalloc((size_t)a->n * sizeof(Num));
+    for (int i = 0; i < a->n; i++) {
+        (*e)[i] = a->v[i].e;
+        (*c)[i] = a->v[i].c;
+    }
+    Ex *r = intern(tmp);
+    free(*e);
+    free(*c);
+    return r;
+}
+
 static Ex *acc_build(Acc *a)
 {
     acc_merge(a);
@@ -757,15 +773,7 @@ static Ex *acc_build(Acc *a)
         Ex tmp = {.kind = EX_ADD};
         tmp.u.add.coef = a->coef;
         tmp.u.add.n = a->n;
-        tmp.u.add.terms = xmalloc((size_t)a->n * sizeof(Ex *));
-        tmp.u.add.coefs = xmalloc((size_t)a->n * sizeof(Num));
-        for (int i = 0; i < a->n; i++) {
-            tmp.u.add.terms[i] = a->v[i].e;
-            tmp.u.add.coefs[i] = a->v[i].c;
-        }
-        r = intern(&tmp);
-        free(tmp.u.add.terms);
-        free(tmp.u.add.coefs);
+        r = intern_pairs(&tmp, a, &tmp.u.add.terms, &tmp.u.add.coefs);
     }
     free(a->v);
     return r;
@@ -1008,15 +1016,7 @@ static Ex *mul_build(Acc *a)
         Ex tmp = {.kind = EX_MUL};
         tmp.u.mul.coef = a->coef;
         tmp.u.mul.n = a->n;
-        tmp.u.mul.bases = xmalloc((size_t)a->n * sizeof(Ex *));
-        tmp.u.mul.exps = xmalloc((size_t)a->n * sizeof(Num));
-        for (int i = 0; i < a->n; i++) {
-            tmp.u.mul.bases[i] = a->v[i].e;
-            tmp.u.mul.exps[i] = a->v[i].c;
-        }
-        r = intern(&tmp);
-        free(tmp.u.mul.bases);
-        free(tmp.u.mul.exps);
+        r = intern_pairs(&tmp, a, &tmp.u.mul.bases, &tmp.u.mul.exps);
     }
     free(a->v);
     return r;
