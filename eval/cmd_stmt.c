@@ -166,8 +166,13 @@ static void declare_variable(Eval *ev, AstItem *it, EntKind kind, Stmt *s)
     }
 }
 
-static void output_list(Eval *ev, Stmt *s, int plot)
+static void output_list(Eval *ev, Stmt *s, int plot, const char *kw)
 {
+    if (s->nitems == 0) {
+        /* an empty list would be a table of no columns (language.md 10.2: one column at least) */
+        diag_error(s->loc, "%s needs at least one column", kw);
+        return;
+    }
     int bad = 0;
     for (int i = 0; i < s->nitems; i++) {
         AstItem *it = s->items[i];
@@ -286,15 +291,13 @@ void stmt_inputs(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
 void stmt_outputs(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
 {
     (void)call;
-    (void)c;
-    output_list(ev, s, 0);
+    output_list(ev, s, 0, c->name);
 }
 
 void stmt_output_plots(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
 {
     (void)call;
-    (void)c;
-    output_list(ev, s, 1);
+    output_list(ev, s, 1, c->name);
 }
 
 void stmt_unit_system(Eval *ev, Stmt *s, Ast *call, const Cmd *c)
