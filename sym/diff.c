@@ -537,6 +537,19 @@ enum { PK_SYMS = 4, PK_BITS = 16, PK_EXP_MAX = 1 << 15 };
 /* the overflow flag as ex_expand found it: an overflow flagged before is a caller's, who may
  * ignore it, and does not end the expansion */
 static int ov_before;
+
+/* before the products of one term of a with the m terms of b (and b's constant): each is
+ * charged to the node budget, and a coefficient that overflowed 64 bits, or the budget spent,
+ * ends the expansion and fails the statement (`number too large for exact arithmetic`,
+ * `expression too large`, eval/value.c): multiplying the rest out would only take time
+ * (issue 26: a tower of squares of degree 16,384 took minutes after its first overflow) */
+static int expand_stopped(int m)
+{
+    ex_budget_charge(m + 1);
+    return (!ov_before && ex_overflowed()) || ex_budget_spent();
+}
+
+static size_t pk_hash(uint64_t k, size_t cap) { return (size_t)((k * 0x9e3779b97f4a7c15ull) >> 20) & (cap - 1); }
 typedef struct Pack { Sym *s[PK_SYMS]; int ns; } Pack;
 
 static int pack_factor(Pack *pk, const Ex *b, Num k, uint64_t *key)
@@ -587,11 +600,7 @@ static Ex *expand_packed(const Ex *a, const Ex *b, const uint64_t *ka, const uin
     int *first = xmalloc((size_t)cap * 2 * sizeof *first);     /* the i, j that formed it first */
     size_t scap = 256;
     int *slot = xcalloc(scap, sizeof *slot);
-    int ov = ov_before;
-    for (int i = 0; i <= n; i++) {
-        ex_budget_charge(m + 1);
-        if ((!ov && ex_overflowed()) || ex_budget_spent())
-            break;
+    for (int i = 0; i <= n && !expand_stopped(m); i++) {
         Num ca = i < n ? a->u.add.coefs[i] : a->u.add.coef;
         if (num_is_zero(ca))
             continue;
@@ -601,7 +610,7 @@ static Ex *expand_packed(const Ex *a, const Ex *b, const uint64_t *ka, const uin
                 continue;
             uint64_t k = ka[i] + kb[j];
             Num c = num_mul(ca, cb);
-            size_t h = (size_t)((k * 0x9e3779b97f4a7c15ull) >> 20) & (scap - 1);
+            size_t h = pk_hash(k, scap);
             for (; slot[h]; h = (h + 1) & (scap - 1))
                 if (key[slot[h] - 1] == k)
                     break;
@@ -625,7 +634,7 @@ static Ex *expand_packed(const Ex *a, const Ex *b, const uint64_t *ka, const uin
                 free(slot);
                 slot = xcalloc(scap, sizeof *slot);
                 for (int t = 0; t < nt; t++) {
-                    size_t g = (size_t)((key[t] * 0x9e3779b97f4a7c15ull) >> 20) & (scap - 1);
+                    size_t g = pk_hash(key[t], scap);
                     while (slot[g])
                         g = (g + 1) & (scap - 1);
                     slot[g] = t + 1;
@@ -652,7 +661,7 @@ static Ex *expand_packed(const Ex *a, const Ex *b, const uint64_t *ka, const uin
 static Ex *expand_sums(Ex *a, Ex *b)
 {
     Acc acc = {0};
-    int n = a->u.add.n, m = b->u.add.n, ov = ov_before;
+    int n = a->u.add.n, m = b->u.add.n;
     {
         Pack pk = {{0}, 0};
         uint64_t *ka = xmalloc((size_t)(n + 1) * sizeof *ka), *kb = xmalloc((size_t)(m + 1) * sizeof *kb);
@@ -662,15 +671,7 @@ static Ex *expand_sums(Ex *a, Ex *b)
         if (r)
             return r;
     }
-    for (int i = 0; i <= n; i++) {
-        /* a coefficient that overflowed 64 bits, or the node budget spent, fails the statement
-         * (`number too large for exact arithmetic`, `expression too large`, eval/value.c):
-         * multiplying the rest out would only take time (issue 26: a tower of squares of
-         * degree 16,384 took minutes after its first overflow); an overflow flagged before
-         * this product is a caller's, who may ignore it */
-        ex_budget_charge(m + 1);
-        if ((!ov && ex_overflowed()) || ex_budget_spent())
-            break;
+    for (int i = 0; i <= n && !expand_stopped(m); i++) {
         Ex *ta = i < n ? a->u.add.terms[i] : ex_one;
         Num ca = i < n ? a->u.add.coefs[i] : a->u.add.coef;
         if (num_is_zero(ca))
